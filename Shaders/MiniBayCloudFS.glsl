@@ -50,12 +50,37 @@ uniform int scatterOctaves;
 uniform float zLo;           // local z range of the grid's box (sky ambient gradient)
 uniform float zHi;
 
+// Haze (vtkMiniBayAtmosphere): each sample's radiance is mixed toward the haze
+// color by its own distance, as surfaces are. hazeDensity 0: no haze.
+uniform float hazeDensity;   // optical depth per world unit at z = 0
+uniform vec3 hazeColor;
+uniform float hazeFalloff;   // per world unit of height; 0: uniform haze
+uniform vec3 hazeEye;        // camera position, local frame
+uniform float hazeCenterZ;   // world z of the local frame's origin
+uniform float hazeEyeZ;      // world z of the camera
+
 //VTK::Output::Dec
 
 const int MINIBAY_MAX_STEPS = 65536;
 const int MINIBAY_MAX_LIGHT_STEPS = 64;
 const int MINIBAY_MAX_OCTAVES = 8;
 const float PI = 3.14159265358979;
+
+vec3 applyHaze(vec3 radiance, vec3 p)
+{
+  if (hazeDensity <= 0.0)
+  {
+    return radiance;
+  }
+  float tau = hazeDensity * length(p - hazeEye);
+  if (hazeFalloff > 0.0)
+  {
+    float kdz = hazeFalloff * (p.z + hazeCenterZ - hazeEyeZ);
+    float m = abs(kdz) > 1e-4 ? (1.0 - exp(-kdz)) / kdz : 1.0 - 0.5 * kdz;
+    tau *= exp(-hazeFalloff * hazeEyeZ) * m;
+  }
+  return mix(radiance, hazeColor, 1.0 - exp(-tau));
+}
 
 float density(vec3 p)
 {
@@ -219,7 +244,7 @@ void main()
     if (d > 0.0)
     {
       float a = 1.0 - exp(-extinction * d * len);
-      vec3 radiance = sampleRadiance(p, d, cosTheta);
+      vec3 radiance = applyHaze(sampleRadiance(p, d, cosTheta), p);
       if (clampToAlpha == 1)
       {
         // At most white per sample: the accumulated color stays <= alpha, and

@@ -4,6 +4,11 @@
 set(common_classes
   vtkMiniBaySun)
 
+# The air: cloud shadows on surfaces, haze.
+set(atmosphere_classes
+  vtkMiniBayAtmosphere
+  vtkMiniBayCloudShadowMap)
+
 
 
 # Stylized surface shading.
@@ -26,7 +31,7 @@ set(cloud_sources
 
 
 vtk_module_add_module(MiniBay::Rendering
-  CLASSES ${common_classes} ${stylized_classes} ${cloud_classes}
+  CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
   SOURCES ${stylized_sources} ${cloud_sources}
   PRIVATE_HEADERS ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})

@@ -2,6 +2,7 @@
 #include "vtkMiniBayCloudMapper.h"
 
 #include "MiniBayBlueNoise.h"
+#include "vtkMiniBayAtmosphere.h"
 #include "vtkMiniBaySun.h"
 
 #include "vtkCamera.h"
@@ -378,53 +379,14 @@ bool vtkMiniBayCloudMapper::ComputeMarchParameters(
   }
 
   // The sun: the renderer's first switched-on directional light.
-  p.SunDir[0] = p.SunDir[1] = 0.0;
-  p.SunDir[2] = 1.0;
   p.SunRadiance[0] = p.SunRadiance[1] = p.SunRadiance[2] = 1.0;
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
+  if (vtkLight* light = vtkMiniBaySun::FindSunLight(ren, p.SunDir))
   {
-    if (!light->GetSwitch() || light->GetPositional())
-    {
-      continue;
-    }
-    if (light->LightTypeIsSceneLight())
-    {
-      vtkMiniBaySun::GetDirectionToLight(light, p.SunDir);
-    }
-    else
-    {
-      // Headlights and camera lights: their transformed geometry is in world coordinates.
-      double pos[3], focal[3];
-      light->GetTransformedPosition(pos);
-      light->GetTransformedFocalPoint(focal);
-      for (int k = 0; k < 3; ++k)
-      {
-        p.SunDir[k] = pos[k] - focal[k];
-      }
-      const double n = std::sqrt(
-        p.SunDir[0] * p.SunDir[0] + p.SunDir[1] * p.SunDir[1] + p.SunDir[2] * p.SunDir[2]);
-      if (n > 0.0)
-      {
-        for (double& v : p.SunDir)
-        {
-          v /= n;
-        }
-      }
-      else
-      {
-        p.SunDir[0] = p.SunDir[1] = 0.0;
-        p.SunDir[2] = 1.0;
-      }
-    }
     const double* color = light->GetDiffuseColor();
     for (int k = 0; k < 3; ++k)
     {
       p.SunRadiance[k] = color[k] * light->GetIntensity();
     }
-    break;
   }
 
   // The screen rectangle covering the grid's box (whole viewport if a corner
@@ -754,6 +716,7 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   prog->SetUniformi("scatterOctaves", p.ScatterOctaves);
   prog->SetUniformf("zLo", static_cast<float>(p.ZLo));
   prog->SetUniformf("zHi", static_cast<float>(p.ZHi));
+  vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
 
   {
     // Premultiplied color over what is drawn; the cloud writes no depth.

@@ -68,9 +68,14 @@ void vtkMiniBayStylizedMapper::ReplaceShaderValues(
   if (!this->Program.Fallback)
   {
     const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
-    this->Shading->ReplaceShaderValues(shaders, info.LastLightComplexity, info.LastLightCount);
+    this->Shading->ReplaceShaderValues(
+      this->Program, shaders, ren, info.LastLightComplexity, info.LastLightCount);
   }
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  if (!this->Program.Fallback)
+  {
+    this->Shading->FinishShaderValues(this->Program, shaders);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -81,7 +86,7 @@ bool vtkMiniBayStylizedMapper::GetNeedToRebuildShaders(
   {
     return true;
   }
-  return this->Shading->NeedToRebuild(this->Program, cellBO.ShaderSourceTime.GetMTime());
+  return this->Shading->NeedToRebuild(this->Program, cellBO.ShaderSourceTime.GetMTime(), ren);
 }
 
 //------------------------------------------------------------------------------
@@ -102,7 +107,7 @@ void vtkMiniBayStylizedMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   if (!this->Program.Fallback)
   {
-    this->Shading->SetShaderParameters(cellBO.Program);
+    this->Shading->SetShaderParameters(this->Program, cellBO.Program, ren);
   }
 }
 

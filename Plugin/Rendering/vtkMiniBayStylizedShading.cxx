@@ -4,6 +4,7 @@
 #include "MiniBayStylizedDec.h"
 #include "MiniBayStylizedImpl.h"
 #include "MiniBayStylizedScreenFS.h"
+#include "vtkMiniBayAtmosphere.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -22,14 +23,15 @@
 
 #include <algorithm>
 #include <array>
+#include <regex>
 #include <sstream>
 
 vtkStandardNewMacro(vtkMiniBayStylizedShading);
 
 namespace
 {
-constexpr const char* StyleNames[] = { "blinn-phong", "cel", "edge", "outline", "pixel" };
-constexpr int StyleCount = 5;
+constexpr const char* StyleNames[] = { "blinn-phong", "cel", "edge", "outline", "pixel", "stock" };
+constexpr int StyleCount = 6;
 
 const char* StyleDefine(int style)
 {
@@ -54,7 +56,7 @@ const char* StyleDefine(int style)
  * 3 adds positional lights with attenuation and spot cones. The uniforms are
  * the ones VTK's //VTK::Light::Dec declares for that complexity.
  */
-std::string LightCode(int complexity, int count)
+std::string LightCode(int complexity, int count, int features)
 {
   std::ostringstream s;
   s << "    vec3 mbL;\n    float mbAtt;\n";
@@ -88,7 +90,8 @@ std::string LightCode(int complexity, int count)
         << "    }\n";
     }
     s << "    {\n"
-      << "      vec3 mbLight = mbAtt * lightColor" << i << ";\n"
+      << "      vec3 mbLight = mbAtt * lightColor" << i << " * "
+      << vtkMiniBayAtmosphere::GetLightFactor(features, i) << ";\n"
       << "      float mbDf = max(0.0, dot(mbN, mbL));\n"
       << "      float mbSf = mbDf > 0.0 ? pow(max(0.0, dot(mbN, normalize(mbL + mbV))), specularPower) : 0.0;\n"
       << "      mbDiffuse += mbDf * mbLight;\n"
@@ -252,32 +255,93 @@ vtkMTimeType vtkMiniBayStylizedShading::GetShaderMTime() const
 }
 
 //------------------------------------------------------------------------------
-void vtkMiniBayStylizedShading::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, int lightComplexity, int lightCount)
+void vtkMiniBayStylizedShading::ReplaceShaderValues(ProgramState& state,
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, int lightComplexity,
+  int lightCount)
 {
+  state.Features = vtkMiniBayAtmosphere::PrepareFeatures(ren);
+  state.LightComplexity = lightComplexity;
   if (lightComplexity < 1 || shaders.count(vtkShader::Fragment) == 0)
   {
     return;
   }
+  if (this->Style == STOCK && !state.Features)
+  {
+    return; // VTK's own shader, untouched
+  }
   vtkShader* fs = shaders[vtkShader::Fragment];
   std::string source = fs->GetSource();
+  const int features = state.Features;
   // Each replacement keeps its tag so VTK's own replacement still runs.
-  vtkShaderProgram::Substitute(source, "//VTK::Light::Dec",
-    std::string("//VTK::Light::Dec\n") + StyleDefine(this->Style) + MiniBayStylizedDec);
-  std::string impl = MiniBayStylizedImpl;
-  vtkShaderProgram::Substitute(impl, "//MINIBAY::Lights::Impl", LightCode(lightComplexity, lightCount));
-  vtkShaderProgram::Substitute(impl, "//MINIBAY::Custom::Impl", this->CustomFragmentCode);
+  std::string dec = "//VTK::Light::Dec\n" + vtkMiniBayAtmosphere::GetSurfaceDeclarations(features);
+  if (this->Style != STOCK)
+  {
+    dec += std::string(StyleDefine(this->Style)) + MiniBayStylizedDec;
+  }
+  vtkShaderProgram::Substitute(source, "//VTK::Light::Dec", dec);
+  vtkShaderProgram::Substitute(source, "//VTK::UniformFlow::Impl",
+    "//VTK::UniformFlow::Impl\n" + vtkMiniBayAtmosphere::GetSurfaceShadowCode(features));
+  std::string impl;
+  if (this->Style == STOCK)
+  {
+    impl = vtkMiniBayAtmosphere::GetSurfaceHazeCode(features);
+  }
+  else
+  {
+    impl = MiniBayStylizedImpl;
+    vtkShaderProgram::Substitute(
+      impl, "//MINIBAY::Lights::Impl", LightCode(lightComplexity, lightCount, features));
+    vtkShaderProgram::Substitute(impl, "//MINIBAY::Custom::Impl",
+      vtkMiniBayAtmosphere::GetSurfaceHazeCode(features) + this->CustomFragmentCode);
+  }
   vtkShaderProgram::Substitute(source, "//VTK::Light::Impl", "//VTK::Light::Impl\n" + impl);
   fs->SetSource(source);
 }
 
 //------------------------------------------------------------------------------
-void vtkMiniBayStylizedShading::SetShaderParameters(vtkShaderProgram* program)
+void vtkMiniBayStylizedShading::FinishShaderValues(
+  const ProgramState& state, std::map<vtkShader::Type, vtkShader*> shaders)
+{
+  // The stock style keeps VTK's lighting code: shadow the sun's light there,
+  // in every use of its color after main() begins (declarations come before).
+  if (this->Style != STOCK || !(state.Features & vtkMiniBayAtmosphere::SHADOWS) ||
+    state.LightComplexity < 1 || shaders.count(vtkShader::Fragment) == 0)
+  {
+    return;
+  }
+  vtkShader* fs = shaders[vtkShader::Fragment];
+  std::string source = fs->GetSource();
+  const size_t main = source.find("void main()");
+  if (main == std::string::npos)
+  {
+    return;
+  }
+  std::string body = source.substr(main);
+  static const std::regex color("\\blightColor([0-9]+)\\b");
+  std::string out;
+  auto begin = std::sregex_iterator(body.begin(), body.end(), color);
+  size_t last = 0;
+  for (auto it = begin; it != std::sregex_iterator(); ++it)
+  {
+    const int light = std::stoi((*it)[1].str());
+    out += body.substr(last, static_cast<size_t>(it->position()) - last);
+    out += "(" + it->str() + " * " +
+      vtkMiniBayAtmosphere::GetLightFactor(state.Features, light) + ")";
+    last = static_cast<size_t>(it->position() + it->length());
+  }
+  out += body.substr(last);
+  fs->SetSource(source.substr(0, main) + out);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayStylizedShading::SetShaderParameters(
+  const ProgramState& state, vtkShaderProgram* program, vtkRenderer* ren)
 {
   if (!program)
   {
     return;
   }
+  vtkMiniBayAtmosphere::SetSurfaceUniforms(program, ren, state.Features);
   const auto f3 = [](const double v[3]) {
     return std::array<float, 3>{ static_cast<float>(v[0]), static_cast<float>(v[1]),
       static_cast<float>(v[2]) };
@@ -307,9 +371,11 @@ void vtkMiniBayStylizedShading::SetShaderParameters(vtkShaderProgram* program)
 }
 
 //------------------------------------------------------------------------------
-bool vtkMiniBayStylizedShading::NeedToRebuild(const ProgramState& state, vtkMTimeType built) const
+bool vtkMiniBayStylizedShading::NeedToRebuild(
+  const ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const
 {
-  return built < this->GetShaderMTime() || built < state.FallbackChanged.GetMTime();
+  return built < this->GetShaderMTime() || built < state.FallbackChanged.GetMTime() ||
+    vtkMiniBayAtmosphere::PrepareFeatures(ren) != state.Features;
 }
 
 //------------------------------------------------------------------------------

@@ -73,7 +73,8 @@ public:
     CEL = 1,         ///< N.L quantized into four bands
     EDGE = 2,        ///< ambient + diffuse, then Roberts-cross edges of the object's image
     OUTLINE = 3,     ///< N.V through smoothstep mixes in the outline color at silhouettes
-    PIXEL = 4        ///< Blinn-Phong drawn in N x N pixel blocks
+    PIXEL = 4,       ///< Blinn-Phong drawn in N x N pixel blocks
+    STOCK = 5        ///< VTK's own lighting, untouched (only the atmosphere is added)
   };
 
   ///@{
@@ -87,9 +88,10 @@ public:
   void SetStyleToEdge() { this->SetStyle(EDGE); }
   void SetStyleToOutline() { this->SetStyle(OUTLINE); }
   void SetStyleToPixel() { this->SetStyle(PIXEL); }
+  void SetStyleToStock() { this->SetStyle(STOCK); }
   ///@}
 
-  /// The style's scene-file name ("blinn-phong", "cel", "edge", "outline", "pixel").
+  /// The style's scene-file name ("blinn-phong", "cel", "edge", "outline", "pixel", "stock").
   static const char* GetStyleName(int style);
   /// The style for a name, or -1 when the name is unknown.
   static int GetStyleFromName(const std::string& name);
@@ -192,18 +194,6 @@ public:
   /// True for the styles that work on the object's screen image (edge, pixel).
   bool IsScreenSpace() const { return this->Style == EDGE || this->Style == PIXEL; }
 
-  /**
-   * Inject the style into VTK's shader templates. Call before
-   * vtkOpenGLPolyDataMapper::ReplaceShaderValues; lightComplexity and
-   * lightCount are the cellBO's (vtkOpenGLPolyDataMapper::PrimitiveInfo).
-   * Does nothing for complexity 0 (no lighting).
-   */
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, int lightComplexity, int lightCount);
-
-  /// Set the style's uniforms on a program built from ReplaceShaderValues's output.
-  void SetShaderParameters(vtkShaderProgram* program);
-
   /// Per-mapper bookkeeping of the stylized program (one per mapper, never shared).
   struct ProgramState
   {
@@ -211,10 +201,36 @@ public:
     vtkMTimeType FailedShaderMTime = 0; ///< GetShaderMTime() when it failed
     vtkTimeStamp FallbackChanged;     ///< when Fallback last changed
     int BuildCount = 0;               ///< stylized programs built so far
+    int Features = 0;                 ///< vtkMiniBayAtmosphere features built in
+    int LightComplexity = 0;          ///< the light complexity built for
   };
 
-  /// For GetNeedToRebuildShaders: true when the style or the fallback changed after `built`.
-  bool NeedToRebuild(const ProgramState& state, vtkMTimeType built) const;
+  /**
+   * Inject the style, and the renderer's atmosphere (vtkMiniBayAtmosphere:
+   * cloud shadows, haze), into VTK's shader templates. Call before
+   * vtkOpenGLPolyDataMapper::ReplaceShaderValues; lightComplexity and
+   * lightCount are the cellBO's (vtkOpenGLPolyDataMapper::PrimitiveInfo).
+   * Does nothing for complexity 0 (no lighting), nor for the stock style
+   * without an atmosphere.
+   */
+  void ReplaceShaderValues(ProgramState& state, std::map<vtkShader::Type, vtkShader*> shaders,
+    vtkRenderer* ren, int lightComplexity, int lightCount);
+
+  /**
+   * Call after vtkOpenGLPolyDataMapper::ReplaceShaderValues: for the stock
+   * style with cloud shadows, shadows the sun's light in VTK's lighting code.
+   */
+  void FinishShaderValues(
+    const ProgramState& state, std::map<vtkShader::Type, vtkShader*> shaders);
+
+  /// Set the style's and the atmosphere's uniforms on a program built from ReplaceShaderValues's output.
+  void SetShaderParameters(const ProgramState& state, vtkShaderProgram* program, vtkRenderer* ren);
+
+  /**
+   * For GetNeedToRebuildShaders: true when the style or the fallback changed
+   * after `built`, or the renderer's atmosphere features changed.
+   */
+  bool NeedToRebuild(const ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const;
 
   /**
    * For UpdateShaders, before the superclass's. Leaves the fallback when the

@@ -2,7 +2,9 @@
 #include "vtkMiniBaySun.h"
 
 #include "vtkMath.h"
+#include "vtkLightCollection.h"
 #include "vtkObjectFactory.h"
+#include "vtkRenderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +69,63 @@ void vtkMiniBaySun::GetDirectionToLight(vtkLight* light, double d[3])
     d[0] = d[1] = 0.0;
     d[2] = 1.0;
   }
+}
+
+//------------------------------------------------------------------------------
+vtkLight* vtkMiniBaySun::FindSunLight(vtkRenderer* ren, double d[3], int* shaderIndex)
+{
+  d[0] = d[1] = 0.0;
+  d[2] = 1.0;
+  if (shaderIndex)
+  {
+    *shaderIndex = -1;
+  }
+  if (!ren)
+  {
+    return nullptr;
+  }
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    if (light->GetPositional())
+    {
+      ++index;
+      continue;
+    }
+    if (light->LightTypeIsSceneLight())
+    {
+      vtkMiniBaySun::GetDirectionToLight(light, d);
+    }
+    else
+    {
+      // Headlights and camera lights: their transformed geometry is in world coordinates.
+      double pos[3], focal[3];
+      light->GetTransformedPosition(pos);
+      light->GetTransformedFocalPoint(focal);
+      for (int k = 0; k < 3; ++k)
+      {
+        d[k] = pos[k] - focal[k];
+      }
+      if (vtkMath::Normalize(d) == 0.0)
+      {
+        d[0] = d[1] = 0.0;
+        d[2] = 1.0;
+      }
+    }
+    if (shaderIndex)
+    {
+      *shaderIndex = index;
+    }
+    return light;
+  }
+  return nullptr;
 }
 
 //------------------------------------------------------------------------------

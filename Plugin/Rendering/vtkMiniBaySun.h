@@ -17,6 +17,8 @@
 #include "MiniBayRenderingModule.h" // For export macro
 #include "vtkLight.h"
 
+class vtkRenderer;
+
 class MINIBAYRENDERING_EXPORT vtkMiniBaySun : public vtkLight
 {
 public:
@@ -41,6 +43,18 @@ public:
 
   /// Direction toward the sun of any vtkLight (its position minus focal point, normalized).
   static void GetDirectionToLight(vtkLight* light, double d[3]);
+
+  /**
+   * The sun of a renderer: its first switched-on directional light. Returns
+   * it (nullptr when there is none: then `d` is +Z) and stores in `d` the unit
+   * vector toward it in world coordinates (headlights and camera lights use
+   * their transformed geometry). `shaderIndex`, when given, receives the
+   * light's index among the switched-on lights, the numbering of VTK's
+   * shader uniforms (lightColor0, lightColor1, ...), or -1.
+   * The cloud mapper, its shadows and the surface shading all use this one
+   * choice, so that they agree on where the sun is.
+   */
+  static vtkLight* FindSunLight(vtkRenderer* ren, double d[3], int* shaderIndex = nullptr);
 
 protected:
   vtkMiniBaySun();

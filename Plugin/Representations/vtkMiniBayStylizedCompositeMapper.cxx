@@ -61,9 +61,14 @@ protected:
     if (this->Shading && !this->Program.Fallback)
     {
       const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
-      this->Shading->ReplaceShaderValues(shaders, info.LastLightComplexity, info.LastLightCount);
+      this->Shading->ReplaceShaderValues(
+        this->Program, shaders, ren, info.LastLightComplexity, info.LastLightCount);
     }
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
+    if (this->Shading && !this->Program.Fallback)
+    {
+      this->Shading->FinishShaderValues(this->Program, shaders);
+    }
   }
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
@@ -73,7 +78,7 @@ protected:
       return true;
     }
     return this->Shading &&
-      this->Shading->NeedToRebuild(this->Program, cellBO.ShaderSourceTime.GetMTime());
+      this->Shading->NeedToRebuild(this->Program, cellBO.ShaderSourceTime.GetMTime(), ren);
   }
 
   void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
@@ -96,7 +101,7 @@ protected:
     this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
     if (this->Shading && !this->Program.Fallback)
     {
-      this->Shading->SetShaderParameters(cellBO.Program);
+      this->Shading->SetShaderParameters(this->Program, cellBO.Program, ren);
     }
   }
 

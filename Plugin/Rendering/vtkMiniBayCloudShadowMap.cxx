@@ -1,0 +1,514 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMiniBayCloudShadowMap.h"
+
+#include "vtkMiniBayCloudMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkMiniBayCloudShadowMap);
+
+namespace
+{
+/// Below this sun elevation (sin of 1°) there is no map.
+constexpr double MinimumSunZ = 0.0174524;
+
+/// One cloud grid as the march reads it.
+struct Cloud
+{
+  std::vector<float> Density; // x fastest, zero outside
+  int Dims[3] = { 0, 0, 0 };
+  double WorldToIndex[16];    // world point -> continuous index (0 .. dims-1)
+  double Bounds[6];           // world box
+  double Extinction = 0.0;    // per world unit at density 1
+  double Voxel = 1.0;         // smallest voxel edge, world units
+
+  double Sample(const double i[3]) const
+  {
+    const double fx = std::floor(i[0]), fy = std::floor(i[1]), fz = std::floor(i[2]);
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), z0 = static_cast<int>(fz);
+    const double tx = i[0] - fx, ty = i[1] - fy, tz = i[2] - fz;
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const int x = x0 + (c & 1), y = y0 + ((c >> 1) & 1), z = z0 + ((c >> 2) & 1);
+      if (x < 0 || y < 0 || z < 0 || x >= this->Dims[0] || y >= this->Dims[1] || z >= this->Dims[2])
+      {
+        continue;
+      }
+      const double w = ((c & 1) ? tx : 1.0 - tx) * (((c >> 1) & 1) ? ty : 1.0 - ty) *
+        (((c >> 2) & 1) ? tz : 1.0 - tz);
+      sum += w *
+        this->Density[(static_cast<size_t>(z) * this->Dims[1] + static_cast<size_t>(y)) *
+            this->Dims[0] +
+          static_cast<size_t>(x)];
+    }
+    return sum;
+  }
+
+  /// Optical depth from p toward the sun d (unit), steps of stepFraction voxels.
+  double OpticalDepth(const double p[3], const double d[3], double stepFraction) const
+  {
+    // The ray's parameter range inside the world box (slabs).
+    double t0 = 0.0, t1 = VTK_DOUBLE_MAX;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(d[k]) < 1e-12)
+      {
+        if (p[k] < this->Bounds[2 * k] || p[k] > this->Bounds[2 * k + 1])
+        {
+          return 0.0;
+        }
+        continue;
+      }
+      double a = (this->Bounds[2 * k] - p[k]) / d[k];
+      double b = (this->Bounds[2 * k + 1] - p[k]) / d[k];
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (!(t1 > t0))
+    {
+      return 0.0;
+    }
+    const double ds = stepFraction * this->Voxel;
+    const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) / ds)));
+    const double step = (t1 - t0) / n;
+    double tau = 0.0;
+    for (int s = 0; s < n; ++s)
+    {
+      const double t = t0 + (s + 0.5) * step;
+      const double w[4] = { p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2], 1.0 };
+      double i[4];
+      vtkMatrix4x4::MultiplyPoint(this->WorldToIndex, w, i);
+      tau += this->Sample(i);
+    }
+    return tau * step * this->Extinction;
+  }
+};
+}
+
+struct vtkMiniBayCloudShadowMap::Internals
+{
+  std::vector<vtkWeakPointer<vtkVolume>> Volumes;
+  std::vector<vtkMTimeType> Stamps; // what the map was built from
+  double StampSun[3] = { 0, 0, 0 };
+  int StampResolution = 0;
+
+  std::vector<Cloud> Clouds;
+  std::vector<float> Map; // transmittance, row-major (y rows of x)
+  int Width = 0, Height = 0;
+  double Z0 = 0.0;
+  double Footprint[4] = { 0, 1, 0, 1 }; // x0, x1, y0, y1
+  double Sun[3] = { 0, 0, 1 };
+  bool Valid = false;
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  int UploadedBuild = -1;
+
+  double Transmittance(const double p[3], double stepFraction) const
+  {
+    double tau = 0.0;
+    for (const Cloud& c : this->Clouds)
+    {
+      tau += c.OpticalDepth(p, this->Sun, stepFraction);
+    }
+    return std::exp(-tau);
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkMiniBayCloudShadowMap::vtkMiniBayCloudShadowMap()
+  : Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkMiniBayCloudShadowMap::~vtkMiniBayCloudShadowMap() = default;
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::AddVolume(vtkVolume* volume)
+{
+  if (volume)
+  {
+    this->Internal->Volumes.emplace_back(volume);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::RemoveAllVolumes()
+{
+  if (!this->Internal->Volumes.empty())
+  {
+    this->Internal->Volumes.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayCloudShadowMap::GetNumberOfVolumes() const
+{
+  return static_cast<int>(this->Internal->Volumes.size());
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  // What the map depends on, gathered first (cheap), compared with the last build.
+  std::vector<vtkMTimeType> stamps;
+  std::vector<std::pair<vtkVolume*, vtkMiniBayCloudMapper::MarchParameters>> clouds;
+  double sun[3] = { 0, 0, 1 };
+  bool haveSun = false;
+  for (const auto& weak : in.Volumes)
+  {
+    vtkVolume* vol = weak;
+    auto* mapper = vol ? vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper()) : nullptr;
+    if (!mapper || !vol->GetVisibility())
+    {
+      continue;
+    }
+    vtkMiniBayCloudMapper::MarchParameters p;
+    if (!mapper->ComputeMarchParameters(ren, vol, p))
+    {
+      continue;
+    }
+    auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    if (!image)
+    {
+      continue;
+    }
+    stamps.push_back(vol->GetMTime());
+    stamps.push_back(mapper->GetMTime());
+    stamps.push_back(image->GetMTime());
+    std::copy(p.SunDir, p.SunDir + 3, sun);
+    haveSun = true;
+    clouds.emplace_back(vol, p);
+  }
+  stamps.push_back(static_cast<vtkMTimeType>(this->Resolution));
+  const bool same = stamps == in.Stamps && (!haveSun ||
+    (sun[0] == in.StampSun[0] && sun[1] == in.StampSun[1] && sun[2] == in.StampSun[2]));
+  if (same && this->BuildCount > 0)
+  {
+    return in.Valid;
+  }
+  in.Stamps = stamps;
+  std::copy(sun, sun + 3, in.StampSun);
+
+  const auto start = std::chrono::steady_clock::now();
+  in.Clouds.clear();
+  in.Valid = false;
+  in.Width = in.Height = 0;
+  in.Map.clear();
+  std::copy(sun, sun + 3, in.Sun);
+  if (clouds.empty() || !(sun[2] > MinimumSunZ))
+  {
+    ++this->BuildCount;
+    this->LastBuildSeconds = 0.0;
+    return false;
+  }
+
+  // Each grid: its density, world -> index, world box, extinction, voxel size.
+  double zLow = VTK_DOUBLE_MAX;
+  for (auto& [vol, p] : clouds)
+  {
+    auto* mapper = vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper());
+    auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    vtkDataArray* array = image->GetPointData()->GetArray(mapper->GetDensityArrayName());
+    if (!array || array->GetNumberOfComponents() != 1)
+    {
+      continue;
+    }
+    Cloud c;
+    image->GetDimensions(c.Dims);
+    const vtkIdType n = array->GetNumberOfTuples();
+    c.Density.resize(static_cast<size_t>(n));
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        c.Density[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+      }
+    });
+    // index = dims * LocalToTex * (world - center) - 0.5
+    double shift[16];
+    vtkMatrix4x4::Identity(shift);
+    for (int k = 0; k < 3; ++k)
+    {
+      shift[k * 4 + 3] = -p.Center[k];
+    }
+    double scale[16];
+    vtkMatrix4x4::Identity(scale);
+    for (int k = 0; k < 3; ++k)
+    {
+      scale[k * 4 + k] = c.Dims[k];
+      scale[k * 4 + 3] = -0.5;
+    }
+    double tmp[16];
+    vtkMatrix4x4::Multiply4x4(p.LocalToTex, shift, tmp);
+    vtkMatrix4x4::Multiply4x4(scale, tmp, c.WorldToIndex);
+    double indexToWorld[16];
+    vtkMatrix4x4::Invert(c.WorldToIndex, indexToWorld);
+    c.Voxel = VTK_DOUBLE_MAX;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double len = std::sqrt(indexToWorld[k] * indexToWorld[k] +
+        indexToWorld[4 + k] * indexToWorld[4 + k] + indexToWorld[8 + k] * indexToWorld[8 + k]);
+      if (c.Dims[k] > 1 && len > 0.0)
+      {
+        c.Voxel = std::min(c.Voxel, len);
+      }
+    }
+    if (!(c.Voxel < VTK_DOUBLE_MAX))
+    {
+      continue;
+    }
+    vol->GetBounds(c.Bounds);
+    c.Extinction = p.Extinction;
+    zLow = std::min(zLow, c.Bounds[4]);
+    in.Clouds.push_back(std::move(c));
+  }
+  if (in.Clouds.empty())
+  {
+    ++this->BuildCount;
+    return false;
+  }
+
+  // The footprint: every box corner projected along the sun onto z = zLow.
+  in.Z0 = zLow;
+  double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double finest = VTK_DOUBLE_MAX;
+  for (const Cloud& c : in.Clouds)
+  {
+    finest = std::min(finest, c.Voxel);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double x = c.Bounds[(corner & 1) ? 1 : 0];
+      const double y = c.Bounds[(corner & 2) ? 3 : 2];
+      const double z = c.Bounds[(corner & 4) ? 5 : 4];
+      const double px = x - sun[0] / sun[2] * (z - zLow);
+      const double py = y - sun[1] / sun[2] * (z - zLow);
+      lo[0] = std::min(lo[0], px);
+      hi[0] = std::max(hi[0], px);
+      lo[1] = std::min(lo[1], py);
+      hi[1] = std::max(hi[1], py);
+    }
+  }
+  // One voxel of margin, so the border texels see clear sky.
+  for (int k = 0; k < 2; ++k)
+  {
+    lo[k] -= finest;
+    hi[k] += finest;
+  }
+  in.Footprint[0] = lo[0];
+  in.Footprint[1] = hi[0];
+  in.Footprint[2] = lo[1];
+  in.Footprint[3] = hi[1];
+  const double sx = hi[0] - lo[0], sy = hi[1] - lo[1];
+  if (sx >= sy)
+  {
+    in.Width = this->Resolution;
+    in.Height = std::max(2, static_cast<int>(std::ceil(this->Resolution * sy / sx)));
+  }
+  else
+  {
+    in.Height = this->Resolution;
+    in.Width = std::max(2, static_cast<int>(std::ceil(this->Resolution * sx / sy)));
+  }
+  in.Map.assign(static_cast<size_t>(in.Width) * in.Height, 1.0f);
+  const int width = in.Width;
+  vtkSMPTools::For(0, in.Height, [&](int r0, int r1) {
+    for (int r = r0; r < r1; ++r)
+    {
+      const double y = lo[1] + (r + 0.5) * sy / in.Height;
+      for (int col = 0; col < width; ++col)
+      {
+        const double p[3] = { lo[0] + (col + 0.5) * sx / width, y, zLow };
+        in.Map[static_cast<size_t>(r) * width + col] = static_cast<float>(in.Transmittance(p, 0.5));
+      }
+    }
+  });
+  in.Valid = true;
+  ++this->BuildCount;
+  this->LastBuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkMiniBayCloudShadowMap::GetTransmittance(double x, double y, double z) const
+{
+  const Internals& in = *this->Internal;
+  if (!in.Valid)
+  {
+    return 1.0;
+  }
+  const double px = x - in.Sun[0] / in.Sun[2] * (z - in.Z0);
+  const double py = y - in.Sun[1] / in.Sun[2] * (z - in.Z0);
+  const double u = (px - in.Footprint[0]) / (in.Footprint[1] - in.Footprint[0]);
+  const double v = (py - in.Footprint[2]) / (in.Footprint[3] - in.Footprint[2]);
+  if (!(u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0))
+  {
+    return 1.0;
+  }
+  // GL_LINEAR with clamp-to-edge: texel centers at (i + 0.5) / size.
+  const double fx = std::min(std::max(u * in.Width - 0.5, 0.0), in.Width - 1.0);
+  const double fy = std::min(std::max(v * in.Height - 0.5, 0.0), in.Height - 1.0);
+  const int x0 = std::min(static_cast<int>(fx), in.Width - 2);
+  const int y0 = std::min(static_cast<int>(fy), in.Height - 2);
+  const double tx = fx - x0, ty = fy - y0;
+  const auto at = [&in](int c, int r) {
+    return static_cast<double>(in.Map[static_cast<size_t>(r) * in.Width + c]);
+  };
+  return (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x0 + 1, y0)) +
+    ty * ((1 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
+}
+
+//------------------------------------------------------------------------------
+double vtkMiniBayCloudShadowMap::ComputeTransmittance(
+  double x, double y, double z, double stepFraction) const
+{
+  const double p[3] = { x, y, z };
+  return this->Internal->Transmittance(p, std::max(stepFraction, 1e-3));
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayCloudShadowMap::GetWidth() const
+{
+  return this->Internal->Width;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayCloudShadowMap::GetHeight() const
+{
+  return this->Internal->Height;
+}
+
+//------------------------------------------------------------------------------
+double vtkMiniBayCloudShadowMap::GetPlaneHeight() const
+{
+  return this->Internal->Z0;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::GetFootprint(double f[4]) const
+{
+  std::copy(this->Internal->Footprint, this->Internal->Footprint + 4, f);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::GetSunDirection(double d[3]) const
+{
+  std::copy(this->Internal->Sun, this->Internal->Sun + 3, d);
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayCloudShadowMap::HasMap() const
+{
+  return this->Internal->Valid;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkMiniBayCloudShadowMap::GetTexture(vtkOpenGLRenderWindow* window)
+{
+  Internals& in = *this->Internal;
+  if (!in.Valid || !window)
+  {
+    return nullptr;
+  }
+  if (in.Texture && in.Texture->GetContext() != window)
+  {
+    in.Texture->ReleaseGraphicsResources(in.Texture->GetContext());
+    in.Texture = nullptr;
+  }
+  if (!in.Texture)
+  {
+    in.Texture = vtkSmartPointer<vtkTextureObject>::New();
+    in.Texture->SetContext(window);
+    in.UploadedBuild = -1;
+  }
+  if (in.UploadedBuild != this->BuildCount)
+  {
+    in.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.Texture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    if (!in.Texture->Create2DFromRaw(static_cast<unsigned int>(in.Width),
+          static_cast<unsigned int>(in.Height), 1, VTK_FLOAT, in.Map.data()))
+    {
+      vtkErrorMacro("Cannot create the cloud shadow texture (" << in.Width << " x " << in.Height
+                                                               << ").");
+      return nullptr;
+    }
+    in.UploadedBuild = this->BuildCount;
+  }
+  return in.Texture;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::GetViewToTexture(
+  vtkRenderer* ren, float rowU[4], float rowV[4]) const
+{
+  const Internals& in = *this->Internal;
+  // World -> (u, v): project along the sun onto z0, then scale into the footprint.
+  const double kx = in.Sun[0] / in.Sun[2], ky = in.Sun[1] / in.Sun[2];
+  const double sx = in.Footprint[1] - in.Footprint[0], sy = in.Footprint[3] - in.Footprint[2];
+  const double u[4] = { 1.0 / sx, 0.0, -kx / sx, (kx * in.Z0 - in.Footprint[0]) / sx };
+  const double v[4] = { 0.0, 1.0 / sy, -ky / sy, (ky * in.Z0 - in.Footprint[2]) / sy };
+  // View -> world.
+  double viewToWorld[16];
+  vtkMatrix4x4::Invert(*ren->GetActiveCamera()->GetModelViewTransformMatrix()->Element, viewToWorld);
+  for (int c = 0; c < 4; ++c)
+  {
+    double su = 0.0, sv = 0.0;
+    for (int r = 0; r < 4; ++r)
+    {
+      su += u[r] * viewToWorld[r * 4 + c];
+      sv += v[r] * viewToWorld[r * 4 + c];
+    }
+    rowU[c] = static_cast<float>(su);
+    rowV[c] = static_cast<float>(sv);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::ReleaseGraphicsResources(vtkWindow* window)
+{
+  Internals& in = *this->Internal;
+  if (in.Texture && (!window || in.Texture->GetContext() == window))
+  {
+    in.Texture->ReleaseGraphicsResources(window);
+    in.Texture = nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "Volumes: " << this->GetNumberOfVolumes() << "\n";
+  os << indent << "Map: " << this->Internal->Width << " x " << this->Internal->Height << "\n";
+  os << indent << "BuildCount: " << this->BuildCount << "\n";
+  os << indent << "LastBuildSeconds: " << this->LastBuildSeconds << "\n";
+}
