@@ -16,6 +16,7 @@ add_library(MiniBayScene
   MiniBayStyleSection.cxx
   MiniBayUpdate.cxx
   MiniBayCloudsSection.cxx
+  MiniBayHazeSection.cxx
   MiniBayCloudRendering.cxx
   MiniBayBake.cxx
   MiniBayDisplay.cxx)

@@ -42,7 +42,7 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   reader.CheckKeys(v, key, { "voxelSize", "octaves", "persistence", "lacunarity", "frequency",
                              "noiseStrength", "falloffStart", "falloffEnd", "densityScale",
                              "wind", "windSpeed", "seed", "memoryBudget", "opacity", "color",
-                             "rendering", "cloud", "field" });
+                             "rendering", "cloud", "field", "shadows" });
   this->VoxelSize = reader.Number(v, "voxelSize", key, this->VoxelSize, 0.01, 1e5);
   this->Octaves = reader.Integer(v, "octaves", key, this->Octaves, 1, 12);
   this->Persistence = reader.Number(v, "persistence", key, this->Persistence, 0.0, 1.0);
@@ -66,6 +66,27 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   this->MemoryBudget = reader.Number(v, "memoryBudget", key, this->MemoryBudget, 1.0, 1e7);
   this->Opacity = reader.Number(v, "opacity", key, this->Opacity, 0.0, 1.0);
   reader.Color(v, "color", key, this->Color);
+  if (v.contains("shadows"))
+  {
+    const nlohmann::json& sh = v.at("shadows");
+    const std::string path = "clouds.shadows";
+    if (sh.is_boolean())
+    {
+      this->Shadows = sh.get<bool>();
+    }
+    else if (sh.is_object())
+    {
+      reader.CheckKeys(sh, path, { "enabled", "strength", "resolution" });
+      this->Shadows = reader.Bool(sh, "enabled", path, true);
+      this->ShadowStrength = reader.Number(sh, "strength", path, this->ShadowStrength, 0.0, 1.0);
+      this->ShadowResolution =
+        reader.Integer(sh, "resolution", path, this->ShadowResolution, 16, 4096);
+    }
+    else
+    {
+      reader.Fail(path, "expected true, false or an object with enabled, strength, resolution");
+    }
+  }
   if (v.contains("rendering"))
   {
     this->Render.Parse(v.at("rendering"), reader, "clouds.rendering");
@@ -158,6 +179,14 @@ void CloudsSection::Build(SceneContext& ctx)
   this->Volume = vtkSmartPointer<vtkVolume>::New();
   this->Volume->SetMapper(mapper);
   ctx.Renderer->AddVolume(this->Volume);
+  // The clouds' shadows on every surface of the scene (vtkMiniBayAtmosphere).
+  ctx.Atmosphere->SetCloudShadows(this->Shadows);
+  ctx.Atmosphere->SetShadowStrength(this->ShadowStrength);
+  ctx.Atmosphere->GetShadowMap()->SetResolution(this->ShadowResolution);
+  if (this->Shadows)
+  {
+    ctx.Atmosphere->GetShadowMap()->AddVolume(this->Volume);
+  }
 }
 
 void CloudsSection::SetTime(SceneContext&, double t)

@@ -62,6 +62,10 @@ private:
   double Opacity = 0.8;
   double Color[3] = { 1.0, 1.0, 1.0 };
   CloudRenderSettings Render;
+  // Shadows on the ground (clouds.shadows).
+  bool Shadows = true;
+  double ShadowStrength = 1.0;
+  int ShadowResolution = 512;
 
   vtkSmartPointer<vtkMiniBayCloudSource> Source;
   vtkSmartPointer<vtkVolume> Volume;

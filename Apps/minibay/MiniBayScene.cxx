@@ -186,6 +186,7 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Renderer->RemoveAllLights();
   this->Renderer->AddLight(this->Sun);
   this->Renderer->SetAmbient(this->Ambient, this->Ambient, this->Ambient);
+  vtkMiniBayAtmosphere::SetOnRenderer(this->Renderer, this->Context.Atmosphere);
 
   for (auto& section : this->Sections)
   {

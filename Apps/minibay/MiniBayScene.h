@@ -15,6 +15,7 @@
 #include "MiniBayJson.h"
 
 #include <vtkLight.h>
+#include <vtkMiniBayAtmosphere.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkNew.h>
@@ -46,6 +47,8 @@ struct SceneContext
   vtkSmartPointer<vtkMiniBaySceneCatalog> Catalog = vtkSmartPointer<vtkMiniBaySceneCatalog>::New();
   /// Sections register what other sections may use (e.g. the terrain for ground clamping).
   std::function<bool(double x, double y, double& z)> TerrainHeight;
+  /// The renderer's air (cloud shadows, haze), read by every MiniBay mapper; see vtkMiniBayAtmosphere.
+  vtkSmartPointer<vtkMiniBayAtmosphere> Atmosphere = vtkSmartPointer<vtkMiniBayAtmosphere>::New();
   /// The scene's default style (top-level `style`), null for stock; see MiniBayStyle.h.
   std::shared_ptr<const StyleSettings> DefaultStyle;
 };

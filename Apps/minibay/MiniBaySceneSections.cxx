@@ -3,6 +3,7 @@
 #include "MiniBayScene.h"
 
 #include "MiniBayCloudsSection.h"
+#include "MiniBayHazeSection.h"
 #include "MiniBayModelsSection.h"
 #include "MiniBayStyleSection.h"
 #include "MiniBayTerrainSection.h"
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
   sections.emplace_back(new ModelsSection);
   sections.emplace_back(new TrainsSection);
   sections.emplace_back(new CloudsSection);
+  sections.emplace_back(new HazeSection);
   return sections;
 }
 }

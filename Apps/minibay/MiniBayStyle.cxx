@@ -165,7 +165,11 @@ vtkSmartPointer<vtkPolyDataMapper> MakeStyledMapper(const StyleSettings& style)
 {
   if (!style.Shading)
   {
-    return vtkSmartPointer<vtkPolyDataMapper>::New();
+    // VTK's own lighting, through the stylized mapper so that the scene's
+    // atmosphere (cloud shadows, haze) reaches stock objects too.
+    auto stock = vtkSmartPointer<vtkMiniBayStylizedMapper>::New();
+    stock->SetStyle(vtkMiniBayStylizedShading::STOCK);
+    return stock;
   }
   auto mapper = vtkSmartPointer<vtkMiniBayStylizedMapper>::New();
   mapper->GetShading()->DeepCopy(style.Shading);

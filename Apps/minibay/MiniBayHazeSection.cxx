@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiniBayHazeSection.h"
+
+#include <vtkMiniBayAtmosphere.h>
+
+namespace minibay
+{
+void HazeSection::Parse(const nlohmann::json& v, const JsonReader& reader)
+{
+  const std::string key = "haze";
+  if (v.is_boolean())
+  {
+    this->Enabled = v.get<bool>();
+    return;
+  }
+  if (!v.is_object())
+  {
+    reader.Fail(key, "expected true, false or an object with enabled, density, color, heightFalloff");
+  }
+  reader.CheckKeys(v, key, { "enabled", "density", "color", "heightFalloff" });
+  this->Enabled = reader.Bool(v, "enabled", key, true);
+  this->Density = reader.Number(v, "density", key, this->Density, 0.0, 0.1);
+  this->HeightFalloff = reader.Number(v, "heightFalloff", key, this->HeightFalloff, 0.0, 0.1);
+  if (v.contains("color"))
+  {
+    reader.Color(v, "color", key, this->Color);
+  }
+}
+
+void HazeSection::Build(SceneContext& context)
+{
+  vtkMiniBayAtmosphere* air = context.Atmosphere;
+  air->SetHaze(this->Enabled);
+  if (this->Density >= 0.0)
+  {
+    air->SetHazeDensity(this->Density);
+  }
+  if (this->HeightFalloff >= 0.0)
+  {
+    air->SetHazeHeightFalloff(this->HeightFalloff);
+  }
+  if (this->Color[0] >= 0.0)
+  {
+    air->SetHazeColor(this->Color);
+  }
+}
+}
