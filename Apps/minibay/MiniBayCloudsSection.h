@@ -65,7 +65,7 @@ private:
   // Shadows on the ground (clouds.shadows).
   bool Shadows = true;
   double ShadowStrength = 1.0;
-  int ShadowResolution = 512;
+  int ShadowResolution = 256;
 
   vtkSmartPointer<vtkMiniBayCloudSource> Source;
   vtkSmartPointer<vtkVolume> Volume;

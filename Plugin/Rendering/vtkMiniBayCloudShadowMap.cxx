@@ -94,13 +94,21 @@ struct Cloud
     const double ds = stepFraction * this->Voxel;
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) / ds)));
     const double step = (t1 - t0) / n;
+    // The index is affine in t: start and increment, no matrix per sample.
+    const double first = t0 + 0.5 * step;
+    const double w0[4] = { p[0] + first * d[0], p[1] + first * d[1], p[2] + first * d[2], 1.0 };
+    double i0[4];
+    vtkMatrix4x4::MultiplyPoint(this->WorldToIndex, w0, i0);
+    const double di[3] = { step * (this->WorldToIndex[0] * d[0] + this->WorldToIndex[1] * d[1] +
+                             this->WorldToIndex[2] * d[2]),
+      step * (this->WorldToIndex[4] * d[0] + this->WorldToIndex[5] * d[1] +
+        this->WorldToIndex[6] * d[2]),
+      step * (this->WorldToIndex[8] * d[0] + this->WorldToIndex[9] * d[1] +
+        this->WorldToIndex[10] * d[2]) };
     double tau = 0.0;
     for (int s = 0; s < n; ++s)
     {
-      const double t = t0 + (s + 0.5) * step;
-      const double w[4] = { p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2], 1.0 };
-      double i[4];
-      vtkMatrix4x4::MultiplyPoint(this->WorldToIndex, w, i);
+      const double i[3] = { i0[0] + s * di[0], i0[1] + s * di[1], i0[2] + s * di[2] };
       tau += this->Sample(i);
     }
     return tau * step * this->Extinction;

@@ -62,7 +62,7 @@ public:
   ///@{
   /**
    * Texels along the longer side of the footprint, in [16, 4096]; the other
-   * side keeps the footprint's aspect. Default 512.
+   * side keeps the footprint's aspect. Default 256.
    */
   vtkSetClampMacro(Resolution, int, 16, 4096);
   vtkGetMacro(Resolution, int);
@@ -117,7 +117,7 @@ protected:
   vtkMiniBayCloudShadowMap();
   ~vtkMiniBayCloudShadowMap() override;
 
-  int Resolution = 512;
+  int Resolution = 256;
   double LastBuildSeconds = 0.0;
   int BuildCount = 0;
 

@@ -372,10 +372,16 @@ void vtkMiniBayStylizedShading::SetShaderParameters(
 
 //------------------------------------------------------------------------------
 bool vtkMiniBayStylizedShading::NeedToRebuild(
-  const ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const
+  ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const
 {
+  const int features = vtkMiniBayAtmosphere::PrepareFeatures(ren);
+  if (features != state.SeenFeatures)
+  {
+    state.SeenFeatures = features;
+    state.FeaturesChanged.Modified();
+  }
   return built < this->GetShaderMTime() || built < state.FallbackChanged.GetMTime() ||
-    vtkMiniBayAtmosphere::PrepareFeatures(ren) != state.Features;
+    built < state.FeaturesChanged.GetMTime();
 }
 
 //------------------------------------------------------------------------------

@@ -202,6 +202,8 @@ public:
     vtkTimeStamp FallbackChanged;     ///< when Fallback last changed
     int BuildCount = 0;               ///< stylized programs built so far
     int Features = 0;                 ///< vtkMiniBayAtmosphere features built in
+    int SeenFeatures = 0;             ///< the features NeedToRebuild last saw
+    vtkTimeStamp FeaturesChanged;     ///< when SeenFeatures last changed
     int LightComplexity = 0;          ///< the light complexity built for
   };
 
@@ -230,7 +232,7 @@ public:
    * For GetNeedToRebuildShaders: true when the style or the fallback changed
    * after `built`, or the renderer's atmosphere features changed.
    */
-  bool NeedToRebuild(const ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const;
+  bool NeedToRebuild(ProgramState& state, vtkMTimeType built, vtkRenderer* ren) const;
 
   /**
    * For UpdateShaders, before the superclass's. Leaves the fallback when the

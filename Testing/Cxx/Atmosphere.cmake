@@ -1,0 +1,9 @@
+# The air: cloud shadows on surfaces (vtkMiniBayCloudShadowMap) and haze (vtkMiniBayAtmosphere).
+minibay_add_cxx_tests(MiniBayAtmosphereTests
+  TESTS
+    TestMiniBayHaze
+  RENDER_TESTS
+    TestMiniBayCloudShadows
+  LIBS MiniBay::Rendering MiniBay::Filters VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
+    VTK::RenderingVolume VTK::FiltersSources VTK::CommonDataModel
+  LABELS atmosphere)
