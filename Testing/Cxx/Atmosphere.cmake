@@ -7,3 +7,10 @@ minibay_add_cxx_tests(MiniBayAtmosphereTests
   LIBS MiniBay::Rendering MiniBay::Filters VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
     VTK::RenderingVolume VTK::FiltersSources VTK::CommonDataModel
   LABELS atmosphere)
+
+# The scene file's clouds.shadows on the city.
+minibay_add_cxx_tests(MiniBayAtmosphereSceneTests
+  RENDER_TESTS
+    TestMiniBayCloudShadowsScene
+  LIBS MiniBayScene
+  LABELS atmosphere)
