@@ -78,7 +78,7 @@ public:
   ///@}
 
   ///@{
-  /// Haze optical depth per meter at sea level, in [0, 0.1]. Default 4e-5 (f = 0.33 at 10 km).
+  /// Haze optical depth per meter at sea level, in [0, 0.1]. Default 2e-5 (f = 0.18 over 10 km at sea level).
   vtkSetClampMacro(HazeDensity, double, 0.0, 0.1);
   vtkGetMacro(HazeDensity, double);
   ///@}
@@ -90,7 +90,7 @@ public:
   ///@}
 
   ///@{
-  /// Decay of the haze with height, per meter, in [0, 0.1]; 0 is uniform haze. Default 0.
+  /// Decay of the haze with height, per meter, in [0, 0.1]; 0 is uniform haze. Default 5e-4 (a 2 km scale height).
   vtkSetClampMacro(HazeHeightFalloff, double, 0.0, 0.1);
   vtkGetMacro(HazeHeightFalloff, double);
   ///@}
@@ -149,9 +149,9 @@ protected:
   bool CloudShadows = true;
   double ShadowStrength = 1.0;
   bool Haze = false;
-  double HazeDensity = 4.0e-5;
+  double HazeDensity = 2.0e-5;
   double HazeColor[3] = { 0.78, 0.84, 0.91 };
-  double HazeHeightFalloff = 0.0;
+  double HazeHeightFalloff = 5.0e-4;
   vtkSmartPointer<vtkMiniBayCloudShadowMap> ShadowMap;
 
 private:

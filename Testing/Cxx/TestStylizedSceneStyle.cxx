@@ -92,9 +92,12 @@ int TestStylizedSceneStyle(int, char*[])
   MINIBAY_CHECK(minibay::ResolveStyle(std::nullopt, context).Shading == pixel.Shading);
   MINIBAY_CHECK(minibay::ResolveStyle(cel, context).Shading == cel.Shading);
 
-  // Mappers: stock is VTK's own; a style gets a stylized mapper with a copy of the settings.
-  auto stockMapper = minibay::MakeStyledMapper(Parse("\"stock\""));
-  MINIBAY_CHECK(stockMapper && !vtkMiniBayStylizedMapper::SafeDownCast(stockMapper));
+  // Mappers: stock keeps VTK's own lighting (the stylized mapper's stock style,
+  // which adds only the scene's atmosphere); a style gets a stylized mapper
+  // with a copy of the settings.
+  auto* stockMapper =
+    vtkMiniBayStylizedMapper::SafeDownCast(minibay::MakeStyledMapper(Parse("\"stock\"")));
+  MINIBAY_CHECK(stockMapper && stockMapper->GetStyle() == vtkMiniBayStylizedShading::STOCK);
   vtkSmartPointer<vtkPolyDataMapper> defaultMapper = minibay::MakeStyledMapper(std::nullopt, context);
   auto* pixelMapper = vtkMiniBayStylizedMapper::SafeDownCast(defaultMapper);
   MINIBAY_CHECK(pixelMapper && pixelMapper->GetStyle() == vtkMiniBayStylizedShading::PIXEL);
