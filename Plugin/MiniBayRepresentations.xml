@@ -115,6 +115,45 @@
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>The pixel style's block size N, in screen pixels. Default 10.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="StyleHaze"
+                         label="Haze"
+                         command="SetHaze"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Distance haze (aerial perspective) in this view: far surfaces and
+          clouds fade toward the haze color, f = 1 - exp(-tau) with tau the
+          haze's optical depth along the view ray. The view is hazy while any
+          Stylized Surface in it has Haze on, with the settings of the one
+          changed last. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StyleHazeDensity"
+                            label="Haze Density"
+                            command="SetHazeDensity"
+                            number_of_elements="1"
+                            default_values="2e-5">
+        <DoubleRangeDomain name="range" min="0" max="0.1" />
+        <Documentation>Haze optical depth per meter at sea level. Default 2e-5 (18 % over 10 km).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StyleHazeColor"
+                            label="Haze Color"
+                            command="SetHazeColor"
+                            number_of_elements="3"
+                            default_values="0.78 0.84 0.91">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="StyleHaze" value="1" /></Hints>
+        <Documentation>The color far surfaces fade to. Default a pale horizon blue.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StyleHazeHeightFalloff"
+                            label="Haze Height Falloff"
+                            command="SetHazeHeightFalloff"
+                            number_of_elements="1"
+                            default_values="5e-4">
+        <DoubleRangeDomain name="range" min="0" max="0.1" />
+        <Documentation>Decay of the haze with height, per meter (0: uniform haze). Default 5e-4 (2 km scale height).</Documentation>
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <!-- Cloud Volume: image data ray-marched by the MiniBay cloud mapper. -->
@@ -234,6 +273,35 @@
           steps look smooth. Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CloudCastShadows"
+                         label="Cast Shadows"
+                         command="SetCastShadows"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          The cloud shadows the sunlight on every Stylized Surface of the view
+          (Beer-Lambert transmittance toward the view's first directional
+          light, from a shadow map rebuilt when the clouds or the sun change).
+          Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CloudShadowStrength"
+                            label="Shadow Strength"
+                            command="SetShadowStrength"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>How much of the shadow reaches the surfaces: 0 none, 1 Beer-Lambert. The view's value: the one set last applies. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CloudShadowResolution"
+                         label="Shadow Resolution"
+                         command="SetShadowResolution"
+                         number_of_elements="1"
+                         default_values="256">
+        <IntRangeDomain name="range" min="16" max="4096" />
+        <Documentation>Shadow map texels along the longer side of the shadows' footprint. Default 256.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -261,6 +329,10 @@
             <Property name="OutlineRange" />
             <Property name="StyleOutlineColor" />
             <Property name="PixelSize" />
+            <Property name="StyleHaze" />
+            <Property name="StyleHazeDensity" />
+            <Property name="StyleHazeColor" />
+            <Property name="StyleHazeHeightFalloff" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"
@@ -297,6 +369,9 @@
             <Property name="CloudLightingMode" />
             <Property name="CloudLightSteps" panel_visibility="advanced" />
             <Property name="CloudDithering" />
+            <Property name="CloudCastShadows" />
+            <Property name="CloudShadowStrength" />
+            <Property name="CloudShadowResolution" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

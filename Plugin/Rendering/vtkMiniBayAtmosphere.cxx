@@ -8,12 +8,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkMiniBayAtmosphere);
@@ -87,6 +89,60 @@ vtkMiniBayAtmosphere* vtkMiniBayAtmosphere::GetFromRenderer(vtkRenderer* ren)
     return nullptr;
   }
   return vtkMiniBayAtmosphere::SafeDownCast(ren->GetInformation()->Get(ATMOSPHERE()));
+}
+
+//------------------------------------------------------------------------------
+vtkMiniBayAtmosphere* vtkMiniBayAtmosphere::GetOrCreate(vtkRenderer* ren)
+{
+  if (!ren)
+  {
+    return nullptr;
+  }
+  vtkMiniBayAtmosphere* found = GetFromRenderer(ren);
+  if (!found)
+  {
+    vtkNew<vtkMiniBayAtmosphere> created;
+    SetOnRenderer(ren, created);
+    found = created;
+  }
+  return found;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayAtmosphere::RequestHaze(const void* owner, bool on, double density,
+  const double color[3], double heightFalloff)
+{
+  this->HazeRequests.erase(std::remove_if(this->HazeRequests.begin(), this->HazeRequests.end(),
+                             [owner](const HazeRequest& r) { return r.Owner == owner; }),
+    this->HazeRequests.end());
+  if (on)
+  {
+    this->HazeRequests.push_back(
+      HazeRequest{ owner, density, { color[0], color[1], color[2] }, heightFalloff });
+  }
+  this->ApplyHazeRequests();
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayAtmosphere::RemoveHazeRequest(const void* owner)
+{
+  const double none[3] = { 0, 0, 0 };
+  this->RequestHaze(owner, false, 0.0, none, 0.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayAtmosphere::ApplyHazeRequests()
+{
+  if (this->HazeRequests.empty())
+  {
+    this->SetHaze(false);
+    return;
+  }
+  const HazeRequest& last = this->HazeRequests.back();
+  this->SetHaze(true);
+  this->SetHazeDensity(last.Density);
+  this->SetHazeColor(last.Color[0], last.Color[1], last.Color[2]);
+  this->SetHazeHeightFalloff(last.HeightFalloff);
 }
 
 //------------------------------------------------------------------------------

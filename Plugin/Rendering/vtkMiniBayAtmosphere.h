@@ -39,6 +39,7 @@
 #include "vtkSmartPointer.h"          // For the shadow map
 
 #include <string> // For GLSL
+#include <vector> // For haze requests
 
 class vtkInformationObjectBaseKey;
 class vtkRenderer;
@@ -103,6 +104,20 @@ public:
   static void SetOnRenderer(vtkRenderer* ren, vtkMiniBayAtmosphere* atmosphere);
   static vtkMiniBayAtmosphere* GetFromRenderer(vtkRenderer* ren);
   static vtkInformationObjectBaseKey* ATMOSPHERE();
+  /// The renderer's atmosphere, created (with haze off) and attached if it has none.
+  static vtkMiniBayAtmosphere* GetOrCreate(vtkRenderer* ren);
+  ///@}
+
+  ///@{
+  /**
+   * Haze asked for by several owners (e.g. ParaView representations sharing
+   * a view): the haze is on when any owner asks for it, with the settings of
+   * the owner that asked last; with no owner asking it is off. An owner
+   * asking for no haze withdraws its request.
+   */
+  void RequestHaze(const void* owner, bool on, double density, const double color[3],
+    double heightFalloff);
+  void RemoveHazeRequest(const void* owner);
   ///@}
 
 #ifndef __VTK_WRAP__
@@ -155,6 +170,14 @@ protected:
   vtkSmartPointer<vtkMiniBayCloudShadowMap> ShadowMap;
 
 private:
+  struct HazeRequest
+  {
+    const void* Owner;
+    double Density, Color[3], HeightFalloff;
+  };
+  std::vector<HazeRequest> HazeRequests; // oldest first
+  void ApplyHazeRequests();
+
   vtkMiniBayAtmosphere(const vtkMiniBayAtmosphere&) = delete;
   void operator=(const vtkMiniBayAtmosphere&) = delete;
 };

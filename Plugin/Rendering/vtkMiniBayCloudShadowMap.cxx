@@ -157,9 +157,23 @@ vtkMiniBayCloudShadowMap::~vtkMiniBayCloudShadowMap() = default;
 //------------------------------------------------------------------------------
 void vtkMiniBayCloudShadowMap::AddVolume(vtkVolume* volume)
 {
-  if (volume)
+  if (volume && std::find(this->Internal->Volumes.begin(), this->Internal->Volumes.end(),
+                  volume) == this->Internal->Volumes.end())
   {
     this->Internal->Volumes.emplace_back(volume);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudShadowMap::RemoveVolume(vtkVolume* volume)
+{
+  auto& v = this->Internal->Volumes;
+  const auto end = std::remove_if(v.begin(), v.end(),
+    [volume](const vtkWeakPointer<vtkVolume>& w) { return w == volume || !w; });
+  if (end != v.end())
+  {
+    v.erase(end, v.end());
     this->Modified();
   }
 }

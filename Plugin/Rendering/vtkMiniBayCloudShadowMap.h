@@ -55,6 +55,7 @@ public:
   /// The cloud volumes that cast shadows (held by weak reference; their
   /// mappers must be vtkMiniBayCloudMapper).
   void AddVolume(vtkVolume* volume);
+  void RemoveVolume(vtkVolume* volume);
   void RemoveAllVolumes();
   int GetNumberOfVolumes() const;
   ///@}

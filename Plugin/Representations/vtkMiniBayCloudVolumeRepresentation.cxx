@@ -12,7 +12,11 @@
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkMiniBayAtmosphere.h>
+#include <vtkMiniBayCloudShadowMap.h>
 #include <vtkPVLODVolume.h>
+#include <vtkPVRenderView.h>
+#include <vtkRenderer.h>
 #include <vtkPVRenderView.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUniformGrid.h>
@@ -212,6 +216,64 @@ int vtkMiniBayCloudVolumeRepresentation::ProcessViewRequest(
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayCloudVolumeRepresentation::AddToView(vtkView* view)
+{
+  if (auto* rv = vtkPVRenderView::SafeDownCast(view))
+  {
+    this->ViewRenderer = rv->GetRenderer();
+    vtkMiniBayAtmosphere::GetOrCreate(this->ViewRenderer);
+    this->UpdateShadows();
+  }
+  return this->Superclass::AddToView(view);
+}
+
+bool vtkMiniBayCloudVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  if (auto* air = vtkMiniBayAtmosphere::GetFromRenderer(this->ViewRenderer))
+  {
+    air->GetShadowMap()->RemoveVolume(this->Actor);
+  }
+  this->ViewRenderer = nullptr;
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::UpdateShadows()
+{
+  auto* air = vtkMiniBayAtmosphere::GetFromRenderer(this->ViewRenderer);
+  if (!air)
+  {
+    return;
+  }
+  if (this->CastShadows)
+  {
+    air->GetShadowMap()->AddVolume(this->Actor);
+  }
+  else
+  {
+    air->GetShadowMap()->RemoveVolume(this->Actor);
+  }
+  air->SetShadowStrength(this->ShadowStrength);
+  air->GetShadowMap()->SetResolution(this->ShadowResolution);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetCastShadows(bool cast)
+{
+  this->CastShadows = cast;
+  this->UpdateShadows();
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetShadowStrength(double strength)
+{
+  this->ShadowStrength = std::min(std::max(strength, 0.0), 1.0);
+  this->UpdateShadows();
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetShadowResolution(int texels)
+{
+  this->ShadowResolution = std::min(std::max(texels, 16), 4096);
+  this->UpdateShadows();
+}
+
 void vtkMiniBayCloudVolumeRepresentation::SetStepFraction(double fraction)
 {
   this->CloudMapper->SetStepFraction(fraction);

@@ -28,13 +28,22 @@
  * parameter's unit, range and default; invalid values are reported by the
  * mapper at render time (nothing is drawn, no crash).
  *
- * @sa vtkMiniBayCloudMapper, vtkImageVolumeRepresentation
+ * Cloud shadows: with CastShadows on (the default) the volume is added to
+ * the view's vtkMiniBayCloudShadowMap, and every Stylized Surface in the
+ * view receives its shadow (ShadowStrength, default 1, and ShadowResolution,
+ * default 256 texels, are the view's: the value set last applies). In
+ * parallel each rank's surfaces receive the shadows of its own piece only.
+ *
+ * @sa vtkMiniBayCloudMapper, vtkImageVolumeRepresentation, vtkMiniBayAtmosphere
  */
 #ifndef vtkMiniBayCloudVolumeRepresentation_h
 #define vtkMiniBayCloudVolumeRepresentation_h
 
 #include "MiniBayRepresentationsModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
+#include "vtkWeakPointer.h" // For the view's renderer
+
+class vtkRenderer;
 
 class vtkMiniBayCloudMapper;
 
@@ -79,6 +88,13 @@ public:
   ///@{
   /// Blue-noise dithering of the ray starts. Default on.
   void SetDithering(bool dithering);
+
+  ///@{
+  /// Cloud shadows on the view's Stylized Surfaces (see the class description).
+  void SetCastShadows(bool cast);
+  void SetShadowStrength(double strength);
+  void SetShadowResolution(int texels);
+  ///@}
   ///@}
 
   /// The cloud mapper (for tests and C++ users).
@@ -95,6 +111,14 @@ protected:
     vtkInformationVector* outputVector) override;
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+  void UpdateShadows();
+
+  bool CastShadows = true;
+  double ShadowStrength = 1.0;
+  int ShadowResolution = 256;
+  vtkWeakPointer<vtkRenderer> ViewRenderer;
 
   /// Ghost layers (in voxels) the lighting needs around a piece of `whole`.
   int LightGhostLevels(const int whole[6], const double spacing[3]) const;

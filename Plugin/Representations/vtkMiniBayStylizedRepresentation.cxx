@@ -4,7 +4,12 @@
 #include "vtkMiniBayStylizedCompositeMapper.h"
 #include "vtkMiniBayStylizedShading.h"
 
+#include <vtkMiniBayAtmosphere.h>
 #include <vtkObjectFactory.h>
+#include <vtkPVRenderView.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkMiniBayStylizedRepresentation);
 
@@ -25,6 +30,62 @@ vtkMiniBayStylizedRepresentation::vtkMiniBayStylizedRepresentation()
 }
 
 vtkMiniBayStylizedRepresentation::~vtkMiniBayStylizedRepresentation() = default;
+
+bool vtkMiniBayStylizedRepresentation::AddToView(vtkView* view)
+{
+  if (auto* rv = vtkPVRenderView::SafeDownCast(view))
+  {
+    this->ViewRenderer = rv->GetRenderer();
+    vtkMiniBayAtmosphere::GetOrCreate(this->ViewRenderer);
+    this->UpdateHazeRequest();
+  }
+  return this->Superclass::AddToView(view);
+}
+
+bool vtkMiniBayStylizedRepresentation::RemoveFromView(vtkView* view)
+{
+  if (auto* air = vtkMiniBayAtmosphere::GetFromRenderer(this->ViewRenderer))
+  {
+    air->RemoveHazeRequest(this);
+  }
+  this->ViewRenderer = nullptr;
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkMiniBayStylizedRepresentation::UpdateHazeRequest()
+{
+  if (auto* air = vtkMiniBayAtmosphere::GetFromRenderer(this->ViewRenderer))
+  {
+    air->RequestHaze(this, this->Haze && this->GetVisibility(), this->HazeDensity,
+      this->HazeColor, this->HazeHeightFalloff);
+  }
+}
+
+void vtkMiniBayStylizedRepresentation::SetHaze(bool on)
+{
+  this->Haze = on;
+  this->UpdateHazeRequest();
+}
+
+void vtkMiniBayStylizedRepresentation::SetHazeDensity(double density)
+{
+  this->HazeDensity = std::clamp(density, 0.0, 0.1);
+  this->UpdateHazeRequest();
+}
+
+void vtkMiniBayStylizedRepresentation::SetHazeColor(double r, double g, double b)
+{
+  this->HazeColor[0] = std::clamp(r, 0.0, 1.0);
+  this->HazeColor[1] = std::clamp(g, 0.0, 1.0);
+  this->HazeColor[2] = std::clamp(b, 0.0, 1.0);
+  this->UpdateHazeRequest();
+}
+
+void vtkMiniBayStylizedRepresentation::SetHazeHeightFalloff(double falloff)
+{
+  this->HazeHeightFalloff = std::clamp(falloff, 0.0, 0.1);
+  this->UpdateHazeRequest();
+}
 
 void vtkMiniBayStylizedRepresentation::SetStyle(int style)
 {

@@ -16,6 +16,12 @@
  * parameter's range and default; out-of-order pairs are rejected there with
  * an error and the previous values kept.
  *
+ * The surface receives the shadows of the view's Cloud Volumes (those with
+ * Cast Shadows on) and the view's haze (vtkMiniBayAtmosphere, one per view).
+ * Haze is asked for here: the view is hazy while any Stylized Surface in it
+ * has Haze on, with the settings of the one changed last; clouds in the view
+ * receive the same haze.
+ *
  * @sa vtkMiniBayStylizedShading, vtkMiniBayStylizedCompositeMapper
  */
 #ifndef vtkMiniBayStylizedRepresentation_h
@@ -25,6 +31,9 @@
 #include "vtkGeometryRepresentationWithFaces.h"
 #include "vtkMiniBayStylizedShading.h" // For the shading member
 #include "vtkSmartPointer.h"           // For the shading member
+#include "vtkWeakPointer.h"            // For the view's renderer
+
+class vtkRenderer;
 
 
 class MINIBAYREPRESENTATIONS_EXPORT vtkMiniBayStylizedRepresentation
@@ -68,6 +77,19 @@ public:
   void SetPixelSize(int size);
   ///@}
 
+  ///@{
+  /**
+   * Ask for haze in this view (see vtkMiniBayAtmosphere): on/off (default
+   * off: the view looks as without MiniBay's atmosphere), optical depth per
+   * meter at sea level (default 2e-5, in [0, 0.1]), color (default
+   * 0.78, 0.84, 0.91) and decay with height per meter (default 5e-4, in [0, 0.1]).
+   */
+  void SetHaze(bool on);
+  void SetHazeDensity(double density);
+  void SetHazeColor(double r, double g, double b);
+  void SetHazeHeightFalloff(double falloff);
+  ///@}
+
   /// The shading shared by both mappers.
   vtkMiniBayStylizedShading* GetShading() const { return this->Shading; }
 
@@ -75,7 +97,16 @@ protected:
   vtkMiniBayStylizedRepresentation();
   ~vtkMiniBayStylizedRepresentation() override;
 
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+  void UpdateHazeRequest();
+
   vtkSmartPointer<vtkMiniBayStylizedShading> Shading;
+  bool Haze = false;
+  double HazeDensity = 2.0e-5;
+  double HazeColor[3] = { 0.78, 0.84, 0.91 };
+  double HazeHeightFalloff = 5.0e-4;
+  vtkWeakPointer<vtkRenderer> ViewRenderer;
 
 private:
   vtkMiniBayStylizedRepresentation(const vtkMiniBayStylizedRepresentation&) = delete;
