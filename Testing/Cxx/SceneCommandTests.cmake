@@ -80,3 +80,14 @@ minibay_add_cli_failure_test(CliNoDisplay NO_FILE "${_tmp}/nodisplay.png"
 minibay_add_cli_failure_test(CliNumberOverflow NO_FILE "${_tmp}/out.png"
   REGEX "number_overflow.json: JSON .*(number|overflow)"
   COMMAND ${_mb} render "${_scenes}/number_overflow.json" -o "${_tmp}/out.png")
+
+# The atmosphere's keys (haze, clouds.shadows).
+minibay_add_cli_failure_test(CliHazeType NO_FILE "${_tmp}/out.png"
+  REGEX "bad_haze_type.json: haze: expected true, false or an object"
+  COMMAND ${_mb} render "${_scenes}/bad_haze_type.json" -o "${_tmp}/out.png")
+minibay_add_cli_failure_test(CliHazeDensity NO_FILE "${_tmp}/out.png"
+  REGEX "bad_haze_density.json: haze.density: .*"
+  COMMAND ${_mb} render "${_scenes}/bad_haze_density.json" -o "${_tmp}/out.png")
+minibay_add_cli_failure_test(CliShadowStrength NO_FILE "${_tmp}/out.png"
+  REGEX "bad_shadow_strength.json: clouds.shadows.strength: .*"
+  COMMAND ${_mb} render "${_scenes}/bad_shadow_strength.json" -o "${_tmp}/out.png")
