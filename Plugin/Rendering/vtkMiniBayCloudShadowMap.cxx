@@ -5,6 +5,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -30,21 +31,51 @@ namespace
 /// Below this sun elevation (sin of 1°) there is no map.
 constexpr double MinimumSunZ = 0.0174524;
 
+/// Edge, in voxels, of the blocks whose emptiness lets the march skip them.
+constexpr int BlockSize = 8;
+
 /// One cloud grid as the march reads it.
 struct Cloud
 {
-  std::vector<float> Density; // x fastest, zero outside
+  const float* Density = nullptr; // x fastest, zero outside: the grid's own floats or Owned
+  std::vector<float> Owned;         // a float copy of other array types
+  vtkSmartPointer<vtkDataArray> Array; // keeps the grid's floats alive
   int Dims[3] = { 0, 0, 0 };
   double WorldToIndex[16];    // world point -> continuous index (0 .. dims-1)
   double Bounds[6];           // world box
   double Extinction = 0.0;    // per world unit at density 1
   double Voxel = 1.0;         // smallest voxel edge, world units
+  // Blocks of BlockSize³ cells: 1 where a trilinear read inside may be > 0.
+  std::vector<unsigned char> Occupied;
+  int BlockDims[3] = { 0, 0, 0 };
+
+  float At(int x, int y, int z) const
+  {
+    return this->Density[(static_cast<size_t>(z) * this->Dims[1] + static_cast<size_t>(y)) *
+        this->Dims[0] +
+      static_cast<size_t>(x)];
+  }
 
   double Sample(const double i[3]) const
   {
     const double fx = std::floor(i[0]), fy = std::floor(i[1]), fz = std::floor(i[2]);
     const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), z0 = static_cast<int>(fz);
     const double tx = i[0] - fx, ty = i[1] - fy, tz = i[2] - fz;
+    if (x0 >= 0 && y0 >= 0 && z0 >= 0 && x0 + 1 < this->Dims[0] && y0 + 1 < this->Dims[1] &&
+      z0 + 1 < this->Dims[2])
+    {
+      // Inside: the eight neighbours without bounds checks.
+      const size_t sx = 1, sy = static_cast<size_t>(this->Dims[0]),
+                   sz = sy * static_cast<size_t>(this->Dims[1]);
+      const float* p = this->Density + static_cast<size_t>(z0) * sz +
+        static_cast<size_t>(y0) * sy + static_cast<size_t>(x0);
+      const double c00 = p[0] + tx * (p[sx] - p[0]);
+      const double c10 = p[sy] + tx * (p[sy + sx] - p[sy]);
+      const double c01 = p[sz] + tx * (p[sz + sx] - p[sz]);
+      const double c11 = p[sz + sy] + tx * (p[sz + sy + sx] - p[sz + sy]);
+      const double c0 = c00 + ty * (c10 - c00), c1 = c01 + ty * (c11 - c01);
+      return c0 + tz * (c1 - c0);
+    }
     double sum = 0.0;
     for (int c = 0; c < 8; ++c)
     {
@@ -55,12 +86,47 @@ struct Cloud
       }
       const double w = ((c & 1) ? tx : 1.0 - tx) * (((c >> 1) & 1) ? ty : 1.0 - ty) *
         (((c >> 2) & 1) ? tz : 1.0 - tz);
-      sum += w *
-        this->Density[(static_cast<size_t>(z) * this->Dims[1] + static_cast<size_t>(y)) *
-            this->Dims[0] +
-          static_cast<size_t>(x)];
+      sum += w * this->At(x, y, z);
     }
     return sum;
+  }
+
+  /// Mark the blocks whose cells (each cell reads its 8 corners) hold any density.
+  void BuildOccupancy()
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->BlockDims[k] = std::max(1, (this->Dims[k] + BlockSize - 1) / BlockSize);
+    }
+    const vtkIdType blocks =
+      static_cast<vtkIdType>(this->BlockDims[0]) * this->BlockDims[1] * this->BlockDims[2];
+    this->Occupied.assign(static_cast<size_t>(blocks), 0);
+    // Block b's cells span voxels [b·B, b·B + B] on each axis (a cell reads v and v + 1).
+    vtkSMPTools::For(0, blocks, [this](vtkIdType first, vtkIdType last) {
+      for (vtkIdType id = first; id < last; ++id)
+      {
+        const int bx = static_cast<int>(id % this->BlockDims[0]);
+        const int by = static_cast<int>((id / this->BlockDims[0]) % this->BlockDims[1]);
+        const int bz = static_cast<int>(id / (static_cast<vtkIdType>(this->BlockDims[0]) *
+                                               this->BlockDims[1]));
+        bool any = false;
+        for (int z = bz * BlockSize; !any && z <= std::min(bz * BlockSize + BlockSize, this->Dims[2] - 1); ++z)
+        {
+          for (int y = by * BlockSize; !any && y <= std::min(by * BlockSize + BlockSize, this->Dims[1] - 1); ++y)
+          {
+            for (int x = bx * BlockSize; x <= std::min(bx * BlockSize + BlockSize, this->Dims[0] - 1); ++x)
+            {
+              if (this->At(x, y, z) != 0.0f)
+              {
+                any = true;
+                break;
+              }
+            }
+          }
+        }
+        this->Occupied[static_cast<size_t>(id)] = any ? 1 : 0;
+      }
+    });
   }
 
   /// Optical depth from p toward the sun d (unit), steps of stepFraction voxels.
@@ -94,22 +160,53 @@ struct Cloud
     const double ds = stepFraction * this->Voxel;
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) / ds)));
     const double step = (t1 - t0) / n;
-    // The index is affine in t: start and increment, no matrix per sample.
+    // The index is affine in the step number s: start and increment.
     const double first = t0 + 0.5 * step;
     const double w0[4] = { p[0] + first * d[0], p[1] + first * d[1], p[2] + first * d[2], 1.0 };
     double i0[4];
     vtkMatrix4x4::MultiplyPoint(this->WorldToIndex, w0, i0);
-    const double di[3] = { step * (this->WorldToIndex[0] * d[0] + this->WorldToIndex[1] * d[1] +
-                             this->WorldToIndex[2] * d[2]),
-      step * (this->WorldToIndex[4] * d[0] + this->WorldToIndex[5] * d[1] +
-        this->WorldToIndex[6] * d[2]),
-      step * (this->WorldToIndex[8] * d[0] + this->WorldToIndex[9] * d[1] +
-        this->WorldToIndex[10] * d[2]) };
+    double di[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      di[k] = step *
+        (this->WorldToIndex[4 * k] * d[0] + this->WorldToIndex[4 * k + 1] * d[1] +
+          this->WorldToIndex[4 * k + 2] * d[2]);
+    }
     double tau = 0.0;
-    for (int s = 0; s < n; ++s)
+    int s = 0;
+    while (s < n)
     {
       const double i[3] = { i0[0] + s * di[0], i0[1] + s * di[1], i0[2] + s * di[2] };
+      int b[3];
+      bool inside = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        b[k] = static_cast<int>(std::floor(i[k])) / BlockSize;
+        inside = inside && i[k] >= 0.0 && b[k] < this->BlockDims[k];
+      }
+      if (inside &&
+        !this->Occupied[(static_cast<size_t>(b[2]) * this->BlockDims[1] + b[1]) *
+            this->BlockDims[0] +
+          b[0]])
+      {
+        // Every sample in an empty block is zero: go to the first one past it.
+        double exit = VTK_DOUBLE_MAX;
+        for (int k = 0; k < 3; ++k)
+        {
+          if (di[k] > 1e-12)
+          {
+            exit = std::min(exit, ((b[k] + 1) * BlockSize - i0[k]) / di[k]);
+          }
+          else if (di[k] < -1e-12)
+          {
+            exit = std::min(exit, (b[k] * BlockSize - i0[k]) / di[k]);
+          }
+        }
+        s = std::max(s + 1, static_cast<int>(std::ceil(exit)));
+        continue;
+      }
       tau += this->Sample(i);
+      ++s;
     }
     return tau * step * this->Extinction;
   }
@@ -265,13 +362,23 @@ bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
     Cloud c;
     image->GetDimensions(c.Dims);
     const vtkIdType n = array->GetNumberOfTuples();
-    c.Density.resize(static_cast<size_t>(n));
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        c.Density[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
-      }
-    });
+    c.Array = array;
+    if (auto* floats = vtkFloatArray::SafeDownCast(array))
+    {
+      c.Density = floats->GetPointer(0);
+    }
+    else
+    {
+      c.Owned.resize(static_cast<size_t>(n));
+      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          c.Owned[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+        }
+      });
+      c.Density = c.Owned.data();
+    }
+    c.BuildOccupancy();
     // index = dims * LocalToTex * (world - center) - 0.5
     double shift[16];
     vtkMatrix4x4::Identity(shift);

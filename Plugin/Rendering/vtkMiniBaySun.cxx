@@ -55,11 +55,11 @@ void vtkMiniBaySun::GetDirectionToSun(double d[3]) const
 }
 
 //------------------------------------------------------------------------------
-void vtkMiniBaySun::GetDirectionToLight(vtkLight* light, double d[3])
+namespace
 {
-  double p[3], f[3];
-  light->GetPosition(p);
-  light->GetFocalPoint(f);
+/// Unit vector from focal point f to position p; +Z when they coincide.
+void UnitFromTo(const double f[3], const double p[3], double d[3])
+{
   for (int i = 0; i < 3; ++i)
   {
     d[i] = p[i] - f[i];
@@ -69,6 +69,13 @@ void vtkMiniBaySun::GetDirectionToLight(vtkLight* light, double d[3])
     d[0] = d[1] = 0.0;
     d[2] = 1.0;
   }
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBaySun::GetDirectionToLight(vtkLight* light, double d[3])
+{
+  UnitFromTo(light->GetFocalPoint(), light->GetPosition(), d);
 }
 
 //------------------------------------------------------------------------------
@@ -109,15 +116,7 @@ vtkLight* vtkMiniBaySun::FindSunLight(vtkRenderer* ren, double d[3], int* shader
       double pos[3], focal[3];
       light->GetTransformedPosition(pos);
       light->GetTransformedFocalPoint(focal);
-      for (int k = 0; k < 3; ++k)
-      {
-        d[k] = pos[k] - focal[k];
-      }
-      if (vtkMath::Normalize(d) == 0.0)
-      {
-        d[0] = d[1] = 0.0;
-        d[2] = 1.0;
-      }
+      UnitFromTo(focal, pos, d);
     }
     if (shaderIndex)
     {
