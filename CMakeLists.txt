@@ -54,6 +54,12 @@ if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
   list(APPEND minibay_request_modules MiniBay::Rendering)
 endif ()
 
+# Transit: GTFS feeds (network, stations, trains on their timetable).
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Transit/vtk.module")
+  list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Transit/vtk.module")
+  list(APPEND minibay_request_modules MiniBay::Transit)
+endif ()
+
 # ParaView representations: only with the plugin (they link ParaView's remoting).
 if (MINIBAY_ENABLE_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representations/vtk.module")
   list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representations/vtk.module")

@@ -1,0 +1,1009 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiniBayGTFSFeed.h"
+
+#include <csv.h>
+#include <date/date.h>
+#include <date/tz.h>
+#include <zip.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace minibay
+{
+namespace gtfs
+{
+namespace
+{
+/// A parse failure: the one-line message.
+struct Failure : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+bool IsFeedFile(const std::string& name)
+{
+  return name.size() > 4 && name.compare(name.size() - 4, 4, ".txt") == 0;
+}
+
+std::string BaseName(const std::string& name)
+{
+  const auto slash = name.find_last_of('/');
+  return slash == std::string::npos ? name : name.substr(slash + 1);
+}
+
+bool ReadZip(const std::string& path, FeedFiles& files, std::string* message)
+{
+  int err = 0;
+  zip_t* za = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  if (!za)
+  {
+    zip_error_t ze;
+    zip_error_init_with_code(&ze, err);
+    *message = path + ": cannot open as a zip archive: " + zip_error_strerror(&ze);
+    zip_error_fini(&ze);
+    return false;
+  }
+  std::unique_ptr<zip_t, int (*)(zip_t*)> guard(za, zip_close);
+  const zip_int64_t n = zip_get_num_entries(za, 0);
+  for (zip_int64_t i = 0; i < n; ++i)
+  {
+    zip_stat_t st;
+    zip_stat_init(&st);
+    if (zip_stat_index(za, i, 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME))
+    {
+      continue;
+    }
+    const std::string name = BaseName(st.name);
+    if (!IsFeedFile(name) || name[0] == '.')
+    {
+      continue;
+    }
+    if ((st.valid & ZIP_STAT_SIZE) && st.size > (zip_uint64_t(1) << 31))
+    {
+      *message = path + ": " + name + ": larger than 2 GiB uncompressed";
+      return false;
+    }
+    zip_file_t* zf = zip_fopen_index(za, i, 0);
+    if (!zf)
+    {
+      *message = path + ": " + name + ": " + zip_strerror(za);
+      return false;
+    }
+    std::string data;
+    data.resize(static_cast<size_t>(st.size));
+    const zip_int64_t got = zip_fread(zf, data.data(), data.size());
+    const bool ok = got == static_cast<zip_int64_t>(data.size());
+    std::string why = ok ? "" : zip_file_strerror(zf);
+    zip_fclose(zf);
+    if (!ok)
+    {
+      *message = path + ": " + name + ": corrupt zip entry (" + why + ")";
+      return false;
+    }
+    files[name] = std::move(data);
+  }
+  return true;
+}
+
+bool ReadFolder(const std::string& path, FeedFiles& files, std::string* message)
+{
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+  {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || !IsFeedFile(name))
+    {
+      continue;
+    }
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (!in.good() && !in.eof())
+    {
+      *message = path + "/" + name + ": cannot read";
+      return false;
+    }
+    files[name] = ss.str();
+  }
+  if (ec)
+  {
+    *message = path + ": cannot list the folder: " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+/// One CSV file as rows of fields, with its header.
+struct Table
+{
+  std::string File;
+  std::vector<std::string> Header;
+  std::vector<std::vector<std::string>> Rows;
+  std::vector<int> Lines; ///< line of each row (header is 1)
+
+  int Column(const std::string& name) const
+  {
+    const auto it = std::find(this->Header.begin(), this->Header.end(), name);
+    return it == this->Header.end() ? -1 : static_cast<int>(it - this->Header.begin());
+  }
+  int Require(const std::string& name) const
+  {
+    const int c = this->Column(name);
+    if (c < 0)
+    {
+      throw Failure(this->File + ":1: missing required column '" + name + "'");
+    }
+    return c;
+  }
+  const std::string& Get(size_t row, int col) const
+  {
+    static const std::string empty;
+    const auto& r = this->Rows[row];
+    return col < 0 || col >= static_cast<int>(r.size()) ? empty : r[col];
+  }
+  [[noreturn]] void Fail(size_t row, int col, const std::string& what) const
+  {
+    std::ostringstream os;
+    os << this->File << ":" << this->Lines[row] << ": ";
+    if (col >= 0 && col < static_cast<int>(this->Header.size()))
+    {
+      os << "column '" << this->Header[col] << "': ";
+    }
+    os << what;
+    throw Failure(os.str());
+  }
+  std::string Where(size_t row, int col) const
+  {
+    std::ostringstream os;
+    os << this->File << ":" << this->Lines[row] << ": ";
+    if (col >= 0 && col < static_cast<int>(this->Header.size()))
+    {
+      os << "column '" << this->Header[col] << "': ";
+    }
+    return os.str();
+  }
+};
+
+struct CsvState
+{
+  Table* T;
+  std::vector<std::string> Row;
+  bool First = true;
+};
+
+void OnField(void* s, size_t len, void* data)
+{
+  auto* st = static_cast<CsvState*>(data);
+  st->Row.emplace_back(s ? static_cast<const char*>(s) : "", s ? len : 0);
+}
+
+void OnRow(int, void* data)
+{
+  auto* st = static_cast<CsvState*>(data);
+  if (st->First)
+  {
+    st->T->Header = std::move(st->Row);
+    st->First = false;
+  }
+  else
+  {
+    st->T->Lines.push_back(static_cast<int>(st->T->Rows.size()) + 2);
+    st->T->Rows.push_back(std::move(st->Row));
+  }
+  st->Row.clear();
+}
+
+Table ParseCsv(const std::string& file, const std::string& text)
+{
+  Table t;
+  t.File = file;
+  size_t start = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    start = 3; // UTF-8 byte-order mark
+  }
+  csv_parser p;
+  if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0)
+  {
+    throw Failure(file + ": cannot start the CSV parser");
+  }
+  CsvState st{ &t, {}, true };
+  const size_t n = text.size() - start;
+  const size_t used = csv_parse(&p, text.data() + start, n, OnField, OnRow, &st);
+  const bool ok = used == n && csv_fini(&p, OnField, OnRow, &st) == 0;
+  const int err = csv_error(&p);
+  csv_free(&p);
+  if (!ok)
+  {
+    std::ostringstream os;
+    os << file << ":" << t.Rows.size() + (t.Header.empty() ? 1 : 2) << ": malformed CSV ("
+       << csv_strerror(err) << ")";
+    throw Failure(os.str());
+  }
+  if (t.Header.empty())
+  {
+    throw Failure(file + ":1: empty file (no header line)");
+  }
+  for (auto& h : t.Header)
+  {
+    // Trim spaces some producers leave around names.
+    h.erase(0, h.find_first_not_of(" \t"));
+    h.erase(h.find_last_not_of(" \t") + 1);
+  }
+  return t;
+}
+
+bool ToDouble(const std::string& s, double& v)
+{
+  if (s.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && std::isfinite(v);
+}
+
+bool ToInt(const std::string& s, int& v)
+{
+  if (s.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  const long l = std::strtol(s.c_str(), &end, 10);
+  if (!end || *end != '\0' || l < -2147483647L || l > 2147483647L)
+  {
+    return false;
+  }
+  v = static_cast<int>(l);
+  return true;
+}
+
+double Coordinate(const Table& t, size_t r, int c, double lo, double hi)
+{
+  double v;
+  if (!ToDouble(t.Get(r, c), v) || v < lo || v > hi)
+  {
+    t.Fail(r, c, "'" + t.Get(r, c) + "' is not a number in [" + std::to_string(int(lo)) + ", " +
+        std::to_string(int(hi)) + "]");
+  }
+  return v;
+}
+
+int Lookup(const std::map<std::string, int>& index, const Table& t, size_t r, int c,
+  const char* what)
+{
+  const auto it = index.find(t.Get(r, c));
+  if (it == index.end())
+  {
+    t.Fail(r, c, std::string("unknown ") + what + " '" + t.Get(r, c) + "'");
+  }
+  return it->second;
+}
+
+std::string FormatTime(double s)
+{
+  char buf[32];
+  const long v = std::lround(s);
+  std::snprintf(buf, sizeof(buf), "%02ld:%02ld:%02ld", v / 3600, (v / 60) % 60, v % 60);
+  return buf;
+}
+
+void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& warnings)
+{
+  bool any = false;
+  for (const auto& f : files)
+  {
+    any = any || IsFeedFile(f.first);
+  }
+  if (!any)
+  {
+    throw Failure("empty feed: no GTFS .txt files");
+  }
+  auto table = [&](const char* name, bool required) -> std::unique_ptr<Table> {
+    const auto it = files.find(name);
+    if (it == files.end())
+    {
+      if (required)
+      {
+        throw Failure(std::string(name) + ": required file missing from the feed");
+      }
+      return nullptr;
+    }
+    auto t = std::make_unique<Table>(ParseCsv(name, it->second));
+    if (required && t->Rows.empty())
+    {
+      throw Failure(std::string(name) + ":2: no records (empty file)");
+    }
+    return t;
+  };
+
+  // agency.txt
+  {
+    auto t = table("agency.txt", true);
+    const int cid = t->Column("agency_id"), cname = t->Require("agency_name"),
+              ctz = t->Require("agency_timezone");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      Agency a{ t->Get(r, cid), t->Get(r, cname), t->Get(r, ctz) };
+      try
+      {
+        (void)date::locate_zone(a.TimeZone);
+      }
+      catch (const std::exception&)
+      {
+        t->Fail(r, ctz, "unknown time zone '" + a.TimeZone + "'");
+      }
+      feed.Agencies.push_back(a);
+    }
+  }
+
+  // routes.txt
+  {
+    auto t = table("routes.txt", true);
+    const int cid = t->Require("route_id"), cshort = t->Column("route_short_name"),
+              clong = t->Column("route_long_name"), ctype = t->Column("route_type"),
+              ccolor = t->Column("route_color");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      Route route;
+      route.Id = t->Get(r, cid);
+      if (route.Id.empty())
+      {
+        t->Fail(r, cid, "empty route_id");
+      }
+      route.ShortName = t->Get(r, cshort);
+      route.LongName = t->Get(r, clong);
+      if (!t->Get(r, ctype).empty() && !ToInt(t->Get(r, ctype), route.Type))
+      {
+        t->Fail(r, ctype, "'" + t->Get(r, ctype) + "' is not an integer");
+      }
+      const std::string& color = t->Get(r, ccolor);
+      if (!color.empty())
+      {
+        if (color.size() != 6 || color.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        {
+          warnings.push_back(t->Where(r, ccolor) + "'" + color +
+            "' is not a 6-digit hex color; the route is drawn grey");
+        }
+        else
+        {
+          const long v = std::strtol(color.c_str(), nullptr, 16);
+          route.Color = { ((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0 };
+          route.HasColor = true;
+        }
+      }
+      if (!feed.RouteIndex.emplace(route.Id, static_cast<int>(feed.Routes.size())).second)
+      {
+        t->Fail(r, cid, "duplicate route_id '" + route.Id + "'");
+      }
+      feed.Routes.push_back(route);
+    }
+  }
+
+  // stops.txt
+  {
+    auto t = table("stops.txt", true);
+    const int cid = t->Require("stop_id"), cname = t->Column("stop_name"),
+              clat = t->Column("stop_lat"), clon = t->Column("stop_lon");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      Stop s;
+      s.Id = t->Get(r, cid);
+      if (s.Id.empty())
+      {
+        t->Fail(r, cid, "empty stop_id");
+      }
+      s.Name = t->Get(r, cname);
+      if (!t->Get(r, clat).empty() || !t->Get(r, clon).empty())
+      {
+        s.Lat = Coordinate(*t, r, clat, -90, 90);
+        s.Lon = Coordinate(*t, r, clon, -180, 180);
+        s.HasPosition = true;
+      }
+      if (!feed.StopIndex.emplace(s.Id, static_cast<int>(feed.Stops.size())).second)
+      {
+        t->Fail(r, cid, "duplicate stop_id '" + s.Id + "'");
+      }
+      feed.Stops.push_back(s);
+    }
+  }
+
+  // calendar.txt, calendar_dates.txt
+  auto calendar = table("calendar.txt", false);
+  auto calendarDates = table("calendar_dates.txt", false);
+  if (!calendar && !calendarDates)
+  {
+    throw Failure("calendar.txt: required file missing from the feed (and no calendar_dates.txt)");
+  }
+  auto service = [&](const std::string& id) -> Service& {
+    const auto it = feed.ServiceIndex.find(id);
+    if (it != feed.ServiceIndex.end())
+    {
+      return feed.Services[it->second];
+    }
+    feed.ServiceIndex[id] = static_cast<int>(feed.Services.size());
+    feed.Services.push_back(Service{});
+    feed.Services.back().Id = id;
+    return feed.Services.back();
+  };
+  auto dateField = [](const Table& t, size_t r, int c) {
+    Day d;
+    if (!ParseDate(t.Get(r, c), d))
+    {
+      t.Fail(r, c, "malformed date '" + t.Get(r, c) + "' (expected YYYYMMDD)");
+    }
+    return d;
+  };
+  if (calendar)
+  {
+    const Table& t = *calendar;
+    const int cid = t.Require("service_id");
+    static const char* days[7] = { "monday", "tuesday", "wednesday", "thursday", "friday",
+      "saturday", "sunday" };
+    int cday[7];
+    for (int k = 0; k < 7; ++k)
+    {
+      cday[k] = t.Require(days[k]);
+    }
+    const int cstart = t.Require("start_date"), cend = t.Require("end_date");
+    for (size_t r = 0; r < t.Rows.size(); ++r)
+    {
+      Service& s = service(t.Get(r, cid));
+      if (s.HasCalendar)
+      {
+        t.Fail(r, cid, "duplicate service_id '" + s.Id + "'");
+      }
+      s.HasCalendar = true;
+      for (int k = 0; k < 7; ++k)
+      {
+        const std::string& v = t.Get(r, cday[k]);
+        if (v != "0" && v != "1")
+        {
+          t.Fail(r, cday[k], "'" + v + "' is not 0 or 1");
+        }
+        s.Days[k] = v == "1";
+      }
+      s.Start = dateField(t, r, cstart);
+      s.End = dateField(t, r, cend);
+      if (s.End < s.Start)
+      {
+        t.Fail(r, cend, "end_date is before start_date");
+      }
+    }
+  }
+  if (calendarDates)
+  {
+    const Table& t = *calendarDates;
+    const int cid = t.Require("service_id"), cdate = t.Require("date"),
+              ctype = t.Require("exception_type");
+    for (size_t r = 0; r < t.Rows.size(); ++r)
+    {
+      const std::string& type = t.Get(r, ctype);
+      if (type != "1" && type != "2")
+      {
+        t.Fail(r, ctype, "'" + type + "' is not 1 (added) or 2 (removed)");
+      }
+      const Day d = dateField(t, r, cdate);
+      service(t.Get(r, cid)).Exceptions[d] = type == "1" ? 1 : 2;
+    }
+  }
+
+  // feed_info.txt (optional)
+  feed.ServiceSpan(feed.FeedStart, feed.FeedEnd);
+  if (auto t = table("feed_info.txt", false))
+  {
+    const int cs = t->Column("feed_start_date"), ce = t->Column("feed_end_date");
+    if (!t->Rows.empty())
+    {
+      if (!t->Get(0, cs).empty())
+      {
+        feed.FeedStart = dateField(*t, 0, cs);
+      }
+      if (!t->Get(0, ce).empty())
+      {
+        feed.FeedEnd = dateField(*t, 0, ce);
+      }
+    }
+  }
+
+  // shapes.txt (optional)
+  std::vector<bool> shapeUsable;
+  if (auto t = table("shapes.txt", false))
+  {
+    const int cid = t->Require("shape_id"), clat = t->Require("shape_pt_lat"),
+              clon = t->Require("shape_pt_lon"), cseq = t->Require("shape_pt_sequence"),
+              cdist = t->Column("shape_dist_traveled");
+    std::vector<std::vector<std::pair<int, ShapePoint>>> pts;
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      const std::string& id = t->Get(r, cid);
+      auto it = feed.ShapeIndex.find(id);
+      if (it == feed.ShapeIndex.end())
+      {
+        it = feed.ShapeIndex.emplace(id, static_cast<int>(feed.Shapes.size())).first;
+        feed.Shapes.push_back(Shape{ id, {} });
+        pts.emplace_back();
+      }
+      int seq;
+      if (!ToInt(t->Get(r, cseq), seq) || seq < 0)
+      {
+        t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
+      }
+      ShapePoint p{ Coordinate(*t, r, clat, -90, 90), Coordinate(*t, r, clon, -180, 180), -1 };
+      if (!t->Get(r, cdist).empty() && !ToDouble(t->Get(r, cdist), p.Dist))
+      {
+        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a number");
+      }
+      pts[it->second].push_back({ seq, p });
+    }
+    for (size_t s = 0; s < feed.Shapes.size(); ++s)
+    {
+      auto& v = pts[s];
+      std::stable_sort(
+        v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& p : v)
+      {
+        feed.Shapes[s].Points.push_back(p.second);
+      }
+      if (feed.Shapes[s].Points.size() < 2)
+      {
+        warnings.push_back("shapes.txt: shape '" + feed.Shapes[s].Id + "' has " +
+          std::to_string(feed.Shapes[s].Points.size()) +
+          " point; its trips run on the line through their stops");
+      }
+    }
+  }
+
+  // trips.txt
+  std::vector<int> tripLines;
+  {
+    auto t = table("trips.txt", true);
+    const int croute = t->Require("route_id"), cservice = t->Require("service_id"),
+              cid = t->Require("trip_id"), cshape = t->Column("shape_id"),
+              cdir = t->Column("direction_id"), chead = t->Column("trip_headsign");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      Trip trip;
+      trip.Id = t->Get(r, cid);
+      if (trip.Id.empty())
+      {
+        t->Fail(r, cid, "empty trip_id");
+      }
+      trip.Route = Lookup(feed.RouteIndex, *t, r, croute, "route_id");
+      trip.Service = Lookup(feed.ServiceIndex, *t, r, cservice, "service_id");
+      trip.Headsign = t->Get(r, chead);
+      ToInt(t->Get(r, cdir), trip.Direction);
+      const std::string& shape = t->Get(r, cshape);
+      if (!shape.empty())
+      {
+        const auto it = feed.ShapeIndex.find(shape);
+        if (it == feed.ShapeIndex.end())
+        {
+          warnings.push_back(t->Where(r, cshape) + "unknown shape_id '" + shape +
+            "'; trip '" + trip.Id + "' runs on the line through its stops");
+        }
+        else if (feed.Shapes[it->second].Points.size() >= 2)
+        {
+          trip.Shape = it->second;
+        }
+      }
+      if (!feed.TripIndex.emplace(trip.Id, static_cast<int>(feed.Trips.size())).second)
+      {
+        t->Fail(r, cid, "duplicate trip_id '" + trip.Id + "'");
+      }
+      feed.Trips.push_back(std::move(trip));
+      tripLines.push_back(t->Lines[r]);
+    }
+  }
+
+  // stop_times.txt
+  {
+    auto t = table("stop_times.txt", true);
+    const int ctrip = t->Require("trip_id"), carr = t->Require("arrival_time"),
+              cdep = t->Require("departure_time"), cstop = t->Require("stop_id"),
+              cseq = t->Require("stop_sequence"), cdist = t->Column("shape_dist_traveled");
+    std::vector<std::vector<int>> rowsOf(feed.Trips.size());
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      const int trip = Lookup(feed.TripIndex, *t, r, ctrip, "trip_id");
+      StopTime st;
+      st.Stop = Lookup(feed.StopIndex, *t, r, cstop, "stop_id");
+      if (!feed.Stops[st.Stop].HasPosition)
+      {
+        t->Fail(r, cstop, "stop '" + feed.Stops[st.Stop].Id + "' has no stop_lat/stop_lon");
+      }
+      if (!ToInt(t->Get(r, cseq), st.Sequence) || st.Sequence < 0)
+      {
+        t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
+      }
+      const std::string& a = t->Get(r, carr);
+      const std::string& d = t->Get(r, cdep);
+      st.Arrive = st.Depart = -1; // to interpolate
+      if (!a.empty() && !ParseTime(a, st.Arrive))
+      {
+        t->Fail(r, carr, "malformed time '" + a + "' (expected HH:MM:SS)");
+      }
+      if (!d.empty() && !ParseTime(d, st.Depart))
+      {
+        t->Fail(r, cdep, "malformed time '" + d + "' (expected HH:MM:SS)");
+      }
+      if (a.empty() != d.empty())
+      {
+        (a.empty() ? st.Arrive : st.Depart) = a.empty() ? st.Depart : st.Arrive;
+      }
+      if (!t->Get(r, cdist).empty() && (!ToDouble(t->Get(r, cdist), st.Dist) || st.Dist < 0))
+      {
+        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a non-negative number");
+      }
+      st.Line = t->Lines[r];
+      feed.Trips[trip].StopTimes.push_back(st);
+    }
+    // Order, check and complete each trip's stop times.
+    for (auto& trip : feed.Trips)
+    {
+      auto& v = trip.StopTimes;
+      std::stable_sort(
+        v.begin(), v.end(), [](const StopTime& x, const StopTime& y) { return x.Sequence < y.Sequence; });
+      for (size_t i = 1; i < v.size(); ++i)
+      {
+        if (v[i].Sequence == v[i - 1].Sequence)
+        {
+          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+            ": column 'stop_sequence': duplicate stop_sequence " + std::to_string(v[i].Sequence) +
+            " in trip '" + trip.Id + "'");
+        }
+      }
+      if (v.size() < 2)
+      {
+        continue; // dropped below
+      }
+      if (v.front().Depart < 0 || v.back().Arrive < 0)
+      {
+        const StopTime& bad = v.front().Depart < 0 ? v.front() : v.back();
+        throw Failure("stop_times.txt:" + std::to_string(bad.Line) +
+          ": column 'arrival_time': the first and last stops of trip '" + trip.Id +
+          "' need times");
+      }
+      // Untimed stops between timed ones: linear in stop index.
+      size_t prev = 0;
+      for (size_t i = 1; i < v.size(); ++i)
+      {
+        if (v[i].Arrive < 0)
+        {
+          continue;
+        }
+        for (size_t k = prev + 1; k < i; ++k)
+        {
+          const double f = double(k - prev) / double(i - prev);
+          v[k].Arrive = v[k].Depart = v[prev].Depart + f * (v[i].Arrive - v[prev].Depart);
+        }
+        prev = i;
+      }
+      for (size_t i = 0; i < v.size(); ++i)
+      {
+        if (v[i].Depart < v[i].Arrive)
+        {
+          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+            ": column 'departure_time': departs (" + FormatTime(v[i].Depart) + ") before it arrives (" +
+            FormatTime(v[i].Arrive) + ") in trip '" + trip.Id + "'");
+        }
+        if (i > 0 && v[i].Arrive < v[i - 1].Depart)
+        {
+          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+            ": column 'arrival_time': stop times out of order in trip '" + trip.Id + "' (arrives " +
+            FormatTime(v[i].Arrive) + " before the previous stop departs " +
+            FormatTime(v[i - 1].Depart) + ")");
+        }
+      }
+    }
+  }
+
+  // Drop trips that cannot run (fewer than 2 stops), then reindex.
+  {
+    std::vector<Trip> kept;
+    size_t empty = 0;
+    for (size_t i = 0; i < feed.Trips.size(); ++i)
+    {
+      auto& trip = feed.Trips[i];
+      if (trip.StopTimes.size() == 1)
+      {
+        warnings.push_back("stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) +
+          ": trip '" + trip.Id + "' has one stop; it is not drawn");
+      }
+      else if (trip.StopTimes.empty())
+      {
+        ++empty;
+      }
+      else
+      {
+        kept.push_back(std::move(trip));
+      }
+    }
+    if (empty)
+    {
+      warnings.push_back("trips.txt: " + std::to_string(empty) +
+        " trip(s) have no stop times; they are not drawn");
+    }
+    feed.Trips = std::move(kept);
+    feed.TripIndex.clear();
+    for (size_t i = 0; i < feed.Trips.size(); ++i)
+    {
+      feed.TripIndex[feed.Trips[i].Id] = static_cast<int>(i);
+    }
+    if (feed.Trips.empty())
+    {
+      throw Failure("stop_times.txt: no trip has two or more stop times (empty feed)");
+    }
+  }
+
+  // frequencies.txt (optional)
+  if (auto t = table("frequencies.txt", false))
+  {
+    const int ctrip = t->Require("trip_id"), cs = t->Require("start_time"),
+              ce = t->Require("end_time"), ch = t->Require("headway_secs"),
+              cx = t->Column("exact_times");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      Frequency f;
+      f.Trip = Lookup(feed.TripIndex, *t, r, ctrip, "trip_id");
+      if (!ParseTime(t->Get(r, cs), f.Start))
+      {
+        t->Fail(r, cs, "malformed time '" + t->Get(r, cs) + "' (expected HH:MM:SS)");
+      }
+      if (!ParseTime(t->Get(r, ce), f.End))
+      {
+        t->Fail(r, ce, "malformed time '" + t->Get(r, ce) + "' (expected HH:MM:SS)");
+      }
+      if (!ToDouble(t->Get(r, ch), f.Headway) || f.Headway <= 0)
+      {
+        t->Fail(r, ch, "'" + t->Get(r, ch) + "' is not a positive number of seconds");
+      }
+      if (f.End < f.Start)
+      {
+        t->Fail(r, ce, "end_time is before start_time");
+      }
+      f.ExactTimes = t->Get(r, cx) == "1";
+      feed.Frequencies.push_back(f);
+    }
+  }
+
+  // transfers.txt (optional): references only.
+  if (auto t = table("transfers.txt", false))
+  {
+    const int cf = t->Column("from_stop_id"), ct = t->Column("to_stop_id");
+    for (size_t r = 0; r < t->Rows.size(); ++r)
+    {
+      for (int c : { cf, ct })
+      {
+        if (c >= 0 && !t->Get(r, c).empty() && !feed.StopIndex.count(t->Get(r, c)))
+        {
+          warnings.push_back(t->Where(r, c) + "unknown stop_id '" + t->Get(r, c) +
+            "'; the transfer is ignored");
+        }
+      }
+    }
+  }
+
+  size_t noShape = 0;
+  for (const auto& trip : feed.Trips)
+  {
+    noShape += trip.Shape < 0 ? 1 : 0;
+  }
+  if (noShape)
+  {
+    warnings.push_back("trips.txt: " + std::to_string(noShape) +
+      " trip(s) have no usable shape; they run on the line through their stops");
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+bool ReadFeedFiles(const std::string& path, FeedFiles& files, std::string* message)
+{
+  std::string m;
+  std::error_code ec;
+  files.clear();
+  if (path.empty())
+  {
+    m = "no feed file name given";
+  }
+  else if (!std::filesystem::exists(path, ec))
+  {
+    m = path + ": no such file or folder";
+  }
+  else if (std::filesystem::is_directory(path, ec) ? ReadFolder(path, files, &m)
+                                                   : ReadZip(path, files, &m))
+  {
+    return true;
+  }
+  if (message)
+  {
+    *message = m;
+  }
+  return false;
+}
+
+bool ParseDate(const std::string& text, Day& day)
+{
+  int y, mo, d;
+  char tail;
+  if (text.size() == 8 && text.find_first_not_of("0123456789") == std::string::npos)
+  {
+    y = std::stoi(text.substr(0, 4));
+    mo = std::stoi(text.substr(4, 2));
+    d = std::stoi(text.substr(6, 2));
+  }
+  else if (text.size() != 10 ||
+    std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &y, &mo, &d, &tail) != 3 || text[4] != '-' ||
+    text[7] != '-')
+  {
+    return false;
+  }
+  const date::year_month_day ymd{ date::year(y), date::month(static_cast<unsigned>(mo)),
+    date::day(static_cast<unsigned>(d)) };
+  if (!ymd.ok())
+  {
+    return false;
+  }
+  day = static_cast<Day>(date::sys_days(ymd).time_since_epoch().count());
+  return true;
+}
+
+std::string FormatDate(Day day)
+{
+  const date::year_month_day ymd{ date::sys_days(date::days(day)) };
+  char buf[16];
+  std::snprintf(buf, sizeof(buf), "%04d-%02u-%02u", static_cast<int>(ymd.year()),
+    static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()));
+  return buf;
+}
+
+int Weekday(Day day)
+{
+  const unsigned c = date::weekday(date::sys_days(date::days(day))).c_encoding(); // 0 = Sunday
+  return static_cast<int>((c + 6) % 7);
+}
+
+bool ParseTime(const std::string& text, double& seconds)
+{
+  const auto c1 = text.find(':');
+  if (c1 == std::string::npos || c1 < 1 || c1 > 3 || text.size() != c1 + 6 || text[c1 + 3] != ':')
+  {
+    return false;
+  }
+  const std::string h = text.substr(0, c1), m = text.substr(c1 + 1, 2), s = text.substr(c1 + 4, 2);
+  for (const auto* part : { &h, &m, &s })
+  {
+    if (part->find_first_not_of("0123456789") != std::string::npos)
+    {
+      return false;
+    }
+  }
+  const int hh = std::stoi(h), mm = std::stoi(m), ss = std::stoi(s);
+  if (mm > 59 || ss > 59)
+  {
+    return false;
+  }
+  seconds = hh * 3600.0 + mm * 60.0 + ss;
+  return true;
+}
+
+std::string Route::DisplayName() const
+{
+  return !this->ShortName.empty() ? this->ShortName
+                                  : (!this->LongName.empty() ? this->LongName : this->Id);
+}
+
+bool Service::RunsOn(Day day) const
+{
+  const auto it = this->Exceptions.find(day);
+  if (it != this->Exceptions.end())
+  {
+    return it->second == 1;
+  }
+  return this->HasCalendar && day >= this->Start && day <= this->End &&
+    this->Days[static_cast<size_t>(Weekday(day))];
+}
+
+void Feed::ServiceSpan(Day& first, Day& last) const
+{
+  first = 0;
+  last = -1;
+  bool any = false;
+  auto add = [&](Day a, Day b) {
+    first = any ? std::min(first, a) : a;
+    last = any ? std::max(last, b) : b;
+    any = true;
+  };
+  for (const auto& s : this->Services)
+  {
+    if (s.HasCalendar)
+    {
+      add(s.Start, s.End);
+    }
+    for (const auto& e : s.Exceptions)
+    {
+      if (e.second == 1)
+      {
+        add(e.first, e.first);
+      }
+    }
+  }
+}
+
+bool Parse(
+  const FeedFiles& files, Feed& feed, std::vector<std::string>* warnings, std::string* message)
+{
+  std::vector<std::string> w;
+  const std::string source = feed.Source;
+  feed = Feed{};
+  feed.Source = source;
+  try
+  {
+    ParseFeed(files, feed, w);
+  }
+  catch (const Failure& f)
+  {
+    if (message)
+    {
+      *message = f.what();
+    }
+    feed = Feed{};
+    feed.Source = source;
+    return false;
+  }
+  catch (const std::exception& e)
+  {
+    if (message)
+    {
+      *message = std::string("cannot parse the feed: ") + e.what();
+    }
+    feed = Feed{};
+    feed.Source = source;
+    return false;
+  }
+  if (warnings)
+  {
+    warnings->insert(warnings->end(), w.begin(), w.end());
+  }
+  return true;
+}
+
+bool Load(
+  const std::string& path, Feed& feed, std::vector<std::string>* warnings, std::string* message)
+{
+  FeedFiles files;
+  if (!ReadFeedFiles(path, files, message))
+  {
+    return false;
+  }
+  feed.Source = path;
+  std::vector<std::string> w;
+  if (!Parse(files, feed, &w, message))
+  {
+    if (message)
+    {
+      *message = path + ": " + *message;
+    }
+    return false;
+  }
+  if (warnings)
+  {
+    for (auto& s : w)
+    {
+      warnings->push_back(path + ": " + s);
+    }
+  }
+  return true;
+}
+}
+}

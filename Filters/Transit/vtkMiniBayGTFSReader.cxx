@@ -1,0 +1,593 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMiniBayGTFSReader.h"
+
+#include "MiniBayGTFSFeed.h"
+#include "MiniBayGTFSSchedule.h"
+#include "vtkMiniBayFrame.h"
+#include "vtkMiniBayModelPlacement.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+
+vtkStandardNewMacro(vtkMiniBayGTFSReader);
+
+namespace gtfs = minibay::gtfs;
+
+struct vtkMiniBayGTFSReader::Internals
+{
+  gtfs::Feed Feed;
+  std::vector<std::string> Warnings;
+  std::string FeedKey;
+  bool FeedValid = false;
+  gtfs::Schedule Schedule;
+  std::string DateKey;
+  bool DateValid = false;
+  std::string GeometryKey;
+  bool GeometryValid = false;
+  std::set<std::string> Routes;
+  std::map<std::string, int> RouteCars;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  std::vector<gtfs::Schedule::Train> Running;
+};
+
+//------------------------------------------------------------------------------
+vtkMiniBayGTFSReader::vtkMiniBayGTFSReader()
+  : Impl(new Internals)
+{
+  vtkMiniBayFrame::GetDefaultOrigin(this->Origin);
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(4);
+}
+
+vtkMiniBayGTFSReader::~vtkMiniBayGTFSReader()
+{
+  this->SetFileName(nullptr);
+  this->SetServiceDate(nullptr);
+}
+
+int vtkMiniBayGTFSReader::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+void vtkMiniBayGTFSReader::AddRoute(const char* routeId)
+{
+  if (routeId && this->Impl->Routes.insert(routeId).second)
+  {
+    this->Modified();
+  }
+}
+
+void vtkMiniBayGTFSReader::RemoveAllRoutes()
+{
+  if (!this->Impl->Routes.empty())
+  {
+    this->Impl->Routes.clear();
+    this->Modified();
+  }
+}
+
+void vtkMiniBayGTFSReader::SetRouteNumberOfCars(const char* routeId, int cars)
+{
+  if (routeId)
+  {
+    this->Impl->RouteCars[routeId] = std::clamp(cars, 1, 20);
+    this->Modified();
+  }
+}
+
+void vtkMiniBayGTFSReader::RemoveAllRouteNumberOfCars()
+{
+  this->Impl->RouteCars.clear();
+  this->Modified();
+}
+
+void vtkMiniBayGTFSReader::GetWarnings(vtkStringArray* warnings) const
+{
+  warnings->Initialize();
+  for (const auto& w : this->Impl->Warnings)
+  {
+    warnings->InsertNextValue(w);
+  }
+}
+
+std::string vtkMiniBayGTFSReader::GetServiceStart() const
+{
+  gtfs::Day a, b;
+  this->Impl->Feed.ServiceSpan(a, b);
+  return this->Impl->FeedValid ? gtfs::FormatDate(a) : "";
+}
+
+std::string vtkMiniBayGTFSReader::GetServiceEnd() const
+{
+  gtfs::Day a, b;
+  this->Impl->Feed.ServiceSpan(a, b);
+  return this->Impl->FeedValid ? gtfs::FormatDate(b) : "";
+}
+
+std::string vtkMiniBayGTFSReader::GetTimeZone() const
+{
+  return this->Impl->FeedValid ? this->Impl->Feed.TimeZone() : "";
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& impl = *this->Impl;
+  // The feed, reparsed only when the file name or the file changes.
+  std::ostringstream key;
+  struct stat st;
+  const std::string path = this->FileName ? this->FileName : "";
+  key << path;
+  if (!path.empty() && stat(path.c_str(), &st) == 0)
+  {
+    key << " " << st.st_size << " " << st.st_mtime;
+  }
+  if (!impl.FeedValid || impl.FeedKey != key.str())
+  {
+    impl.FeedValid = impl.DateValid = impl.GeometryValid = false;
+    impl.Warnings.clear();
+    std::string message;
+    ++this->LoadCount;
+    if (!gtfs::Load(path, impl.Feed, &impl.Warnings, &message))
+    {
+      vtkErrorMacro(<< message);
+      return 0;
+    }
+    size_t shown = 0;
+    for (const auto& w : impl.Warnings)
+    {
+      if (++shown <= 10)
+      {
+        vtkWarningMacro(<< w);
+      }
+    }
+    if (shown > 10)
+    {
+      vtkWarningMacro(<< path << ": " << shown - 10 << " more warnings (GetWarnings())");
+    }
+    impl.Schedule.SetFeed(impl.Feed);
+    impl.FeedKey = key.str();
+    impl.FeedValid = true;
+  }
+
+  // The runs of the service date.
+  std::ostringstream dkey;
+  dkey << (this->ServiceDate ? this->ServiceDate : "") << "|";
+  for (const auto& r : impl.Routes)
+  {
+    dkey << r << ",";
+  }
+  if (!impl.DateValid || impl.DateKey != dkey.str())
+  {
+    impl.DateValid = false;
+    gtfs::Day day, last;
+    impl.Feed.ServiceSpan(day, last);
+    if (this->ServiceDate && *this->ServiceDate && !gtfs::ParseDate(this->ServiceDate, day))
+    {
+      vtkErrorMacro("ServiceDate: '" << this->ServiceDate << "' is not a date (YYYY-MM-DD).");
+      return 0;
+    }
+    std::vector<bool> routes;
+    if (!impl.Routes.empty())
+    {
+      routes.assign(impl.Feed.Routes.size(), false);
+      for (const auto& r : impl.Routes)
+      {
+        const auto it = impl.Feed.RouteIndex.find(r);
+        if (it == impl.Feed.RouteIndex.end())
+        {
+          vtkErrorMacro("Routes: " << path << " has no route_id '" << r << "'.");
+          return 0;
+        }
+        routes[it->second] = true;
+      }
+    }
+    std::string message;
+    if (!impl.Schedule.SetServiceDate(day, routes, &message))
+    {
+      vtkErrorMacro(<< path << ": " << message << ".");
+      return 0;
+    }
+    impl.DateKey = dkey.str();
+    impl.DateValid = true;
+  }
+
+  this->TimeRange[0] = impl.Schedule.StartTime();
+  this->TimeRange[1] = std::max(impl.Schedule.EndTime(), this->TimeRange[0]);
+  std::vector<double> steps;
+  for (double t = std::floor(this->TimeRange[0] / this->TimeStep) * this->TimeStep;
+       t <= this->TimeRange[1]; t += this->TimeStep)
+  {
+    steps.push_back(std::max(t, this->TimeRange[0]));
+  }
+  if (steps.empty())
+  {
+    steps.push_back(this->TimeRange[0]);
+  }
+  for (int p = 0; p < this->GetNumberOfOutputPorts(); ++p)
+  {
+    vtkInformation* info = outputVector->GetInformationObject(p);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), this->TimeRange, 2);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(),
+      static_cast<int>(steps.size()));
+  }
+  return 1;
+}
+
+namespace
+{
+vtkSmartPointer<vtkStringArray> StringArray(const char* name)
+{
+  auto a = vtkSmartPointer<vtkStringArray>::New();
+  a->SetName(name);
+  return a;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> ColorArray()
+{
+  auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  a->SetName("RouteColor");
+  a->SetNumberOfComponents(3);
+  return a;
+}
+
+void InsertColor(vtkUnsignedCharArray* a, const std::array<double, 3>& c)
+{
+  a->InsertNextTuple3(std::lround(c[0] * 255), std::lround(c[1] * 255), std::lround(c[2] * 255));
+}
+
+void Verts(vtkPolyData* pd)
+{
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  pd->SetVerts(verts);
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.FeedValid || !impl.DateValid)
+  {
+    vtkErrorMacro("No feed loaded" << (this->FileName ? std::string(" from ") + this->FileName : "")
+                                   << ".");
+    return 0;
+  }
+  const gtfs::Feed& feed = impl.Feed;
+  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
+  vtkNew<vtkMiniBayFrame> frame;
+  frame->SetOrigin(this->Origin);
+  if (!frame->IsValid())
+  {
+    vtkErrorMacro("Origin: invalid scene origin.");
+    return 0;
+  }
+  if (terrain)
+  {
+    double o[3];
+    if (vtkMiniBayFrame::ReadFieldData(terrain, o) && !vtkMiniBayFrame::SameOrigin(o, this->Origin))
+    {
+      vtkErrorMacro("terrain: its frame origin (" << o[0] << ", " << o[1] << ", " << o[2]
+                                                  << ") differs from Origin.");
+      return 0;
+    }
+    if (terrain->GetNumberOfCells() == 0)
+    {
+      terrain = nullptr;
+    }
+  }
+
+  // Tracks and stop positions, rebuilt only when the frame or terrain changes.
+  std::ostringstream gkey;
+  gkey.precision(17);
+  gkey << impl.FeedKey << " " << this->Origin[0] << " " << this->Origin[1] << " "
+       << this->Origin[2] << " " << terrain << " " << (terrain ? terrain->GetMTime() : 0);
+  double bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  auto project = [&](double lon, double lat) {
+    std::array<double, 3> p{ { 0, 0, 0 } };
+    const double lla[3] = { lon, lat, 0.0 };
+    frame->GeographicToScene(lla, p.data());
+    if (impl.Locator && p[0] >= bounds[0] && p[0] <= bounds[1] && p[1] >= bounds[2] &&
+      p[1] <= bounds[3])
+    {
+      double p0[3] = { p[0], p[1], bounds[5] + 1e3 }, p1[3] = { p[0], p[1], bounds[4] - 1e3 };
+      double hit[3], pc[3], tt;
+      int sub;
+      vtkIdType cell;
+      if (impl.Locator->IntersectWithLine(p0, p1, 0.0, tt, hit, pc, sub, cell))
+      {
+        p[2] = hit[2];
+      }
+    }
+    return p;
+  };
+  if (!impl.GeometryValid || impl.GeometryKey != gkey.str())
+  {
+    impl.GeometryValid = false;
+    impl.Locator = nullptr;
+    if (terrain)
+    {
+      impl.Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+      impl.Locator->SetDataSet(terrain);
+      impl.Locator->BuildLocator();
+      terrain->GetBounds(bounds);
+    }
+    std::vector<std::string> warnings;
+    std::string message;
+    if (!impl.Schedule.Build(project, &warnings, &message))
+    {
+      vtkErrorMacro(<< feed.Source << ": " << message << ".");
+      return 0;
+    }
+    for (const auto& w : warnings)
+    {
+      vtkWarningMacro(<< feed.Source << ": " << w);
+      impl.Warnings.push_back(feed.Source + ": " + w);
+    }
+    impl.GeometryKey = gkey.str();
+    impl.GeometryValid = true;
+  }
+  else if (terrain)
+  {
+    terrain->GetBounds(bounds);
+  }
+  const auto& tracks = impl.Schedule.Tracks();
+
+  // Which routes are drawn.
+  std::vector<bool> routeOn(feed.Routes.size(), impl.Routes.empty());
+  for (const auto& r : impl.Routes)
+  {
+    routeOn[feed.RouteIndex.at(r)] = true;
+  }
+
+  // Network: the tracks of the selected routes' trips.
+  {
+    vtkPolyData* out = vtkPolyData::GetData(outputVector, NETWORK);
+    std::vector<int> trackRoute(tracks.size(), -1);
+    for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
+    {
+      const int r = feed.Trips[ti].Route;
+      int& tr = trackRoute[impl.Schedule.PatternOf(static_cast<int>(ti)).Track];
+      if (routeOn[r] && tr < 0)
+      {
+        tr = r;
+      }
+    }
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    auto routeId = StringArray("RouteId"), routeName = StringArray("RouteName"),
+         shapeId = StringArray("ShapeId");
+    auto color = ColorArray();
+    for (size_t k = 0; k < tracks.size(); ++k)
+    {
+      if (trackRoute[k] < 0)
+      {
+        continue;
+      }
+      const auto& P = tracks[k].Geometry.Points();
+      lines->InsertNextCell(static_cast<int>(P.size()));
+      for (const auto& p : P)
+      {
+        lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
+      }
+      const auto& route = feed.Routes[trackRoute[k]];
+      routeId->InsertNextValue(route.Id);
+      routeName->InsertNextValue(route.DisplayName());
+      shapeId->InsertNextValue(tracks[k].Shape >= 0 ? feed.Shapes[tracks[k].Shape].Id : "");
+      InsertColor(color, route.Color);
+    }
+    out->SetPoints(pts);
+    out->SetLines(lines);
+    out->GetCellData()->AddArray(routeId);
+    out->GetCellData()->AddArray(routeName);
+    out->GetCellData()->AddArray(shapeId);
+    out->GetCellData()->AddArray(color);
+    frame->StampFieldData(out);
+  }
+
+  // Stations: stops served by the selected routes.
+  {
+    vtkPolyData* out = vtkPolyData::GetData(outputVector, STATIONS);
+    std::vector<bool> served(feed.Stops.size(), false);
+    for (const auto& trip : feed.Trips)
+    {
+      if (routeOn[trip.Route])
+      {
+        for (const auto& st : trip.StopTimes)
+        {
+          served[st.Stop] = true;
+        }
+      }
+    }
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    auto id = StringArray("StopId"), name = StringArray("StopName");
+    for (size_t s = 0; s < feed.Stops.size(); ++s)
+    {
+      if (served[s])
+      {
+        pts->InsertNextPoint(project(feed.Stops[s].Lon, feed.Stops[s].Lat).data());
+        id->InsertNextValue(feed.Stops[s].Id);
+        name->InsertNextValue(feed.Stops[s].Name);
+      }
+    }
+    out->SetPoints(pts);
+    Verts(out);
+    out->GetPointData()->AddArray(id);
+    out->GetPointData()->AddArray(name);
+    frame->StampFieldData(out);
+  }
+
+  // The time.
+  double t = this->Time;
+  for (int p = 0; p < this->GetNumberOfOutputPorts(); ++p)
+  {
+    vtkInformation* info = outputVector->GetInformationObject(p);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      break;
+    }
+  }
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro("Time: must be finite.");
+    return 0;
+  }
+  impl.Schedule.SetProfile({ 22.0, this->Acceleration });
+  impl.Schedule.Running(t, impl.Running);
+  this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
+
+  // Trains and their cars.
+  vtkPolyData* trainsOut = vtkPolyData::GetData(outputVector, TRAINS);
+  vtkPolyData* carsOut = vtkPolyData::GetData(outputVector, CARS);
+  vtkNew<vtkPoints> tpts, cpts;
+  tpts->SetDataTypeToDouble();
+  cpts->SetDataTypeToDouble();
+  auto tripId = StringArray("TripId"), routeId = StringArray("RouteId"),
+       nextStop = StringArray("NextStopId");
+  auto tcolor = ColorArray(), ccolor = ColorArray();
+  vtkNew<vtkDoubleArray> heading, speed, along, cq, cheading, cpitch, cspeed;
+  heading->SetName("Heading");
+  speed->SetName("Speed");
+  along->SetName("DistanceAlong");
+  cq->SetName("Orientation");
+  cq->SetNumberOfComponents(4);
+  cheading->SetName("Heading");
+  cpitch->SetName("Pitch");
+  cspeed->SetName("Speed");
+  vtkNew<vtkIntArray> runIndex, trainId, carIndex;
+  runIndex->SetName("RunIndex");
+  trainId->SetName("TrainId");
+  carIndex->SetName("CarIndex");
+  auto headingPitch = [](const double f[3], double& h, double& pi) {
+    h = vtkMath::DegreesFromRadians(std::atan2(f[0], f[1]));
+    if (h < 0)
+    {
+      h += 360.0;
+    }
+    pi = vtkMath::DegreesFromRadians(std::atan2(f[2], std::hypot(f[0], f[1])));
+  };
+  for (const auto& train : impl.Running)
+  {
+    const gtfs::Trip& trip = feed.Trips[train.Trip];
+    const gtfs::Route& route = feed.Routes[trip.Route];
+    const auto& track = tracks[impl.Schedule.PatternOf(train.Trip).Track].Geometry;
+    double p[3], a[3], b[3], f[3], h, pi;
+    track.At(train.Distance, p);
+    track.At(train.Distance + this->BogieSpacing / 2, a);
+    track.At(train.Distance - this->BogieSpacing / 2, b);
+    for (int k = 0; k < 3; ++k)
+    {
+      f[k] = a[k] - b[k];
+    }
+    headingPitch(f, h, pi);
+    const vtkIdType row = tpts->InsertNextPoint(p);
+    tripId->InsertNextValue(trip.Id);
+    routeId->InsertNextValue(route.Id);
+    nextStop->InsertNextValue(feed.Stops[trip.StopTimes[train.NextStop].Stop].Id);
+    heading->InsertNextValue(h);
+    speed->InsertNextValue(train.Speed);
+    along->InsertNextValue(train.Distance);
+    InsertColor(tcolor, route.Color);
+    runIndex->InsertNextValue(train.Run);
+
+    const auto cars = impl.RouteCars.find(route.Id);
+    const int n = cars != impl.RouteCars.end() ? cars->second : this->NumberOfCars;
+    const double length = n * this->CarLength + (n - 1) * this->CarGap;
+    const double front = train.Distance + length / 2.0;
+    for (int c = 0; c < n; ++c)
+    {
+      const double center = front - c * (this->CarLength + this->CarGap) - this->CarLength / 2.0;
+      double pf[3], pr[3], pc[3], fc[3], ch, cp;
+      track.At(center + this->BogieSpacing / 2.0, pf);
+      track.At(center - this->BogieSpacing / 2.0, pr);
+      for (int k = 0; k < 3; ++k)
+      {
+        pc[k] = 0.5 * (pf[k] + pr[k]);
+        fc[k] = pf[k] - pr[k];
+      }
+      headingPitch(fc, ch, cp);
+      double m[3][3], q[4];
+      vtkMiniBayModelPlacement::OrientationMatrix(ch, cp, 0.0, vtkMiniBayModelPlacement::Z_UP, m);
+      vtkMath::Matrix3x3ToQuaternion(m, q);
+      cpts->InsertNextPoint(pc);
+      cq->InsertNextTuple(q);
+      cheading->InsertNextValue(ch);
+      cpitch->InsertNextValue(cp);
+      cspeed->InsertNextValue(train.Speed);
+      trainId->InsertNextValue(static_cast<int>(row));
+      carIndex->InsertNextValue(c);
+      InsertColor(ccolor, route.Color);
+    }
+  }
+  trainsOut->SetPoints(tpts);
+  Verts(trainsOut);
+  for (vtkAbstractArray* arr : std::initializer_list<vtkAbstractArray*>{ tripId, routeId, nextStop,
+         heading, speed, along, tcolor, runIndex })
+  {
+    trainsOut->GetPointData()->AddArray(arr);
+  }
+  frame->StampFieldData(trainsOut);
+  carsOut->SetPoints(cpts);
+  Verts(carsOut);
+  for (vtkAbstractArray* arr : std::initializer_list<vtkAbstractArray*>{ cq, cheading, cpitch,
+         cspeed, trainId, carIndex, ccolor })
+  {
+    carsOut->GetPointData()->AddArray(arr);
+  }
+  frame->StampFieldData(carsOut);
+  for (int p = 0; p < this->GetNumberOfOutputPorts(); ++p)
+  {
+    vtkDataObject* out = vtkDataObject::GetData(outputVector, p);
+    out->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayGTFSReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ServiceDate: " << (this->ServiceDate ? this->ServiceDate : "(first)") << "\n";
+  os << indent << "Origin: (" << this->Origin[0] << ", " << this->Origin[1] << ", "
+     << this->Origin[2] << ")\n";
+  os << indent << "Routes: " << this->Impl->Routes.size() << " selected (0: all)\n";
+  os << indent << "NumberOfCars: " << this->NumberOfCars << ", CarLength: " << this->CarLength
+     << " m, CarGap: " << this->CarGap << " m, BogieSpacing: " << this->BogieSpacing << " m\n";
+  os << indent << "Acceleration: " << this->Acceleration << " m/s^2\n";
+  os << indent << "Time: " << this->Time << " s, TimeStep: " << this->TimeStep << " s\n";
+}

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBayGTFSReader
+ * @brief   a GTFS transit feed: its network, its stations and its trains at a time
+ *
+ * Reads a GTFS Schedule feed from a `.zip` or a folder (FileName) and runs
+ * its timetable on a service date (ServiceDate, `YYYY-MM-DD` in the agency's
+ * time zone). Pipeline time is seconds since the start of that date; trips
+ * of the previous date that pass 24:00:00 run after midnight. The reader
+ * advertises TIME_RANGE (first departure to last arrival of the date) and
+ * TIMESTEPS every TimeStep seconds, so ParaView's Animation View plays the day.
+ *
+ * Outputs, all polydata in the scene frame (vtkMiniBayFrame, stamped):
+ * - 0 **Network**: one polyline per shape (or per stop-to-stop line of the
+ *   trips without a shape), cell data `RouteId`, `RouteName`, `ShapeId`
+ *   (strings) and `RouteColor` (unsigned char RGB).
+ * - 1 **Stations**: one vertex per stop served by a selected route, point
+ *   data `StopId`, `StopName`.
+ * - 2 **Trains**: one vertex per train running at the time (its middle),
+ *   point data `TripId`, `RouteId`, `NextStopId` (strings), `Heading`
+ *   (degrees clockwise from north, along the track), `Speed` (m/s),
+ *   `DistanceAlong` (m along its track), `RouteColor`, `RunIndex` (the
+ *   trip's run of the day, stable while it runs).
+ * - 3 **Cars**: one vertex per car of each running train, placed by the
+ *   bogie logic of vtkMiniBayTrainSource (front and rear bogies on the track),
+ *   point data `Orientation` (quaternion for a Z-up, +Y-forward model, as
+ *   vtkMiniBayTrainCars and vtkGlyph3DMapper take it), `Heading`, `Pitch`,
+ *   `Speed`, `TrainId` (row in Trains), `CarIndex`, `RouteColor`.
+ *
+ * Ground clamping: with a terrain on optional input 0 (vtkMiniBayTerrainSource's
+ * output, same frame), every track and station point over the terrain sits
+ * on it; elsewhere at sea level (z = 0).
+ *
+ * Motion and the service calendar are MiniBayGTFSSchedule's (plain C++);
+ * parsing and validation MiniBayGTFSFeed's. A bad feed fails the request
+ * with one error line naming the file, line and column; problems that leave
+ * the feed drawable are warnings (GetWarnings()).
+ *
+ * @sa vtkMiniBayTrainSource, vtkMiniBayTrainCars, vtkMiniBayTerrainSource
+ */
+#ifndef vtkMiniBayGTFSReader_h
+#define vtkMiniBayGTFSReader_h
+
+#include "MiniBayTransitModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // For the implementation pointer
+#include <string> // For route ids
+
+class vtkStringArray;
+
+class MINIBAYTRANSIT_EXPORT vtkMiniBayGTFSReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMiniBayGTFSReader* New();
+  vtkTypeMacro(vtkMiniBayGTFSReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OutputPorts
+  {
+    NETWORK = 0,
+    STATIONS = 1,
+    TRAINS = 2,
+    CARS = 3
+  };
+
+  ///@{
+  /// The feed: a GTFS `.zip` or a folder of its `.txt` files. Default none.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Service date, `YYYY-MM-DD` (or `YYYYMMDD`), in the agency's time zone.
+   * Default empty: the first date of the feed's service. A date outside the
+   * feed's service fails the request.
+   */
+  vtkSetStringMacro(ServiceDate);
+  vtkGetStringMacro(ServiceDate);
+  ///@}
+
+  ///@{
+  /// Frame origin (lon, lat degrees; alt meters). Default vtkMiniBayFrame's.
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  ///@}
+
+  ///@{
+  /**
+   * Routes to run, by route_id. None added (default): every route.
+   */
+  void AddRoute(const char* routeId);
+  void RemoveAllRoutes();
+  ///@}
+
+  ///@{
+  /**
+   * Cars per train: NumberOfCars for every route (default 10, 1..20: BART
+   * runs up to 10), SetRouteNumberOfCars for one route.
+   */
+  vtkSetClampMacro(NumberOfCars, int, 1, 20);
+  vtkGetMacro(NumberOfCars, int);
+  void SetRouteNumberOfCars(const char* routeId, int cars);
+  void RemoveAllRouteNumberOfCars();
+  ///@}
+
+  ///@{
+  /**
+   * Car length (default 21.3 m, BART's B car), gap between cars (default
+   * 1 m), bogie spacing (default 15 m).
+   */
+  vtkSetClampMacro(CarLength, double, 1.0, 100.0);
+  vtkGetMacro(CarLength, double);
+  vtkSetClampMacro(CarGap, double, 0.0, 10.0);
+  vtkGetMacro(CarGap, double);
+  vtkSetClampMacro(BogieSpacing, double, 0.1, 100.0);
+  vtkGetMacro(BogieSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Acceleration and braking between stops, m/s^2. Default 1 (BART's
+   * service rate is about 0.9); legs too short in time for it use more.
+   */
+  vtkSetClampMacro(Acceleration, double, 0.01, 10.0);
+  vtkGetMacro(Acceleration, double);
+  ///@}
+
+  ///@{
+  /**
+   * Time, seconds since the start of the service date, used when the
+   * pipeline requests none. Default 8 h (08:00:00).
+   */
+  vtkSetMacro(Time, double);
+  vtkGetMacro(Time, double);
+  ///@}
+
+  ///@{
+  /// Spacing of the advertised time steps, seconds. Default 60, 1..3600.
+  vtkSetClampMacro(TimeStep, double, 1.0, 3600.0);
+  vtkGetMacro(TimeStep, double);
+  ///@}
+
+  /// Warnings of the last feed load (one line each).
+  void GetWarnings(vtkStringArray* warnings) const;
+  /// Service span of the loaded feed as YYYY-MM-DD (empty if none loaded).
+  std::string GetServiceStart() const;
+  std::string GetServiceEnd() const;
+  /// The agency time zone of the loaded feed (IANA name).
+  std::string GetTimeZone() const;
+  /// Time range of the service date after the last RequestInformation.
+  vtkGetVector2Macro(TimeRange, double);
+  /// Runs examined by the last time step (the time index's cost).
+  vtkGetMacro(LastExamined, vtkIdType);
+  /// Number of times the feed was parsed.
+  vtkGetMacro(LoadCount, int);
+
+protected:
+  vtkMiniBayGTFSReader();
+  ~vtkMiniBayGTFSReader() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  char* ServiceDate = nullptr;
+  double Origin[3];
+  int NumberOfCars = 10;
+  double CarLength = 21.3;
+  double CarGap = 1.0;
+  double BogieSpacing = 15.0;
+  double Acceleration = 1.0;
+  double Time = 8 * 3600.0;
+  double TimeStep = 60.0;
+  double TimeRange[2] = { 0, 0 };
+  vtkIdType LastExamined = 0;
+  int LoadCount = 0;
+
+private:
+  vtkMiniBayGTFSReader(const vtkMiniBayGTFSReader&) = delete;
+  void operator=(const vtkMiniBayGTFSReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
