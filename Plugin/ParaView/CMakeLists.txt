@@ -8,6 +8,12 @@ set(minibay_plugin_xmls
 
 set(minibay_plugin_modules MiniBay::Filters MiniBay::Rendering MiniBay::Representations)
 
+# Transit (GTFS feeds).
+if (TARGET MiniBay::Transit)
+  list(APPEND minibay_plugin_xmls "${MINIBAY_PLUGIN_XML_DIR}/MiniBayTransit.xml")
+  list(APPEND minibay_plugin_modules MiniBay::Transit)
+endif ()
+
 paraview_add_plugin(MiniBay
   VERSION "${PROJECT_VERSION}"
   REQUIRED_ON_SERVER

@@ -63,6 +63,10 @@ if (MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginRepresentations SCRIPT TestPluginRepresentations.py)
   minibay_add_plugin_test(PluginModels SCRIPT TestPluginModels.py)
   minibay_add_plugin_test(PluginClouds SCRIPT TestPluginClouds.py)
+  if (TARGET MiniBay::Transit)
+    minibay_add_plugin_test(PluginTransit SCRIPT TestPluginTransit.py)
+    set_property(TEST "MiniBay::PluginTransit" APPEND PROPERTY LABELS transit)
+  endif ()
 endif ()
 
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).

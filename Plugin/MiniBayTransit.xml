@@ -1,0 +1,148 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="MiniBayGTFSFeed"
+                 class="vtkMiniBayGTFSReader"
+                 label="MiniBay GTFS Feed">
+      <Documentation
+        short_help="A GTFS transit feed: its network, stations and the trains running at the animation time."
+        long_help="Reads a GTFS feed (.zip or folder) and runs its timetable on a service date.">
+        Reads a GTFS Schedule feed (a .zip or a folder of its .txt files) and
+        runs its timetable on Service Date (YYYY-MM-DD in the agency's time
+        zone; empty: the first date of the feed). Time is seconds since the
+        start of that date: the Animation View plays the day (Snap To
+        TimeSteps steps by a minute). Four outputs in the scene frame:
+        Network (one polyline per shape, cell data RouteId, RouteName,
+        ShapeId, RouteColor: color by it with Map Scalars off), Stations
+        (StopId, StopName), Trains (one point per running train: TripId,
+        RouteId, Heading, Speed, NextStopId, DistanceAlong, RouteColor) and
+        Cars (one point per car with an Orientation quaternion: show as 3D
+        Glyphs with the car model, Orientation Mode Quaternion, or apply
+        MiniBay Train Cars). With a Terrain the network, stations and
+        trains sit on the ground where it covers them, at sea level
+        elsewhere. A bad feed fails with one line naming the file, line and
+        column.
+      </Documentation>
+      <InputProperty name="Terrain" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The terrain (same scene frame) to ground clamp on; optional.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The feed: a GTFS .zip, or a folder of its .txt files.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ServiceDate"
+                            command="SetServiceDate"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          Service date, YYYY-MM-DD, in the agency's time zone. Empty
+          (default): the first date of the feed's service. A date outside
+          the feed's service is an error.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Routes"
+                            command="AddRoute"
+                            clean_command="RemoveAllRoutes"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>route_id of each route to run; none (default) runs every route.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfCars" command="SetNumberOfCars"
+                         number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="20" />
+        <Documentation>Cars per train (default 10, BART's longest trains).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="RouteNumberOfCars"
+                            command="SetRouteNumberOfCars"
+                            clean_command="RemoveAllRouteNumberOfCars"
+                            repeat_command="1"
+                            number_of_elements_per_command="2"
+                            element_types="2 0"
+                            number_of_elements="0">
+        <Documentation>Cars per train of one route: route_id, count (pairs).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="CarLength" command="SetCarLength"
+                            number_of_elements="1" default_values="21.3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100" />
+        <Documentation>Car length, meters. Default 21.3 (BART's B car).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CarGap" command="SetCarGap"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Gap between cars, meters. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BogieSpacing" command="SetBogieSpacing"
+                            number_of_elements="1" default_values="15"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="100" />
+        <Documentation>Distance between a car's bogies, meters. Default 15.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Acceleration" command="SetAcceleration"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="10" />
+        <Documentation>Acceleration and braking between stops, m/s^2. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeStep" command="SetTimeStep"
+                            number_of_elements="1" default_values="60"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="3600" />
+        <Documentation>Spacing of the advertised time steps, seconds. Default 60.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Origin" command="SetOrigin"
+                            number_of_elements="3" default_values="-122.4375 37.75 0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-180 -85.0511 -11000" max="180 85.0511 100000" />
+        <Documentation>The scene frame origin (lon, lat degrees; alt meters). Default (-122.4375, 37.75, 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>The service date's minutes, first departure to last arrival.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper />
+        <Documentation>First departure and last arrival of the service date, seconds.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Network" index="0" />
+      <OutputPort name="Stations" index="1" />
+      <OutputPort name="Trains" index="2" />
+      <OutputPort name="Cars" index="3" />
+      <PropertyGroup label="Feed">
+        <Property name="FileName" />
+        <Property name="ServiceDate" />
+        <Property name="Routes" />
+      </PropertyGroup>
+      <PropertyGroup label="Trains">
+        <Property name="NumberOfCars" />
+        <Property name="RouteNumberOfCars" />
+        <Property name="CarLength" />
+        <Property name="CarGap" />
+        <Property name="BogieSpacing" />
+        <Property name="Acceleration" />
+        <Property name="TimeStep" />
+      </PropertyGroup>
+      <PropertyGroup label="Scene Frame">
+        <Property name="Origin" />
+      </PropertyGroup>
+      <Hints>
+        <ReaderFactory extensions="zip" file_description="MiniBay GTFS Feed" />
+        <ShowInMenu category="MiniBay" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
