@@ -92,6 +92,15 @@
         <DoubleRangeDomain name="range" min="0.1" max="100" />
         <Documentation>Distance between a car's bogies, meters. Default 15.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackOffset" command="SetTrackOffset"
+                            number_of_elements="1" default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-10" max="10" />
+        <Documentation>
+          Sideways offset of the cars, meters to the right of travel (a shape
+          is one centerline for both tracks). Default 2.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Acceleration" command="SetAcceleration"
                             number_of_elements="1" default_values="1"
                             panel_visibility="advanced">
@@ -133,6 +142,7 @@
         <Property name="CarLength" />
         <Property name="CarGap" />
         <Property name="BogieSpacing" />
+        <Property name="TrackOffset" />
         <Property name="Acceleration" />
         <Property name="TimeStep" />
       </PropertyGroup>

@@ -19,6 +19,11 @@ add_library(MiniBayScene
   MiniBayCloudRendering.cxx
   MiniBayBake.cxx
   MiniBayDisplay.cxx)
+# Transit: the `transit` section (GTFS feeds).
+target_sources(MiniBayScene PRIVATE MiniBayTransitSection.cxx MiniBayClock.cxx)
+find_package(date REQUIRED)
+target_link_libraries(MiniBayScene PUBLIC MiniBay::Transit
+  PRIVATE VTK::FiltersModeling VTK::RenderingFreeType date::date-tz)
 target_include_directories(MiniBayScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MiniBayScene
   PUBLIC
@@ -39,7 +44,7 @@ target_compile_definitions(MiniBayScene PRIVATE
   "MINIBAY_VERSION=\"${PROJECT_VERSION}\"")
 target_compile_definitions(MiniBayScene PUBLIC "MINIBAY_VERSION_STRING=\"${PROJECT_VERSION}\"")
 target_compile_options(MiniBayScene PRIVATE ${MINIBAY_WARNING_FLAGS})
-vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 MiniBay::Rendering)
+vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 MiniBay::Rendering VTK::RenderingFreeType)
 set_target_properties(MiniBayScene PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_executable(minibay minibay.cxx)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayScene.h"
 
+#include "MiniBayClock.h"
 #include "MiniBayImageOutput.h"
 
 #include <vtkCamera.h>
@@ -100,9 +101,13 @@ void Scene::Load(const std::string& fileName)
     }
     else if (key == "time")
     {
-      reader.CheckKeys(v, key, { "start", "end" });
-      this->TimeStart = reader.Number(v, "start", key, 0.0);
-      this->TimeEnd = reader.Number(v, "end", key, this->TimeStart);
+      reader.CheckKeys(v, key, { "start", "end", "date", "timeZone" });
+      // Seconds, or clock times ("07:30:00", seconds since midnight of time.date).
+      this->TimeStart = ClockOrNumber(reader, v, "start", key, 0.0);
+      this->TimeEnd = ClockOrNumber(reader, v, "end", key, this->TimeStart);
+      this->Context.Date = reader.String(v, "date", key, "");
+      this->Context.TimeZone = reader.String(v, "timeZone", key, "");
+      CheckDateAndZone(reader, this->Context.Date, this->Context.TimeZone);
       if (this->TimeEnd < this->TimeStart)
       {
         reader.Fail("time.end", "must not be before time.start");

@@ -37,6 +37,8 @@ struct SceneContext
   std::string SceneFile;
   std::string SceneDir;       ///< folder of the scene file; relative paths resolve here
   std::string DemDir;         ///< where DEM file names resolve (see ResolveDemDir)
+  std::string Date;           ///< the scene's date, YYYY-MM-DD (time.date), empty if none
+  std::string TimeZone;       ///< IANA time zone of the scene's clock (time.timeZone), empty if none
   vtkMiniBayFrame* Frame = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkLight* Sun = nullptr;

@@ -7,6 +7,7 @@
 #include "MiniBayStyleSection.h"
 #include "MiniBayTerrainSection.h"
 #include "MiniBayTrainsSection.h"
+#include "MiniBayTransitSection.h"
 
 namespace minibay
 {
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
   sections.emplace_back(new ModelsSection);
   sections.emplace_back(new TrainsSection);
   sections.emplace_back(new CloudsSection);
+  sections.emplace_back(new TransitSection);
   return sections;
 }
 }

@@ -539,6 +539,12 @@ int vtkMiniBayGTFSReader::RequestData(
         pc[k] = 0.5 * (pf[k] + pr[k]);
         fc[k] = pf[k] - pr[k];
       }
+      const double horizontal = std::hypot(fc[0], fc[1]);
+      if (horizontal > 0)
+      {
+        pc[0] += this->TrackOffset * fc[1] / horizontal; // to the right of travel
+        pc[1] -= this->TrackOffset * fc[0] / horizontal;
+      }
       headingPitch(fc, ch, cp);
       double m[3][3], q[4];
       vtkMiniBayModelPlacement::OrientationMatrix(ch, cp, 0.0, vtkMiniBayModelPlacement::Z_UP, m);
@@ -588,6 +594,7 @@ void vtkMiniBayGTFSReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Routes: " << this->Impl->Routes.size() << " selected (0: all)\n";
   os << indent << "NumberOfCars: " << this->NumberOfCars << ", CarLength: " << this->CarLength
      << " m, CarGap: " << this->CarGap << " m, BogieSpacing: " << this->BogieSpacing << " m\n";
-  os << indent << "Acceleration: " << this->Acceleration << " m/s^2\n";
+  os << indent << "Acceleration: " << this->Acceleration << " m/s^2, TrackOffset: "
+     << this->TrackOffset << " m\n";
   os << indent << "Time: " << this->Time << " s, TimeStep: " << this->TimeStep << " s\n";
 }

@@ -120,6 +120,17 @@ public:
 
   ///@{
   /**
+   * Sideways offset of the cars from the shape, meters to the right of the
+   * direction of travel (GTFS shapes are one centerline for both tracks).
+   * Default 2 (BART's tracks are about 4 m apart), -10..10. The Trains
+   * output stays on the centerline.
+   */
+  vtkSetClampMacro(TrackOffset, double, -10.0, 10.0);
+  vtkGetMacro(TrackOffset, double);
+  ///@}
+
+  ///@{
+  /**
    * Acceleration and braking between stops, m/s^2. Default 1 (BART's
    * service rate is about 0.9); legs too short in time for it use more.
    */
@@ -172,6 +183,7 @@ protected:
   double CarGap = 1.0;
   double BogieSpacing = 15.0;
   double Acceleration = 1.0;
+  double TrackOffset = 2.0;
   double Time = 8 * 3600.0;
   double TimeStep = 60.0;
   double TimeRange[2] = { 0, 0 };

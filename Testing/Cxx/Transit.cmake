@@ -20,3 +20,17 @@ target_link_libraries(MiniBayTransitTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY}")
 foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFSReaderBART)
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 endforeach ()
+
+# The transit scene section on BART's feed over the DEMs: regression images.
+minibay_add_cxx_tests(MiniBayTransitSceneTests
+  RENDER_TESTS
+    TestMiniBayTransitNetwork
+    TestMiniBayTransitStation
+  LIBS MiniBayScene MiniBay::Transit MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::CommonDataModel VTK::IOImage
+  LABELS transit)
+target_include_directories(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_INCLUDE_DIR}")
+target_link_libraries(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY}")
+foreach (_t IN ITEMS TestMiniBayTransitNetwork TestMiniBayTransitStation)
+  set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
+endforeach ()

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiniBayClock.h"
+
+#include <date/date.h>
+#include <date/tz.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace minibay
+{
+namespace
+{
+bool ParseYMD(const std::string& text, date::year_month_day& ymd)
+{
+  int y, m, d;
+  char tail;
+  if (text.size() != 10 || std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &y, &m, &d, &tail) != 3)
+  {
+    return false;
+  }
+  ymd = date::year_month_day{ date::year(y), date::month(static_cast<unsigned>(m)),
+    date::day(static_cast<unsigned>(d)) };
+  return ymd.ok();
+}
+}
+
+bool ParseClock(const std::string& text, double& seconds)
+{
+  int h, m, s = 0, n = 0;
+  if (std::sscanf(text.c_str(), "%d:%2d:%2d%n", &h, &m, &s, &n) == 3 && n == static_cast<int>(text.size()))
+  {
+  }
+  else if (std::sscanf(text.c_str(), "%d:%2d%n", &h, &m, &n) == 2 && n == static_cast<int>(text.size()))
+  {
+    s = 0;
+  }
+  else
+  {
+    return false;
+  }
+  if (h < 0 || h > 99 || m < 0 || m > 59 || s < 0 || s > 59 || text[0] == '-' || text[0] == '+')
+  {
+    return false;
+  }
+  seconds = h * 3600.0 + m * 60.0 + s;
+  return true;
+}
+
+double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const char* key,
+  const std::string& path, double def)
+{
+  if (obj.contains(key) && obj.at(key).is_string())
+  {
+    double s;
+    const std::string text = obj.at(key).get<std::string>();
+    if (!ParseClock(text, s))
+    {
+      reader.Fail(JsonReader::Join(path, key),
+        "expected seconds or a clock time \"HH:MM:SS\", got \"" + text + "\"");
+    }
+    return s;
+  }
+  return reader.Number(obj, key, path, def);
+}
+
+void CheckDateAndZone(const JsonReader& reader, const std::string& date, const std::string& zone)
+{
+  date::year_month_day ymd;
+  if (!date.empty() && !ParseYMD(date, ymd))
+  {
+    reader.Fail("time.date", "expected a date YYYY-MM-DD, got \"" + date + "\"");
+  }
+  if (!zone.empty())
+  {
+    try
+    {
+      (void)date::locate_zone(zone);
+    }
+    catch (const std::exception&)
+    {
+      reader.Fail("time.timeZone", "unknown time zone \"" + zone + "\" (an IANA name such as \"America/Los_Angeles\")");
+    }
+  }
+}
+
+bool LocalToUTC(const std::string& text, double seconds, const std::string& zone, int& year,
+  int& month, int& day, double& utcSeconds)
+{
+  date::year_month_day ymd;
+  if (!ParseYMD(text, ymd) || !std::isfinite(seconds))
+  {
+    return false;
+  }
+  using date::sys_days;
+  using date::sys_seconds;
+  const auto whole = static_cast<long long>(std::floor(seconds));
+  const double frac = seconds - static_cast<double>(whole);
+  sys_seconds utc;
+  try
+  {
+    if (zone.empty())
+    {
+      utc = sys_days(ymd) + std::chrono::seconds(whole);
+    }
+    else
+    {
+      // Midnight local, then elapsed seconds (GTFS times count from the day's start).
+      const date::time_zone* tz = date::locate_zone(zone);
+      const auto midnight = date::local_days(ymd);
+      const auto info = tz->get_info(midnight);
+      const sys_seconds start = (info.result == date::local_info::nonexistent)
+        ? info.first.end
+        : sys_seconds(midnight.time_since_epoch()) - info.first.offset;
+      utc = start + std::chrono::seconds(whole);
+    }
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+  const auto dp = date::floor<date::days>(utc);
+  const date::year_month_day u{ dp };
+  year = static_cast<int>(u.year());
+  month = static_cast<int>(static_cast<unsigned>(u.month()));
+  day = static_cast<int>(static_cast<unsigned>(u.day()));
+  utcSeconds = static_cast<double>((utc - dp).count()) + frac;
+  return true;
+}
+}

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MiniBayClock.h
+ * @brief Clock times, dates and time zones of a scene: `time.start` given as
+ * "07:30:00", `time.date` and `time.timeZone`, and the UTC instant they name
+ * (for the sun at the scene's date and time).
+ */
+#ifndef MiniBayClock_h
+#define MiniBayClock_h
+
+#include "MiniBayJson.h"
+
+#include <string>
+
+namespace minibay
+{
+/// "H:MM", "HH:MM:SS" (hours may pass 24) to seconds; false if malformed.
+bool ParseClock(const std::string& text, double& seconds);
+
+/// A number of seconds, or a clock string (ParseClock); SceneError naming the field otherwise.
+double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const char* key,
+  const std::string& path, double def);
+
+/// Check time.date (YYYY-MM-DD, a real date) and time.timeZone (an IANA name) when given.
+void CheckDateAndZone(const JsonReader& reader, const std::string& date, const std::string& zone);
+
+/**
+ * The UTC instant of `seconds` after local midnight of `date` in `zone`
+ * (empty zone: UTC), as a civil UTC date and seconds of that day. False if
+ * the date or zone is invalid.
+ */
+bool LocalToUTC(const std::string& date, double seconds, const std::string& zone, int& year,
+  int& month, int& day, double& utcSeconds);
+}
+
+#endif

@@ -1,0 +1,522 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiniBayTransitSection.h"
+
+#include "MiniBayModelsSection.h"
+
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellData.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkMiniBayFrame.h>
+#include <vtkMiniBayModelPlacement.h>
+#include <vtkMiniBaySceneCatalog.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkRibbonFilter.h>
+#include <vtkStringArray.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace minibay
+{
+namespace
+{
+bool LooksLikeDate(const std::string& s)
+{
+  return s.size() == 10 && s[4] == '-' && s[7] == '-' &&
+    std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || c == '-'; });
+}
+}
+
+void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
+{
+  this->File = reader.GetFile();
+  const std::string key = "transit";
+  this->Path = key;
+  reader.RequireObject(v, key);
+  reader.CheckKeys(
+    v, key, { "feed", "serviceDate", "routes", "idPrefix", "altitude", "lines", "stations", "trains" });
+  this->Feed = reader.String(v, "feed", key, "");
+  if (this->Feed.empty())
+  {
+    reader.Fail("transit.feed", "missing (a GTFS .zip or folder)");
+  }
+  this->ServiceDate = reader.String(v, "serviceDate", key, "");
+  if (!this->ServiceDate.empty() && !LooksLikeDate(this->ServiceDate))
+  {
+    reader.Fail("transit.serviceDate", "expected YYYY-MM-DD, got \"" + this->ServiceDate + "\"");
+  }
+  if (v.contains("routes"))
+  {
+    const auto& r = v.at("routes");
+    if (!r.is_array())
+    {
+      reader.Fail("transit.routes", "expected an array of route_id strings");
+    }
+    for (size_t i = 0; i < r.size(); ++i)
+    {
+      if (!r[i].is_string())
+      {
+        reader.Fail(JsonReader::Index("transit.routes", i), "expected a route_id string");
+      }
+      this->Routes.push_back(r[i].get<std::string>());
+    }
+  }
+  this->IdPrefix = reader.String(v, "idPrefix", key, "BART");
+  const std::string altitude = reader.String(v, "altitude", key, "terrain");
+  if (altitude != "terrain" && altitude != "sea")
+  {
+    reader.Fail("transit.altitude", "expected \"terrain\" or \"sea\", got \"" + altitude + "\"");
+  }
+  this->Terrain = altitude == "terrain";
+  if (v.contains("lines"))
+  {
+    const auto& l = v.at("lines");
+    const std::string p = "transit.lines";
+    reader.RequireObject(l, p);
+    reader.CheckKeys(l, p, { "style", "width", "height" });
+    this->LineStyle = reader.String(l, "style", p, this->LineStyle);
+    if (this->LineStyle != "ribbon" && this->LineStyle != "tube" && this->LineStyle != "none")
+    {
+      reader.Fail("transit.lines.style",
+        "expected \"ribbon\", \"tube\" or \"none\", got \"" + this->LineStyle + "\"");
+    }
+    this->LineWidth = reader.Number(l, "width", p, this->LineWidth, 0.1, 10000.0);
+    this->LineHeight = reader.Number(l, "height", p, this->LineHeight, -100.0, 10000.0);
+  }
+  if (v.contains("stations"))
+  {
+    const auto& s = v.at("stations");
+    const std::string p = "transit.stations";
+    reader.RequireObject(s, p);
+    reader.CheckKeys(s, p, { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor" });
+    this->Markers = reader.Bool(s, "markers", p, this->Markers);
+    this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
+    this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
+    this->LabelSize = reader.Integer(s, "labelSize", p, this->LabelSize, 4, 200);
+    this->LabelHeight = reader.Number(s, "labelHeight", p, this->LabelHeight, 0.0, 10000.0);
+    if (s.contains("labelColor"))
+    {
+      reader.Color(s, "labelColor", p, this->LabelColor);
+    }
+  }
+  if (v.contains("trains"))
+  {
+    const auto& t = v.at("trains");
+    const std::string p = "transit.trains";
+    reader.RequireObject(t, p);
+    reader.CheckKeys(t, p,
+      { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
+        "acceleration", "scale", "trackOffset" });
+    this->Model = reader.String(t, "model", p, "");
+    this->Cars = reader.Integer(t, "cars", p, this->Cars, 1, 20);
+    if (t.contains("carsPerRoute"))
+    {
+      const auto& c = t.at("carsPerRoute");
+      const std::string cp = "transit.trains.carsPerRoute";
+      reader.RequireObject(c, cp);
+      for (auto it = c.begin(); it != c.end(); ++it)
+      {
+        this->RouteCars[it.key()] = reader.Integer(c, it.key().c_str(), cp, this->Cars, 1, 20);
+      }
+    }
+    this->Tint = reader.Number(t, "tint", p, this->Tint, 0.0, 1.0);
+    this->CarLength = reader.Number(t, "carLength", p, this->CarLength, 1.0, 100.0);
+    this->CarGap = reader.Number(t, "carGap", p, this->CarGap, 0.0, 10.0);
+    this->BogieSpacing = reader.Number(t, "bogieSpacing", p, this->BogieSpacing, 0.1, 100.0);
+    this->Acceleration = reader.Number(t, "acceleration", p, this->Acceleration, 0.01, 10.0);
+    this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
+    this->TrackOffset = reader.Number(t, "trackOffset", p, this->TrackOffset, -10.0, 10.0);
+  }
+}
+
+void TransitSection::Build(SceneContext& ctx)
+{
+  if (this->Feed.empty())
+  {
+    return; // no "transit" in this scene
+  }
+  // The feed: beside the scene file, else in $MINIBAY_GTFS_DIR.
+  std::string feed = this->Feed;
+  if (!vtksys::SystemTools::FileIsFullPath(feed))
+  {
+    feed = vtksys::SystemTools::CollapseFullPath(feed, ctx.SceneDir);
+  }
+  if (!vtksys::SystemTools::PathExists(feed))
+  {
+    const char* dir = std::getenv("MINIBAY_GTFS_DIR");
+    const std::string alt = dir && *dir
+      ? std::string(dir) + "/" + vtksys::SystemTools::GetFilenameName(this->Feed)
+      : std::string();
+    if (alt.empty() || !vtksys::SystemTools::PathExists(alt))
+    {
+      throw SceneError(this->File + ": transit.feed: " + feed +
+        ": no such file or folder (relative paths start at the scene file; $MINIBAY_GTFS_DIR is "
+        "searched too)");
+    }
+    feed = alt;
+  }
+  const std::string date = !this->ServiceDate.empty() ? this->ServiceDate : ctx.Date;
+  if (date.empty())
+  {
+    throw SceneError(this->File + ": transit.serviceDate: missing (give it, or time.date)");
+  }
+
+  const double k = ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]);
+  this->Reader = vtkSmartPointer<vtkMiniBayGTFSReader>::New();
+  this->Reader->SetFileName(feed.c_str());
+  this->Reader->SetServiceDate(date.c_str());
+  this->Reader->SetOrigin(ctx.Frame->GetOrigin());
+  for (const auto& r : this->Routes)
+  {
+    this->Reader->AddRoute(r.c_str());
+  }
+  this->Reader->SetNumberOfCars(this->Cars);
+  for (const auto& rc : this->RouteCars)
+  {
+    this->Reader->SetRouteNumberOfCars(rc.first.c_str(), rc.second);
+  }
+  // trains.scale enlarges every car (and its spacing) to be seen from far away.
+  this->Reader->SetCarLength(std::min(this->CarLength * this->Scale, 100.0));
+  this->Reader->SetCarGap(std::min(this->CarGap * this->Scale, 10.0));
+  this->Reader->SetBogieSpacing(std::min(this->BogieSpacing * this->Scale, 100.0));
+  this->Reader->SetAcceleration(this->Acceleration);
+  this->Reader->SetTrackOffset(std::clamp(this->TrackOffset * this->Scale, -10.0, 10.0));
+  if (this->Terrain)
+  {
+    if (ctx.Catalog->HasEntry("terrain"))
+    {
+      this->Reader->SetInputConnection(0, ctx.Catalog->GetOutputPort("terrain"));
+    }
+    else
+    {
+      ctx.Warnings.push_back(this->File + ": transit: no terrain (DEMs missing); the lines run at sea level");
+    }
+  }
+  UpdateOrThrow(this->Reader, this->File + ": transit");
+  {
+    vtkNew<vtkStringArray> warnings;
+    this->Reader->GetWarnings(warnings);
+    for (vtkIdType i = 0; i < warnings->GetNumberOfValues() && i < 5; ++i)
+    {
+      ctx.Warnings.push_back(this->File + ": transit.feed: " + warnings->GetValue(i));
+    }
+    if (warnings->GetNumberOfValues() > 5)
+    {
+      ctx.Warnings.push_back(this->File + ": transit.feed: " +
+        std::to_string(warnings->GetNumberOfValues() - 5) + " more warnings");
+    }
+  }
+  if (!ctx.TimeZone.empty() && ctx.TimeZone != this->Reader->GetTimeZone())
+  {
+    ctx.Warnings.push_back(this->File + ": transit: the feed's time zone (" +
+      this->Reader->GetTimeZone() + ") differs from time.timeZone (" + ctx.TimeZone + ")");
+  }
+
+  // Lines in their route colors, lifted a little above the ground.
+  if (this->LineStyle != "none")
+  {
+    vtkNew<vtkTransform> lift;
+    lift->Translate(0, 0, this->LineHeight * k);
+    auto up = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+    up->SetInputConnection(this->Reader->GetOutputPort(vtkMiniBayGTFSReader::NETWORK));
+    up->SetTransform(lift);
+    vtkSmartPointer<vtkPolyDataAlgorithm> shape;
+    if (this->LineStyle == "tube")
+    {
+      auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+      tube->SetRadius(this->LineWidth / 2.0);
+      tube->SetNumberOfSides(8);
+      tube->CappingOn();
+      shape = tube;
+    }
+    else
+    {
+      auto ribbon = vtkSmartPointer<vtkRibbonFilter>::New();
+      ribbon->SetWidth(this->LineWidth / 2.0);
+      ribbon->UseDefaultNormalOn();
+      ribbon->SetDefaultNormal(0, 0, 1);
+      shape = ribbon;
+    }
+    shape->SetInputConnection(up->GetOutputPort());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(shape->GetOutputPort());
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectColorArray("RouteColor");
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    // Seen from kilometers away a few meters above the water are within the
+    // depth buffer's resolution: draw the lines in front of what they lie on.
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -8.0);
+    this->LinesActor = vtkSmartPointer<vtkActor>::New();
+    this->LinesActor->SetMapper(mapper);
+    this->LinesActor->GetProperty()->SetAmbient(0.7);
+    this->LinesActor->GetProperty()->SetDiffuse(0.5);
+    ctx.Renderer->AddActor(this->LinesActor);
+  }
+
+  // Stations: a white disc each, and its name on a billboard above it.
+  vtkPolyData* stations = this->Reader->GetOutput(vtkMiniBayGTFSReader::STATIONS);
+  if (this->Markers)
+  {
+    vtkNew<vtkCylinderSource> disc;
+    disc->SetRadius(this->MarkerSize / 2.0);
+    disc->SetHeight(std::max(this->MarkerSize / 6.0, 2.0 * this->LineHeight * k + 1.0));
+    disc->SetResolution(24);
+    vtkNew<vtkTransform> axis;
+    axis->RotateX(90.0); // the cylinder's axis along +Z
+    vtkNew<vtkTransformPolyDataFilter> upright;
+    upright->SetInputConnection(disc->GetOutputPort());
+    upright->SetTransform(axis);
+    vtkNew<vtkGlyph3DMapper> mapper;
+    mapper->SetInputConnection(this->Reader->GetOutputPort(vtkMiniBayGTFSReader::STATIONS));
+    mapper->SetSourceConnection(upright->GetOutputPort());
+    mapper->ScalingOff();
+    mapper->OrientOff();
+    mapper->ScalarVisibilityOff();
+    this->StationsActor = vtkSmartPointer<vtkActor>::New();
+    this->StationsActor->SetMapper(mapper);
+    this->StationsActor->GetProperty()->SetColor(0.97, 0.97, 0.97);
+    ModelsSection::ApplyStockLighting(this->StationsActor);
+    ctx.Renderer->AddActor(this->StationsActor);
+  }
+  if (this->LabelsOn)
+  {
+    auto* names = vtkStringArray::SafeDownCast(stations->GetPointData()->GetAbstractArray("StopName"));
+    for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      stations->GetPoint(i, p);
+      auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+      label->SetInput(names->GetValue(i).c_str());
+      label->SetPosition(p[0], p[1], p[2] + this->LabelHeight * k);
+      vtkTextProperty* tp = label->GetTextProperty();
+      tp->SetFontSize(this->LabelSize);
+      tp->SetColor(this->LabelColor);
+      tp->BoldOn();
+      tp->ShadowOn();
+      tp->SetJustificationToCentered();
+      tp->SetVerticalJustificationToBottom();
+      // The label's quad is an actor of its own: unlit, so the sun does not darken the text.
+      vtkNew<vtkPropCollection> quads;
+      label->GetActors(quads);
+      quads->InitTraversal();
+      while (vtkProp* prop = quads->GetNextProp())
+      {
+        if (auto* quad = vtkActor::SafeDownCast(prop))
+        {
+          quad->GetProperty()->LightingOff();
+        }
+      }
+      ctx.Renderer->AddActor(label);
+      this->Labels.push_back(label);
+    }
+  }
+
+  // The cars: one glyph mapper per model part (one draw per part for every car).
+  std::vector<vtkSmartPointer<vtkPolyData>> parts;
+  if (!this->Model.empty())
+  {
+    vtkMiniBayModelPlacement* entry =
+      ctx.Catalog->HasEntry(this->Model) ? ctx.Catalog->GetPlacement(this->Model) : nullptr;
+    if (!entry)
+    {
+      throw SceneError(this->File + ": transit.trains.model: unknown id '" + this->Model +
+        "' (give the id of a model in \"models\")");
+    }
+    vtkAlgorithm* carReader = entry->GetInputAlgorithm(0, 0);
+    UpdateOrThrow(carReader, this->File + ": transit.trains.model '" + this->Model + "'");
+    vtkDataObject* car = carReader->GetOutputDataObject(0);
+    vtkNew<vtkTransform> toScene;
+    vtkMiniBayModelPlacement::SceneAxesTransform(
+      vtkMiniBayModelPlacement::GLTF_Y_UP, k * this->Scale, toScene);
+    auto add = [&](vtkPolyData* part) {
+      vtkNew<vtkTransformPolyDataFilter> tf;
+      tf->SetInputData(part);
+      tf->SetTransform(toScene);
+      tf->Update();
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->ShallowCopy(tf->GetOutput());
+      double rgba[4] = { 0.8, 0.8, 0.8, 1.0 };
+      if (vtkDataArray* bc = part->GetFieldData()->GetArray("BaseColor"))
+      {
+        bc->GetTuple(0, rgba);
+      }
+      out->GetPointData()->SetScalars(nullptr);
+      parts.push_back(out);
+      this->PartColors.push_back({ { rgba[0], rgba[1], rgba[2] } });
+    };
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(car))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it;
+      it.TakeReference(composite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+        {
+          add(part);
+        }
+      }
+    }
+    else if (auto* part = vtkPolyData::SafeDownCast(car))
+    {
+      add(part);
+    }
+  }
+  else
+  {
+    // No model: a plain car body, 3.2 m wide and 3.6 m high, on the track.
+    vtkNew<vtkCubeSource> box;
+    const double ks = k * this->Scale;
+    box->SetXLength(3.2 * ks);
+    box->SetYLength(this->CarLength * ks);
+    box->SetZLength(3.6 * ks);
+    box->SetCenter(0, 0, 1.8 * ks);
+    box->Update();
+    parts.push_back(box->GetOutput());
+    this->PartColors.push_back({ { 0.85, 0.86, 0.88 } });
+  }
+  this->CarPoints = vtkSmartPointer<vtkPolyData>::New();
+  for (size_t i = 0; i < parts.size(); ++i)
+  {
+    auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(this->CarPoints);
+    mapper->SetSourceData(parts[i]);
+    mapper->OrientOn();
+    mapper->SetOrientationModeToQuaternion();
+    mapper->SetOrientationArray("Orientation");
+    mapper->ScalingOff();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(("Tint" + std::to_string(i)).c_str());
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    // In front of the lines they ride on (which are in front of the water).
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -24.0);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    ModelsSection::ApplyStockLighting(actor);
+    ctx.Renderer->AddActor(actor);
+    this->CarActors.push_back(actor);
+    this->CarMappers.push_back(mapper);
+  }
+  ModelsSection::KeepNearPlaneClose(ctx.Renderer);
+}
+
+void TransitSection::SetTime(SceneContext& ctx, double t)
+{
+  if (!this->Reader)
+  {
+    return;
+  }
+  this->Reader->SetTime(t);
+  UpdateOrThrow(this->Reader, this->File + ": transit");
+
+  // The cars, each model part tinted toward its route color.
+  vtkPolyData* cars = this->Reader->GetOutput(vtkMiniBayGTFSReader::CARS);
+  auto points = vtkSmartPointer<vtkPolyData>::New();
+  points->ShallowCopy(cars);
+  if (this->LineStyle != "none" && this->LineHeight != 0.0)
+  {
+    // The cars ride on the lines, lifted like them.
+    vtkNew<vtkPoints> lifted;
+    lifted->DeepCopy(cars->GetPoints());
+    const double dz = this->LineHeight * ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]);
+    for (vtkIdType i = 0; i < lifted->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      lifted->GetPoint(i, p);
+      p[2] += dz;
+      lifted->SetPoint(i, p);
+    }
+    points->SetPoints(lifted);
+  }
+  vtkDataArray* route = cars->GetPointData()->GetArray("RouteColor");
+  const vtkIdType n = cars->GetNumberOfPoints();
+  for (size_t p = 0; p < this->PartColors.size(); ++p)
+  {
+    vtkNew<vtkUnsignedCharArray> tint;
+    tint->SetName(("Tint" + std::to_string(p)).c_str());
+    tint->SetNumberOfComponents(3);
+    tint->SetNumberOfTuples(n);
+    const auto& base = this->PartColors[p];
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double rc[3];
+      route->GetTuple(i, rc);
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = (1.0 - this->Tint) * base[c] + this->Tint * rc[c] / 255.0;
+        tint->SetValue(3 * i + c, static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
+      }
+    }
+    points->GetPointData()->AddArray(tint);
+  }
+  this->CarPoints = points;
+  for (auto& mapper : this->CarMappers)
+  {
+    mapper->SetInputData(this->CarPoints);
+  }
+
+  // Every running train is a catalog entry <prefix>-<run>, its data carrying the trip id.
+  vtkPolyData* trains = this->Reader->GetOutput(vtkMiniBayGTFSReader::TRAINS);
+  auto* trip = vtkStringArray::SafeDownCast(trains->GetPointData()->GetAbstractArray("TripId"));
+  auto* routeId = vtkStringArray::SafeDownCast(trains->GetPointData()->GetAbstractArray("RouteId"));
+  vtkDataArray* run = trains->GetPointData()->GetArray("RunIndex");
+  vtkDataArray* heading = trains->GetPointData()->GetArray("Heading");
+  std::set<std::string> now;
+  for (vtkIdType i = 0; i < trains->GetNumberOfPoints(); ++i)
+  {
+    const std::string id =
+      vtkMiniBaySceneCatalog::ListId(this->IdPrefix, static_cast<int>(run->GetTuple1(i)));
+    now.insert(id);
+    if (!this->TrainIds.count(id))
+    {
+      if (ctx.Catalog->HasEntry(id))
+      {
+        throw SceneError(this->File + ": transit.idPrefix: duplicate id '" + id + "'");
+      }
+      auto data = vtkSmartPointer<vtkPolyData>::New();
+      for (auto [name, value] : { std::make_pair("TripId", trip->GetValue(i)),
+             std::make_pair("RouteId", routeId->GetValue(i)) })
+      {
+        vtkNew<vtkStringArray> a;
+        a->SetName(name);
+        a->InsertNextValue(value);
+        data->GetFieldData()->AddArray(a);
+      }
+      ctx.Catalog->AddEntry(id, data);
+    }
+    double p[3], lla[3];
+    trains->GetPoint(i, p);
+    ctx.Frame->SceneToGeographic(p, lla);
+    ctx.Catalog->SetPosition(id, lla[0], lla[1], lla[2]);
+    ctx.Catalog->SetRotation(id, heading->GetTuple1(i), 0.0, 0.0);
+  }
+  for (const auto& id : this->TrainIds)
+  {
+    if (!now.count(id))
+    {
+      ctx.Catalog->RemoveEntry(id);
+    }
+  }
+  this->TrainIds = std::move(now);
+}
+}

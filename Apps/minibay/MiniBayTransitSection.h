@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MiniBayTransitSection.h
+ * @brief The scene file's `transit` section: a GTFS feed's lines in their
+ * route colors (ribbons or tubes on the terrain), its stations (markers with
+ * billboard name labels), and every train running at the scene time, its
+ * cars instanced and tinted by route color. Each running train is a catalog
+ * entry `<idPrefix>-<run>` whose data carries its `TripId`.
+ */
+#ifndef MiniBayTransitSection_h
+#define MiniBayTransitSection_h
+
+#include "MiniBayScene.h"
+#include "MiniBayStyle.h"
+
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkMiniBayGTFSReader.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace minibay
+{
+class TransitSection : public SceneSection
+{
+public:
+  const char* Key() const override { return "transit"; }
+  int Order() const override { return 65; }
+  void Parse(const nlohmann::json& value, const JsonReader& reader) override;
+  void Build(SceneContext& context) override;
+  void SetTime(SceneContext& context, double t) override;
+
+  /// The feed reader (null before Build).
+  vtkMiniBayGTFSReader* GetReader() const { return this->Reader; }
+  /// Line, station-marker and car actors (car actors: one per model part).
+  vtkActor* GetLinesActor() const { return this->LinesActor; }
+  vtkActor* GetStationsActor() const { return this->StationsActor; }
+  const std::vector<vtkSmartPointer<vtkActor>>& GetCarActors() const { return this->CarActors; }
+  const std::vector<vtkSmartPointer<vtkBillboardTextActor3D>>& GetLabels() const
+  {
+    return this->Labels;
+  }
+  /// Catalog ids of the trains running at the last SetTime.
+  const std::set<std::string>& GetTrainIds() const { return this->TrainIds; }
+
+private:
+  std::string File, Path;
+  std::string Feed, ServiceDate, IdPrefix;
+  std::vector<std::string> Routes;
+  bool Terrain = true;
+  std::string LineStyle = "ribbon";
+  double LineWidth = 30.0, LineHeight = 2.0;
+  bool Markers = true, LabelsOn = true;
+  double MarkerSize = 60.0, LabelHeight = 70.0;
+  int LabelSize = 14;
+  double LabelColor[3] = { 1.0, 1.0, 1.0 };
+  std::string Model;
+  int Cars = 10;
+  std::map<std::string, int> RouteCars;
+  double Tint = 0.7, Scale = 1.0, TrackOffset = 2.0, CarLength = 21.3, CarGap = 1.0, BogieSpacing = 15.0, Acceleration = 1.0;
+
+  vtkSmartPointer<vtkMiniBayGTFSReader> Reader;
+  vtkSmartPointer<vtkActor> LinesActor, StationsActor;
+  std::vector<vtkSmartPointer<vtkActor>> CarActors;
+  std::vector<vtkSmartPointer<vtkGlyph3DMapper>> CarMappers;
+  std::vector<std::array<double, 3>> PartColors;
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> Labels;
+  vtkSmartPointer<vtkPolyData> CarPoints; ///< the reader's cars plus one tint array per part
+  std::set<std::string> TrainIds;
+};
+}
+
+#endif
