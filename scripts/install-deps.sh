@@ -18,6 +18,7 @@ pkgs=(
   libgeographiclib-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
   libzip-dev libcsv-dev libhowardhinnant-date-dev
+  python3-ephem
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-numpy python3-matplotlib
 )

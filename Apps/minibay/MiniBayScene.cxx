@@ -8,6 +8,7 @@
 #include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkMiniBayFrame.h>
+#include <vtkMiniBaySun.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtksys/SystemTools.hxx>
@@ -69,7 +70,9 @@ void Scene::Load(const std::string& fileName)
     }
     else if (key == "sun")
     {
-      reader.CheckKeys(v, key, { "azimuth", "elevation", "color", "intensity", "ambient" });
+      reader.CheckKeys(
+        v, key, { "azimuth", "elevation", "color", "intensity", "ambient", "fromTime" });
+      this->SunFromTime = reader.Bool(v, "fromTime", key, false);
       this->SunAzimuth = reader.Number(v, "azimuth", key, this->SunAzimuth, -360.0, 360.0);
       this->SunElevation = reader.Number(v, "elevation", key, this->SunElevation, -90.0, 90.0);
       this->SunIntensity = reader.Number(v, "intensity", key, this->SunIntensity, 0.0, 100.0);
@@ -144,6 +147,10 @@ void Scene::Load(const std::string& fileName)
   {
     reader.Fail("origin", "invalid scene origin");
   }
+  if (this->SunFromTime && this->Context.Date.empty())
+  {
+    reader.Fail("sun.fromTime", "needs time.date (and time.timeZone for local clock times)");
+  }
   std::stable_sort(this->Sections.begin(), this->Sections.end(),
     [](const std::unique_ptr<SceneSection>& a, const std::unique_ptr<SceneSection>& b) {
       return a->Order() < b->Order();
@@ -174,7 +181,9 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Renderer->SetBackground2(this->BackgroundTop);
 
   // The sun: a directional scene light from azimuth (clockwise from north)
-  // and elevation; +X east, +Y north, +Z up.
+  // and elevation; +X east, +Y north, +Z up. With sun.fromTime, the real sun
+  // at the scene's date and time over the origin.
+  this->UpdateSunFromTime(this->TimeStart);
   const double az = vtkMath::RadiansFromDegrees(this->SunAzimuth);
   const double el = vtkMath::RadiansFromDegrees(this->SunElevation);
   double* d = this->Context.SunDirection;
@@ -222,10 +231,39 @@ void Scene::SetTime(double t)
   {
     throw SceneError("--time: scene time must be finite");
   }
+  if (this->Built && this->UpdateSunFromTime(t))
+  {
+    const double az = vtkMath::RadiansFromDegrees(this->SunAzimuth);
+    const double el = vtkMath::RadiansFromDegrees(this->SunElevation);
+    double* d = this->Context.SunDirection;
+    d[0] = std::sin(az) * std::cos(el);
+    d[1] = std::cos(az) * std::cos(el);
+    d[2] = std::sin(el);
+    this->Sun->SetPosition(d);
+  }
   for (auto& section : this->Sections)
   {
     section->SetTime(this->Context, t);
   }
+}
+
+bool Scene::UpdateSunFromTime(double t)
+{
+  if (!this->SunFromTime)
+  {
+    return false;
+  }
+  int y, m, d;
+  double utc;
+  if (!LocalToUTC(this->Context.Date, t, this->Context.TimeZone, y, m, d, utc))
+  {
+    throw SceneError(this->Context.SceneFile + ": sun.fromTime: cannot convert " +
+      this->Context.Date + " + " + std::to_string(t) + " s in '" + this->Context.TimeZone +
+      "' to UTC");
+  }
+  const double* o = this->Frame->GetOrigin();
+  vtkMiniBaySun::ComputeSolarPosition(y, m, d, utc, o[0], o[1], this->SunAzimuth, this->SunElevation);
+  return true;
 }
 
 void Scene::RenderToPNG(const std::string& fileName)

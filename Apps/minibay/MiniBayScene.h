@@ -124,6 +124,9 @@ private:
   vtkNew<vtkLight> Sun;
 
   double SunAzimuth = 225.0, SunElevation = 35.0, SunIntensity = 1.0, Ambient = 0.25;
+  bool SunFromTime = false; ///< sun.fromTime: the real sun at time.date + scene time
+  /// With sun.fromTime, set SunAzimuth/SunElevation for scene time t; false otherwise.
+  bool UpdateSunFromTime(double t);
   double SunColor[3] = { 1.0, 0.97, 0.9 };
   double Eye[3] = { -122.39, 37.715, 2600.0 };
   double LookAt[3] = { -122.47, 37.805, 0.0 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // minibay: render MiniBay scene files from the command line.
 #include "MiniBayBake.h"
+#include "MiniBayClock.h"
 #include "MiniBayScene.h"
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include <vtkStringOutputWindow.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -140,7 +142,9 @@ int main(int argc, char* argv[])
   render->add_option("--size", size, "Image size WxH")->capture_default_str();
   render->add_option("--dem-dir", demDir,
     "Folder holding the USGS DEMs (default: $MINIBAY_DEM_DIR, else the build's default)");
-  render->add_option("--time", time, "Scene time in seconds")->each([&](const std::string&) { timeGiven = true; });
+  std::string timeText;
+  render->add_option("--time", timeText, "Scene time: seconds, or a clock time HH:MM:SS")
+    ->each([&](const std::string&) { timeGiven = true; });
   render->add_option("--frames", frames, "Render an animation of N frames")->check(CLI::Range(1, 100000));
   render->add_option("--fps", fps, "Frames per second of scene time")->check(CLI::Range(0.001, 1000.0))
     ->capture_default_str();
@@ -184,6 +188,15 @@ int main(int argc, char* argv[])
     for (const std::string& warning : scene.GetContext().Warnings)
     {
       std::cerr << "minibay: warning: " << warning << "\n";
+    }
+    if (timeGiven && !minibay::ParseClock(timeText, time))
+    {
+      char* end = nullptr;
+      time = std::strtod(timeText.c_str(), &end);
+      if (timeText.empty() || !end || *end != '\0')
+      {
+        throw minibay::SceneError("--time: expected seconds or HH:MM:SS, got '" + timeText + "'");
+      }
     }
     const double t0 = timeGiven ? time : scene.TimeStart;
     if (frames <= 0)

@@ -3,6 +3,11 @@
 # Shared.
 set(common_classes
   vtkMiniBaySun)
+# The sun at a date, time and place (NOAA's algorithm, plain C++).
+set(common_private_headers
+  MiniBaySolarPosition.h)
+set(common_sources
+  MiniBaySolarPosition.cxx)
 
 
 
@@ -27,8 +32,8 @@ set(cloud_sources
 
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${stylized_classes} ${cloud_classes}
-  SOURCES ${stylized_sources} ${cloud_sources}
-  PRIVATE_HEADERS ${stylized_private_headers} ${cloud_private_headers})
+  SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
+  PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.
 vtk_module_include(MiniBay::Rendering PRIVATE "${MINIBAY_SHADER_INCLUDE_DIR}")

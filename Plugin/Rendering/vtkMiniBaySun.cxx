@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBaySun.h"
 
+#include "MiniBaySolarPosition.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 
@@ -40,6 +41,25 @@ void vtkMiniBaySun::SetElevation(double e)
     this->UpdateDirection();
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBaySun::ComputeSolarPosition(int year, int month, int day, double utcSeconds,
+  double lon, double lat, double& azimuth, double& elevation)
+{
+  const minibay::sun::SolarPosition p =
+    minibay::sun::Compute(year, month, day, utcSeconds, lon, lat);
+  azimuth = p.Azimuth;
+  elevation = p.Elevation;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBaySun::SetDateTime(int year, int month, int day, double utcSeconds, double lon, double lat)
+{
+  double az, el;
+  vtkMiniBaySun::ComputeSolarPosition(year, month, day, utcSeconds, lon, lat, az, el);
+  this->SetAzimuth(az);
+  this->SetElevation(el);
 }
 
 //------------------------------------------------------------------------------

@@ -36,6 +36,18 @@ public:
   vtkGetMacro(Elevation, double);
   ///@}
 
+  /**
+   * The real sun: azimuth and elevation computed (NOAA's solar position
+   * algorithm, refraction included) for a UTC date (year, month 1-12, day)
+   * and time (seconds of that UTC day) seen from a longitude and latitude
+   * (degrees; the scene origin, say). A night sun gets its negative elevation.
+   */
+  void SetDateTime(int year, int month, int day, double utcSeconds, double lon, double lat);
+
+  /// The same computation without a light: azimuth and elevation in degrees.
+  static void ComputeSolarPosition(int year, int month, int day, double utcSeconds, double lon,
+    double lat, double& azimuth, double& elevation);
+
   /// Unit vector from the scene toward the sun.
   void GetDirectionToSun(double d[3]) const;
 

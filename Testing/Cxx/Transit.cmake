@@ -21,12 +21,15 @@ foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFS
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 endforeach ()
 
-# The transit scene section on BART's feed over the DEMs: regression images.
+# The transit scene section on BART's feed over the DEMs: regression images;
+# the sun at the scene's date and time.
 minibay_add_cxx_tests(MiniBayTransitSceneTests
+  TESTS
+    TestMiniBaySolarPosition
   RENDER_TESTS
     TestMiniBayTransitNetwork
     TestMiniBayTransitStation
-  LIBS MiniBayScene MiniBay::Transit MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2
+  LIBS MiniBayScene MiniBay::Transit MiniBay::Filters MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::CommonDataModel VTK::IOImage
   LABELS transit)
 target_include_directories(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_INCLUDE_DIR}")
