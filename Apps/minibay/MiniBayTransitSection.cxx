@@ -234,8 +234,11 @@ void TransitSection::Build(SceneContext& ctx)
   {
     vtkNew<vtkTransform> lift;
     lift->Translate(0, 0, this->LineHeight * k);
+    // A copy: the reader re-executes every frame, the lines need not.
+    auto network = vtkSmartPointer<vtkPolyData>::New();
+    network->ShallowCopy(this->Reader->GetOutput(vtkMiniBayGTFSReader::NETWORK));
     auto up = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-    up->SetInputConnection(this->Reader->GetOutputPort(vtkMiniBayGTFSReader::NETWORK));
+    up->SetInputData(network);
     up->SetTransform(lift);
     vtkSmartPointer<vtkPolyDataAlgorithm> shape;
     if (this->LineStyle == "tube")
@@ -286,7 +289,9 @@ void TransitSection::Build(SceneContext& ctx)
     upright->SetInputConnection(disc->GetOutputPort());
     upright->SetTransform(axis);
     vtkNew<vtkGlyph3DMapper> mapper;
-    mapper->SetInputConnection(this->Reader->GetOutputPort(vtkMiniBayGTFSReader::STATIONS));
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(stations);
+    mapper->SetInputData(copy);
     mapper->SetSourceConnection(upright->GetOutputPort());
     mapper->ScalingOff();
     mapper->OrientOff();

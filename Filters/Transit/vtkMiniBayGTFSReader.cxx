@@ -50,6 +50,9 @@ struct vtkMiniBayGTFSReader::Internals
   std::map<std::string, int> RouteCars;
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   std::vector<gtfs::Schedule::Train> Running;
+  // Network and stations do not change with time: built once per geometry and route choice.
+  std::string StaticKey;
+  vtkSmartPointer<vtkPolyData> Network, Stations;
 };
 
 //------------------------------------------------------------------------------
@@ -371,9 +374,18 @@ int vtkMiniBayGTFSReader::RequestData(
     routeOn[feed.RouteIndex.at(r)] = true;
   }
 
-  // Network: the tracks of the selected routes' trips.
+  const std::string staticKey = gkey.str() + "|" + impl.DateKey;
+  const bool staticValid = impl.Network && impl.StaticKey == staticKey;
+  if (!staticValid)
   {
-    vtkPolyData* out = vtkPolyData::GetData(outputVector, NETWORK);
+    impl.Network = vtkSmartPointer<vtkPolyData>::New();
+    impl.Stations = vtkSmartPointer<vtkPolyData>::New();
+  }
+
+  // Network: the tracks of the selected routes' trips.
+  if (!staticValid)
+  {
+    vtkPolyData* out = impl.Network;
     std::vector<int> trackRoute(tracks.size(), -1);
     for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
     {
@@ -418,8 +430,9 @@ int vtkMiniBayGTFSReader::RequestData(
   }
 
   // Stations: stops served by the selected routes.
+  if (!staticValid)
   {
-    vtkPolyData* out = vtkPolyData::GetData(outputVector, STATIONS);
+    vtkPolyData* out = impl.Stations;
     std::vector<bool> served(feed.Stops.size(), false);
     for (const auto& trip : feed.Trips)
     {
@@ -449,6 +462,10 @@ int vtkMiniBayGTFSReader::RequestData(
     out->GetPointData()->AddArray(name);
     frame->StampFieldData(out);
   }
+
+  impl.StaticKey = staticKey;
+  vtkPolyData::GetData(outputVector, NETWORK)->ShallowCopy(impl.Network);
+  vtkPolyData::GetData(outputVector, STATIONS)->ShallowCopy(impl.Stations);
 
   // The time.
   double t = this->Time;
