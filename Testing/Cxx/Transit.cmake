@@ -37,3 +37,31 @@ target_link_libraries(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY
 foreach (_t IN ITEMS TestMiniBayTransitNetwork TestMiniBayTransitStation)
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 endforeach ()
+
+# The transit section from the command line on the project's tiny feed: a
+# clean render, and bad input as one line naming the file and field, exit 1, no image.
+minibay_add_cli_test(TransitTinyRender
+  FILE "${MINIBAY_TEST_TEMP_DIR}/TransitTiny.png"
+  COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/transit/tiny.json"
+    -o "${MINIBAY_TEST_TEMP_DIR}/TransitTiny.png" --size 64x64 --time 08:03:00 -q)
+set_property(TEST "MiniBay::TransitTinyRender" APPEND PROPERTY LABELS transit)
+function(minibay_transit_bad_input name regex)
+  minibay_add_cli_failure_test(TransitBadInput_${name}
+    REGEX "${regex}"
+    NO_FILE "${MINIBAY_TEST_TEMP_DIR}/TransitBadInput_${name}.png"
+    COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/transit/bad_${name}.json"
+      -o "${MINIBAY_TEST_TEMP_DIR}/TransitBadInput_${name}.png" --size 64x64 -q)
+  set_property(TEST "MiniBay::TransitBadInput_${name}" APPEND PROPERTY LABELS transit)
+endfunction ()
+minibay_transit_bad_input(missing "bad_missing\\.json: transit\\.feed: .*no_such_feed\\.zip: no such file or folder")
+minibay_transit_bad_input(outside "ServiceDate 2030-01-01 is outside the feed's service \\(2024-01-01 to 2024-12-31\\)")
+minibay_transit_bad_input(badtime "badtime: stop_times\\.txt:3: column 'arrival_time': malformed time '25:61:00'")
+minibay_transit_bad_input(servicedate "bad_servicedate\\.json: transit\\.serviceDate: expected YYYY-MM-DD")
+minibay_transit_bad_input(timezone "bad_timezone\\.json: time\\.timeZone: unknown time zone \"Mars/Olympus\"")
+minibay_transit_bad_input(clock "bad_clock\\.json: time\\.start: expected seconds or a clock time")
+minibay_add_cli_failure_test(TransitBadInput_cliTime
+  REGEX "--time: expected seconds or HH:MM:SS, got '8h'"
+  NO_FILE "${MINIBAY_TEST_TEMP_DIR}/TransitBadInput_cliTime.png"
+  COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/transit/tiny.json"
+    -o "${MINIBAY_TEST_TEMP_DIR}/TransitBadInput_cliTime.png" --size 64x64 --time 8h -q)
+set_property(TEST "MiniBay::TransitBadInput_cliTime" APPEND PROPERTY LABELS transit)
