@@ -11,6 +11,8 @@
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkCellArray.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
@@ -37,6 +39,54 @@ namespace minibay
 {
 namespace
 {
+/**
+ * The network's polylines split where the track turns back on itself (BART's
+ * shapes reverse at SFO): a ribbon cannot bevel a U-turn. Cell data follows
+ * each piece.
+ */
+vtkSmartPointer<vtkPolyData> SplitAtReversals(vtkPolyData* in)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(in->GetPoints());
+  out->GetCellData()->CopyAllocate(in->GetCellData());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
+  {
+    in->GetCellPoints(c, ids);
+    std::vector<vtkIdType> piece;
+    auto flush = [&]() {
+      if (piece.size() >= 2)
+      {
+        const vtkIdType cell = lines->InsertNextCell(static_cast<vtkIdType>(piece.size()), piece.data());
+        out->GetCellData()->CopyData(in->GetCellData(), c, cell);
+      }
+    };
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      piece.push_back(ids->GetId(i));
+      if (i > 0 && i + 1 < ids->GetNumberOfIds())
+      {
+        double a[3], b[3], n[3];
+        in->GetPoint(ids->GetId(i - 1), a);
+        in->GetPoint(ids->GetId(i), b);
+        in->GetPoint(ids->GetId(i + 1), n);
+        const double u[2] = { b[0] - a[0], b[1] - a[1] }, v[2] = { n[0] - b[0], n[1] - b[1] };
+        const double lu = std::hypot(u[0], u[1]), lv = std::hypot(v[0], v[1]);
+        if (lu > 0 && lv > 0 && (u[0] * v[0] + u[1] * v[1]) / (lu * lv) < -0.5)
+        {
+          flush();
+          piece.assign(1, ids->GetId(i));
+        }
+      }
+    }
+    flush();
+  }
+  out->SetLines(lines);
+  out->GetFieldData()->ShallowCopy(in->GetFieldData());
+  return out;
+}
+
 bool LooksLikeDate(const std::string& s)
 {
   return s.size() == 10 && s[4] == '-' && s[7] == '-' &&
@@ -235,8 +285,8 @@ void TransitSection::Build(SceneContext& ctx)
     vtkNew<vtkTransform> lift;
     lift->Translate(0, 0, this->LineHeight * k);
     // A copy: the reader re-executes every frame, the lines need not.
-    auto network = vtkSmartPointer<vtkPolyData>::New();
-    network->ShallowCopy(this->Reader->GetOutput(vtkMiniBayGTFSReader::NETWORK));
+    vtkSmartPointer<vtkPolyData> network =
+      SplitAtReversals(this->Reader->GetOutput(vtkMiniBayGTFSReader::NETWORK));
     auto up = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
     up->SetInputData(network);
     up->SetTransform(lift);

@@ -309,6 +309,13 @@ int vtkMiniBayGTFSReader::RequestData(
     {
       terrain = nullptr;
     }
+    else if (terrain->GetNumberOfPolys() + terrain->GetNumberOfStrips() == 0)
+    {
+      vtkErrorMacro("terrain: the input has no polygons (" << terrain->GetNumberOfCells()
+                                                        << " other cells); connect a terrain "
+                                                           "surface (vtkMiniBayTerrainSource).");
+      return 0;
+    }
   }
 
   // Tracks and stop positions, rebuilt only when the frame or terrain changes.

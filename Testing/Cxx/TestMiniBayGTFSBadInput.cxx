@@ -175,6 +175,25 @@ int TestMiniBayGTFSBadInput(int, char*[])
     "ServiceDate 2030-01-01 is outside the feed's service (2024-01-01 to 2024-12-31)");
   run(Temp("gtfs_ok"), "July 3rd", "ServiceDate: 'July 3rd' is not a date");
   {
+    // A terrain input without polygons (here: another feed's network) is refused by name.
+    vtkNew<vtkMiniBayGTFSReader> lines;
+    lines->SetFileName(Temp("gtfs_ok").c_str());
+    lines->SetServiceDate("2024-07-03");
+    vtkNew<vtkMiniBayGTFSReader> reader;
+    vtkNew<ErrorCatcher> errors;
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->SetFileName(Temp("gtfs_ok").c_str());
+    reader->SetServiceDate("2024-07-03");
+    reader->SetInputConnection(0, lines->GetOutputPort(vtkMiniBayGTFSReader::NETWORK));
+    reader->Update(vtkMiniBayGTFSReader::TRAINS);
+    const bool ok = !errors->Messages.empty() &&
+      Contains(errors->Messages[0], "terrain: the input has no polygons (1 other cells)");
+    std::cout << (ok ? "ok   " : "FAIL ") << "terrain without polygons: "
+              << (errors->Messages.empty() ? "(no error)" : errors->Messages[0]) << "\n";
+    failures += ok ? 0 : 1;
+  }
+  {
     // A warning-only feed still draws: the unknown shape's trip runs stop to stop.
     Files f = TinyFeed();
     Replace(f["trips.txt"], "T1,S1", "T1,S9");

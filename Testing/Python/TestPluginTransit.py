@@ -62,6 +62,18 @@ T.check(n1 > 40 and n2 > 40 and r1 != r2, "the trains do not move: %s %s" % (r1,
 feed.UpdatePipeline(3 * 3600.0)
 T.check(feed.GetDataInformation(2).GetNumberOfPoints() == 0, "trains running at 03:00")
 
+# One route (the Oakland Airport shuttle), with its own car count.
+SetActiveSource(None)  # else paraview.simple connects the active source as its Terrain
+shuttle = MiniBayGTFSFeed(FileName=feed_file, ServiceDate="2018-11-21")
+shuttle.Routes = ["19"]
+shuttle.RouteNumberOfCars = ["19", "3"]
+shuttle.UpdatePipeline(8 * 3600.0)
+T.check(shuttle.GetDataInformation(0).GetNumberOfCells() == 2, "the shuttle has %d shapes"
+        % shuttle.GetDataInformation(0).GetNumberOfCells())
+n_shuttle = shuttle.GetDataInformation(2).GetNumberOfPoints()
+T.check(n_shuttle > 0 and shuttle.GetDataInformation(3).GetNumberOfPoints() == 3 * n_shuttle,
+        "shuttle: %d trains, %d cars" % (n_shuttle, shuttle.GetDataInformation(3).GetNumberOfPoints()))
+
 # Ground clamping on the terrain where the DEMs cover the track.
 dem_paths = [os.path.join(args.dem_dir, n) for n in ("sf_north.dem", "sf_south.dem")]
 if all(os.path.isfile(p) for p in dem_paths):
