@@ -74,6 +74,16 @@ n_shuttle = shuttle.GetDataInformation(2).GetNumberOfPoints()
 T.check(n_shuttle > 0 and shuttle.GetDataInformation(3).GetNumberOfPoints() == 3 * n_shuttle,
         "shuttle: %d trains, %d cars" % (n_shuttle, shuttle.GetDataInformation(3).GetNumberOfPoints()))
 
+# The shuttle's cars as car geometry (MiniBay Train Cars on the Cars output).
+car = MiniBayglTFModel(FileName=os.path.join(source_dir, "Data", "models", "bart_car.glb"))
+car.UpdatePipeline()
+car_cells = car.GetDataInformation().GetNumberOfCells()
+train_cars = MiniBayTrainCars(Input=OutputPort(shuttle, 3), Model=car)
+train_cars.UpdatePipeline(8 * 3600.0)
+T.check(train_cars.GetDataInformation().GetNumberOfCells() == 3 * n_shuttle * car_cells,
+        "train cars: %d cells, expected %d x %d" % (train_cars.GetDataInformation().GetNumberOfCells(),
+                                                   3 * n_shuttle, car_cells))
+
 # Ground clamping on the terrain where the DEMs cover the track.
 dem_paths = [os.path.join(args.dem_dir, n) for n in ("sf_north.dem", "sf_south.dem")]
 if all(os.path.isfile(p) for p in dem_paths):
