@@ -955,7 +955,12 @@ bool Parse(
   {
     if (message)
     {
-      *message = f.what();
+      // One line, even when a quoted field holds a line break.
+      message->clear();
+      for (const char* c = f.what(); *c; ++c)
+      {
+        *message += *c == '\n' ? std::string("\\n") : *c == '\r' ? std::string("\\r") : std::string(1, *c);
+      }
     }
     feed = Feed{};
     feed.Source = source;
@@ -973,7 +978,15 @@ bool Parse(
   }
   if (warnings)
   {
-    warnings->insert(warnings->end(), w.begin(), w.end());
+    for (auto& line : w)
+    {
+      std::string one;
+      for (char c : line)
+      {
+        one += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+      }
+      warnings->push_back(one);
+    }
   }
   return true;
 }

@@ -13,6 +13,7 @@
 #include <vtkStringArray.h>
 
 #include <functional>
+#include <random>
 
 namespace gtfs = minibay::gtfs;
 using minibay_test::Files;
@@ -73,6 +74,8 @@ int TestMiniBayGTFSBadInput(int, char*[])
       "stop_times.txt:3: column 'departure_time': departs (08:04:00) before it arrives (08:04:30)", false },
     { "unknown stop_id", [](Files& f) { Replace(f["stop_times.txt"], ",B,2", ",Z,2"); },
       "stop_times.txt:3: column 'stop_id': unknown stop_id 'Z'", false },
+    { "line break in an id", [](Files& f) { Replace(f["stop_times.txt"], ",B,2", ",\"B\nX\",2"); },
+      "stop_times.txt:3: column 'stop_id': unknown stop_id 'B\\nX'", false },
     { "unknown trip_id", [](Files& f) { f["stop_times.txt"] += "T9,09:00:00,09:00:00,A,1\n"; },
       "stop_times.txt:8: column 'trip_id': unknown trip_id 'T9'", false },
     { "unknown route_id", [](Files& f) { Replace(f["trips.txt"], "R1,WK,T2", "R7,WK,T2"); },
@@ -130,6 +133,45 @@ int TestMiniBayGTFSBadInput(int, char*[])
     }
     std::cout << (pass ? "ok   " : "FAIL ") << c.Name << ": " << message << "\n";
     failures += pass ? 0 : 1;
+  }
+
+  // Random damage (bytes replaced, inserted, removed; files truncated): every
+  // result is a parse or a one-line error, never a crash or a hang.
+  {
+    std::mt19937 rng(20181121);
+    const std::string alphabet = ",\"\r\n:0123456789abcXYZ-. \xEF\xBB\xBF";
+    int errors = 0;
+    for (int trial = 0; trial < 3000; ++trial)
+    {
+      Files files = TinyFeed();
+      auto it = files.begin();
+      std::advance(it, rng() % files.size());
+      std::string& text = it->second;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !text.empty(); ++e)
+      {
+        const size_t at = rng() % text.size();
+        switch (rng() % 4)
+        {
+          case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
+          case 1: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+          case 2: text.erase(at, 1 + rng() % 8); break;
+          default: text.resize(at); break;
+        }
+      }
+      gtfs::Feed feed;
+      std::string message;
+      if (!gtfs::Parse(files, feed, nullptr, &message))
+      {
+        ++errors;
+        if (message.empty() || message.find('\n') != std::string::npos)
+        {
+          std::cout << "FAIL random damage " << trial << ": message '" << message << "'\n";
+          ++failures;
+        }
+      }
+    }
+    std::cout << "ok   random damage: 3000 feeds, " << errors << " rejected with one line\n";
   }
 
   // The reader: files on disk, errors through vtkErrorMacro and a failed update.
