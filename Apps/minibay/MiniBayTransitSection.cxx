@@ -155,7 +155,9 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     const auto& s = v.at("stations");
     const std::string p = "transit.stations";
     reader.RequireObject(s, p);
-    reader.CheckKeys(s, p, { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor" });
+    reader.CheckKeys(s, p,
+      { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor", "labelSpacing" });
+    this->LabelSpacing = reader.Number(s, "labelSpacing", p, this->LabelSpacing, 0.0, 1e6);
     this->Markers = reader.Bool(s, "markers", p, this->Markers);
     this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
     this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
@@ -355,10 +357,22 @@ void TransitSection::Build(SceneContext& ctx)
   if (this->LabelsOn)
   {
     auto* names = vtkStringArray::SafeDownCast(stations->GetPointData()->GetAbstractArray("StopName"));
+    std::vector<std::array<double, 3>> labeled;
     for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
     {
       double p[3];
       stations->GetPoint(i, p);
+      // Decluttering: no label within labelSpacing meters of one already placed.
+      bool crowded = false;
+      for (const auto& q : labeled)
+      {
+        crowded = crowded || std::hypot(p[0] - q[0], p[1] - q[1]) < this->LabelSpacing;
+      }
+      if (crowded)
+      {
+        continue;
+      }
+      labeled.push_back({ { p[0], p[1], p[2] } });
       auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
       label->SetInput(names->GetValue(i).c_str());
       label->SetPosition(p[0], p[1], p[2] + this->LabelHeight * k);

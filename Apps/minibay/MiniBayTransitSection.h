@@ -59,7 +59,7 @@ private:
   std::string LineStyle = "ribbon";
   double LineWidth = 30.0, LineHeight = 2.0;
   bool Markers = true, LabelsOn = true;
-  double MarkerSize = 60.0, LabelHeight = 70.0;
+  double MarkerSize = 60.0, LabelHeight = 70.0, LabelSpacing = 0.0;
   int LabelSize = 14;
   double LabelColor[3] = { 1.0, 1.0, 1.0 };
   std::string Model;

@@ -63,7 +63,19 @@ int TestMiniBayTransitNetwork(int argc, char* argv[])
 
   // Every line, every station with its label, the morning peak's trains.
   MINIBAY_CHECK(reader->GetOutput(vtkMiniBayGTFSReader::NETWORK)->GetNumberOfLines() == 12);
-  MINIBAY_CHECK(transit->GetLabels().size() == 48);
+  // Labels decluttered (stations.labelSpacing 1800 m): fewer than the 48 stations, none crowded.
+  const auto& labels = transit->GetLabels();
+  std::cout << labels.size() << " of 48 stations labeled\n";
+  MINIBAY_CHECK(labels.size() > 20 && labels.size() < 48);
+  for (size_t a = 0; a < labels.size(); ++a)
+  {
+    for (size_t b = a + 1; b < labels.size(); ++b)
+    {
+      const double* pa = labels[a]->GetPosition();
+      const double* pb = labels[b]->GetPosition();
+      MINIBAY_CHECK(std::hypot(pa[0] - pb[0], pa[1] - pb[1]) >= 1800.0);
+    }
+  }
   vtkPolyData* trains = reader->GetOutput(vtkMiniBayGTFSReader::TRAINS);
   const vtkIdType running = trains->GetNumberOfPoints();
   std::cout << "trains running at 08:00 on 2019-06-12: " << running << "\n";
