@@ -38,6 +38,8 @@ struct SceneContext
   std::string SceneFile;
   std::string SceneDir;       ///< folder of the scene file; relative paths resolve here
   std::string DemDir;         ///< where DEM file names resolve (see ResolveDemDir)
+  std::string Date;           ///< the scene's date, YYYY-MM-DD (time.date), empty if none
+  std::string TimeZone;       ///< IANA time zone of the scene's clock (time.timeZone), empty if none
   vtkMiniBayFrame* Frame = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkLight* Sun = nullptr;
@@ -125,6 +127,9 @@ private:
   vtkNew<vtkLight> Sun;
 
   double SunAzimuth = 225.0, SunElevation = 35.0, SunIntensity = 1.0, Ambient = 0.25;
+  bool SunFromTime = false; ///< sun.fromTime: the real sun at time.date + scene time
+  /// With sun.fromTime, set SunAzimuth/SunElevation for scene time t; false otherwise.
+  bool UpdateSunFromTime(double t);
   double SunColor[3] = { 1.0, 0.97, 0.9 };
   double Eye[3] = { -122.39, 37.715, 2600.0 };
   double LookAt[3] = { -122.47, 37.805, 0.0 };

@@ -8,6 +8,7 @@
 #include "MiniBayStyleSection.h"
 #include "MiniBayTerrainSection.h"
 #include "MiniBayTrainsSection.h"
+#include "MiniBayTransitSection.h"
 
 namespace minibay
 {
@@ -20,6 +21,7 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
   sections.emplace_back(new TrainsSection);
   sections.emplace_back(new CloudsSection);
   sections.emplace_back(new HazeSection);
+  sections.emplace_back(new TransitSection);
   return sections;
 }
 }
