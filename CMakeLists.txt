@@ -16,6 +16,9 @@ option(MINIBAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 set(MINIBAY_DEM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/usgs" CACHE PATH
   "Folder holding the USGS DEMs (sf_north.dem, sf_south.dem); MINIBAY_DEM_DIR in the environment overrides it at run time")
 
+set(MINIBAY_OSM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/osm" CACHE PATH
+  "Folder holding the OpenStreetMap data (sf/*.geojson, tiles/); MINIBAY_OSM_DIR in the environment overrides it at run time")
+
 find_program(CCACHE_PROGRAM ccache)
 if (CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -52,6 +55,12 @@ set(minibay_request_modules MiniBay::Filters)
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
   list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
   list(APPEND minibay_request_modules MiniBay::Rendering)
+endif ()
+
+# The city from OpenStreetMap.
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Map/vtk.module")
+  list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Map/vtk.module")
+  list(APPEND minibay_request_modules MiniBay::Map)
 endif ()
 
 # ParaView representations: only with the plugin (they link ParaView's remoting).

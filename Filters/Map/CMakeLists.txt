@@ -1,0 +1,20 @@
+# MiniBay::Map: the city from OpenStreetMap (layers read with GDAL/OGR,
+# buildings, draped roads, the ground map, labels).
+set(map_classes
+  vtkMiniBayMapLayerReader
+  vtkMiniBayBuildings)
+set(map_private_headers
+  MiniBayTerrainProbe.h
+  MiniBayTiles.h)
+set(map_sources
+  MiniBayTerrainProbe.cxx)
+
+vtk_module_find_package(PACKAGE GDAL)
+
+vtk_module_add_module(MiniBay::Map
+  CLASSES ${map_classes}
+  SOURCES ${map_sources}
+  PRIVATE_HEADERS ${map_private_headers})
+
+vtk_module_link(MiniBay::Map PRIVATE GDAL::GDAL)
+vtk_module_compile_options(MiniBay::Map PRIVATE ${MINIBAY_WARNING_FLAGS})

@@ -1,0 +1,442 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMiniBayBuildings.h"
+
+#include "MiniBayTerrainProbe.h"
+#include "vtkMiniBayFrame.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkContourTriangulator.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkTrivialProducer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkMiniBayBuildings);
+
+namespace
+{
+using XY = std::array<double, 2>;
+
+/// One footprint: consecutive rings of the input (outer first).
+struct Footprint
+{
+  size_t FirstRing;
+  size_t NumberOfRings;
+  vtkIdType Feature;
+  double Height;
+  double MinHeight;
+  bool Known;
+  double Ground = 0.0;
+  bool OnTerrain = true;
+  bool Bad = false;
+};
+
+/// Even-odd point-in-polygon over all rings (holes excluded).
+bool Inside(const std::vector<std::vector<XY>>& rings, double x, double y)
+{
+  bool in = false;
+  for (const auto& ring : rings)
+  {
+    const size_t n = ring.size();
+    for (size_t i = 0, j = n - 1; i < n; j = i++)
+    {
+      const XY& a = ring[i];
+      const XY& b = ring[j];
+      if ((a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0])
+      {
+        in = !in;
+      }
+    }
+  }
+  return in;
+}
+
+double SignedArea(const std::vector<XY>& ring)
+{
+  double a = 0.0;
+  for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+  {
+    a += ring[j][0] * ring[i][1] - ring[i][0] * ring[j][1];
+  }
+  return 0.5 * a;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkMiniBayBuildings::vtkMiniBayBuildings()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkMiniBayBuildings::~vtkMiniBayBuildings() = default;
+
+void vtkMiniBayBuildings::SetTerrainConnection(vtkAlgorithmOutput* port)
+{
+  this->SetInputConnection(1, port);
+}
+
+void vtkMiniBayBuildings::SetTerrainData(vtkDataObject* terrain)
+{
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(terrain);
+  this->SetInputConnection(1, terrain ? producer->GetOutputPort() : nullptr);
+}
+
+int vtkMiniBayBuildings::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayBuildings::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* terrain =
+    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfBuildings = 0;
+  this->NumberOfSkippedBuildings = 0;
+  if (!input)
+  {
+    vtkErrorMacro("no footprints on input 0");
+    return 0;
+  }
+  {
+    vtkDataObject* both[2] = { input, terrain };
+    std::string message;
+    if (!vtkMiniBayFrame::CheckCompatible(both, terrain ? 2 : 1, &message))
+    {
+      vtkErrorMacro("footprints and terrain: " << message);
+      return 0;
+    }
+  }
+  minibay::TerrainProbe probe;
+  if (terrain && !probe.SetTerrain(terrain))
+  {
+    vtkErrorMacro("the terrain input has no cells");
+    return 0;
+  }
+
+  // Rings and footprints.
+  vtkCellData* cd = input->GetCellData();
+  const vtkIdType firstPolyCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkDataArray* featureIds = cd->GetArray("FeatureId");
+  vtkDataArray* partIds = cd->GetArray("PartId");
+  vtkDataArray* ringIds = cd->GetArray("RingId");
+  vtkDataArray* heights = cd->GetArray(this->HeightArrayName.c_str());
+  vtkDataArray* minHeights = cd->GetArray(this->MinHeightArrayName.c_str());
+  const bool grouped = featureIds && partIds && ringIds;
+
+  std::vector<std::vector<XY>> rings;
+  std::vector<Footprint> footprints;
+  vtkIdType skipped = 0, offTerrain = 0;
+  {
+    vtkCellArray* polys = input->GetPolys();
+    vtkNew<vtkIdList> ids;
+    const vtkIdType n = polys->GetNumberOfCells();
+    rings.reserve(static_cast<size_t>(n));
+    vtkIdType prevFeature = -1, prevPart = -1;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType cell = firstPolyCell + i;
+      const vtkIdType feature = grouped ? static_cast<vtkIdType>(featureIds->GetTuple1(cell)) : i;
+      const vtkIdType part = grouped ? static_cast<vtkIdType>(partIds->GetTuple1(cell)) : 0;
+      const bool hole = grouped && ringIds->GetTuple1(cell) > 0;
+      polys->GetCellAtId(i, ids);
+      std::vector<XY> ring(static_cast<size_t>(ids->GetNumberOfIds()));
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        double p[3];
+        input->GetPoint(ids->GetId(k), p);
+        ring[static_cast<size_t>(k)] = { p[0], p[1] };
+      }
+      rings.push_back(std::move(ring));
+      if (hole && !footprints.empty() && feature == prevFeature && part == prevPart)
+      {
+        ++footprints.back().NumberOfRings;
+        continue;
+      }
+      prevFeature = feature;
+      prevPart = part;
+      Footprint f{ rings.size() - 1, 1, feature, this->DefaultHeight, 0.0, false };
+      const double h = heights ? heights->GetTuple1(cell) : std::numeric_limits<double>::quiet_NaN();
+      const double m = minHeights ? minHeights->GetTuple1(cell) : 0.0;
+      if (!std::isnan(h))
+      {
+        f.Height = h;
+        f.Known = std::abs(h - this->DefaultHeight) > 0.005;
+      }
+      f.MinHeight = std::isnan(m) ? 0.0 : m;
+      if (!std::isfinite(f.Height) || f.Height <= 0.0 || !std::isfinite(f.MinHeight) ||
+        f.MinHeight < 0.0 || f.MinHeight >= f.Height || rings.back().size() < 3)
+      {
+        f.Bad = true;
+        ++skipped;
+      }
+      footprints.push_back(f);
+    }
+  }
+
+  // Ground level of every footprint: the lowest terrain point under it.
+  if (probe.IsValid())
+  {
+    vtkSMPThreadLocalObject<vtkGenericCell> cells;
+    vtkSMPThreadLocalObject<vtkIdList> near;
+    const double spacing = this->SampleSpacing;
+    vtkSMPTools::For(0, static_cast<vtkIdType>(footprints.size()), [&](vtkIdType begin, vtkIdType end) {
+      vtkGenericCell* cell = cells.Local();
+      vtkIdList* ids = near.Local();
+      std::vector<std::vector<XY>> fr;
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        Footprint& f = footprints[static_cast<size_t>(b)];
+        if (f.Bad)
+        {
+          continue;
+        }
+        fr.assign(rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing),
+          rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing + f.NumberOfRings));
+        double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+        for (const XY& p : fr[0])
+        {
+          for (int k = 0; k < 2; ++k)
+          {
+            lo[k] = std::min(lo[k], p[k]);
+            hi[k] = std::max(hi[k], p[k]);
+          }
+        }
+        double zmin = VTK_DOUBLE_MAX;
+        // Along the rings.
+        for (const auto& ring : fr)
+        {
+          for (size_t i = 0; i < ring.size(); ++i)
+          {
+            const XY& p = ring[i];
+            const XY& q = ring[(i + 1) % ring.size()];
+            const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
+            const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+            for (int s = 0; s < steps; ++s)
+            {
+              const double t = static_cast<double>(s) / steps;
+              double z;
+              if (probe.Height(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), z, cell))
+              {
+                zmin = std::min(zmin, z);
+              }
+            }
+          }
+        }
+        // The terrain's own vertices inside.
+        ids->Reset();
+        const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+        probe.VerticesNear(cx, cy, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-6, ids);
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          double v[3];
+          probe.Vertex(ids->GetId(k), v);
+          if (v[0] >= lo[0] && v[0] <= hi[0] && v[1] >= lo[1] && v[1] <= hi[1] && Inside(fr, v[0], v[1]))
+          {
+            zmin = std::min(zmin, v[2]);
+          }
+        }
+        f.OnTerrain = zmin < VTK_DOUBLE_MAX;
+        f.Ground = f.OnTerrain ? zmin : 0.0;
+      }
+    });
+  }
+  else
+  {
+    for (Footprint& f : footprints)
+    {
+      f.Ground = this->GroundHeight;
+    }
+  }
+
+  // The prisms.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdTypeArray> buildingId;
+  buildingId->SetName("BuildingId");
+  vtkNew<vtkFloatArray> heightOut, baseOut;
+  heightOut->SetName("Height");
+  baseOut->SetName("Base");
+  vtkNew<vtkUnsignedCharArray> known;
+  known->SetName("HeightKnown");
+
+  vtkNew<vtkIdList> roof;
+  vtkNew<vtkPolyData> contours;
+  contours->SetPoints(points);
+  vtkNew<vtkCellArray> contourLines;
+  vtkIdType triangulationFailures = 0;
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  std::vector<std::vector<XY>> fr;
+  for (Footprint& f : footprints)
+  {
+    if (f.Bad)
+    {
+      continue;
+    }
+    if (!f.OnTerrain)
+    {
+      ++offTerrain;
+      continue;
+    }
+    fr.assign(rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing),
+      rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing + f.NumberOfRings));
+    for (size_t r = 0; r < fr.size(); ++r)
+    {
+      const double area = SignedArea(fr[r]);
+      if ((r == 0) != (area > 0.0)) // outer counter-clockwise, holes clockwise
+      {
+        std::reverse(fr[r].begin(), fr[r].end());
+      }
+    }
+    const double zb = f.Ground + f.MinHeight, zt = f.Ground + f.Height;
+    const vtkIdType firstCell = polys->GetNumberOfCells();
+    // Walls: one quad per edge, outward normals.
+    for (const auto& ring : fr)
+    {
+      for (size_t i = 0; i < ring.size(); ++i)
+      {
+        const XY& p = ring[i];
+        const XY& q = ring[(i + 1) % ring.size()];
+        const double dx = q[0] - p[0], dy = q[1] - p[1], len = std::hypot(dx, dy);
+        if (len < 1e-6)
+        {
+          continue;
+        }
+        const float n[3] = { static_cast<float>(dy / len), static_cast<float>(-dx / len), 0.0f };
+        const vtkIdType quad[4] = { points->InsertNextPoint(p[0], p[1], zb),
+          points->InsertNextPoint(q[0], q[1], zb), points->InsertNextPoint(q[0], q[1], zt),
+          points->InsertNextPoint(p[0], p[1], zt) };
+        for (int k = 0; k < 4; ++k)
+        {
+          normals->InsertNextTypedTuple(n);
+        }
+        polys->InsertNextCell(4, quad);
+      }
+    }
+    // Roof (and a floor under a raised part): triangulated once, holes kept.
+    for (int face = 0; face < (f.MinHeight > 0.0 ? 2 : 1); ++face)
+    {
+      const double z = face == 0 ? zt : zb;
+      const float n[3] = { 0.0f, 0.0f, face == 0 ? 1.0f : -1.0f };
+      const vtkIdType before = polys->GetNumberOfCells();
+      int ok = 0;
+      if (fr.size() == 1)
+      {
+        roof->Reset();
+        for (const XY& p : fr[0])
+        {
+          roof->InsertNextId(points->InsertNextPoint(p[0], p[1], z));
+          normals->InsertNextTypedTuple(n);
+        }
+        ok = vtkContourTriangulator::TriangulatePolygon(roof, points, polys);
+      }
+      else
+      {
+        contourLines->Reset();
+        for (const auto& ring : fr)
+        {
+          roof->Reset();
+          for (const XY& p : ring)
+          {
+            roof->InsertNextId(points->InsertNextPoint(p[0], p[1], z));
+            normals->InsertNextTypedTuple(n);
+          }
+          roof->InsertNextId(roof->GetId(0));
+          contourLines->InsertNextCell(roof);
+        }
+        contours->SetLines(contourLines);
+        ok = vtkContourTriangulator::TriangulateContours(
+          contours, 0, contourLines->GetNumberOfCells(), polys, up);
+      }
+      if (!ok)
+      {
+        ++triangulationFailures;
+      }
+      if (face == 1)
+      {
+        // The floor faces down: reverse its triangles.
+        vtkNew<vtkIdList> tri;
+        for (vtkIdType c = before; c < polys->GetNumberOfCells(); ++c)
+        {
+          polys->GetCellAtId(c, tri);
+          const vtkIdType rev[3] = { tri->GetId(2), tri->GetId(1), tri->GetId(0) };
+          polys->ReplaceCellAtId(c, 3, rev);
+        }
+      }
+    }
+    for (vtkIdType c = firstCell; c < polys->GetNumberOfCells(); ++c)
+    {
+      buildingId->InsertNextValue(f.Feature);
+      heightOut->InsertNextValue(static_cast<float>(f.Height));
+      baseOut->InsertNextValue(static_cast<float>(f.Ground));
+      known->InsertNextValue(f.Known ? 1 : 0);
+    }
+    ++this->NumberOfBuildings;
+  }
+
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->SetNormals(normals);
+  output->GetCellData()->AddArray(buildingId);
+  output->GetCellData()->AddArray(heightOut);
+  output->GetCellData()->AddArray(baseOut);
+  output->GetCellData()->AddArray(known);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  this->NumberOfSkippedBuildings = skipped;
+  this->NumberOfBuildingsOffTerrain = offTerrain;
+  if (skipped > 0)
+  {
+    vtkWarningMacro(<< "skipped " << skipped << " footprint(s) with a negative, zero or non-finite "
+                    << this->HeightArrayName << " / " << this->MinHeightArrayName);
+  }
+  if (triangulationFailures > 0)
+  {
+    vtkDebugMacro(<< triangulationFailures << " roof(s) triangulated only in part");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayBuildings::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HeightArrayName: " << this->HeightArrayName << "\n";
+  os << indent << "MinHeightArrayName: " << this->MinHeightArrayName << "\n";
+  os << indent << "DefaultHeight: " << this->DefaultHeight << "\n";
+  os << indent << "GroundHeight: " << this->GroundHeight << "\n";
+  os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
+  os << indent << "NumberOfBuildings: " << this->NumberOfBuildings << "\n";
+  os << indent << "NumberOfSkippedBuildings: " << this->NumberOfSkippedBuildings << "\n";
+  os << indent << "NumberOfBuildingsOffTerrain: " << this->NumberOfBuildingsOffTerrain << "\n";
+}

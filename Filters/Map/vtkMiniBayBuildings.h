@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBayBuildings
+ * @brief   building prisms from map footprints, standing on the terrain
+ *
+ * Input 0: footprints as vtkMiniBayMapLayerReader writes them (one polygon
+ * cell per ring; cell data `FeatureId`, `PartId`, `RingId` group the rings of
+ * a polygon, its holes included) with a height attribute. Input 1
+ * (optional): the terrain (vtkMiniBayTerrainSource), in the same frame.
+ *
+ * Each footprint polygon becomes one prism: the base level is the lowest
+ * terrain point under the footprint (GroundHeight without a terrain), the
+ * walls run from base + MinHeightArrayName (`render_min_height`, building
+ * parts; 0 where absent) to base + HeightArrayName (`render_height`), in
+ * meters above the ground. The lowest terrain point is the minimum of the
+ * terrain's own vertices inside the footprint and of the terrain sampled
+ * along the footprint's rings every SampleSpacing meters: the terrain is
+ * linear between its vertices, so this is within slope × SampleSpacing / 2
+ * of the exact minimum.
+ *
+ * Output: one polydata for the whole city (draw it with one actor). Flat
+ * roofs are triangulated once with their holes (vtkContourTriangulator);
+ * walls are one quad per footprint edge. Points are duplicated per face so
+ * the point `Normals` are flat (walls outward, roof up). A part raised above
+ * the ground (min height > 0) gets a floor. Cell data: `BuildingId` (the
+ * footprint's FeatureId), `Height` (float, m), `Base` (float, the base level
+ * z, m) and `HeightKnown` (1, or 0 where the height is missing or equals
+ * DefaultHeight, 3.66 m, the tile builder's value for "no height tagged";
+ * such buildings are drawn at DefaultHeight).
+ *
+ * Bad footprints (negative or non-finite heights, a min height not below the
+ * height, a footprint off the terrain) are skipped, counted in
+ * NumberOfSkippedBuildings and reported in one warning. An input without
+ * FeatureId treats every polygon as its own footprint.
+ *
+ * @sa vtkMiniBayMapLayerReader, vtkMiniBayTerrainSource
+ */
+#ifndef vtkMiniBayBuildings_h
+#define vtkMiniBayBuildings_h
+
+#include "MiniBayMapModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+
+class vtkAlgorithmOutput;
+
+class MINIBAYMAP_EXPORT vtkMiniBayBuildings : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMiniBayBuildings* New();
+  vtkTypeMacro(vtkMiniBayBuildings, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The terrain (input port 1, optional).
+  void SetTerrainConnection(vtkAlgorithmOutput* port);
+  void SetTerrainData(vtkDataObject* terrain);
+
+  ///@{
+  /// Cell array with the height above the ground (m). Default "render_height".
+  vtkSetStdStringFromCharMacro(HeightArrayName);
+  vtkGetCharFromStdStringMacro(HeightArrayName);
+  ///@}
+
+  ///@{
+  /// Cell array with the part's bottom above the ground (m). Default "render_min_height".
+  vtkSetStdStringFromCharMacro(MinHeightArrayName);
+  vtkGetCharFromStdStringMacro(MinHeightArrayName);
+  ///@}
+
+  ///@{
+  /// Height (m) of footprints with none, and the value that means "unknown". Default 3.66.
+  vtkSetClampMacro(DefaultHeight, double, 0.0, 1000.0);
+  vtkGetMacro(DefaultHeight, double);
+  ///@}
+
+  ///@{
+  /// Ground level (m) without a terrain input. Default 0.
+  vtkSetMacro(GroundHeight, double);
+  vtkGetMacro(GroundHeight, double);
+  ///@}
+
+  ///@{
+  /// Spacing (m) of the terrain samples along the footprint. Default 2.
+  vtkSetClampMacro(SampleSpacing, double, 0.1, 1000.0);
+  vtkGetMacro(SampleSpacing, double);
+  ///@}
+
+  ///@{
+  /// Counts of the last run.
+  vtkGetMacro(NumberOfBuildings, vtkIdType);
+  vtkGetMacro(NumberOfSkippedBuildings, vtkIdType);
+  /// Footprints left out because no terrain lies under them (not an error).
+  vtkGetMacro(NumberOfBuildingsOffTerrain, vtkIdType);
+  ///@}
+
+protected:
+  vtkMiniBayBuildings();
+  ~vtkMiniBayBuildings() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string HeightArrayName = "render_height";
+  std::string MinHeightArrayName = "render_min_height";
+  double DefaultHeight = 3.66;
+  double GroundHeight = 0.0;
+  double SampleSpacing = 2.0;
+  vtkIdType NumberOfBuildings = 0;
+  vtkIdType NumberOfSkippedBuildings = 0;
+  vtkIdType NumberOfBuildingsOffTerrain = 0;
+
+private:
+  vtkMiniBayBuildings(const vtkMiniBayBuildings&) = delete;
+  void operator=(const vtkMiniBayBuildings&) = delete;
+};
+
+#endif

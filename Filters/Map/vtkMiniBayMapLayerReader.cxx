@@ -1,0 +1,724 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMiniBayMapLayerReader.h"
+
+#include "MiniBayTiles.h"
+#include "vtkMiniBayFrame.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <cpl_error.h>
+#include <cpl_json.h>
+#include <gdal_priv.h>
+#include <ogr_geometry.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+#include <vtksys/SystemTools.hxx>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkMiniBayMapLayerReader);
+
+namespace
+{
+/// GDAL's errors go to our messages, not to stderr, while a read runs.
+struct QuietGDAL
+{
+  QuietGDAL()
+  {
+    GDALAllRegister();
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLErrorReset();
+  }
+  ~QuietGDAL() { CPLPopErrorHandler(); }
+  static std::string Last()
+  {
+    const char* m = CPLGetLastErrorMsg();
+    return (m && *m) ? std::string(m) : std::string("unknown GDAL error");
+  }
+};
+
+struct DatasetCloser
+{
+  void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+enum PieceKind
+{
+  VERTEX = 0,
+  LINE = 1,
+  POLYGON = 2
+};
+
+/// One cell of a feature before it is committed (lon/lat).
+struct Piece
+{
+  PieceKind Kind;
+  int Part;
+  int Ring;
+  std::vector<double> LonLat; // pairs
+};
+
+/// Flattens a geometry into pieces; false (with a reason) for a bad one.
+class Flattener
+{
+public:
+  std::vector<Piece> Pieces;
+  std::string Why;
+
+  bool Add(const OGRGeometry* g)
+  {
+    if (!g || g->IsEmpty())
+    {
+      return true;
+    }
+    switch (wkbFlatten(g->getGeometryType()))
+    {
+      case wkbPoint:
+      {
+        const OGRPoint* p = g->toPoint();
+        Piece piece{ VERTEX, this->Part++, 0, { p->getX(), p->getY() } };
+        return this->Push(std::move(piece));
+      }
+      case wkbLineString:
+      case wkbLinearRing:
+      {
+        const OGRSimpleCurve* c = g->toSimpleCurve();
+        Piece piece{ LINE, this->Part++, 0, {} };
+        for (int i = 0; i < c->getNumPoints(); ++i)
+        {
+          this->AddPoint(piece, c->getX(i), c->getY(i));
+        }
+        if (piece.LonLat.size() < 4)
+        {
+          this->Why = "line of fewer than 2 points";
+          return false;
+        }
+        return this->Push(std::move(piece));
+      }
+      case wkbPolygon:
+        return this->AddPolygon(g->toPolygon());
+      case wkbMultiPoint:
+      case wkbMultiLineString:
+      case wkbMultiPolygon:
+      case wkbGeometryCollection:
+      {
+        const OGRGeometryCollection* c = g->toGeometryCollection();
+        for (int i = 0; i < c->getNumGeometries(); ++i)
+        {
+          if (!this->Add(c->getGeometryRef(i)))
+          {
+            return false;
+          }
+        }
+        return true;
+      }
+      default:
+      {
+        // Curves and surfaces: their linear approximation.
+        std::unique_ptr<OGRGeometry> linear(g->getLinearGeometry());
+        if (!linear || wkbFlatten(linear->getGeometryType()) == wkbFlatten(g->getGeometryType()))
+        {
+          this->Why = std::string("unsupported geometry type ") + g->getGeometryName();
+          return false;
+        }
+        return this->Add(linear.get());
+      }
+    }
+  }
+
+private:
+  int Part = 0;
+
+  static void AddPoint(Piece& piece, double x, double y)
+  {
+    const size_t n = piece.LonLat.size();
+    if (n >= 2 && piece.LonLat[n - 2] == x && piece.LonLat[n - 1] == y)
+    {
+      return; // repeated point
+    }
+    piece.LonLat.push_back(x);
+    piece.LonLat.push_back(y);
+  }
+
+  bool Push(Piece&& piece)
+  {
+    for (double v : piece.LonLat)
+    {
+      if (!std::isfinite(v))
+      {
+        this->Why = "non-finite coordinate";
+        return false;
+      }
+    }
+    this->Pieces.push_back(std::move(piece));
+    return true;
+  }
+
+  bool AddPolygon(const OGRPolygon* poly)
+  {
+    const int part = this->Part++;
+    const int rings = poly->getExteriorRing() ? 1 + poly->getNumInteriorRings() : 0;
+    for (int r = 0; r < rings; ++r)
+    {
+      const OGRLinearRing* ring = r == 0 ? poly->getExteriorRing() : poly->getInteriorRing(r - 1);
+      const int n = ring->getNumPoints();
+      for (int i = 0; i < n; ++i)
+      {
+        if (!std::isfinite(ring->getX(i)) || !std::isfinite(ring->getY(i)))
+        {
+          this->Why = "non-finite coordinate";
+          return false;
+        }
+      }
+      if (n > 0 && (ring->getX(0) != ring->getX(n - 1) || ring->getY(0) != ring->getY(n - 1)))
+      {
+        this->Why = "ring not closed";
+        return false;
+      }
+      Piece piece{ POLYGON, part, r, {} };
+      for (int i = 0; i + 1 < n; ++i) // the closing point is implicit in VTK
+      {
+        this->AddPoint(piece, ring->getX(i), ring->getY(i));
+      }
+      const size_t m = piece.LonLat.size();
+      if (m >= 4 && piece.LonLat[0] == piece.LonLat[m - 2] && piece.LonLat[1] == piece.LonLat[m - 1])
+      {
+        piece.LonLat.resize(m - 2);
+      }
+      if (piece.LonLat.size() < 6)
+      {
+        this->Why = "ring of fewer than 3 points";
+        return false;
+      }
+      this->Pieces.push_back(std::move(piece));
+    }
+    // Self-intersections, holes outside the shell (GEOS).
+    if (!poly->IsValid())
+    {
+      this->Why = "self-intersecting or otherwise invalid polygon";
+      return false;
+    }
+    return true;
+  }
+};
+
+/// Points, cells and the attribute table of the output, filled feature by feature.
+class Collector
+{
+public:
+  explicit Collector(const double origin[3]) { std::copy(origin, origin + 3, this->Origin); }
+
+  struct Cells
+  {
+    std::vector<vtkIdType> Offsets{ 0 };
+    std::vector<vtkIdType> Connectivity;
+    std::vector<vtkIdType> Feature, Part, Ring;
+  };
+
+  struct Column
+  {
+    std::string Name;
+    bool Numeric;
+    std::vector<double> Numbers;
+    std::vector<std::string> Text;
+  };
+
+  double Origin[3];
+  std::vector<double> Points;
+  Cells Kinds[3];
+  std::vector<Column> Columns;
+  std::map<std::string, size_t> ColumnIndex;
+  vtkIdType Features = 0;
+  vtkIdType Skipped = 0;
+  std::map<std::string, vtkIdType> SkipReasons;
+
+  /// Validates and adds one feature (lon/lat geometry); counts a bad one.
+  void AddFeature(OGRFeature* feature, const OGRGeometry* geometry)
+  {
+    Flattener flat;
+    bool ok = geometry != nullptr;
+    flat.Why = "no geometry";
+    ok = ok && flat.Add(geometry);
+    ok = ok && !flat.Pieces.empty();
+    std::vector<double> xyz;
+    if (ok)
+    {
+      // To the scene frame; a latitude beyond Web Mercator's is bad input.
+      for (const Piece& p : flat.Pieces)
+      {
+        for (size_t i = 0; ok && i < p.LonLat.size(); i += 2)
+        {
+          const double lla[3] = { p.LonLat[i], p.LonLat[i + 1], 0.0 };
+          double s[3];
+          if (!vtkMiniBayFrame::GeographicToScene(this->Origin, lla, s))
+          {
+            flat.Why = "latitude outside Web Mercator";
+            ok = false;
+            break;
+          }
+          xyz.insert(xyz.end(), { s[0], s[1], 0.0 });
+        }
+      }
+    }
+    if (!ok)
+    {
+      ++this->Skipped;
+      ++this->SkipReasons[flat.Why.empty() ? std::string("empty geometry") : flat.Why];
+      return;
+    }
+    const vtkIdType id = this->Features++;
+    vtkIdType next = static_cast<vtkIdType>(this->Points.size() / 3);
+    this->Points.insert(this->Points.end(), xyz.begin(), xyz.end());
+    for (const Piece& p : flat.Pieces)
+    {
+      Cells& c = this->Kinds[p.Kind];
+      const vtkIdType n = static_cast<vtkIdType>(p.LonLat.size() / 2);
+      if (p.Kind == VERTEX)
+      {
+        c.Connectivity.push_back(next++);
+        c.Offsets.push_back(static_cast<vtkIdType>(c.Connectivity.size()));
+      }
+      else
+      {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          c.Connectivity.push_back(next++);
+        }
+        c.Offsets.push_back(static_cast<vtkIdType>(c.Connectivity.size()));
+      }
+      c.Feature.push_back(id);
+      c.Part.push_back(p.Part);
+      c.Ring.push_back(p.Ring);
+    }
+    this->AddAttributes(feature);
+  }
+
+  void Fill(vtkPolyData* out) const
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(this->Points.size() / 3));
+    std::copy(this->Points.begin(), this->Points.end(),
+      static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0));
+    out->SetPoints(points);
+    auto cells = [](const Cells& c) {
+      vtkNew<vtkCellArray> a;
+      vtkNew<vtkIdTypeArray> offsets, conn;
+      offsets->SetNumberOfValues(static_cast<vtkIdType>(c.Offsets.size()));
+      std::copy(c.Offsets.begin(), c.Offsets.end(), offsets->GetPointer(0));
+      conn->SetNumberOfValues(static_cast<vtkIdType>(c.Connectivity.size()));
+      std::copy(c.Connectivity.begin(), c.Connectivity.end(), conn->GetPointer(0));
+      a->SetData(offsets, conn);
+      return vtkSmartPointer<vtkCellArray>(a.GetPointer());
+    };
+    out->SetVerts(cells(this->Kinds[VERTEX]));
+    out->SetLines(cells(this->Kinds[LINE]));
+    out->SetPolys(cells(this->Kinds[POLYGON]));
+
+    // Cell data in VTK's cell order: vertices, lines, polygons.
+    vtkIdType total = 0;
+    for (const Cells& c : this->Kinds)
+    {
+      total += static_cast<vtkIdType>(c.Feature.size());
+    }
+    auto idArray = [&](const char* name, std::vector<vtkIdType> Cells::*member) {
+      vtkNew<vtkIdTypeArray> a;
+      a->SetName(name);
+      a->SetNumberOfValues(total);
+      vtkIdType k = 0;
+      for (const Cells& c : this->Kinds)
+      {
+        for (vtkIdType v : c.*member)
+        {
+          a->SetValue(k++, v);
+        }
+      }
+      out->GetCellData()->AddArray(a);
+    };
+    idArray("FeatureId", &Cells::Feature);
+    idArray("PartId", &Cells::Part);
+    idArray("RingId", &Cells::Ring);
+    for (const Column& col : this->Columns)
+    {
+      if (out->GetCellData()->HasArray(col.Name.c_str()))
+      {
+        continue; // an attribute named like ours: ours win
+      }
+      vtkIdType k = 0;
+      if (col.Numeric)
+      {
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(col.Name.c_str());
+        a->SetNumberOfValues(total);
+        for (const Cells& c : this->Kinds)
+        {
+          for (vtkIdType f : c.Feature)
+          {
+            a->SetValue(k++, col.Numbers[f]);
+          }
+        }
+        out->GetCellData()->AddArray(a);
+      }
+      else
+      {
+        vtkNew<vtkStringArray> a;
+        a->SetName(col.Name.c_str());
+        a->SetNumberOfValues(total);
+        for (const Cells& c : this->Kinds)
+        {
+          for (vtkIdType f : c.Feature)
+          {
+            a->SetValue(k++, col.Text[f]);
+          }
+        }
+        out->GetCellData()->AddArray(a);
+      }
+    }
+  }
+
+private:
+  void AddAttributes(OGRFeature* feature)
+  {
+    const vtkIdType row = this->Features - 1;
+    for (Column& col : this->Columns)
+    {
+      if (col.Numeric)
+      {
+        col.Numbers.push_back(std::numeric_limits<double>::quiet_NaN());
+      }
+      else
+      {
+        col.Text.emplace_back();
+      }
+    }
+    if (!feature)
+    {
+      return;
+    }
+    for (int i = 0; i < feature->GetFieldCount(); ++i)
+    {
+      const OGRFieldDefn* defn = feature->GetFieldDefnRef(i);
+      const OGRFieldType type = defn->GetType();
+      const bool numeric = type == OFTInteger || type == OFTInteger64 || type == OFTReal;
+      auto found = this->ColumnIndex.find(defn->GetNameRef());
+      if (found == this->ColumnIndex.end())
+      {
+        Column col{ defn->GetNameRef(), numeric, {}, {} };
+        if (numeric)
+        {
+          col.Numbers.assign(static_cast<size_t>(row + 1), std::numeric_limits<double>::quiet_NaN());
+        }
+        else
+        {
+          col.Text.assign(static_cast<size_t>(row + 1), std::string());
+        }
+        found = this->ColumnIndex.emplace(col.Name, this->Columns.size()).first;
+        this->Columns.push_back(std::move(col));
+      }
+      Column& col = this->Columns[found->second];
+      if (!feature->IsFieldSetAndNotNull(i))
+      {
+        continue;
+      }
+      if (col.Numeric)
+      {
+        col.Numbers[row] = numeric ? feature->GetFieldAsDouble(i) : std::strtod(feature->GetFieldAsString(i), nullptr);
+      }
+      else
+      {
+        col.Text[row] = feature->GetFieldAsString(i);
+      }
+    }
+  }
+};
+
+/// Reads one OGR layer (already filtered) into the collector, in lon/lat.
+void ReadLayer(OGRLayer* layer, Collector& out)
+{
+  OGRSpatialReference wgs84;
+  wgs84.SetWellKnownGeogCS("WGS84");
+  wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  std::unique_ptr<OGRCoordinateTransformation> toLonLat;
+  const OGRSpatialReference* srs = layer->GetSpatialRef();
+  if (srs && !(srs->IsGeographic() && srs->IsSameGeogCS(&wgs84)))
+  {
+    toLonLat.reset(OGRCreateCoordinateTransformation(srs, &wgs84));
+  }
+  layer->ResetReading();
+  while (OGRFeature* raw = layer->GetNextFeature())
+  {
+    std::unique_ptr<OGRFeature> feature(raw);
+    OGRGeometry* g = feature->GetGeometryRef();
+    if (g && toLonLat && g->transform(toLonLat.get()) != OGRERR_NONE)
+    {
+      g = nullptr; // counted as bad below
+    }
+    out.AddFeature(feature.get(), g);
+  }
+}
+
+/// Applies the box (given in lon/lat) in the layer's own CRS.
+void SetBox(OGRLayer* layer, const double box[4])
+{
+  double w = box[0], s = box[1], e = box[2], n = box[3];
+  const OGRSpatialReference* srs = layer->GetSpatialRef();
+  OGRSpatialReference wgs84;
+  wgs84.SetWellKnownGeogCS("WGS84");
+  wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  if (srs && !(srs->IsGeographic() && srs->IsSameGeogCS(&wgs84)))
+  {
+    std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&wgs84, srs));
+    double xs[2] = { w, e }, ys[2] = { s, n };
+    if (ct && ct->Transform(2, xs, ys))
+    {
+      w = xs[0];
+      e = xs[1];
+      s = ys[0];
+      n = ys[1];
+    }
+  }
+  layer->SetSpatialFilterRect(w, s, e, n);
+}
+
+bool HasBox(const double box[4])
+{
+  return box[0] != 0.0 || box[1] != 0.0 || box[2] != 0.0 || box[3] != 0.0;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkMiniBayMapLayerReader::vtkMiniBayMapLayerReader()
+{
+  this->SetNumberOfInputPorts(0);
+  vtkMiniBayFrame::GetDefaultOrigin(this->Origin);
+}
+
+vtkMiniBayMapLayerReader::~vtkMiniBayMapLayerReader() = default;
+
+//------------------------------------------------------------------------------
+int vtkMiniBayMapLayerReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfFeatures = 0;
+  this->NumberOfSkippedFeatures = 0;
+  this->NumberOfTiles = 0;
+  const std::string& file = this->FileName;
+  const std::string layerText = this->LayerName.empty() ? std::string() : " layer '" + this->LayerName + "'";
+  if (file.empty())
+  {
+    vtkErrorMacro("FileName is not set");
+    return 0;
+  }
+  if (!vtksys::SystemTools::FileExists(file))
+  {
+    vtkErrorMacro(<< file << ": file not found");
+    return 0;
+  }
+  const double* box = this->LonLatBox;
+  if (HasBox(box) &&
+    (!(box[0] < box[2]) || !(box[1] < box[3]) || !std::isfinite(box[0] + box[1] + box[2] + box[3])))
+  {
+    vtkErrorMacro(<< file << ": LonLatBox (" << box[0] << ", " << box[1] << ", " << box[2] << ", "
+                  << box[3] << ") must be west < east and south < north");
+    return 0;
+  }
+
+  QuietGDAL quiet;
+  Collector collector(this->Origin);
+  try
+  {
+    if (vtksys::SystemTools::FileIsDirectory(file))
+    {
+      // A tile folder: Zoom/x/y.pbf, only the tiles the box needs.
+      if (this->LayerName.empty())
+      {
+        vtkErrorMacro(<< file << ": a vector-tile folder needs LayerName");
+        return 0;
+      }
+      if (!HasBox(box))
+      {
+        vtkErrorMacro(<< file << ":" << layerText << ": a vector-tile folder needs LonLatBox");
+        return 0;
+      }
+      const std::string zoomDir = file + "/" + std::to_string(this->Zoom);
+      if (!vtksys::SystemTools::FileIsDirectory(zoomDir))
+      {
+        vtkErrorMacro(<< file << ": no tiles for zoom " << this->Zoom << " (" << zoomDir
+                      << " is not a folder)");
+        return 0;
+      }
+      // The folder's TileJSON (metadata.json) names its layers: an unknown one is an error.
+      const std::string metadata = file + "/metadata.json";
+      CPLJSONDocument tileJson;
+      if (vtksys::SystemTools::FileExists(metadata, true) && tileJson.Load(metadata))
+      {
+        CPLJSONArray layers = tileJson.GetRoot().GetArray("vector_layers");
+        std::string names;
+        bool known = !layers.IsValid();
+        for (int i = 0; layers.IsValid() && i < layers.Size(); ++i)
+        {
+          const std::string id = layers[i].GetString("id");
+          known = known || id == this->LayerName;
+          names += std::string(i ? ", " : "") + id;
+        }
+        if (!known)
+        {
+          vtkErrorMacro(<< file << ": no layer '" << this->LayerName << "' (layers: " << names << ")");
+          return 0;
+        }
+      }
+      const minibay::TileRange range = minibay::TilesForBox(box, this->Zoom);
+      for (int x = range.XMin; x <= range.XMax; ++x)
+      {
+        for (int y = range.YMin; y <= range.YMax; ++y)
+        {
+          const std::string tile = zoomDir + "/" + std::to_string(x) + "/" + std::to_string(y) + ".pbf";
+          if (!vtksys::SystemTools::FileExists(tile, true))
+          {
+            continue; // open water
+          }
+          const std::string xs = "X=" + std::to_string(x), ys = "Y=" + std::to_string(y),
+                            zs = "Z=" + std::to_string(this->Zoom);
+          const char* const options[] = { xs.c_str(), ys.c_str(), zs.c_str(), "CLIP=YES", nullptr };
+          const char* const drivers[] = { "MVT", nullptr };
+          DatasetPtr ds(static_cast<GDALDataset*>(
+            GDALOpenEx(tile.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, options, nullptr)));
+          if (!ds)
+          {
+            vtkErrorMacro(<< tile << ": GDAL cannot read this vector tile: " << QuietGDAL::Last());
+            return 0;
+          }
+          ++this->NumberOfTiles;
+          OGRLayer* layer = ds->GetLayerByName(this->LayerName.c_str());
+          if (!layer)
+          {
+            continue; // this tile has none of the layer
+          }
+          SetBox(layer, box);
+          if (!this->AttributeFilter.empty() &&
+            layer->SetAttributeFilter(this->AttributeFilter.c_str()) != OGRERR_NONE)
+          {
+            vtkErrorMacro(<< tile << ":" << layerText << ": bad AttributeFilter '"
+                          << this->AttributeFilter << "': " << QuietGDAL::Last());
+            return 0;
+          }
+          ReadLayer(layer, collector);
+        }
+      }
+    }
+    else
+    {
+      std::string path = file;
+      if (vtksys::SystemTools::GetFilenameLastExtension(file) == ".gz")
+      {
+        path = "/vsigzip/" + file;
+      }
+      DatasetPtr ds(static_cast<GDALDataset*>(
+        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+      if (!ds)
+      {
+        vtkErrorMacro(<< file << ": GDAL cannot read it as a vector file: " << QuietGDAL::Last());
+        return 0;
+      }
+      OGRLayer* layer = nullptr;
+      if (this->LayerName.empty())
+      {
+        layer = ds->GetLayerCount() > 0 ? ds->GetLayer(0) : nullptr;
+        if (!layer)
+        {
+          vtkErrorMacro(<< file << ": has no vector layer");
+          return 0;
+        }
+      }
+      else
+      {
+        layer = ds->GetLayerByName(this->LayerName.c_str());
+        if (!layer)
+        {
+          std::string names;
+          for (int i = 0; i < ds->GetLayerCount(); ++i)
+          {
+            names += std::string(i ? ", " : "") + ds->GetLayer(i)->GetName();
+          }
+          vtkErrorMacro(<< file << ": no layer '" << this->LayerName << "' (layers: " << names << ")");
+          return 0;
+        }
+      }
+      if (HasBox(box))
+      {
+        SetBox(layer, box);
+      }
+      if (!this->AttributeFilter.empty() &&
+        layer->SetAttributeFilter(this->AttributeFilter.c_str()) != OGRERR_NONE)
+      {
+        vtkErrorMacro(<< file << ": layer '" << layer->GetName() << "': bad AttributeFilter '"
+                      << this->AttributeFilter << "': " << QuietGDAL::Last());
+        return 0;
+      }
+      ReadLayer(layer, collector);
+      if (CPLGetLastErrorType() >= CE_Failure && collector.Features == 0 && collector.Skipped == 0)
+      {
+        vtkErrorMacro(<< file << ": layer '" << layer->GetName() << "': " << QuietGDAL::Last());
+        return 0;
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< file << ":" << layerText << ": " << e.what());
+    return 0;
+  }
+
+  collector.Fill(output);
+  vtkMiniBayFrame::StampFieldData(output, this->Origin);
+  this->NumberOfFeatures = collector.Features;
+  this->NumberOfSkippedFeatures = collector.Skipped;
+  if (collector.Skipped > 0)
+  {
+    std::ostringstream reasons;
+    bool first = true;
+    for (const auto& r : collector.SkipReasons)
+    {
+      reasons << (first ? "" : ", ") << r.second << " " << r.first;
+      first = false;
+    }
+    vtkWarningMacro(<< file << ":" << layerText << ": skipped " << collector.Skipped
+                    << " invalid feature(s) (" << reasons.str() << ")");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayMapLayerReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "LayerName: " << this->LayerName << "\n";
+  os << indent << "AttributeFilter: " << this->AttributeFilter << "\n";
+  os << indent << "LonLatBox: " << this->LonLatBox[0] << " " << this->LonLatBox[1] << " "
+     << this->LonLatBox[2] << " " << this->LonLatBox[3] << "\n";
+  os << indent << "Zoom: " << this->Zoom << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
+  os << indent << "NumberOfFeatures: " << this->NumberOfFeatures << "\n";
+  os << indent << "NumberOfSkippedFeatures: " << this->NumberOfSkippedFeatures << "\n";
+  os << indent << "NumberOfTiles: " << this->NumberOfTiles << "\n";
+}

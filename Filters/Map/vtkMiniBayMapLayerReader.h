@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBayMapLayerReader
+ * @brief   one layer of a map (GeoJSON or a folder of vector tiles) in the scene frame
+ *
+ * Reads the points, lines and polygons of one vector layer through GDAL/OGR
+ * and maps them to the MiniBay scene frame (Web Mercator scaled to meters at
+ * Origin, Z = 0: drape or extrude them on the terrain downstream).
+ *
+ * FileName is either
+ * - a vector file OGR reads (GeoJSON `.geojson`/`.json`; a `.gz` is read
+ *   through `/vsigzip/`), any CRS (transformed to WGS84), or
+ * - a folder of Mapbox Vector Tiles `Zoom/x/y.pbf` (XYZ scheme, OpenMapTiles
+ *   layers): only the tiles that LonLatBox covers are opened (missing tiles
+ *   are open water), each with GDAL's MVT driver clipping to its tile's own
+ *   extent, so a feature in a tile's buffer is never read twice.
+ *
+ * LayerName selects the layer (default: the file's first; required for a
+ * tile folder). AttributeFilter is an OGR SQL WHERE clause (for instance
+ * `class IN ('primary','secondary')`), empty for all features. LonLatBox
+ * (west, south, east, north, degrees) keeps the features whose extent meets
+ * it (all zero, the default: the whole file; required for tiles).
+ *
+ * Output: vertices (points), lines and polygons. A polygon is one polygon
+ * cell per ring (the outer ring, then its holes), so holes and multipolygons
+ * survive: cell data `FeatureId` (the feature's index in the output),
+ * `PartId` (the polygon within a multipolygon) and `RingId` (0 outer, 1.. holes)
+ * say how rings belong together. Every attribute of the layer becomes a cell
+ * array: numbers as double (NaN where a feature has no value), text as a
+ * vtkStringArray. The frame travels as field data (vtkMiniBayFrame).
+ *
+ * Bad input: a missing file, a file GDAL cannot read, an unknown layer or a
+ * bad AttributeFilter fails the request with one error naming the file and
+ * layer. Bad features (no geometry; non-finite coordinates; a line of fewer
+ * than 2 points; a ring that is not closed, has fewer than 3 distinct points
+ * or intersects itself) are skipped, counted in NumberOfSkippedFeatures and
+ * reported in one warning.
+ *
+ * Map data © OpenStreetMap contributors (ODbL): render it with that credit.
+ *
+ * @sa vtkMiniBayBuildings, vtkMiniBayDrape, vtkMiniBayGroundMap
+ */
+#ifndef vtkMiniBayMapLayerReader_h
+#define vtkMiniBayMapLayerReader_h
+
+#include "MiniBayMapModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+
+class MINIBAYMAP_EXPORT vtkMiniBayMapLayerReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMiniBayMapLayerReader* New();
+  vtkTypeMacro(vtkMiniBayMapLayerReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The vector file, or the root of a z/x/y.pbf tile folder. Default empty.
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// The layer to read. Default empty: the file's first layer.
+  vtkSetStdStringFromCharMacro(LayerName);
+  vtkGetCharFromStdStringMacro(LayerName);
+  ///@}
+
+  ///@{
+  /// OGR SQL WHERE clause on the attributes. Default empty (every feature).
+  vtkSetStdStringFromCharMacro(AttributeFilter);
+  vtkGetCharFromStdStringMacro(AttributeFilter);
+  ///@}
+
+  ///@{
+  /// Lon/lat box: west, south, east, north (degrees). Default all 0: no box.
+  vtkSetVector4Macro(LonLatBox, double);
+  vtkGetVector4Macro(LonLatBox, double);
+  ///@}
+
+  ///@{
+  /// Zoom level of a tile folder. Default 14.
+  vtkSetClampMacro(Zoom, int, 0, 24);
+  vtkGetMacro(Zoom, int);
+  ///@}
+
+  ///@{
+  /// Scene frame origin (lon, lat, alt). Default vtkMiniBayFrame's default.
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  ///@}
+
+  ///@{
+  /// Counts of the last read: features output, features skipped as invalid,
+  /// tiles opened.
+  vtkGetMacro(NumberOfFeatures, vtkIdType);
+  vtkGetMacro(NumberOfSkippedFeatures, vtkIdType);
+  vtkGetMacro(NumberOfTiles, int);
+  ///@}
+
+protected:
+  vtkMiniBayMapLayerReader();
+  ~vtkMiniBayMapLayerReader() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string FileName;
+  std::string LayerName;
+  std::string AttributeFilter;
+  double LonLatBox[4] = { 0, 0, 0, 0 };
+  int Zoom = 14;
+  double Origin[3];
+  vtkIdType NumberOfFeatures = 0;
+  vtkIdType NumberOfSkippedFeatures = 0;
+  int NumberOfTiles = 0;
+
+private:
+  vtkMiniBayMapLayerReader(const vtkMiniBayMapLayerReader&) = delete;
+  void operator=(const vtkMiniBayMapLayerReader&) = delete;
+};
+
+#endif
