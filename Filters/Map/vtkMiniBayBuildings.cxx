@@ -69,6 +69,23 @@ bool Inside(const std::vector<std::vector<XY>>& rings, double x, double y)
   return in;
 }
 
+/// Strictly convex and counter-clockwise (no collinear vertex: a fan then has no sliver).
+bool Convex(const std::vector<XY>& ring)
+{
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const XY& a = ring[i];
+    const XY& b = ring[(i + 1) % n];
+    const XY& c = ring[(i + 2) % n];
+    if ((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) <= 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 double SignedArea(const std::vector<XY>& ring)
 {
   double a = 0.0;
@@ -285,16 +302,14 @@ int vtkMiniBayBuildings::RequestData(
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdTypeArray> buildingId;
   buildingId->SetName("BuildingId");
-  vtkNew<vtkFloatArray> heightOut, baseOut;
+  vtkNew<vtkFloatArray> heightOut, baseOut, minHeightOut;
   heightOut->SetName("Height");
+  minHeightOut->SetName("MinHeight");
   baseOut->SetName("Base");
   vtkNew<vtkUnsignedCharArray> known;
   known->SetName("HeightKnown");
 
   vtkNew<vtkIdList> roof;
-  vtkNew<vtkPolyData> contours;
-  contours->SetPoints(points);
-  vtkNew<vtkCellArray> contourLines;
   vtkIdType triangulationFailures = 0;
   const double up[3] = { 0.0, 0.0, 1.0 };
   std::vector<std::vector<XY>> fr;
@@ -359,11 +374,27 @@ int vtkMiniBayBuildings::RequestData(
           roof->InsertNextId(points->InsertNextPoint(p[0], p[1], z));
           normals->InsertNextTypedTuple(n);
         }
-        ok = vtkContourTriangulator::TriangulatePolygon(roof, points, polys);
+        if (Convex(fr[0]))
+        {
+          // Most footprints (rectangles): a fan, no search needed.
+          for (vtkIdType k = 1; k + 1 < roof->GetNumberOfIds(); ++k)
+          {
+            const vtkIdType tri[3] = { roof->GetId(0), roof->GetId(k), roof->GetId(k + 1) };
+            polys->InsertNextCell(3, tri);
+          }
+          ok = 1;
+        }
+        else
+        {
+          ok = vtkContourTriangulator::TriangulatePolygon(roof, points, polys);
+        }
       }
       else
       {
-        contourLines->Reset();
+        // Fresh objects each time: the triangulator caches the lines' cell structure.
+        vtkNew<vtkPolyData> contours;
+        contours->SetPoints(points);
+        vtkNew<vtkCellArray> contourLines;
         for (const auto& ring : fr)
         {
           roof->Reset();
@@ -400,6 +431,7 @@ int vtkMiniBayBuildings::RequestData(
       buildingId->InsertNextValue(f.Feature);
       heightOut->InsertNextValue(static_cast<float>(f.Height));
       baseOut->InsertNextValue(static_cast<float>(f.Ground));
+      minHeightOut->InsertNextValue(static_cast<float>(f.MinHeight));
       known->InsertNextValue(f.Known ? 1 : 0);
     }
     ++this->NumberOfBuildings;
@@ -411,6 +443,7 @@ int vtkMiniBayBuildings::RequestData(
   output->GetCellData()->AddArray(buildingId);
   output->GetCellData()->AddArray(heightOut);
   output->GetCellData()->AddArray(baseOut);
+  output->GetCellData()->AddArray(minHeightOut);
   output->GetCellData()->AddArray(known);
   output->GetFieldData()->PassData(input->GetFieldData());
   this->NumberOfSkippedBuildings = skipped;

@@ -23,8 +23,8 @@
  * walls are one quad per footprint edge. Points are duplicated per face so
  * the point `Normals` are flat (walls outward, roof up). A part raised above
  * the ground (min height > 0) gets a floor. Cell data: `BuildingId` (the
- * footprint's FeatureId), `Height` (float, m), `Base` (float, the base level
- * z, m) and `HeightKnown` (1, or 0 where the height is missing or equals
+ * footprint's FeatureId), `Height` and `MinHeight` (float, m above the
+ * base), `Base` (float, the base level z, m) and `HeightKnown` (1, or 0 where the height is missing or equals
  * DefaultHeight, 3.66 m, the tile builder's value for "no height tagged";
  * such buildings are drawn at DefaultHeight).
  *

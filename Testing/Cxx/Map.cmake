@@ -7,6 +7,7 @@ minibay_add_cxx_tests(MiniBayMapTests
     TestMiniBayMapLayerReader
     TestMiniBayMapLayerReaderBadInput
     TestMiniBayBuildings
-  LIBS MiniBay::Map MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+    TestMiniBayBuildingsOnTerrain
+  LIBS MiniBay::Map MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
     VTK::CommonDataModel
   LABELS map)
