@@ -2,11 +2,15 @@
 # buildings, draped roads, the ground map, labels).
 set(map_classes
   vtkMiniBayMapLayerReader
-  vtkMiniBayBuildings)
+  vtkMiniBayBuildings
+  vtkMiniBayDrape
+  vtkMiniBayGroundMap)
 set(map_private_headers
+  MiniBayPolygonMask.h
   MiniBayTerrainProbe.h
   MiniBayTiles.h)
 set(map_sources
+  MiniBayPolygonMask.cxx
   MiniBayTerrainProbe.cxx)
 
 vtk_module_find_package(PACKAGE GDAL)

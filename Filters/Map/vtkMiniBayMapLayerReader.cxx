@@ -700,7 +700,7 @@ int vtkMiniBayMapLayerReader::RequestData(
       reasons << (first ? "" : ", ") << r.second << " " << r.first;
       first = false;
     }
-    vtkWarningMacro(<< file << ":" << layerText << ": skipped " << collector.Skipped
+    vtkWarningMacro(<< file << (layerText.empty() ? "" : ":" + layerText) << ": skipped " << collector.Skipped
                     << " invalid feature(s) (" << reasons.str() << ")");
   }
   return 1;

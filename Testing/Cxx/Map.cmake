@@ -8,6 +8,7 @@ minibay_add_cxx_tests(MiniBayMapTests
     TestMiniBayMapLayerReaderBadInput
     TestMiniBayBuildings
     TestMiniBayBuildingsOnTerrain
+    TestMiniBayGroundMap
   LIBS MiniBay::Map MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
     VTK::CommonDataModel
   LABELS map)

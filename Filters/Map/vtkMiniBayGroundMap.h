@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBayGroundMap
+ * @brief   land, water and land cover of the map painted on the terrain
+ *
+ * Input 0: the terrain (vtkMiniBayTerrainSource). Input 1 (optional): land
+ * polygons (vtkMiniBayMapLayerReader of OSM's land polygon, `land.geojson`).
+ * Input 2 (optional): land cover polygons (`landcover.geojson`, with a
+ * `class` attribute: grass, wood, sand, wetland, farmland, rock; parks are
+ * grass).
+ *
+ * Inside the land polygons' extent the map, not the DEM, says where the
+ * water is: a post outside every land polygon is water and is set to
+ * SeaLevel (a DEM coast that runs into the Bay is cut back to the map's
+ * shoreline), a post inside one that the DEM has at or below SeaLevel (piers,
+ * fill) is raised to SeaLevel + LandLift. Outside that extent the DEM's own
+ * `Water` flag stays. Land is LandColor, land cover its class's tint, water
+ * WaterColor.
+ *
+ * Output: the terrain with its point arrays `Water` (unsigned char, 1 for
+ * water) and `TerrainColors` (unsigned char RGB) replaced, and `MapClass`
+ * (unsigned char: 0 water, 1 land, 2 grass, 3 wood, 4 sand, 5 wetland,
+ * 6 farmland, 7 rock, 255 beyond the map). Normals are kept.
+ *
+ * @sa vtkMiniBayMapLayerReader, vtkMiniBayTerrainSource
+ */
+#ifndef vtkMiniBayGroundMap_h
+#define vtkMiniBayGroundMap_h
+
+#include "MiniBayMapModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For std::string
+
+class vtkAlgorithmOutput;
+
+class MINIBAYMAP_EXPORT vtkMiniBayGroundMap : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMiniBayGroundMap* New();
+  vtkTypeMacro(vtkMiniBayGroundMap, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MapClasses
+  {
+    WATER = 0,
+    LAND = 1,
+    GRASS = 2,
+    WOOD = 3,
+    SAND = 4,
+    WETLAND = 5,
+    FARMLAND = 6,
+    ROCK = 7,
+    BEYOND_MAP = 255
+  };
+
+  ///@{
+  /// The land polygons (port 1) and land cover (port 2), both optional.
+  void SetLandConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
+  void SetLandCoverConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(2, port); }
+  ///@}
+
+  ///@{
+  /// Sea level (m). Default 0.
+  vtkSetMacro(SeaLevel, double);
+  vtkGetMacro(SeaLevel, double);
+  ///@}
+
+  ///@{
+  /// Height (m) above SeaLevel of map land the DEM has under water. Default 0.3.
+  vtkSetClampMacro(LandLift, double, 0.0, 100.0);
+  vtkGetMacro(LandLift, double);
+  ///@}
+
+  ///@{
+  /// Colors (RGB in [0, 1]). Defaults: land (0.85, 0.83, 0.78), water (0.17, 0.39, 0.58).
+  vtkSetVector3Macro(LandColor, double);
+  vtkGetVector3Macro(LandColor, double);
+  vtkSetVector3Macro(WaterColor, double);
+  vtkGetVector3Macro(WaterColor, double);
+  ///@}
+
+  ///@{
+  /// Land cover attribute naming the class. Default "class".
+  vtkSetStdStringFromCharMacro(ClassArrayName);
+  vtkGetCharFromStdStringMacro(ClassArrayName);
+  ///@}
+
+  /// The tint of a MapClasses value (RGB in [0, 1]).
+  void GetClassColor(int mapClass, double rgb[3]) const;
+
+protected:
+  vtkMiniBayGroundMap();
+  ~vtkMiniBayGroundMap() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SeaLevel = 0.0;
+  double LandLift = 0.3;
+  double LandColor[3] = { 0.85, 0.83, 0.78 };
+  double WaterColor[3] = { 0.17, 0.39, 0.58 };
+  std::string ClassArrayName = "class";
+
+private:
+  vtkMiniBayGroundMap(const vtkMiniBayGroundMap&) = delete;
+  void operator=(const vtkMiniBayGroundMap&) = delete;
+};
+
+#endif
