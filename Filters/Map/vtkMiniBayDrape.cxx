@@ -18,6 +18,8 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -145,6 +147,77 @@ int vtkMiniBayDrape::RequestData(
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = input->GetLines();
   const vtkIdType firstLine = input->GetNumberOfVerts();
+
+  // A bridge is often several lines end to end (the Golden Gate's spans):
+  // chain them by shared end points, and take the deck heights from the
+  // terrain at the chain's free ends.
+  std::map<std::pair<long long, long long>, int> node;      // end point -> node
+  std::vector<int> parent;                                   // union-find over nodes
+  std::vector<int> degree;
+  std::vector<std::array<double, 2>> nodeXY;
+  std::vector<std::array<int, 2>> lineNodes(static_cast<size_t>(lines->GetNumberOfCells()), { -1, -1 });
+  auto find = [&parent](int a) {
+    while (parent[a] != a)
+    {
+      a = parent[a] = parent[parent[a]];
+    }
+    return a;
+  };
+  for (vtkIdType l = 0; brunnels && l < lines->GetNumberOfCells(); ++l)
+  {
+    if (brunnels->GetValue(firstLine + l) != "bridge")
+    {
+      continue;
+    }
+    lines->GetCellAtId(l, ids);
+    if (ids->GetNumberOfIds() < 2)
+    {
+      continue;
+    }
+    for (int end = 0; end < 2; ++end)
+    {
+      double p[3];
+      input->GetPoint(ids->GetId(end == 0 ? 0 : ids->GetNumberOfIds() - 1), p);
+      const auto key = std::make_pair(std::llround(p[0] * 10.0), std::llround(p[1] * 10.0));
+      auto it = node.find(key);
+      if (it == node.end())
+      {
+        it = node.emplace(key, static_cast<int>(parent.size())).first;
+        parent.push_back(static_cast<int>(parent.size()));
+        degree.push_back(0);
+        nodeXY.push_back({ p[0], p[1] });
+      }
+      ++degree[it->second];
+      lineNodes[static_cast<size_t>(l)][end] = it->second;
+    }
+    const int a = find(lineNodes[static_cast<size_t>(l)][0]), b = find(lineNodes[static_cast<size_t>(l)][1]);
+    parent[a] = b;
+  }
+  // Free ends (degree 1) of each chain with their terrain heights.
+  std::map<int, std::vector<std::array<double, 3>>> freeEnds;
+  for (size_t k = 0; k < parent.size(); ++k)
+  {
+    double z;
+    if (degree[k] == 1 && probe.Height(nodeXY[k][0], nodeXY[k][1], z, cell))
+    {
+      freeEnds[find(static_cast<int>(k))].push_back({ nodeXY[k][0], nodeXY[k][1], z });
+    }
+  }
+  auto deckHeight = [&](int chain, double x, double y, double fallback) {
+    const auto it = freeEnds.find(chain);
+    if (it == freeEnds.end() || it->second.size() < 2)
+    {
+      return fallback;
+    }
+    double wsum = 0.0, zsum = 0.0;
+    for (const auto& e : it->second)
+    {
+      const double d = std::max(std::hypot(e[0] - x, e[1] - y), 1e-3);
+      wsum += 1.0 / d;
+      zsum += e[2] / d;
+    }
+    return zsum / wsum;
+  };
   std::vector<std::array<double, 2>> path;
   std::vector<double> along;
   const float up[3] = { 0.0f, 0.0f, 1.0f };
@@ -217,7 +290,9 @@ int vtkMiniBayDrape::RequestData(
       const double tl = std::hypot(tx, ty);
       tx /= tl;
       ty /= tl;
-      const double deck = bridge ? z0 + (z1 - z0) * along[i] / total : 0.0;
+      const int chain = bridge && lineNodes[static_cast<size_t>(l)][0] >= 0 ? find(lineNodes[static_cast<size_t>(l)][0]) : -1;
+      const double deck =
+        bridge ? deckHeight(chain, path[i][0], path[i][1], z0 + (z1 - z0) * along[i] / total) : 0.0;
       for (int side = 0; side < 2; ++side)
       {
         const double s = side == 0 ? half : -half;

@@ -12,8 +12,10 @@
  * WidthScale, resampled every SampleSpacing meters so that it follows the
  * terrain: each ribbon vertex sits at the terrain height under it plus Lift
  * (a little more for bigger roads, so crossings do not flicker). A bridge
- * (`brunnel` = bridge) runs straight between the terrain heights at its two
- * ends (never below the terrain + Lift); a tunnel is left out (counted).
+ * (`brunnel` = bridge) takes its deck height from the terrain at the free
+ * ends of its chain (bridge lines joined end to end, like the Golden Gate's
+ * spans), interpolated by inverse distance, never below the terrain + Lift;
+ * a tunnel is left out (counted).
  * Classes in SkipClasses (default "ferry,subway") are left out too.
  *
  * Output: triangles with point `Normals` up, cell data `Colors` (unsigned

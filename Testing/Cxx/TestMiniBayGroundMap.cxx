@@ -211,7 +211,7 @@ int TestMiniBayGroundMap(int argc, char* argv[])
   // The Golden Gate Bridge: a bridge, its deck far above the strait.
   vtkNew<vtkMiniBayMapLayerReader> gate;
   gate->SetFileName((osm + "/sf/transportation.geojson.gz").c_str());
-  gate->SetLonLatBox(-122.4800, 37.8150, -122.4760, 37.8200);
+  gate->SetLonLatBox(-122.4850, 37.8030, -122.4700, 37.8350); // the bridge and its ends on land
   gate->SetAttributeFilter("brunnel = 'bridge' AND class = 'motorway'");
   vtkNew<vtkMiniBayDrape> deck;
   deck->SetInputConnection(gate->GetOutputPort());
