@@ -18,7 +18,9 @@ add_library(MiniBayScene
   MiniBayCloudsSection.cxx
   MiniBayCloudRendering.cxx
   MiniBayBake.cxx
-  MiniBayDisplay.cxx)
+  MiniBayDisplay.cxx
+  MiniBayMapSection.cxx
+  MiniBayBuildingsSection.cxx)
 target_include_directories(MiniBayScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MiniBayScene
   PUBLIC
@@ -34,6 +36,9 @@ target_link_libraries(MiniBayScene
     VTK::CommonColor
     VTK::RenderingVolumeOpenGL2
     X11::X11)
+# The city from OpenStreetMap (map and buildings sections).
+target_link_libraries(MiniBayScene PUBLIC MiniBay::Map PRIVATE VTK::RenderingLabel)
+target_compile_definitions(MiniBayScene PRIVATE "MINIBAY_DEFAULT_OSM_DIR=\"${MINIBAY_OSM_DIR}\"")
 target_compile_definitions(MiniBayScene PRIVATE
   "MINIBAY_DEFAULT_DEM_DIR=\"${MINIBAY_DEM_DIR}\""
   "MINIBAY_VERSION=\"${PROJECT_VERSION}\"")

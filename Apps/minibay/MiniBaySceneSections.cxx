@@ -2,7 +2,9 @@
 // The list of scene-file sections beyond the built-in ones. One line each.
 #include "MiniBayScene.h"
 
+#include "MiniBayBuildingsSection.h"
 #include "MiniBayCloudsSection.h"
+#include "MiniBayMapSection.h"
 #include "MiniBayModelsSection.h"
 #include "MiniBayStyleSection.h"
 #include "MiniBayTerrainSection.h"
@@ -18,6 +20,8 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
   sections.emplace_back(new ModelsSection);
   sections.emplace_back(new TrainsSection);
   sections.emplace_back(new CloudsSection);
+  sections.emplace_back(new MapSection);
+  sections.emplace_back(new BuildingsSection);
   return sections;
 }
 }

@@ -73,7 +73,7 @@ public:
   ///@}
 
   ///@{
-  /// Colors (RGB in [0, 1]). Defaults: land (0.85, 0.83, 0.78), water (0.17, 0.39, 0.58).
+  /// Colors (RGB in [0, 1]). Defaults: land (0.78, 0.76, 0.72), water (0.17, 0.39, 0.58).
   vtkSetVector3Macro(LandColor, double);
   vtkGetVector3Macro(LandColor, double);
   vtkSetVector3Macro(WaterColor, double);
@@ -98,7 +98,7 @@ protected:
 
   double SeaLevel = 0.0;
   double LandLift = 0.3;
-  double LandColor[3] = { 0.85, 0.83, 0.78 };
+  double LandColor[3] = { 0.78, 0.76, 0.72 };
   double WaterColor[3] = { 0.17, 0.39, 0.58 };
   std::string ClassArrayName = "class";
 

@@ -12,3 +12,13 @@ minibay_add_cxx_tests(MiniBayMapTests
   LIBS MiniBay::Map MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
     VTK::CommonDataModel
   LABELS map)
+
+# City images through the scene library (test scenes in Testing/Data/Input/map/).
+minibay_add_cxx_tests(MiniBayMapSceneTests
+  RENDER_TESTS
+    TestMiniBayCityDowntown
+    TestMiniBayCityParkEdge
+    TestMiniBayCityPiers
+  LIBS MiniBayScene MiniBay::Map MiniBay::Filters MiniBay::Rendering VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::IOImage VTK::CommonSystem
+  LABELS map)
