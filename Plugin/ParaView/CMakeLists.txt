@@ -4,9 +4,10 @@ set(minibay_plugin_xmls
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayGeolocate.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayModels.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayClouds.xml"
-  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayRepresentations.xml")
+  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayRepresentations.xml"
+  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayMap.xml")
 
-set(minibay_plugin_modules MiniBay::Filters MiniBay::Rendering MiniBay::Representations)
+set(minibay_plugin_modules MiniBay::Filters MiniBay::Rendering MiniBay::Representations MiniBay::Map)
 
 paraview_add_plugin(MiniBay
   VERSION "${PROJECT_VERSION}"

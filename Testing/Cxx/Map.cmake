@@ -22,3 +22,10 @@ minibay_add_cxx_tests(MiniBayMapSceneTests
   LIBS MiniBayScene MiniBay::Map MiniBay::Filters MiniBay::Rendering VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::IOImage VTK::CommonSystem
   LABELS map)
+
+# The proxies from pvpython (Plugin.cmake defines minibay_add_plugin_test).
+if (COMMAND minibay_add_plugin_test AND MINIBAY_PVPYTHON)
+  list(APPEND _plugin_env "MINIBAY_OSM_DIR=${MINIBAY_OSM_DIR}")
+  minibay_add_plugin_test(PluginMap SCRIPT TestPluginMap.py)
+  set_property(TEST "MiniBay::PluginMap" APPEND PROPERTY LABELS map)
+endif ()
