@@ -29,3 +29,23 @@ if (COMMAND minibay_add_plugin_test AND MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginMap SCRIPT TestPluginMap.py)
   set_property(TEST "MiniBay::PluginMap" APPEND PROPERTY LABELS map)
 endif ()
+
+# The scene file: bad keys fail with one line naming the field; absent OSM
+# data renders the rest of the scene with a warning.
+function(minibay_map_bad_input name regex)
+  minibay_add_cli_failure_test(MapBadInput_${name}
+    REGEX "${regex}"
+    NO_FILE "${MINIBAY_TEST_TEMP_DIR}/MapBadInput_${name}.png"
+    COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/map/bad_${name}.json"
+      -o "${MINIBAY_TEST_TEMP_DIR}/MapBadInput_${name}.png" --size 64x64 -q)
+  set_property(TEST "MiniBay::MapBadInput_${name}" APPEND PROPERTY LABELS map)
+endfunction ()
+minibay_map_bad_input(roads_key "bad_roads_key\\.json: map\\.roads\\.clases: unknown key")
+minibay_map_bad_input(box "bad_box\\.json: buildings\\.box: expected \\[west, south, east, north\\]")
+minibay_map_bad_input(label_layer "bad_label_layer\\.json: map\\.labels\\.layers\\[1\\]: expected place, mountain_peak or poi")
+minibay_add_cli_test(MapMissingData
+  REGEX "map: OpenStreetMap data not found in .*no_such_osm_folder.*buildings: .*no_such_osm_folder/sf/building\\.geojson\\.gz not found"
+  FILE "${MINIBAY_TEST_TEMP_DIR}/MapMissingData.png"
+  COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/map/missing_osm.json"
+    -o "${MINIBAY_TEST_TEMP_DIR}/MapMissingData.png" --size 64x64)
+set_property(TEST "MiniBay::MapMissingData" APPEND PROPERTY LABELS map)
