@@ -391,24 +391,41 @@ int vtkMiniBayBuildings::RequestData(
       }
       else
       {
-        // Fresh objects each time: the triangulator caches the lines' cell structure.
+        // A small polydata of this roof only (the triangulator builds links
+        // over all its points), fresh each time; local ids map to ours.
+        vtkNew<vtkPoints> local;
         vtkNew<vtkPolyData> contours;
-        contours->SetPoints(points);
+        contours->SetPoints(local);
         vtkNew<vtkCellArray> contourLines;
+        std::vector<vtkIdType> global;
         for (const auto& ring : fr)
         {
           roof->Reset();
           for (const XY& p : ring)
           {
-            roof->InsertNextId(points->InsertNextPoint(p[0], p[1], z));
+            roof->InsertNextId(local->InsertNextPoint(p[0], p[1], z));
+            global.push_back(points->InsertNextPoint(p[0], p[1], z));
             normals->InsertNextTypedTuple(n);
           }
           roof->InsertNextId(roof->GetId(0));
           contourLines->InsertNextCell(roof);
         }
         contours->SetLines(contourLines);
+        vtkNew<vtkCellArray> triangles;
         ok = vtkContourTriangulator::TriangulateContours(
-          contours, 0, contourLines->GetNumberOfCells(), polys, up);
+          contours, 0, contourLines->GetNumberOfCells(), triangles, up);
+        vtkNew<vtkIdList> tri;
+        for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+        {
+          triangles->GetCellAtId(c, tri);
+          if (tri->GetNumberOfIds() != 3)
+          {
+            continue;
+          }
+          const vtkIdType t[3] = { global[static_cast<size_t>(tri->GetId(0))],
+            global[static_cast<size_t>(tri->GetId(1))], global[static_cast<size_t>(tri->GetId(2))] };
+          polys->InsertNextCell(3, t);
+        }
       }
       if (!ok)
       {

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // San Francisco's buildings on the USGS terrain, from North Beach and
 // Telegraph Hill down to SoMa: every building's base is within 0.5 m of the
-// lowest terrain point under its footprint (sampled densely here with an
-// independent vtkCellLocator ray cast) and its top at base + height within
-// 0.01 m (max errors reported); the tallest is Salesforce Tower at its place
+// lowest terrain point under its footprint (sampled densely here, 0.5 m
+// along the rings and on a 1 m grid inside, with no use of the terrain's
+// vertices) and its top at base + height within 0.01 m (max errors
+// reported); the tallest is Salesforce Tower at its place
 // (326 m), and Coit Tower (64 m) and the Transamerica Pyramid (175.68 m in
 // this data) stand at theirs with their heights.
 #include "MiniBayMapTestUtilities.h"
 
 #include "vtkCellData.h"
-#include "vtkCellLocator.h"
+#include "vtkGenericCell.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPoints.h"
@@ -99,20 +101,42 @@ int TestMiniBayBuildingsOnTerrain(int argc, char* argv[])
     }
   }
 
-  // Reference ground: the terrain ray-cast every 0.5 m along each footprint's
+  // Reference ground: the terrain sampled every 0.5 m along each footprint's
   // rings and on a 1 m grid inside (an over-estimate of the minimum by at
-  // most slope x 0.7 m).
-  vtkNew<vtkCellLocator> locator;
-  locator->SetDataSet(terrain->GetOutput());
+  // most slope x 0.7 m), located on a flattened copy of the terrain's
+  // triangles and interpolated from their real heights.
+  vtkPolyData* mesh = terrain->GetOutput();
+  vtkNew<vtkPolyData> flat;
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    pts->SetNumberOfPoints(mesh->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      pts->SetPoint(i, p[0], p[1], 0.0);
+    }
+    flat->SetPoints(pts);
+    flat->SetPolys(mesh->GetPolys());
+  }
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(flat);
   locator->BuildLocator();
+  vtkNew<vtkGenericCell> gencell;
   auto ground = [&](double x, double y, double& z) {
-    double a[3] = { x, y, 1e4 }, b[3] = { x, y, -1e4 }, hit[3], pc[3], t;
+    double p[3] = { x, y, 0.0 }, pc[3], w[3];
     int sub;
-    if (!locator->IntersectWithLine(a, b, 0.0, t, hit, pc, sub))
+    const vtkIdType c = locator->FindCell(p, 0.0, gencell, sub, pc, w);
+    if (c < 0)
     {
       return false;
     }
-    z = hit[2];
+    z = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      z += w[k] * mesh->GetPoint(gencell->GetPointId(k))[2];
+    }
     return true;
   };
   vtkPolyData* fp = reader->GetOutput();
