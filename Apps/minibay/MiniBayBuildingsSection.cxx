@@ -3,7 +3,11 @@
 
 #include "MiniBayMapSection.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkMiniBayBuildingsLOD.h>
 #include <vtkMiniBayMapLayerReader.h>
+#include <vtkRenderWindow.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -19,7 +23,8 @@ void BuildingsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   const std::string key = "buildings";
   this->File = reader.GetFile();
   reader.RequireObject(v, key);
-  reader.CheckKeys(v, key, { "dir", "file", "box", "color", "style" });
+  reader.CheckKeys(v, key, { "dir", "file", "box", "color", "style", "minPixels" });
+  this->MinPixels = reader.Number(v, "minPixels", key, this->MinPixels, 0.0, 10000.0);
   this->Dir = reader.String(v, "dir", key, "");
   this->Source = reader.String(v, "file", key, this->Source);
   ParseLonLatBox(v, "box", key, reader, this->Box);
@@ -52,11 +57,31 @@ void BuildingsSection::Build(SceneContext& ctx)
     this->Filter->SetTerrainConnection(ctx.Catalog->GetOutputPort("terrain"));
   }
   UpdateOrThrow(this->Filter, this->File + ": buildings: " + file);
-  // One polydata, one actor for the whole city.
+  // One polydata, one actor for the whole city; buildings smaller than
+  // minPixels on screen are culled for the camera of each render.
   vtkNew<vtkPolyData> city;
   city->ShallowCopy(this->Filter->GetOutput());
+  this->LOD = vtkSmartPointer<vtkMiniBayBuildingsLOD>::New();
+  this->LOD->SetInputData(city);
+  this->LOD->SetMinPixels(this->MinPixels);
+  vtkMiniBayBuildingsLOD* lod = this->LOD;
+  vtkRenderer* renderer = ctx.Renderer;
+  vtkNew<vtkCallbackCommand> follow;
+  follow->SetClientData(lod);
+  follow->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+    auto* ren = static_cast<vtkRenderer*>(caller);
+    auto* cull = static_cast<vtkMiniBayBuildingsLOD*>(data);
+    vtkCamera* cam = ren->GetActiveCamera();
+    cull->SetCameraPosition(cam->GetPosition()); // Modified only when it changed
+    cull->SetViewAngle(cam->GetViewAngle());
+    if (ren->GetRenderWindow())
+    {
+      cull->SetViewHeight(ren->GetRenderWindow()->GetSize()[1]);
+    }
+  });
+  renderer->AddObserver(vtkCommand::StartEvent, follow);
   vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
-  mapper->SetInputData(city);
+  mapper->SetInputConnection(this->LOD->GetOutputPort());
   mapper->ScalarVisibilityOff();
   this->Actor = vtkSmartPointer<vtkActor>::New();
   this->Actor->SetMapper(mapper);

@@ -12,6 +12,7 @@
 
 #include <vtkActor.h>
 #include <vtkMiniBayBuildings.h>
+#include <vtkMiniBayBuildingsLOD.h>
 #include <vtkSmartPointer.h>
 
 #include <optional>
@@ -28,6 +29,7 @@ public:
   void Build(SceneContext& context) override;
 
   vtkMiniBayBuildings* GetFilter() const { return this->Filter; }
+  vtkMiniBayBuildingsLOD* GetLOD() const { return this->LOD; }
   vtkActor* GetActor() const { return this->Actor; }
 
 private:
@@ -36,8 +38,10 @@ private:
   std::string Source = "sf/building.geojson.gz";
   double Box[4] = { -122.52, 37.70, -122.35, 37.84 };
   double Color[3] = { 0.84, 0.81, 0.76 };
+  double MinPixels = 1.5;
   std::optional<StyleSettings> Style;
   vtkSmartPointer<vtkMiniBayBuildings> Filter;
+  vtkSmartPointer<vtkMiniBayBuildingsLOD> LOD;
   vtkSmartPointer<vtkActor> Actor;
 };
 }

@@ -3,6 +3,7 @@
 set(map_classes
   vtkMiniBayMapLayerReader
   vtkMiniBayBuildings
+  vtkMiniBayBuildingsLOD
   vtkMiniBayDrape
   vtkMiniBayGroundMap)
 set(map_private_headers

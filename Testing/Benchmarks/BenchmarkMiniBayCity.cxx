@@ -4,9 +4,11 @@
 // - Load/ReadOnly (the peer) vs Load/ReadAndExtrude: what extrusion adds;
 // - counters: triangles and memory of the buildings vs the terrain;
 // - Frame/<stock|cel>/<terrain|city>: 1280x720 frame time of the terrain
-//   alone vs terrain + buildings + draped roads (one actor each).
+//   alone vs terrain + buildings + draped roads (one actor each), and with
+//   buildings under 1.5 pixels culled (vtkMiniBayBuildingsLOD, "-lod").
 // Set MINIBAY_DEM_DIR / MINIBAY_OSM_DIR to override the build's data folders.
 #include "vtkMiniBayBuildings.h"
+#include "vtkMiniBayBuildingsLOD.h"
 #include "vtkMiniBayDrape.h"
 #include "vtkMiniBayMapLayerReader.h"
 #include "vtkMiniBayStylizedMapper.h"
@@ -137,7 +139,7 @@ void EnsureRoads(City& city)
   city.Roads->ShallowCopy(drape->GetOutput());
 }
 
-void BM_Frame(benchmark::State& state, bool cel, bool withCity)
+void BM_Frame(benchmark::State& state, bool cel, bool withCity, bool lod = false)
 {
   City& city = GetCity();
   if (!city.Ok)
@@ -188,7 +190,26 @@ void BM_Frame(benchmark::State& state, bool cel, bool withCity)
     renderer->AddActor(actor);
   };
   add(city.Terrain->GetOutput(), 0.78, 0.76, 0.72);
-  if (withCity)
+  vtkNew<vtkMiniBayBuildingsLOD> cull;
+  if (withCity && lod)
+  {
+    // The scene's default: buildings under 1.5 pixels tall culled for this camera.
+    cull->SetInputData(city.Buildings);
+    cull->SetCameraPosition(2600, -3100, 1100);
+    cull->SetViewAngle(48);
+    cull->SetViewHeight(720);
+    cull->Update();
+    state.counters["kept_buildings"] = static_cast<double>(cull->GetNumberOfKeptBuildings());
+    double triangles = 0;
+    for (vtkIdType c = 0; c < cull->GetOutput()->GetNumberOfCells(); ++c)
+    {
+      triangles += cull->GetOutput()->GetCellSize(c) - 2;
+    }
+    state.counters["triangles"] = triangles;
+    add(cull->GetOutput(), 0.84, 0.81, 0.76);
+    add(city.Roads, 0.97, 0.96, 0.94);
+  }
+  else if (withCity)
   {
     add(city.Buildings, 0.84, 0.81, 0.76);
     add(city.Roads, 0.97, 0.96, 0.94);
@@ -214,7 +235,9 @@ BENCHMARK_CAPTURE(BM_Load, ReadOnly, false)->Name("Load/ReadOnly")->Unit(benchma
 BENCHMARK_CAPTURE(BM_Load, ReadAndExtrude, true)->Name("Load/ReadAndExtrude")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Frame, StockTerrain, false, false)->Name("Frame/stock/terrain")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Frame, StockCity, false, true)->Name("Frame/stock/city")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, StockCityLOD, false, true, true)->Name("Frame/stock/city-lod")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Frame, CelTerrain, true, false)->Name("Frame/cel/terrain")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Frame, CelCity, true, true)->Name("Frame/cel/city")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Frame, CelCityLOD, true, true, true)->Name("Frame/cel/city-lod")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -13,6 +13,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMiniBayBuildings.h"
+#include "vtkMiniBayBuildingsLOD.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -204,6 +205,23 @@ int TestMiniBayBuildings(int, char*[])
   MINIBAY_CHECK_NEAR(zmax[2] - zmin[2], 3.66, 1e-4);
   MINIBAY_CHECK_NEAR(zmin[4], Ground(45, 45) - 3.0, 1e-4);
   MINIBAY_CHECK_NEAR(zmax[4], Ground(45, 45) + 3.0, 1e-4);
+
+  // Distance culling: from 100 m away every building is several pixels tall;
+  // from 5 km (720-pixel view, 30 degrees) the 3.66 m ones are under 1.5
+  // pixels (0.98) and culled, the 12, 8 and 6 m ones stay.
+  vtkNew<vtkMiniBayBuildingsLOD> lod;
+  lod->SetInputConnection(buildings->GetOutputPort());
+  lod->SetCameraPosition(0, 0, 100);
+  lod->Update();
+  MINIBAY_CHECK(lod->GetNumberOfKeptBuildings() == 5);
+  MINIBAY_CHECK(lod->GetOutput()->GetNumberOfCells() == out->GetNumberOfCells());
+  lod->SetCameraPosition(0, -5000, 100);
+  lod->Update();
+  std::cout << "kept from 5 km: " << lod->GetNumberOfKeptBuildings() << "\n";
+  MINIBAY_CHECK(lod->GetNumberOfKeptBuildings() == 3);
+  MINIBAY_CHECK(lod->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints()); // points shared
+  MINIBAY_CHECK(lod->GetOutput()->GetCellData()->GetArray("BuildingId")->GetNumberOfTuples() ==
+    lod->GetOutput()->GetNumberOfCells());
 
   // Without a terrain: the ground height.
   vtkNew<vtkMiniBayBuildings> flat;
