@@ -289,7 +289,7 @@ void MapSection::Build(SceneContext& ctx)
         int priority = 10;
         if (name == "place")
         {
-          priority = k == "city" ? 100 : (k == "town" || k == "island") ? 80 : k == "neighbourhood" ? 50 : 30;
+          priority = k == "city" ? 100 : (k == "town" || k == "island") ? 80 : k == "neighbourhood" ? 70 : 30;
         }
         else if (name == "mountain_peak")
         {
