@@ -22,6 +22,7 @@ void BuildingsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 {
   const std::string key = "buildings";
   this->File = reader.GetFile();
+  this->Present = true;
   reader.RequireObject(v, key);
   reader.CheckKeys(v, key, { "dir", "file", "box", "color", "style", "minPixels" });
   this->MinPixels = reader.Number(v, "minPixels", key, this->MinPixels, 0.0, 10000.0);
@@ -37,6 +38,10 @@ void BuildingsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 
 void BuildingsSection::Build(SceneContext& ctx)
 {
+  if (!this->Present)
+  {
+    return;
+  }
   const std::string dir = ResolveOsmDir(this->Dir, ctx);
   const std::string file = vtksys::SystemTools::FileIsFullPath(this->Source) ? this->Source : dir + "/" + this->Source;
   if (!vtksys::SystemTools::FileExists(file, true))

@@ -33,6 +33,7 @@ public:
   vtkActor* GetActor() const { return this->Actor; }
 
 private:
+  bool Present = false; ///< built only when the scene file has the section
   std::string File;
   std::string Dir;
   std::string Source = "sf/building.geojson.gz";

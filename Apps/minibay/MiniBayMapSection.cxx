@@ -107,6 +107,7 @@ void MapSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 {
   const std::string key = "map";
   this->File = reader.GetFile();
+  this->Present = true;
   reader.RequireObject(v, key);
   reader.CheckKeys(v, key, { "dir", "box", "ground", "roads", "labels", "style" });
   this->Dir = reader.String(v, "dir", key, "");
@@ -177,6 +178,10 @@ void MapSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 
 void MapSection::Build(SceneContext& ctx)
 {
+  if (!this->Present)
+  {
+    return;
+  }
   const std::string dir = ResolveOsmDir(this->Dir, ctx);
   if (!HasOsm(dir))
   {

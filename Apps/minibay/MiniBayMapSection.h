@@ -49,6 +49,7 @@ public:
   static constexpr double DefaultBox[4] = { -122.52, 37.70, -122.35, 37.84 };
 
 private:
+  bool Present = false; ///< built only when the scene file has the section
   std::string File;
   std::string Dir;
   double Box[4] = { DefaultBox[0], DefaultBox[1], DefaultBox[2], DefaultBox[3] };
