@@ -2,8 +2,10 @@
 // The list of scene-file sections beyond the built-in ones. One line each.
 #include "MiniBayScene.h"
 
+#include "MiniBayBuildingsSection.h"
 #include "MiniBayCloudsSection.h"
 #include "MiniBayHazeSection.h"
+#include "MiniBayMapSection.h"
 #include "MiniBayModelsSection.h"
 #include "MiniBayStyleSection.h"
 #include "MiniBayTerrainSection.h"
@@ -22,6 +24,8 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
   sections.emplace_back(new CloudsSection);
   sections.emplace_back(new HazeSection);
   sections.emplace_back(new TransitSection);
+  sections.emplace_back(new MapSection);
+  sections.emplace_back(new BuildingsSection);
   return sections;
 }
 }
