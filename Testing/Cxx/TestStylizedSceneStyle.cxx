@@ -95,8 +95,8 @@ int TestStylizedSceneStyle(int, char*[])
   // Mappers: stock keeps VTK's own lighting (the stylized mapper's stock style,
   // which adds only the scene's atmosphere); a style gets a stylized mapper
   // with a copy of the settings.
-  auto* stockMapper =
-    vtkMiniBayStylizedMapper::SafeDownCast(minibay::MakeStyledMapper(Parse("\"stock\"")));
+  vtkSmartPointer<vtkPolyDataMapper> stock = minibay::MakeStyledMapper(Parse("\"stock\""));
+  auto* stockMapper = vtkMiniBayStylizedMapper::SafeDownCast(stock);
   MINIBAY_CHECK(stockMapper && stockMapper->GetStyle() == vtkMiniBayStylizedShading::STOCK);
   vtkSmartPointer<vtkPolyDataMapper> defaultMapper = minibay::MakeStyledMapper(std::nullopt, context);
   auto* pixelMapper = vtkMiniBayStylizedMapper::SafeDownCast(defaultMapper);
