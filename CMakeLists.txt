@@ -12,6 +12,7 @@ option(MINIBAY_ENABLE_PYTHON "Wrap MiniBay's VTK modules for Python (pvpython)" 
 option(MINIBAY_ENABLE_PLUGIN "Build the ParaView plugin" ON)
 option(MINIBAY_ENABLE_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MINIBAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MINIBAY_FUZZ "Build the libFuzzer targets of Testing/Fuzz (clang; -fsanitize=fuzzer,address,undefined)" OFF)
 
 set(MINIBAY_DEM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/usgs" CACHE PATH
   "Folder holding the USGS DEMs (sf_north.dem, sf_south.dem); MINIBAY_DEM_DIR in the environment overrides it at run time")
@@ -24,6 +25,16 @@ endif ()
 
 if (MINIBAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+# Fuzzing: every MiniBay object is instrumented for coverage and sanitized;
+# only the fuzz targets link libFuzzer's main (Testing/Fuzz).
+if (MINIBAY_FUZZ)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MINIBAY_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+    -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
@@ -106,6 +117,11 @@ endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+
+# Fuzz targets: libFuzzer binaries under MINIBAY_FUZZ, corpus-replay tests otherwise.
+if (BUILD_TESTING OR MINIBAY_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 if (MINIBAY_ENABLE_BENCHMARKS)
