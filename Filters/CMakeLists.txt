@@ -24,8 +24,10 @@ set(model_classes
   vtkMiniBayTrainCars
   vtkMiniBayTrainSource)
 set(model_private_headers
+  MiniBayGLTFCheck.h
   MiniBayTrainMotion.h)
 set(model_sources
+  MiniBayGLTFCheck.cxx
   MiniBayTrainMotion.cxx)
 
 
@@ -39,10 +41,12 @@ set(cloud_classes
 set(cloud_private_headers
   MiniBayCloudGrid.h
   MiniBayCloudModel.h
-  MiniBayCloudNoise.h)
+  MiniBayCloudNoise.h
+  MiniBayVDBCheck.h)
 set(cloud_sources
   MiniBayCloudGrid.cxx
-  MiniBayCloudModel.cxx)
+  MiniBayCloudModel.cxx
+  MiniBayVDBCheck.cxx)
 
 
 

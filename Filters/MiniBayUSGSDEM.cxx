@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayUSGSDEM.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -65,6 +66,11 @@ public:
       error = this->Where(offset, what) + " is not an integer: '" + s + "'";
       return false;
     }
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    {
+      error = this->Where(offset, what) + " is out of range: '" + s + "'";
+      return false;
+    }
     value = static_cast<int>(v);
     return true;
   }
@@ -125,6 +131,19 @@ const char* USGSDEM::DatumName() const
     default:
       return "unknown";
   }
+}
+
+// Where a UTM coordinate may lie (northern hemisphere, meters): beyond
+// these a file is corrupt, and the mosaic's post indices stay far from
+// overflowing (|coordinate / MinSpacing| < 1e9).
+constexpr double MaxEasting = 1.0e6;
+constexpr double MaxNorthing = 1.0e7;
+constexpr double MinSpacing = 0.01; // meters
+constexpr double MaxSpacing = 1.0e5;
+
+bool InRange(double v, double lo, double hi)
+{
+  return v >= lo && v <= hi;
 }
 
 bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
@@ -206,6 +225,16 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     {
       return false;
     }
+    if (!InRange(dem.Corners[k][0], 0.0, MaxEasting) ||
+      !InRange(dem.Corners[k][1], 0.0, MaxNorthing))
+    {
+      std::ostringstream s;
+      s << c.Where(546 + 48 * k, "Record A corner") << " (" << dem.Corners[k][0] << ", "
+        << dem.Corners[k][1] << ") lies outside UTM's easting 0-" << MaxEasting
+        << " m, northing 0-" << MaxNorthing << " m";
+      error = s.str();
+      return false;
+    }
   }
   const double zToMeters = dem.ElevationUnits == 1 ? FeetToMeters : 1.0;
   if (!c.Real(738, 24, dem.MinElevation, "Record A minimum elevation", error) ||
@@ -224,6 +253,14 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     if (!(dem.Resolution[k] > 0.0))
     {
       error = c.Where(816 + 12 * k, "Record A spatial resolution") + " must be positive";
+      return false;
+    }
+    if (k < 2 && !InRange(dem.Resolution[k], MinSpacing, MaxSpacing))
+    {
+      std::ostringstream s;
+      s << c.Where(816 + 12 * k, "Record A spatial resolution") << " " << dem.Resolution[k]
+        << " m is outside " << MinSpacing << "-" << MaxSpacing << " m";
+      error = s.str();
       return false;
     }
   }
@@ -251,12 +288,12 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     return false;
   }
 
-  // Record B: each profile starts on a fresh 1024-byte block.
+  // Record B: each profile starts on a fresh 1024-byte block. Profiles are
+  // allocated as they are read, so the file's own size bounds the memory.
   std::size_t block = 1;
-  dem.Profiles.resize(dem.NumberOfProfiles);
+  dem.Profiles.reserve(std::min<std::size_t>(dem.NumberOfProfiles, data.size() / BlockSize));
   for (int p = 0; p < dem.NumberOfProfiles; ++p)
   {
-    USGSDEMProfile& prof = dem.Profiles[p];
     const std::size_t base = block * BlockSize;
     std::ostringstream what;
     what << "Record B profile " << p + 1 << " of " << dem.NumberOfProfiles;
@@ -267,6 +304,8 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
         std::to_string(data.size()) + " (truncated)";
       return false;
     }
+    dem.Profiles.emplace_back();
+    USGSDEMProfile& prof = dem.Profiles.back();
     int m = 0, n = 0;
     double datum = 0.0, pmin = 0.0, pmax = 0.0;
     if (!c.Int(base, 6, prof.Row, (w + " row").c_str(), error) ||
@@ -286,6 +325,33 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
       error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) + " x " +
         std::to_string(n) + " posts: expected a single column of 1 to 100000";
       return false;
+    }
+    if (!InRange(prof.X, 0.0, MaxEasting) || !InRange(prof.Y, 0.0, MaxNorthing))
+    {
+      std::ostringstream s;
+      s << c.Where(base + 24, (w + " first post").c_str()) << " (" << prof.X << ", " << prof.Y
+        << ") lies outside UTM's easting 0-" << MaxEasting << " m, northing 0-" << MaxNorthing
+        << " m";
+      error = s.str();
+      return false;
+    }
+    // The profile's last elevation must lie inside the file (146 values in
+    // the profile's first block, 170 in each further one).
+    {
+      std::size_t lastEnd = base + 144 + 6 * static_cast<std::size_t>(std::min(m, 146));
+      if (m > 146)
+      {
+        const std::size_t extra = static_cast<std::size_t>(m) - 146;
+        const std::size_t more = (extra + 169) / 170;
+        lastEnd = (block + more) * BlockSize + 6 * (extra - 170 * (more - 1));
+      }
+      if (lastEnd > data.size())
+      {
+        error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) +
+          " elevations need " + std::to_string(lastEnd) + " bytes, the file ends at byte " +
+          std::to_string(data.size()) + " (truncated)";
+        return false;
+      }
     }
     prof.Elevations.resize(m);
     std::size_t off = base + 144;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayGLTFModelReader.h"
 
+#include "MiniBayGLTFCheck.h"
+
+#include "vtkCellArray.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -103,18 +106,37 @@ bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* 
       return Fail(message, file, "corrupt .glb: the first chunk is not a JSON chunk of valid length");
     }
     jsonText.assign(bytes.data() + 20, jsonLength);
-    const size_t binAt = 20ull + jsonLength;
-    if (binAt + 8 <= bytes.size())
+    // Every further chunk must fit, back to back, up to the end of the file;
+    // the BIN chunk, if any, is the second.
+    size_t at = 20ull + jsonLength;
+    for (int chunk = 1; at < bytes.size(); ++chunk)
     {
-      const uint32_t chunkLength = ReadU32(bytes, binAt);
-      if (ReadU32(bytes, binAt + 4) == 0x004E4942u)
+      if (at + 8 > bytes.size())
       {
-        if (binAt + 8 + chunkLength > bytes.size())
+        return Fail(message, file, "truncated .glb: chunk " + std::to_string(chunk) +
+            " header at byte " + std::to_string(at) + " runs past the end of the file");
+      }
+      const uint32_t chunkLength = ReadU32(bytes, at);
+      const uint32_t chunkType = ReadU32(bytes, at + 4);
+      if (at + 8 + static_cast<size_t>(chunkLength) > bytes.size())
+      {
+        return Fail(message, file, "truncated .glb: chunk " + std::to_string(chunk) + " (" +
+            std::to_string(chunkLength) + " bytes at byte " + std::to_string(at) +
+            ") runs past the end of the file");
+      }
+      if (chunkType == 0x004E4942u)
+      {
+        if (chunk != 1)
         {
-          return Fail(message, file, "truncated .glb: the BIN chunk runs past the end of the file");
+          return Fail(message, file, "corrupt .glb: a BIN chunk other than the second chunk");
         }
         binLength = chunkLength;
       }
+      else if (chunkType == 0x4E4F534Au)
+      {
+        return Fail(message, file, "corrupt .glb: a second JSON chunk");
+      }
+      at += 8 + static_cast<size_t>(chunkLength);
     }
   }
   else
@@ -122,6 +144,13 @@ bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* 
     jsonText.assign(bytes.begin(), bytes.end());
   }
 
+  // VTK's loader recurses through the JSON: bound the nesting first.
+  const int depth = minibay::JSONNestingDepth(jsonText.data(), jsonText.size(), minibay::MaxJSONDepth);
+  if (depth > minibay::MaxJSONDepth)
+  {
+    return Fail(message, file, "corrupt glTF: JSON nested deeper than " +
+        std::to_string(minibay::MaxJSONDepth) + " levels");
+  }
   nlohmann::json doc;
   try
   {
@@ -144,14 +173,17 @@ bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* 
     return Fail(message, file, "unsupported glTF asset.version '" + version + "' (only 2.x)");
   }
 
+  for (const char* key : { "extensionsUsed", "extensionsRequired" })
+  {
+    if (doc.contains(key) && !doc[key].is_array())
+    {
+      return Fail(message, file, std::string("corrupt glTF: ") + key + " is not an array");
+    }
+  }
   if (doc.contains("extensionsRequired"))
   {
     vtkNew<vtkGLTFDocumentLoader> loader;
     const std::vector<std::string>& supported = loader->GetSupportedExtensions();
-    if (!doc["extensionsRequired"].is_array())
-    {
-      return Fail(message, file, "corrupt glTF: extensionsRequired is not an array");
-    }
     for (const auto& ext : doc["extensionsRequired"])
     {
       const std::string name = ext.is_string() ? ext.get<std::string>() : ext.dump();
@@ -163,66 +195,18 @@ bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* 
     }
   }
 
-  // Buffers must exist and hold what they declare; views must fit in them.
-  std::vector<long long> bufferLengths;
-  if (doc.contains("buffers"))
+  // Everything VTK's loader trusts: indices, required keys, buffer, view and
+  // accessor bounds (MiniBayGLTFCheck.h).
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(file);
+  std::string error;
+  if (!minibay::CheckGLTFDocument(doc, binLength,
+        [&dir](const std::string& uri) {
+          return FileSize(dir.empty() ? uri : dir + "/" + uri);
+        },
+        error))
   {
-    const std::string dir = vtksys::SystemTools::GetFilenamePath(file);
-    int i = 0;
-    for (const auto& buffer : doc["buffers"])
-    {
-      const long long declared = buffer.value("byteLength", -1LL);
-      if (declared < 0)
-      {
-        return Fail(message, file, "corrupt glTF: buffers[" + std::to_string(i) + "] has no byteLength");
-      }
-      long long available = -1;
-      if (buffer.contains("uri") && buffer["uri"].is_string())
-      {
-        const std::string uri = buffer["uri"].get<std::string>();
-        if (uri.rfind("data:", 0) == 0)
-        {
-          available = declared; // embedded; VTK decodes and checks it
-        }
-        else
-        {
-          const std::string path = dir.empty() ? uri : dir + "/" + uri;
-          available = FileSize(path);
-          if (available < 0)
-          {
-            return Fail(message, file, "buffers[" + std::to_string(i) + "]: external buffer '" +
-                uri + "' not found");
-          }
-        }
-      }
-      else
-      {
-        available = binLength;
-      }
-      if (available < declared)
-      {
-        return Fail(message, file, "truncated glTF: buffers[" + std::to_string(i) + "] declares " +
-            std::to_string(declared) + " bytes, only " + std::to_string(std::max(0LL, available)) +
-            " are present");
-      }
-      bufferLengths.push_back(declared);
-      ++i;
-    }
-  }
-  if (doc.contains("bufferViews"))
-  {
-    int i = 0;
-    for (const auto& view : doc["bufferViews"])
-    {
-      const int b = view.value("buffer", -1);
-      const long long end = view.value("byteOffset", 0LL) + view.value("byteLength", 0LL);
-      if (b < 0 || b >= static_cast<int>(bufferLengths.size()) || end > bufferLengths[b])
-      {
-        return Fail(message, file, "corrupt glTF: bufferViews[" + std::to_string(i) +
-            "] lies outside its buffer");
-      }
-      ++i;
-    }
+    const bool truncated = error.find("truncated") != std::string::npos;
+    return Fail(message, file, std::string(truncated ? "truncated glTF: " : "corrupt glTF: ") + error);
   }
   return true;
 }
@@ -241,6 +225,27 @@ vtkMiniBayGLTFModelReader::~vtkMiniBayGLTFModelReader()
 
 //------------------------------------------------------------------------------
 int vtkMiniBayGLTFModelReader::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Library exceptions (allocation, JSON) end here as one error line.
+  const std::string file = this->FileName ? this->FileName : "FileName";
+  try
+  {
+    return this->ReadModel(request, inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< file << ": out of memory while loading the glTF model");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< file << ": corrupt glTF: " << e.what());
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGLTFModelReader::ReadModel(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
@@ -259,9 +264,10 @@ int vtkMiniBayGLTFModelReader::RequestData(
     vtkErrorMacro(<< file << ": corrupt glTF: VTK could not read its JSON structure");
     return 0;
   }
-  const std::string ext = vtksys::SystemTools::LowerCase(
-    vtksys::SystemTools::GetFilenameLastExtension(file));
-  if (ext == ".glb" && !loader->LoadFileBuffer(file, glb))
+  // Binary or text by content (as CheckFile decided), not by extension.
+  char magic[4] = { 0, 0, 0, 0 };
+  std::ifstream(file, std::ios::binary).read(magic, 4);
+  if (std::memcmp(magic, "glTF", 4) == 0 && !loader->LoadFileBuffer(file, glb))
   {
     vtkErrorMacro(<< file << ": corrupt .glb: VTK could not read its binary chunk");
     return 0;
@@ -324,6 +330,37 @@ int vtkMiniBayGLTFModelReader::RequestData(
       if (!primitive.Geometry || primitive.Geometry->GetNumberOfPoints() == 0)
       {
         continue;
+      }
+      // Index values are data, not structure: check them before anything
+      // downstream follows them.
+      const vtkIdType npts = primitive.Geometry->GetNumberOfPoints();
+      for (vtkCellArray* cells : { primitive.Geometry->GetVerts(), primitive.Geometry->GetLines(),
+             primitive.Geometry->GetPolys(), primitive.Geometry->GetStrips() })
+      {
+        vtkDataArray* conn = cells ? cells->GetConnectivityArray() : nullptr;
+        if (conn && conn->GetNumberOfTuples() > 0)
+        {
+          double range[2];
+          conn->GetRange(range, 0);
+          if (range[0] < 0 || range[1] >= static_cast<double>(npts))
+          {
+            vtkErrorMacro(<< file << ": corrupt glTF: mesh " << node.Mesh
+                          << " has a vertex index " << (range[0] < 0 ? range[0] : range[1])
+                          << " outside its " << npts << " vertices");
+            return 0;
+          }
+        }
+      }
+      for (int a = 0; a < primitive.Geometry->GetPointData()->GetNumberOfArrays(); ++a)
+      {
+        vtkAbstractArray* array = primitive.Geometry->GetPointData()->GetAbstractArray(a);
+        if (array && array->GetNumberOfTuples() < npts)
+        {
+          vtkErrorMacro(<< file << ": corrupt glTF: mesh " << node.Mesh << " attribute "
+                        << (array->GetName() ? array->GetName() : "(unnamed)") << " has "
+                        << array->GetNumberOfTuples() << " values for " << npts << " vertices");
+          return 0;
+        }
       }
       vtkNew<vtkPolyData> poly;
       poly->ShallowCopy(primitive.Geometry);

@@ -21,7 +21,14 @@
  * (corrupt), an asset version other than 2.x, an external buffer that is
  * missing or shorter than declared, and any `extensionsRequired` entry that
  * VTK's glTF loader does not support (named, e.g. KHR_draco_mesh_compression).
- * Each is a vtkErrorMacro and a failed request.
+ * VTK's loader does not validate what it indexes, so the document is checked
+ * against the glTF 2.0 specification first (MiniBayGLTFCheck.h: JSON nesting
+ * at most 64 deep, indices in range, required keys, buffer views inside their
+ * buffers, accessors inside their views, nodes forming a tree; sparse and
+ * zero-filled accessors are refused), and after loading every vertex index
+ * and attribute is checked against the vertex count. Exceptions (out of
+ * memory) are caught. Each is a vtkErrorMacro naming the file and the field,
+ * and a failed request.
  *
  * @sa vtkMiniBayModelPlacement, vtkGLTFImporter
  */
@@ -64,6 +71,9 @@ protected:
   char* FileName = nullptr;
 
 private:
+  // RequestData's work; RequestData turns its exceptions into errors.
+  int ReadModel(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
   vtkMiniBayGLTFModelReader(const vtkMiniBayGLTFModelReader&) = delete;
   void operator=(const vtkMiniBayGLTFModelReader&) = delete;
 };

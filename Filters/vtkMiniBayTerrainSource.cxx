@@ -43,6 +43,10 @@ struct vtkMiniBayTerrainSource::Internals
 
 namespace
 {
+// Limits of the mosaic grid (see RequestData).
+constexpr long long MosaicPostsPerPost = 4;
+constexpr long long MaxMosaicPosts = 400000000LL;
+
 bool DatumFromCode(int code, minibay::geodesy::Datum& datum)
 {
   switch (code)
@@ -123,6 +127,31 @@ const char* vtkMiniBayTerrainSource::GetFileName(int i) const
 
 //------------------------------------------------------------------------------
 int vtkMiniBayTerrainSource::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Library exceptions (allocation, GeographicLib) end here as one error line.
+  try
+  {
+    return this->BuildMosaic(request, inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< (this->Internal->FileNames.empty() ? std::string("FileNames")
+                                                        : this->Internal->FileNames[0])
+                  << ": out of memory while building the terrain mosaic.");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< (this->Internal->FileNames.empty() ? std::string("FileNames")
+                                                        : this->Internal->FileNames[0])
+                  << ": cannot build the terrain: " << e.what());
+  }
+  this->Internal->Cache.clear();
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayTerrainSource::BuildMosaic(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -222,10 +251,31 @@ int vtkMiniBayTerrainSource::RequestData(
       jmax = std::max(jmax, j + static_cast<long long>(p.Elevations.size()) - 1);
     }
   }
-  const long long nx = imax - imin + 1, ny = jmax - jmin + 1;
-  if (nx * ny > 400000000LL)
+  // The mosaic is bounded by the posts actually present: quads are nearly
+  // rectangles in UTM, so their bounding grid holds little more than their
+  // posts. Profiles scattered far apart (a corrupt file) would otherwise ask
+  // for gigabytes of empty grid. The arithmetic is overflow-checked, although
+  // the parser's coordinate ranges keep indices below 1e9.
+  long long posts = 0;
+  for (const minibay::USGSDEM* d : dems)
   {
-    vtkErrorMacro("FileNames: the mosaic would need " << nx << " x " << ny << " posts.");
+    for (const auto& p : d->Profiles)
+    {
+      posts += static_cast<long long>(p.Elevations.size());
+    }
+  }
+  long long nx = 0, ny = 0, cells = 0;
+  if (__builtin_sub_overflow(imax, imin, &nx) || __builtin_add_overflow(nx, 1LL, &nx) ||
+    __builtin_sub_overflow(jmax, jmin, &ny) || __builtin_add_overflow(ny, 1LL, &ny) ||
+    __builtin_mul_overflow(nx, ny, &cells) || nx < 1 || ny < 1 ||
+    cells > MosaicPostsPerPost * std::max(posts, 1024LL) || cells > MaxMosaicPosts)
+  {
+    vtkErrorMacro(<< ref.FileName
+                  << (dems.size() > 1 ? " (and the other DEMs)" : "")
+                  << ": Record B profile positions span a mosaic of " << nx << " x " << ny
+                  << " posts for the " << posts << " posts present (at most "
+                  << MosaicPostsPerPost << " times as many, and " << MaxMosaicPosts
+                  << "): profiles scattered far apart (corrupt first-post coordinates?).");
     return 0;
   }
 

@@ -26,6 +26,10 @@
  *
  * @warning All files must share UTM zone, datum and post spacing; anything
  * else fails the request with an error naming the file and the field.
+ * Coordinates are range-checked by the parser (UTM easting 0-1e6 m, northing
+ * 0-1e7 m, spacing 0.01-1e5 m) and the mosaic grid may hold at most 4 times
+ * the posts present (and 4e8): scattered profiles are an error, not gigabytes
+ * of empty grid. An exception (out of memory) fails the request too.
  *
  * @sa vtkMiniBayFrame
  */
@@ -99,6 +103,9 @@ protected:
 private:
   vtkMiniBayTerrainSource(const vtkMiniBayTerrainSource&) = delete;
   void operator=(const vtkMiniBayTerrainSource&) = delete;
+
+  // RequestData's work; RequestData turns its exceptions into errors.
+  int BuildMosaic(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -2,6 +2,7 @@
 #include "vtkMiniBayVDBReader.h"
 
 #include "MiniBayCloudGrid.h"
+#include "MiniBayVDBCheck.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkDoubleArray.h"
@@ -23,8 +24,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMiniBayVDBReader);
 
@@ -218,6 +221,28 @@ int vtkMiniBayVDBReader::RequestInformation(
     }
     try
     {
+      // OpenVDB trusts the sizes a file declares: walk its structure first
+      // (MiniBayVDBCheck.h), and refuse a tree larger than the budget.
+      {
+        std::ifstream whole(file, std::ios::binary);
+        const std::vector<char> bytes(
+          (std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
+        minibay::VDBFileSummary summary;
+        std::string error;
+        if (!minibay::CheckVDBFile(bytes.data(), bytes.size(), summary, error))
+        {
+          vtkErrorMacro(<< file << ": corrupt OpenVDB file: " << error << ".");
+          return 0;
+        }
+        const double treeMiB = summary.TreeBytes / (1024.0 * 1024.0);
+        if (treeMiB > this->MemoryBudget)
+        {
+          vtkErrorMacro(<< file << ": its grids need " << treeMiB
+                        << " MiB as sparse trees, over the MemoryBudget of " << this->MemoryBudget
+                        << " MiB.");
+          return 0;
+        }
+      }
       // A stream that throws at the first short read: OpenVDB's readers do not
       // check for the end of input, so a truncated file could otherwise loop.
       std::ifstream in(file, std::ios::binary);
@@ -324,6 +349,12 @@ int vtkMiniBayVDBReader::RequestInformation(
       vtkErrorMacro(<< file << ": cannot read the OpenVDB file: truncated or corrupt.");
       return 0;
     }
+    catch (const std::bad_alloc&)
+    {
+      I.Data = nullptr;
+      vtkErrorMacro(<< file << ": cannot read the OpenVDB file: out of memory.");
+      return 0;
+    }
     catch (const std::exception& e)
     {
       I.Data = nullptr;
@@ -395,6 +426,12 @@ int vtkMiniBayVDBReader::RequestData(
     output->GetPointData()->SetScalars(values);
     output->GetFieldData()->Initialize();
     MetaToFieldData(I.Meta, output->GetFieldData());
+  }
+  catch (const std::bad_alloc&)
+  {
+    I.Data = nullptr;
+    vtkErrorMacro(<< I.File << ": cannot read grid '" << I.Grid << "': out of memory.");
+    return 0;
   }
   catch (const std::exception& e)
   {

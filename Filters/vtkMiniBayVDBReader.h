@@ -20,9 +20,16 @@
  * against MemoryBudget before anything is allocated; the sparse grid itself
  * is kept (GetGrid(), C++). The reader supports CAN_PRODUCE_SUB_EXTENT.
  *
+ * Before OpenVDB reads the file, its whole structure is walked
+ * (MiniBayVDBCheck.h): every declared size (strings, metadata, grid and node
+ * counts, compressed chunks) is checked against the file's own size and what
+ * it must be, bools must be 0 or 1, grid types must be float, double, int or
+ * vec3 trees, and the sparse trees' estimated memory must fit MemoryBudget.
+ * Only file format versions 222-224 (OpenVDB 3 and later) are read.
+ *
  * A missing, truncated or corrupt file, a file without float grids or
  * without the requested grid fails the request with a one-line error naming
- * the file.
+ * the file (and the byte offset and field at fault).
  *
  * @sa vtkMiniBayVDBWriter vtkMiniBayCloudSource
  */

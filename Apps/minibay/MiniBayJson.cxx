@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayJson.h"
 
+#include "MiniBayGLTFCheck.h" // JSONNestingDepth
 #include "MiniBayMercatorLimits.h"
 
 #include <cmath>
@@ -27,6 +28,13 @@ nlohmann::json JsonReader::ParseFile() const
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
+  // Bounded nesting: nothing in a scene is deeper than a few levels, and
+  // deep values would make printing them (in error messages) recurse.
+  if (JSONNestingDepth(text.data(), text.size(), MaxJSONDepth) > MaxJSONDepth)
+  {
+    throw SceneError(this->File + ": JSON nested deeper than " + std::to_string(MaxJSONDepth) +
+      " levels");
+  }
   try
   {
     return json::parse(text);

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 
 #ifndef MINIBAY_DEFAULT_DEM_DIR
 #define MINIBAY_DEFAULT_DEM_DIR "../shared/data/usgs"
@@ -48,6 +50,35 @@ Scene::~Scene() = default;
 
 void Scene::Load(const std::string& fileName)
 {
+  // Every failure leaves as a SceneError naming the file (and the section).
+  std::string key = "(top level)";
+  try
+  {
+    this->LoadSections(fileName, key);
+  }
+  catch (const SceneError&)
+  {
+    throw;
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    std::string msg = e.what();
+    const auto pos = msg.find("] ");
+    throw SceneError(fileName + ": " + key + ": invalid value (" +
+      (pos == std::string::npos ? msg : msg.substr(pos + 2)) + ")");
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw SceneError(fileName + ": " + key + ": out of memory while reading the scene");
+  }
+  catch (const std::exception& e)
+  {
+    throw SceneError(fileName + ": " + key + ": " + e.what());
+  }
+}
+
+void Scene::LoadSections(const std::string& fileName, std::string& current)
+{
   JsonReader reader(fileName);
   const nlohmann::json doc = reader.ParseFile();
   reader.RequireObject(doc, "");
@@ -60,6 +91,7 @@ void Scene::Load(const std::string& fileName)
   {
     const std::string& key = it.key();
     const nlohmann::json& v = it.value();
+    current = key;
     if (key == "origin")
     {
       double o[3];
@@ -135,6 +167,7 @@ void Scene::Load(const std::string& fileName)
       }
     }
   }
+  current = "(top level)";
   if (!this->Frame->IsValid())
   {
     reader.Fail("origin", "invalid scene origin");

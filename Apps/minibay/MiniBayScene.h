@@ -114,6 +114,9 @@ public:
   double TimeEnd = 0.0;
 
 private:
+  /// Load()'s work; `current` names the section being read (for errors).
+  void LoadSections(const std::string& fileName, std::string& current);
+
   SceneContext Context;
   std::vector<std::unique_ptr<SceneSection>> Sections;
   vtkNew<vtkMiniBayFrame> Frame;

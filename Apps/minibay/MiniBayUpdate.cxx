@@ -7,6 +7,9 @@
 #include <vtkExecutive.h>
 #include <vtkNew.h>
 
+#include <exception>
+#include <new>
+
 namespace minibay
 {
 namespace
@@ -40,9 +43,27 @@ void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& what)
   cb->SetClientData(&message);
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, cb);
   const unsigned long tag2 = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, cb);
-  const int ok = algorithm->GetExecutive()->Update();
+  int ok = 0;
+  std::string thrown;
+  try
+  {
+    ok = algorithm->GetExecutive()->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    thrown = "out of memory";
+  }
+  catch (const std::exception& e)
+  {
+    // A library's exception that escaped a reader: still one named line.
+    thrown = e.what();
+  }
   algorithm->RemoveObserver(tag);
   algorithm->GetExecutive()->RemoveObserver(tag2);
+  if (!thrown.empty())
+  {
+    throw SceneError(what + ": " + (message.empty() ? thrown : message));
+  }
   if (!ok || !message.empty())
   {
     throw SceneError(what + ": " + (message.empty() ? std::string("pipeline request failed") : message));

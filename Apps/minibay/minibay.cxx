@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <regex>
 #include <string>
 #include <unistd.h>
@@ -67,6 +68,21 @@ std::string FrameName(const std::string& pattern, int i)
   return pattern.substr(0, dot) + num + pattern.substr(dot);
 }
 
+/// An exception that is not a SceneError (a library's, escaped from a
+/// reader): still one line naming the file, never a bare library message.
+int ReportUnexpected(const std::string& file, const std::exception& e)
+{
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+  {
+    std::cerr << "minibay: error: " << file << ": out of memory\n";
+  }
+  else
+  {
+    std::cerr << "minibay: error: " << file << ": " << e.what() << "\n";
+  }
+  return 1;
+}
+
 /// `minibay bake`: the clouds of a scene file, or one cloud from options, to a .vdb.
 CLI::App* AddBakeCommand(CLI::App& app, minibay::BakeOptions& o, bool& quiet)
 {
@@ -113,10 +129,14 @@ int RunBake(const minibay::BakeOptions& o, bool quiet)
     }
     return 0;
   }
-  catch (const std::exception& e)
+  catch (const minibay::SceneError& e)
   {
     std::cerr << "minibay: error: " << e.what() << "\n";
     return 1;
+  }
+  catch (const std::exception& e)
+  {
+    return ReportUnexpected(o.Scene.empty() ? std::string("bake") : o.Scene, e);
   }
 }
 }
@@ -220,7 +240,6 @@ int main(int argc, char* argv[])
   }
   catch (const std::exception& e)
   {
-    std::cerr << "minibay: error: " << e.what() << "\n";
-    return 1;
+    return ReportUnexpected(sceneFile, e);
   }
 }

@@ -1,0 +1,1088 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiniBayGLTFCheck.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace minibay
+{
+int JSONNestingDepth(const char* text, std::size_t size, int limit)
+{
+  int depth = 0, deepest = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    const char c = text[i];
+    if (inString)
+    {
+      if (c == '\\')
+      {
+        ++i;
+      }
+      else if (c == '"')
+      {
+        inString = false;
+      }
+      continue;
+    }
+    if (c == '"')
+    {
+      inString = true;
+    }
+    else if (c == '[' || c == '{')
+    {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit)
+      {
+        return deepest;
+      }
+    }
+    else if (c == ']' || c == '}')
+    {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+namespace
+{
+using json = nlohmann::json;
+
+std::string At(const std::string& path, const std::string& key)
+{
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string At(const std::string& path, std::size_t i)
+{
+  return path + "[" + std::to_string(i) + "]";
+}
+
+int ComponentSize(long long type)
+{
+  switch (type)
+  {
+    case 5120:
+    case 5121:
+      return 1;
+    case 5122:
+    case 5123:
+      return 2;
+    case 5125:
+    case 5126:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+int ComponentsOf(const std::string& type)
+{
+  static const std::map<std::string, int> n = { { "SCALAR", 1 }, { "VEC2", 2 }, { "VEC3", 3 },
+    { "VEC4", 4 }, { "MAT2", 4 }, { "MAT3", 9 }, { "MAT4", 16 } };
+  const auto it = n.find(type);
+  return it == n.end() ? 0 : it->second;
+}
+
+/// Bytes of one element; matrix columns start on 4-byte boundaries.
+long long ElementSize(const std::string& type, int componentSize)
+{
+  if (type.rfind("MAT", 0) == 0)
+  {
+    const int n = type[3] - '0';
+    const long long column = (static_cast<long long>(n) * componentSize + 3) / 4 * 4;
+    return n * column;
+  }
+  return static_cast<long long>(ComponentsOf(type)) * componentSize;
+}
+
+/// Decoded size of a base64 payload (-1 when it is not base64).
+long long Base64Size(const std::string& payload)
+{
+  long long chars = 0, pad = 0;
+  for (char c : payload)
+  {
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
+      c == '/')
+    {
+      if (pad)
+      {
+        return -1;
+      }
+      ++chars;
+    }
+    else if (c == '=')
+    {
+      ++pad;
+    }
+    else
+    {
+      return -1;
+    }
+  }
+  if (pad > 2)
+  {
+    return -1;
+  }
+  return chars * 6 / 8;
+}
+
+struct Accessor
+{
+  long long Count = 0;
+  long long ComponentType = 0;
+  std::string Type;
+};
+
+class Checker
+{
+public:
+  Checker(const json& doc, std::string& error)
+    : Doc(doc)
+    , Error(error)
+  {
+  }
+
+  bool Fail(const std::string& path, const std::string& what)
+  {
+    this->Error = path + ": " + what;
+    return false;
+  }
+
+  /// A top-level collection: absent, or an array of objects.
+  bool Collection(const char* name)
+  {
+    const auto it = this->Doc.find(name);
+    if (it == this->Doc.end())
+    {
+      this->Sizes[name] = 0;
+      return true;
+    }
+    if (!it->is_array())
+    {
+      return this->Fail(name, "expected an array");
+    }
+    for (std::size_t i = 0; i < it->size(); ++i)
+    {
+      if (!(*it)[i].is_object())
+      {
+        return this->Fail(At(name, i), "expected an object");
+      }
+    }
+    this->Sizes[name] = static_cast<long long>(it->size());
+    return true;
+  }
+
+  const json& Items(const char* name) const
+  {
+    static const json empty = json::array();
+    const auto it = this->Doc.find(name);
+    return it == this->Doc.end() ? empty : *it;
+  }
+
+  /// An integer in [lo, hi]; `present` tells whether the key was there.
+  bool Int(const json& obj, const char* key, const std::string& path, bool required,
+    long long lo, long long hi, long long& out, bool* present = nullptr)
+  {
+    const auto it = obj.find(key);
+    if (present)
+    {
+      *present = it != obj.end();
+    }
+    if (it == obj.end())
+    {
+      return required ? this->Fail(At(path, key), "required key missing") : true;
+    }
+    if (!it->is_number_integer())
+    {
+      return this->Fail(At(path, key), "expected an integer, got " + std::string(it->type_name()));
+    }
+    const bool isUnsigned = it->is_number_unsigned();
+    if ((isUnsigned && it->get<unsigned long long>() > static_cast<unsigned long long>(hi)) ||
+      (!isUnsigned && (it->get<long long>() < lo || it->get<long long>() > hi)))
+    {
+      return this->Fail(At(path, key), it->dump() + " is outside " + std::to_string(lo) + "-" +
+          std::to_string(hi));
+    }
+    out = it->get<long long>();
+    return true;
+  }
+
+  /// An index into a top-level collection (-1 when absent and optional).
+  bool Index(const json& obj, const char* key, const std::string& path, bool required,
+    const char* collection, long long& out)
+  {
+    out = -1;
+    bool present = false;
+    if (!this->Int(obj, key, path, required, 0, INT_MAX, out, &present))
+    {
+      return false;
+    }
+    if (!present)
+    {
+      out = -1;
+      return true;
+    }
+    const long long n = this->Sizes[collection];
+    if (out >= n)
+    {
+      return this->Fail(At(path, key), "index " + std::to_string(out) + " but " + collection +
+          " has " + std::to_string(n) + (n == 1 ? " entry" : " entries"));
+    }
+    return true;
+  }
+
+  bool Number(const json& obj, const char* key, const std::string& path, bool required,
+    double lo = -1e300, double hi = 1e300)
+  {
+    const auto it = obj.find(key);
+    if (it == obj.end())
+    {
+      return required ? this->Fail(At(path, key), "required key missing") : true;
+    }
+    if (!it->is_number())
+    {
+      return this->Fail(At(path, key), "expected a number, got " + std::string(it->type_name()));
+    }
+    const double v = it->get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi)
+    {
+      return this->Fail(At(path, key), it->dump() + " is out of range");
+    }
+    return true;
+  }
+
+  bool Numbers(const json& obj, const char* key, const std::string& path, std::size_t n)
+  {
+    const auto it = obj.find(key);
+    if (it == obj.end())
+    {
+      return true;
+    }
+    if (!it->is_array() || (n > 0 && it->size() != n))
+    {
+      return this->Fail(At(path, key),
+        n > 0 ? "expected an array of " + std::to_string(n) + " numbers" : "expected an array");
+    }
+    for (std::size_t i = 0; i < it->size(); ++i)
+    {
+      if (!(*it)[i].is_number() || !std::isfinite((*it)[i].get<double>()))
+      {
+        return this->Fail(At(At(path, key), i), "expected a number");
+      }
+    }
+    return true;
+  }
+
+  bool String(const json& obj, const char* key, const std::string& path, bool required,
+    std::string& out)
+  {
+    const auto it = obj.find(key);
+    if (it == obj.end())
+    {
+      return required ? this->Fail(At(path, key), "required key missing") : true;
+    }
+    if (!it->is_string())
+    {
+      return this->Fail(At(path, key), "expected a string, got " + std::string(it->type_name()));
+    }
+    out = it->get<std::string>();
+    return true;
+  }
+
+  /// A nested object: nullptr (and true) when absent and optional.
+  bool Object(const json& obj, const char* key, const std::string& path, bool required,
+    const json*& out)
+  {
+    out = nullptr;
+    const auto it = obj.find(key);
+    if (it == obj.end())
+    {
+      return required ? this->Fail(At(path, key), "required key missing") : true;
+    }
+    if (!it->is_object())
+    {
+      return this->Fail(At(path, key), "expected an object, got " + std::string(it->type_name()));
+    }
+    out = &*it;
+    return true;
+  }
+
+  bool Bool(const json& obj, const char* key, const std::string& path)
+  {
+    const auto it = obj.find(key);
+    if (it != obj.end() && !it->is_boolean())
+    {
+      return this->Fail(At(path, key), "expected true or false");
+    }
+    return true;
+  }
+
+  /// An array of indices into a collection.
+  bool IndexArray(const json& obj, const char* key, const std::string& path, bool required,
+    const char* collection, std::vector<long long>& out)
+  {
+    out.clear();
+    const auto it = obj.find(key);
+    if (it == obj.end())
+    {
+      return required ? this->Fail(At(path, key), "required key missing") : true;
+    }
+    if (!it->is_array() || (required && it->empty()))
+    {
+      return this->Fail(At(path, key), required ? "expected a non-empty array of indices"
+                                                : "expected an array of indices");
+    }
+    const long long n = this->Sizes[collection];
+    for (std::size_t i = 0; i < it->size(); ++i)
+    {
+      const json& v = (*it)[i];
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= n)
+      {
+        return this->Fail(At(At(path, key), i),
+          v.dump() + " is not an index into " + collection + " (" + std::to_string(n) + ")");
+      }
+      out.push_back(v.get<long long>());
+    }
+    return true;
+  }
+
+  bool Run(long long binLength, const std::function<long long(const std::string&)>& externalSize)
+  {
+    for (const char* c : { "accessors", "animations", "buffers", "bufferViews", "cameras",
+           "images", "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures" })
+    {
+      if (!this->Collection(c))
+      {
+        return false;
+      }
+    }
+    return this->Lights() && this->Buffers(binLength, externalSize) && this->BufferViews() &&
+      this->Accessors() && this->Images() && this->Textures() && this->Materials() &&
+      this->Meshes() && this->Cameras() && this->Skins() && this->Nodes() && this->Scenes() &&
+      this->Animations();
+  }
+
+  bool Lights()
+  {
+    this->Sizes["lights"] = 0;
+    const json* ext = nullptr;
+    const json* punctual = nullptr;
+    if (!this->Object(this->Doc, "extensions", "", false, ext) || !ext ||
+      !this->Object(*ext, "KHR_lights_punctual", "extensions", false, punctual) || !punctual)
+    {
+      return this->Error.empty();
+    }
+    const std::string path = "extensions.KHR_lights_punctual";
+    const auto it = punctual->find("lights");
+    if (it == punctual->end() || !it->is_array())
+    {
+      return this->Fail(At(path, "lights"), "expected an array");
+    }
+    for (std::size_t i = 0; i < it->size(); ++i)
+    {
+      const json& l = (*it)[i];
+      const std::string p = At(At(path, "lights"), i);
+      std::string type;
+      const json* spot = nullptr;
+      if (!l.is_object())
+      {
+        return this->Fail(p, "expected an object");
+      }
+      if (!this->String(l, "type", p, true, type))
+      {
+        return false;
+      }
+      if (type != "directional" && type != "point" && type != "spot")
+      {
+        return this->Fail(At(p, "type"), "'" + type + "' is not directional, point or spot");
+      }
+      if (!this->Numbers(l, "color", p, 3) || !this->Number(l, "intensity", p, false) ||
+        !this->Number(l, "range", p, false, 0.0) ||
+        !this->Object(l, "spot", p, type == "spot", spot))
+      {
+        return false;
+      }
+      if (spot &&
+        (!this->Number(*spot, "innerConeAngle", At(p, "spot"), false) ||
+          !this->Number(*spot, "outerConeAngle", At(p, "spot"), false)))
+      {
+        return false;
+      }
+    }
+    this->Sizes["lights"] = static_cast<long long>(it->size());
+    return true;
+  }
+
+  bool Buffers(long long binLength, const std::function<long long(const std::string&)>& externalSize)
+  {
+    const json& buffers = this->Items("buffers");
+    for (std::size_t i = 0; i < buffers.size(); ++i)
+    {
+      const json& b = buffers[i];
+      const std::string p = At("buffers", i);
+      long long declared = 0;
+      std::string uri;
+      bool hasUri = false;
+      if (!this->Int(b, "byteLength", p, true, 0, INT_MAX, declared) ||
+        !this->String(b, "uri", p, false, uri))
+      {
+        return false;
+      }
+      hasUri = b.contains("uri");
+      long long available = -1;
+      std::string where;
+      if (!hasUri)
+      {
+        if (i != 0 || binLength < 0)
+        {
+          return this->Fail(p, "no uri, and only buffers[0] of a .glb may use its BIN chunk");
+        }
+        available = binLength;
+        where = "the .glb BIN chunk holds ";
+      }
+      else if (uri.rfind("data:", 0) == 0)
+      {
+        const auto comma = uri.find(',');
+        if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos ||
+          uri.rfind(";base64", comma) + 7 != comma)
+        {
+          return this->Fail(At(p, "uri"), "a data URI that is not base64");
+        }
+        available = Base64Size(uri.substr(comma + 1));
+        if (available < 0)
+        {
+          return this->Fail(At(p, "uri"), "the data URI's base64 payload is corrupt");
+        }
+        where = "its data URI holds ";
+      }
+      else
+      {
+        available = externalSize(uri);
+        if (available < 0)
+        {
+          return this->Fail(At(p, "uri"), "external buffer '" + uri + "' not found");
+        }
+        where = "'" + uri + "' holds ";
+      }
+      if (available < declared)
+      {
+        return this->Fail(p, "truncated: declares " + std::to_string(declared) + " bytes, " +
+            where + std::to_string(available));
+      }
+      this->BufferLengths.push_back(declared);
+    }
+    return true;
+  }
+
+  bool BufferViews()
+  {
+    const json& views = this->Items("bufferViews");
+    for (std::size_t i = 0; i < views.size(); ++i)
+    {
+      const json& v = views[i];
+      const std::string p = At("bufferViews", i);
+      long long buffer = -1, length = 0, offset = 0, stride = 0, target = 0;
+      bool hasStride = false;
+      if (!this->Index(v, "buffer", p, true, "buffers", buffer) ||
+        !this->Int(v, "byteLength", p, true, 1, INT_MAX, length) ||
+        !this->Int(v, "byteOffset", p, false, 0, INT_MAX, offset) ||
+        !this->Int(v, "byteStride", p, false, 4, 252, stride, &hasStride) ||
+        !this->Int(v, "target", p, false, 0, INT_MAX, target))
+      {
+        return false;
+      }
+      if (offset + length > this->BufferLengths[buffer])
+      {
+        return this->Fail(p, "bytes " + std::to_string(offset) + "-" +
+            std::to_string(offset + length) + " lie outside buffers[" + std::to_string(buffer) +
+            "] (" + std::to_string(this->BufferLengths[buffer]) + " bytes)");
+      }
+      this->Views.emplace_back(length, hasStride ? stride : 0);
+    }
+    return true;
+  }
+
+  /// Bytes [offset, offset + stride * (count - 1) + element) inside the view.
+  bool InView(const std::string& p, long long view, long long offset, long long count,
+    long long element, long long stride)
+  {
+    const long long step = stride > 0 ? stride : element;
+    if (stride > 0 && stride < element)
+    {
+      return this->Fail(p, "bufferViews[" + std::to_string(view) + "].byteStride " +
+          std::to_string(stride) + " is smaller than one element (" + std::to_string(element) +
+          " bytes)");
+    }
+    const long long end = offset + step * (count - 1) + element;
+    if (end > this->Views[view].first)
+    {
+      return this->Fail(p, std::to_string(count) + " elements of " + std::to_string(element) +
+          " bytes from byte " + std::to_string(offset) + " need " + std::to_string(end) +
+          " bytes, bufferViews[" + std::to_string(view) + "] has " +
+          std::to_string(this->Views[view].first));
+    }
+    return true;
+  }
+
+  bool Accessors()
+  {
+    const json& accessors = this->Items("accessors");
+    for (std::size_t i = 0; i < accessors.size(); ++i)
+    {
+      const json& a = accessors[i];
+      const std::string p = At("accessors", i);
+      Accessor acc;
+      long long view = -1, offset = 0;
+      if (!this->Int(a, "componentType", p, true, 0, INT_MAX, acc.ComponentType) ||
+        !this->Int(a, "count", p, true, 1, INT_MAX, acc.Count) ||
+        !this->String(a, "type", p, true, acc.Type) ||
+        !this->Index(a, "bufferView", p, false, "bufferViews", view) ||
+        !this->Int(a, "byteOffset", p, false, 0, INT_MAX, offset) ||
+        !this->Bool(a, "normalized", p))
+      {
+        return false;
+      }
+      const int csize = ComponentSize(acc.ComponentType);
+      const int ncomp = ComponentsOf(acc.Type);
+      if (csize == 0)
+      {
+        return this->Fail(At(p, "componentType"), std::to_string(acc.ComponentType) +
+            " is not a glTF component type");
+      }
+      if (ncomp == 0)
+      {
+        return this->Fail(At(p, "type"), "'" + acc.Type + "' is not a glTF accessor type");
+      }
+      if (!this->Numbers(a, "min", p, ncomp) || !this->Numbers(a, "max", p, ncomp))
+      {
+        return false;
+      }
+      if (a.contains("sparse"))
+      {
+        return this->Fail(At(p, "sparse"), "sparse accessors are not supported");
+      }
+      if (view < 0)
+      {
+        return this->Fail(p, "no bufferView (zero-filled accessors are not supported)");
+      }
+      if (offset % csize != 0)
+      {
+        return this->Fail(At(p, "byteOffset"), std::to_string(offset) +
+            " is not a multiple of the component size " + std::to_string(csize));
+      }
+      if (!this->InView(p, view, offset, acc.Count, ElementSize(acc.Type, csize),
+            this->Views[view].second))
+      {
+        return false;
+      }
+      this->AccessorInfo.push_back(acc);
+    }
+    return true;
+  }
+
+  bool Images()
+  {
+    const json& images = this->Items("images");
+    for (std::size_t i = 0; i < images.size(); ++i)
+    {
+      const std::string p = At("images", i);
+      std::string s;
+      long long view = -1;
+      if (!this->String(images[i], "uri", p, false, s) ||
+        !this->Index(images[i], "bufferView", p, false, "bufferViews", view) ||
+        !this->String(images[i], "mimeType", p, view >= 0, s))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool Textures()
+  {
+    const json& textures = this->Items("textures");
+    for (std::size_t i = 0; i < textures.size(); ++i)
+    {
+      const std::string p = At("textures", i);
+      long long k = -1;
+      if (!this->Index(textures[i], "source", p, false, "images", k) ||
+        !this->Index(textures[i], "sampler", p, false, "samplers", k))
+      {
+        return false;
+      }
+    }
+    const json& samplers = this->Items("samplers");
+    for (std::size_t i = 0; i < samplers.size(); ++i)
+    {
+      const std::string p = At("samplers", i);
+      long long v = 0;
+      for (const char* key : { "magFilter", "minFilter", "wrapS", "wrapT" })
+      {
+        if (!this->Int(samplers[i], key, p, false, 0, 65535, v))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  bool TextureInfo(const json& owner, const char* key, const std::string& path)
+  {
+    const json* info = nullptr;
+    long long k = -1;
+    if (!this->Object(owner, key, path, false, info))
+    {
+      return false;
+    }
+    return !info ||
+      (this->Index(*info, "index", At(path, key), true, "textures", k) &&
+        this->Int(*info, "texCoord", At(path, key), false, 0, 31, k) &&
+        this->Number(*info, "scale", At(path, key), false) &&
+        this->Number(*info, "strength", At(path, key), false));
+  }
+
+  bool Materials()
+  {
+    const json& materials = this->Items("materials");
+    for (std::size_t i = 0; i < materials.size(); ++i)
+    {
+      const json& m = materials[i];
+      const std::string p = At("materials", i);
+      const json* pbr = nullptr;
+      std::string s;
+      if (!this->Object(m, "pbrMetallicRoughness", p, false, pbr) ||
+        !this->TextureInfo(m, "normalTexture", p) || !this->TextureInfo(m, "occlusionTexture", p) ||
+        !this->TextureInfo(m, "emissiveTexture", p) || !this->Numbers(m, "emissiveFactor", p, 3) ||
+        !this->String(m, "alphaMode", p, false, s) || !this->Number(m, "alphaCutoff", p, false) ||
+        !this->Bool(m, "doubleSided", p))
+      {
+        return false;
+      }
+      const std::string pp = At(p, "pbrMetallicRoughness");
+      if (pbr &&
+        (!this->Numbers(*pbr, "baseColorFactor", pp, 4) ||
+          !this->Number(*pbr, "metallicFactor", pp, false) ||
+          !this->Number(*pbr, "roughnessFactor", pp, false) ||
+          !this->TextureInfo(*pbr, "baseColorTexture", pp) ||
+          !this->TextureInfo(*pbr, "metallicRoughnessTexture", pp)))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// The types the specification allows for a vertex attribute.
+  bool AttributeType(const std::string& p, const std::string& name, const Accessor& a)
+  {
+    const long long t = a.ComponentType;
+    const bool f = t == 5126, ub = t == 5121, us = t == 5123;
+    bool ok = true;
+    if (name == "POSITION" || name == "NORMAL")
+    {
+      ok = a.Type == "VEC3" && f;
+    }
+    else if (name == "TANGENT")
+    {
+      ok = a.Type == "VEC4" && f;
+    }
+    else if (name.rfind("TEXCOORD_", 0) == 0)
+    {
+      ok = a.Type == "VEC2" && (f || ub || us);
+    }
+    else if (name.rfind("COLOR_", 0) == 0)
+    {
+      ok = (a.Type == "VEC3" || a.Type == "VEC4") && (f || ub || us);
+    }
+    else if (name.rfind("JOINTS_", 0) == 0)
+    {
+      ok = a.Type == "VEC4" && (ub || us);
+    }
+    else if (name.rfind("WEIGHTS_", 0) == 0)
+    {
+      ok = a.Type == "VEC4" && (f || ub || us);
+    }
+    return ok ? true
+              : this->Fail(p, "a " + a.Type + " accessor of component type " +
+                  std::to_string(t) + " is not allowed for " + name);
+  }
+
+  bool Attributes(const json& prim, const char* key, const std::string& p, long long& count,
+    bool checkTypes = true)
+  {
+    const json* attrs = nullptr;
+    if (!this->Object(prim, key, p, true, attrs))
+    {
+      return false;
+    }
+    for (auto it = attrs->begin(); it != attrs->end(); ++it)
+    {
+      long long a = -1;
+      if (!this->Index(*attrs, it.key().c_str(), At(p, key), true, "accessors", a) ||
+        (checkTypes &&
+          !this->AttributeType(At(At(p, key), it.key()), it.key(), this->AccessorInfo[a])))
+      {
+        return false;
+      }
+      const long long n = this->AccessorInfo[a].Count;
+      if (count >= 0 && n != count)
+      {
+        return this->Fail(At(At(p, key), it.key()), "accessor count " + std::to_string(n) +
+            " differs from the primitive's other attributes (" + std::to_string(count) + ")");
+      }
+      count = n;
+    }
+    return true;
+  }
+
+  bool Meshes()
+  {
+    const json& meshes = this->Items("meshes");
+    for (std::size_t i = 0; i < meshes.size(); ++i)
+    {
+      const std::string p = At("meshes", i);
+      const auto prims = meshes[i].find("primitives");
+      if (prims == meshes[i].end() || !prims->is_array() || prims->empty())
+      {
+        return this->Fail(At(p, "primitives"), "expected a non-empty array");
+      }
+      if (!this->Numbers(meshes[i], "weights", p, 0))
+      {
+        return false;
+      }
+      long long targets = 0;
+      for (std::size_t k = 0; k < prims->size(); ++k)
+      {
+        const json& prim = (*prims)[k];
+        const std::string pp = At(At(p, "primitives"), k);
+        long long count = -1, idx = -1, mode = 4, mat = -1;
+        if (!prim.is_object())
+        {
+          return this->Fail(pp, "expected an object");
+        }
+        if (!this->Attributes(prim, "attributes", pp, count) ||
+          !this->Index(prim, "indices", pp, false, "accessors", idx) ||
+          !this->Index(prim, "material", pp, false, "materials", mat) ||
+          !this->Int(prim, "mode", pp, false, 0, 6, mode))
+        {
+          return false;
+        }
+        if (idx >= 0)
+        {
+          const Accessor& a = this->AccessorInfo[idx];
+          if (a.Type != "SCALAR" ||
+            (a.ComponentType != 5121 && a.ComponentType != 5123 && a.ComponentType != 5125))
+          {
+            return this->Fail(At(pp, "indices"), "expected a SCALAR accessor of unsigned integers");
+          }
+        }
+        const auto t = prim.find("targets");
+        if (t != prim.end())
+        {
+          if (!t->is_array())
+          {
+            return this->Fail(At(pp, "targets"), "expected an array");
+          }
+          for (std::size_t j = 0; j < t->size(); ++j)
+          {
+            if (!(*t)[j].is_object())
+            {
+              return this->Fail(At(At(pp, "targets"), j), "expected an object");
+            }
+            long long tcount = count;
+            const std::string key = "targets[" + std::to_string(j) + "]";
+            const json holder = json{ { key, (*t)[j] } };
+            if (!this->Attributes(holder, key.c_str(), pp, tcount, false))
+            {
+              return false;
+            }
+          }
+          targets = std::max<long long>(targets, static_cast<long long>(t->size()));
+        }
+      }
+      this->MorphTargets.push_back(targets);
+    }
+    return true;
+  }
+
+  bool Cameras()
+  {
+    const json& cameras = this->Items("cameras");
+    for (std::size_t i = 0; i < cameras.size(); ++i)
+    {
+      const std::string p = At("cameras", i);
+      std::string type;
+      const json* proj = nullptr;
+      if (!this->String(cameras[i], "type", p, true, type))
+      {
+        return false;
+      }
+      if (type != "perspective" && type != "orthographic")
+      {
+        return this->Fail(At(p, "type"), "'" + type + "' is not perspective or orthographic");
+      }
+      if (!this->Object(cameras[i], type.c_str(), p, true, proj))
+      {
+        return false;
+      }
+      const std::string pp = At(p, type);
+      const bool ok = type == "perspective"
+        ? this->Number(*proj, "yfov", pp, true, 1e-9) && this->Number(*proj, "znear", pp, true, 1e-12) &&
+          this->Number(*proj, "zfar", pp, false, 1e-12) &&
+          this->Number(*proj, "aspectRatio", pp, false, 1e-12)
+        : this->Number(*proj, "xmag", pp, true) && this->Number(*proj, "ymag", pp, true) &&
+          this->Number(*proj, "zfar", pp, true, 1e-12) && this->Number(*proj, "znear", pp, true, 0.0);
+      if (!ok)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool Skins()
+  {
+    const json& skins = this->Items("skins");
+    for (std::size_t i = 0; i < skins.size(); ++i)
+    {
+      const std::string p = At("skins", i);
+      std::vector<long long> joints;
+      long long ibm = -1, skeleton = -1;
+      if (!this->IndexArray(skins[i], "joints", p, true, "nodes", joints) ||
+        !this->Index(skins[i], "inverseBindMatrices", p, false, "accessors", ibm) ||
+        !this->Index(skins[i], "skeleton", p, false, "nodes", skeleton))
+      {
+        return false;
+      }
+      if (ibm >= 0)
+      {
+        const Accessor& a = this->AccessorInfo[ibm];
+        if (a.Type != "MAT4" || a.ComponentType != 5126 ||
+          a.Count < static_cast<long long>(joints.size()))
+        {
+          return this->Fail(At(p, "inverseBindMatrices"),
+            "expected a MAT4 float accessor with one matrix per joint (" +
+              std::to_string(joints.size()) + ")");
+        }
+      }
+    }
+    return true;
+  }
+
+  bool Nodes()
+  {
+    const json& nodes = this->Items("nodes");
+    std::vector<long long> parent(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const json& n = nodes[i];
+      const std::string p = At("nodes", i);
+      std::vector<long long> children;
+      long long k = -1;
+      if (!this->IndexArray(n, "children", p, false, "nodes", children) ||
+        !this->Index(n, "mesh", p, false, "meshes", k) ||
+        !this->Index(n, "skin", p, false, "skins", k) ||
+        !this->Index(n, "camera", p, false, "cameras", k) || !this->Numbers(n, "matrix", p, 16) ||
+        !this->Numbers(n, "translation", p, 3) || !this->Numbers(n, "rotation", p, 4) ||
+        !this->Numbers(n, "scale", p, 3) || !this->Numbers(n, "weights", p, 0))
+      {
+        return false;
+      }
+      for (long long c : children)
+      {
+        if (c == static_cast<long long>(i) || parent[c] >= 0)
+        {
+          return this->Fail(At(p, "children"), "node " + std::to_string(c) +
+              (c == static_cast<long long>(i) ? " is its own child" : " has two parents") +
+              " (nodes must form a tree)");
+        }
+        parent[c] = static_cast<long long>(i);
+      }
+      const json* ext = nullptr;
+      const json* light = nullptr;
+      if (!this->Object(n, "extensions", p, false, ext) ||
+        (ext && !this->Object(*ext, "KHR_lights_punctual", At(p, "extensions"), false, light)) ||
+        (light &&
+          !this->Index(*light, "light", At(p, "extensions.KHR_lights_punctual"), true, "lights", k)))
+      {
+        return false;
+      }
+    }
+    // One parent each: a cycle is a loop of parents.
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      long long n = static_cast<long long>(i);
+      for (std::size_t steps = 0; n >= 0; ++steps)
+      {
+        if (steps > nodes.size())
+        {
+          return this->Fail(At("nodes", i), "lies on a cycle of children (nodes must form a tree)");
+        }
+        n = parent[n];
+      }
+    }
+    return true;
+  }
+
+  bool Scenes()
+  {
+    const json& scenes = this->Items("scenes");
+    std::vector<long long> roots;
+    for (std::size_t i = 0; i < scenes.size(); ++i)
+    {
+      if (!this->IndexArray(scenes[i], "nodes", At("scenes", i), false, "nodes", roots))
+      {
+        return false;
+      }
+    }
+    long long s = -1;
+    return this->Index(this->Doc, "scene", "", false, "scenes", s);
+  }
+
+  bool Animations()
+  {
+    const json& animations = this->Items("animations");
+    for (std::size_t i = 0; i < animations.size(); ++i)
+    {
+      const json& anim = animations[i];
+      const std::string p = At("animations", i);
+      const auto samplers = anim.find("samplers");
+      const auto channels = anim.find("channels");
+      if (samplers == anim.end() || !samplers->is_array())
+      {
+        return this->Fail(At(p, "samplers"), "expected an array");
+      }
+      if (channels == anim.end() || !channels->is_array())
+      {
+        return this->Fail(At(p, "channels"), "expected an array");
+      }
+      std::vector<std::pair<long long, long long>> io;
+      std::vector<std::string> interp;
+      for (std::size_t k = 0; k < samplers->size(); ++k)
+      {
+        const json& s = (*samplers)[k];
+        const std::string sp = At(At(p, "samplers"), k);
+        long long in = -1, out = -1;
+        std::string mode = "LINEAR";
+        if (!s.is_object())
+        {
+          return this->Fail(sp, "expected an object");
+        }
+        if (!this->Index(s, "input", sp, true, "accessors", in) ||
+          !this->Index(s, "output", sp, true, "accessors", out) ||
+          !this->String(s, "interpolation", sp, false, mode))
+        {
+          return false;
+        }
+        if (mode != "LINEAR" && mode != "STEP" && mode != "CUBICSPLINE")
+        {
+          return this->Fail(At(sp, "interpolation"), "'" + mode + "' is not LINEAR, STEP or CUBICSPLINE");
+        }
+        const Accessor& a = this->AccessorInfo[in];
+        if (a.Type != "SCALAR" || a.ComponentType != 5126 ||
+          !this->Items("accessors")[in].contains("max"))
+        {
+          return this->Fail(At(sp, "input"), "expected a SCALAR float accessor with max");
+        }
+        if (this->AccessorInfo[out].ComponentType != 5126)
+        {
+          return this->Fail(At(sp, "output"), "expected a float accessor");
+        }
+        io.emplace_back(in, out);
+        interp.push_back(mode);
+      }
+      for (std::size_t k = 0; k < channels->size(); ++k)
+      {
+        const json& c = (*channels)[k];
+        const std::string cp = At(At(p, "channels"), k);
+        long long sampler = -1, node = -1;
+        const json* target = nullptr;
+        std::string path;
+        if (!c.is_object())
+        {
+          return this->Fail(cp, "expected an object");
+        }
+        if (!this->Int(c, "sampler", cp, true, 0, INT_MAX, sampler) ||
+          !this->Object(c, "target", cp, true, target) ||
+          !this->Index(*target, "node", At(cp, "target"), false, "nodes", node) ||
+          !this->String(*target, "path", At(cp, "target"), true, path))
+        {
+          return false;
+        }
+        if (sampler >= static_cast<long long>(io.size()))
+        {
+          return this->Fail(At(cp, "sampler"), "index " + std::to_string(sampler) + " but " + p +
+              " has " + std::to_string(io.size()) + " samplers");
+        }
+        long long per = 0;
+        std::string type;
+        if (path == "translation" || path == "scale")
+        {
+          per = 1;
+          type = "VEC3";
+        }
+        else if (path == "rotation")
+        {
+          per = 1;
+          type = "VEC4";
+        }
+        else if (path == "weights")
+        {
+          per = 1;
+          type = "SCALAR";
+          const long long mesh = node >= 0 && this->Items("nodes")[node].contains("mesh")
+            ? this->Items("nodes")[node]["mesh"].get<long long>()
+            : -1;
+          if (mesh >= 0)
+          {
+            per = std::max<long long>(1, this->MorphTargets[mesh]);
+          }
+        }
+        else
+        {
+          return this->Fail(At(cp, "target.path"), "'" + path + "' is not translation, rotation, scale or weights");
+        }
+        const Accessor& in = this->AccessorInfo[io[sampler].first];
+        const Accessor& out = this->AccessorInfo[io[sampler].second];
+        const long long need = in.Count * per * (interp[sampler] == "CUBICSPLINE" ? 3 : 1);
+        if (out.Type != type || out.Count < need)
+        {
+          return this->Fail(At(p, "samplers[" + std::to_string(sampler) + "].output"),
+            "expected " + std::to_string(need) + " " + type + " values for " + path + ", got " +
+              std::to_string(out.Count) + " " + out.Type);
+        }
+      }
+    }
+    return true;
+  }
+
+private:
+  const json& Doc;
+  std::string& Error;
+  std::map<std::string, long long> Sizes;
+  std::vector<long long> BufferLengths;
+  std::vector<std::pair<long long, long long>> Views; ///< byteLength, byteStride (0: packed)
+  std::vector<Accessor> AccessorInfo;
+  std::vector<long long> MorphTargets; ///< per mesh
+};
+}
+
+bool CheckGLTFDocument(const nlohmann::json& doc, long long binLength,
+  const std::function<long long(const std::string& uri)>& externalSize, std::string& error)
+{
+  error.clear();
+  if (!doc.is_object())
+  {
+    error = "(top level): expected an object";
+    return false;
+  }
+  Checker checker(doc, error);
+  return checker.Run(binLength, externalSize);
+}
+}
