@@ -201,3 +201,116 @@ root = os.path.join(HERE, "..", "..")
 for f in sorted(glob.glob(os.path.join(root, "Data", "scenes", "*.json")) +
                 glob.glob(os.path.join(root, "Testing", "Data", "Input", "**", "*.json"), recursive=True)):
     shutil.copyfile(f, os.path.join(OUT, "scene", "seed-" + os.path.basename(f)))
+
+
+# --- regression inputs: each a class of bad input that once crashed or ran away
+def regression(target, name, data):
+    d = os.path.join(OUT, target)
+    with open(os.path.join(d, "regression-" + name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def patch_dem(data, offset, text):
+    b = bytearray(data)
+    b[offset:offset + len(text)] = text.encode()
+    return bytes(b)
+
+
+base = dem("REGRESSION", profiles=2, posts=4)
+# Profiles far apart: the mosaic would span 29,667 x 193,735 posts (23 GB) for 8 posts.
+far = patch_dem(base, 2048 + 24, dfmt(990000.0) + dfmt(9990000.0))
+regression("dem", "scattered-profiles.dem", far)
+# A first-post easting of 1e300: the post index overflowed a 64-bit integer.
+regression("dem", "easting-overflow.dem", patch_dem(base, 1024 + 24, dfmt(1e300)))
+# A post spacing of 1e-300 m: coordinate / spacing was infinite.
+regression("dem", "tiny-spacing.dem", patch_dem(base, 816, "%12.6E%12.6E" % (1e-300, 1e-300)))
+# 100,000 elevations declared in a 3 KB file.
+regression("dem", "huge-profile.dem", patch_dem(base, 1024 + 12, "%6d" % 100000))
+# A Record A corner 1e18 m west of the UTM zone.
+regression("dem", "corner-overflow.dem", patch_dem(base, 546, dfmt(-1e18)))
+
+
+def gltf_variant(mutate, glb_binary=None):
+    doc = json.loads(json.dumps(embedded))
+    mutate(doc)
+    return json.dumps(doc)
+
+
+regression("gltf", "accessor-past-view.gltf",
+           gltf_variant(lambda d: d["accessors"][0].update(count=1000000)))
+regression("gltf", "accessor-offset-past-view.gltf",
+           gltf_variant(lambda d: d["accessors"][1].update(byteOffset=2147483644)))
+regression("gltf", "no-buffer-views.gltf", gltf_variant(lambda d: d.pop("bufferViews")))
+regression("gltf", "missing-component-type.gltf",
+           gltf_variant(lambda d: d["accessors"][0].pop("componentType")))
+def no_target(d):
+    d["accessors"].append({"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR",
+                           "min": [0], "max": [1]})
+    d["animations"] = [{"channels": [{"sampler": 0}],
+                        "samplers": [{"input": 4, "output": 0}]}]
+
+
+regression("gltf", "channel-without-target.gltf", gltf_variant(no_target))
+regression("gltf", "buffer-not-object.gltf", gltf_variant(lambda d: d.update(buffers=[5])))
+regression("gltf", "node-cycle.gltf", gltf_variant(lambda d: d["nodes"][1].update(children=[0])))
+regression("gltf", "deep-extensions.gltf",
+           gltf_variant(lambda d: d.update(extensions={"EXT_deep": "@@"})).replace(
+               '"@@"', "[" * 20000 + "]" * 20000))
+bad_index = triangle_buffer()[:120] + struct.pack("<3H", 0, 1, 7) + b"\0\0"
+regression("gltf", "index-past-vertices.gltf", gltf_variant(lambda d: d["buffers"][0].update(
+    uri="data:application/octet-stream;base64," + base64.b64encode(bad_index).decode())))
+no_bin = glb(gltf_doc(), b"")
+no_bin = no_bin[:no_bin.rfind(struct.pack("<II", 0, 0x004E4942))]
+no_bin = struct.pack("<III", 0x46546C67, 2, len(no_bin)) + no_bin[12:]
+regression("gltf", "glb-without-bin.glb", no_bin)
+
+try:
+    full = vdb.FloatGrid(0.0)
+    full.name = "density"
+    full.copyFromArray(np.full((4, 4, 4), 0.5, dtype=np.float32))
+    path = os.path.join(OUT, "vdb", "tmp-full.vdb")
+    vdb.write(path, grids=[full])
+    fogseed = open(path, "rb").read()
+    os.remove(path)
+    # The leaf's value mask (4x4x4 active voxels of an 8^3 leaf) is stored in
+    # the topology and again before the leaf's values: after the second come
+    # the mask-compression code and the chunk size.
+    mask = bytearray(64)
+    for x in range(4):
+        for y in range(4):
+            mask[x * 8 + y] = 0x0F
+    at = fogseed.rfind(bytes(mask))
+    assert at > 0, "leaf mask not found"
+    at += 64 + 1
+    bad = bytearray(fogseed)
+    bad[at:at + 8] = struct.pack("<q", -1000000)  # read into a 2 KB leaf buffer
+    regression("vdb", "negative-chunk.vdb", bytes(bad))
+    bad = bytearray(fogseed)
+    bad[at:at + 8] = struct.pack("<q", 1 << 40)  # a 1 TB compressed chunk
+    regression("vdb", "huge-chunk.vdb", bytes(bad))
+    bad = bytearray(fogseed)
+    bad[57 + 4:57 + 8] = struct.pack("<i", 0x7FFFFFFF)  # grid count after empty file metadata
+    regression("vdb", "grid-count.vdb", bytes(bad))
+    two = open(os.path.join(OUT, "vdb", "seed-two-grids.vdb"), "rb").read()
+    bad = bytearray(two)
+    bad[61:65] = struct.pack("<I", 0xF0000000)  # a 4 GB metadata name
+    regression("vdb", "huge-string.vdb", bytes(bad))
+
+    tile = vdb.FloatGrid(0.0)
+    tile.name = "density"
+    tile.fill((0, 0, 0), (4095, 4095, 4095), 0.5)
+    tile.prune()
+    path = os.path.join(OUT, "vdb", "tmp-tile.vdb")
+    vdb.write(path, grids=[tile])
+    data = open(path, "rb").read()
+    os.remove(path)
+    key = struct.pack("<iiif", 0, 0, 0, 0.5) + b"\x01"
+    at = data.find(key)
+    if at >= 0:
+        bad = bytearray(data)
+        bad[at + 16] = 2  # a root tile's "active" bool
+        regression("vdb", "tile-bool.vdb", bytes(bad))
+    else:
+        print("tile-bool.vdb: no root tile found")
+except NameError as e:
+    print("skipping .vdb regressions:", e)
