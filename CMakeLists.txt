@@ -24,7 +24,9 @@ if (CCACHE_PROGRAM)
 endif ()
 
 if (MINIBAY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour fails the program, as an ASan report does.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 # Fuzzing: every MiniBay object is instrumented for coverage and sanitized;

@@ -17,6 +17,7 @@ pkgs=(
   libopenvdb-dev libopenvdb-tools python3-openvdb libboost-iostreams-dev libtbb-dev
   libgeographiclib-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libbenchmark-dev libgtest-dev
+  clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-numpy python3-matplotlib
 )
