@@ -30,6 +30,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayGLTFModelReader);
@@ -61,6 +62,24 @@ long long FileSize(const std::string& path)
 
 //------------------------------------------------------------------------------
 bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* message)
+{
+  // Library exceptions (allocation, JSON) end here as one error line.
+  try
+  {
+    return CheckFileContents(file, message);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return Fail(message, file, "out of memory while checking the glTF file");
+  }
+  catch (const std::exception& e)
+  {
+    return Fail(message, file, std::string("corrupt glTF: ") + e.what());
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayGLTFModelReader::CheckFileContents(const std::string& file, std::string* message)
 {
   if (file.empty())
   {

@@ -71,8 +71,9 @@ protected:
   char* FileName = nullptr;
 
 private:
-  // RequestData's work; RequestData turns its exceptions into errors.
+  // RequestData's and CheckFile's work; they turn exceptions into errors.
   int ReadModel(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  static bool CheckFileContents(const std::string& fileName, std::string* message);
 
   vtkMiniBayGLTFModelReader(const vtkMiniBayGLTFModelReader&) = delete;
   void operator=(const vtkMiniBayGLTFModelReader&) = delete;
