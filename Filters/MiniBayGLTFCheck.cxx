@@ -496,6 +496,12 @@ public:
       {
         return false;
       }
+      // VTK's loader drops a view with another target, shifting every later index.
+      if (target != 0 && target != 34962 && target != 34963)
+      {
+        return this->Fail(At(p, "target"), std::to_string(target) +
+            " is neither ARRAY_BUFFER (34962) nor ELEMENT_ARRAY_BUFFER (34963)");
+      }
       if (offset + length > this->BufferLengths[buffer])
       {
         return this->Fail(p, "bytes " + std::to_string(offset) + "-" +
@@ -593,11 +599,16 @@ public:
       const std::string p = At("images", i);
       std::string s;
       long long view = -1;
-      if (!this->String(images[i], "uri", p, false, s) ||
-        !this->Index(images[i], "bufferView", p, false, "bufferViews", view) ||
-        !this->String(images[i], "mimeType", p, view >= 0, s))
+      std::string mime;
+      if (!this->Index(images[i], "bufferView", p, false, "bufferViews", view) ||
+        !this->String(images[i], "uri", p, view < 0, s) ||
+        !this->String(images[i], "mimeType", p, view >= 0, mime))
       {
         return false;
+      }
+      if (images[i].contains("mimeType") && mime != "image/png" && mime != "image/jpeg")
+      {
+        return this->Fail(At(p, "mimeType"), "'" + mime + "' is neither image/png nor image/jpeg");
       }
     }
     return true;
@@ -610,6 +621,10 @@ public:
     {
       const std::string p = At("textures", i);
       long long k = -1;
+      if (textures[i].empty())
+      {
+        return this->Fail(p, "an empty texture (VTK's loader drops it, shifting later indices)");
+      }
       if (!this->Index(textures[i], "source", p, false, "images", k) ||
         !this->Index(textures[i], "sampler", p, false, "samplers", k))
       {
@@ -656,7 +671,8 @@ public:
       const std::string p = At("materials", i);
       const json* pbr = nullptr;
       std::string s;
-      if (!this->Object(m, "pbrMetallicRoughness", p, false, pbr) ||
+      // Optional in glTF, required by VTK's loader (it looks the key up unchecked).
+      if (!this->Object(m, "pbrMetallicRoughness", p, true, pbr) ||
         !this->TextureInfo(m, "normalTexture", p) || !this->TextureInfo(m, "occlusionTexture", p) ||
         !this->TextureInfo(m, "emissiveTexture", p) || !this->Numbers(m, "emissiveFactor", p, 3) ||
         !this->String(m, "alphaMode", p, false, s) || !this->Number(m, "alphaCutoff", p, false) ||
@@ -894,6 +910,10 @@ public:
       {
         return false;
       }
+      if (n.contains("matrix") && n.contains("skin"))
+      {
+        return this->Fail(At(p, "matrix"), "a skinned node may not have a matrix");
+      }
       for (long long c : children)
       {
         if (c == static_cast<long long>(i) || parent[c] >= 0)
@@ -936,6 +956,10 @@ public:
     std::vector<long long> roots;
     for (std::size_t i = 0; i < scenes.size(); ++i)
     {
+      if (scenes[i].empty())
+      {
+        return this->Fail(At("scenes", i), "an empty scene (VTK's loader drops it, shifting later indices)");
+      }
       if (!this->IndexArray(scenes[i], "nodes", At("scenes", i), false, "nodes", roots))
       {
         return false;

@@ -20,7 +20,12 @@
  *   buffer; accessors (and sparse indices/values) lie in their buffer view
  *   with its stride; a primitive's attributes share one count and have the
  *   types the specification allows;
- * - nodes form a forest (no node with two parents, no cycle).
+ * - nodes form a forest (no node with two parents, no cycle);
+ * - nothing VTK's loader would silently drop (which shifts every later index
+ *   of its collection) or look up unchecked: buffer view targets other than
+ *   34962/34963, image types other than PNG/JPEG, empty scenes and textures,
+ *   skinned nodes with a matrix, and materials without pbrMetallicRoughness
+ *   (optional in glTF, required by VTK) are errors.
  *
  * Errors are one line: the JSON path of the field and what is wrong.
  */

@@ -40,7 +40,8 @@ foreach (_case IN ITEMS
     "channel-without-target.gltf|animations\\[0\\].channels\\[0\\].target: required key missing"
     "buffer-not-object.gltf|buffers\\[0\\]: expected an object"
     "node-cycle.gltf|nodes\\[0\\]: lies on a cycle of children"
-    "index-past-vertices.gltf|mesh 0 has a vertex index 7 outside its 3 vertices")
+    "index-past-vertices.gltf|mesh 0 has a vertex index 7 outside its 3 vertices"
+    "material-without-pbr.gltf|materials\\[0\\].pbrMetallicRoughness: required key missing")
   string(REPLACE "|" ";" _parts "${_case}")
   list(GET _parts 0 _name)
   list(GET _parts 1 _regex)
