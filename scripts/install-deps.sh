@@ -19,6 +19,7 @@ pkgs=(
   libbenchmark-dev libgtest-dev
   libzip-dev libcsv-dev libhowardhinnant-date-dev
   python3-ephem
+  clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-numpy python3-matplotlib
 )
