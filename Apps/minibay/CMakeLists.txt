@@ -19,7 +19,9 @@ add_library(MiniBayScene
   MiniBayHazeSection.cxx
   MiniBayCloudRendering.cxx
   MiniBayBake.cxx
-  MiniBayDisplay.cxx)
+  MiniBayDisplay.cxx
+  MiniBayViewer.cxx
+  vtkMiniBayFlightStyle.cxx)
 target_include_directories(MiniBayScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MiniBayScene
   PUBLIC
@@ -28,6 +30,8 @@ target_link_libraries(MiniBayScene
     nlohmann_json::nlohmann_json
     VTK::RenderingCore
     VTK::RenderingOpenGL2
+    VTK::InteractionStyle
+    VTK::RenderingFreeType
   PRIVATE
     VTK::IOImage
     VTK::FiltersCore
@@ -40,7 +44,7 @@ target_compile_definitions(MiniBayScene PRIVATE
   "MINIBAY_VERSION=\"${PROJECT_VERSION}\"")
 target_compile_definitions(MiniBayScene PUBLIC "MINIBAY_VERSION_STRING=\"${PROJECT_VERSION}\"")
 target_compile_options(MiniBayScene PRIVATE ${MINIBAY_WARNING_FLAGS})
-vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 MiniBay::Rendering)
+vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType MiniBay::Rendering)
 set_target_properties(MiniBayScene PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_executable(minibay minibay.cxx)

@@ -160,7 +160,11 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Context.DemDir = ResolveDemDir(demDir);
   CheckDisplay();
 
-  this->Window->SetOffScreenRendering(1);
+  this->Window->SetOffScreenRendering(this->Interactive ? 0 : 1);
+  if (this->Interactive)
+  {
+    this->Window->SetWindowName(("MiniBay - " + this->Context.SceneFile).c_str());
+  }
   this->Window->SetSize(width, height);
   this->Window->SetMultiSamples(0);
   this->Window->AddRenderer(this->Renderer);

@@ -87,7 +87,10 @@ public:
 
   /// Read and validate a scene file (throws SceneError).
   void Load(const std::string& fileName);
-  /// Build the VTK scene in an offscreen window of the given size (throws SceneError).
+  /// Build into an on-screen window (for an interactor, `minibay view`) instead of offscreen. Default off.
+  void SetInteractive(bool interactive) { this->Interactive = interactive; }
+  bool GetInteractive() const { return this->Interactive; }
+  /// Build the VTK scene in an offscreen (or, interactive, on-screen) window of the given size (throws SceneError).
   void Build(int width, int height, const std::string& demDir = std::string());
   /// Move everything that animates to scene time t, seconds (throws SceneError).
   void SetTime(double t);
@@ -135,6 +138,7 @@ private:
   double BackgroundBottom[3] = { 0.85, 0.9, 0.95 };
   bool Loaded = false;
   bool Built = false;
+  bool Interactive = false;
 };
 }
 

@@ -2,6 +2,7 @@
 // minibay: render MiniBay scene files from the command line.
 #include "MiniBayBake.h"
 #include "MiniBayScene.h"
+#include "MiniBayViewer.h"
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,8 @@
 #include <vtkStringOutputWindow.h>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -100,6 +103,89 @@ CLI::App* AddBakeCommand(CLI::App& app, minibay::BakeOptions& o, bool& quiet)
   return bake;
 }
 
+/// `minibay view` options.
+struct ViewOptions
+{
+  std::string Scene, Size = "1280x720", DemDir, Screenshot = "minibay-view.png", Events;
+  double Time = 0.0;
+  bool TimeGiven = false, Play = false, Verbose = false;
+};
+
+CLI::App* AddViewCommand(CLI::App& app, ViewOptions& o)
+{
+  CLI::App* view = app.add_subcommand("view",
+    "Open an interactive window on a scene file (fly, play the clock, switch styles; "
+    "press h for the keys, see docs/interactive.md)");
+  view->add_option("scene", o.Scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  view->add_option("--size", o.Size, "Window size WxH")->capture_default_str();
+  view->add_option("--dem-dir", o.DemDir, "Folder holding the USGS DEMs");
+  view->add_option("--time", o.Time, "Scene time at start, seconds (default: time.start)")
+    ->each([&o](const std::string&) { o.TimeGiven = true; });
+  view->add_flag("--play", o.Play, "Start with the clock running");
+  view->add_option("--screenshot", o.Screenshot, "Screenshot name for P (numbered _0000, _0001, ...)")
+    ->capture_default_str();
+  view->add_option("--events", o.Events,
+    "Play a recorded event file (vtkInteractorEventRecorder format), then exit");
+  view->add_flag("-v,--verbose", o.Verbose, "Show VTK's own warnings");
+  return view;
+}
+
+int RunView(const ViewOptions& o)
+{
+  vtkNew<vtkStringOutputWindow> quietWindow;
+  if (!o.Verbose)
+  {
+    vtkOutputWindow::SetInstance(quietWindow);
+  }
+  try
+  {
+    int w = 0, h = 0;
+    if (!ParseSize(o.Size, w, h))
+    {
+      throw minibay::SceneError("--size: expected WxH (for example 1280x720), got '" + o.Size + "'");
+    }
+    std::string events;
+    if (!o.Events.empty())
+    {
+      std::ifstream in(o.Events);
+      if (!in)
+      {
+        throw minibay::SceneError(o.Events + ": --events: cannot open event file");
+      }
+      std::stringstream ss;
+      ss << in.rdbuf();
+      events = ss.str();
+    }
+    // Load and build before any window exists: a bad scene opens none.
+    minibay::Scene scene;
+    scene.Load(o.Scene);
+    scene.SetInteractive(true);
+    scene.Build(w, h, o.DemDir);
+    for (const std::string& warning : scene.GetContext().Warnings)
+    {
+      std::cerr << "minibay: warning: " << warning << "\n";
+    }
+    minibay::Viewer viewer(scene);
+    viewer.SetScreenshotPattern(o.Screenshot);
+    viewer.SetTime(o.TimeGiven ? o.Time : scene.TimeStart);
+    viewer.SetPlaying(o.Play);
+    if (!events.empty())
+    {
+      scene.GetRenderWindow()->Render();
+      viewer.PlayEvents(events);
+      std::cerr << "minibay: view: " << viewer.GetStatusText() << "\n";
+      return 0;
+    }
+    viewer.Start();
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "minibay: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 int RunBake(const minibay::BakeOptions& o, bool quiet)
 {
   vtkNew<vtkStringOutputWindow> quietWindow;
@@ -149,6 +235,8 @@ int main(int argc, char* argv[])
   minibay::BakeOptions bakeOptions;
   bool bakeQuiet = false;
   CLI::App* bake = AddBakeCommand(app, bakeOptions, bakeQuiet);
+  ViewOptions viewOptions;
+  CLI::App* view = AddViewCommand(app, viewOptions);
 
   try
   {
@@ -162,6 +250,10 @@ int main(int argc, char* argv[])
   if (bake->parsed())
   {
     return RunBake(bakeOptions, bakeQuiet);
+  }
+  if (view->parsed())
+  {
+    return RunView(viewOptions);
   }
 
   vtkNew<vtkStringOutputWindow> quietWindow;

@@ -26,3 +26,8 @@ minibay_add_cxx_tests(MiniBaySceneTests
     TestMiniBayTerrainRender
   LIBS MiniBayScene MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
   LABELS scene)
+
+# The interactive window (`minibay view`).
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/View.cmake")
+  include("${CMAKE_CURRENT_SOURCE_DIR}/View.cmake")
+endif ()
