@@ -14,7 +14,8 @@ set(stylized_shaders
 # Cloud volume rendering.
 set(cloud_shaders
   MiniBayCloudVS
-  MiniBayCloudFS)
+  MiniBayCloudFS
+  MiniBayCloudUpsampleFS)
 
 
 

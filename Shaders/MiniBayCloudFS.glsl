@@ -9,6 +9,8 @@ uniform mat4 invViewProj;    // NDC -> local
 uniform mat4 localToTex;     // local -> 3D texture coordinates
 uniform vec2 viewportOrigin; // window pixels
 uniform vec2 viewportSize;
+uniform vec2 fragOrigin;     // window pixel of gl_FragCoord (0, 0) in the target drawn
+uniform float pixelScale;    // window pixels per target pixel (1: full resolution)
 uniform float radius;        // bounding sphere radius
 uniform int useBox;          // 1: clip rays to the grid's box instead of the sphere
 uniform vec3 texLo;          // the whole grid's box in texture coordinates (first and last voxel centers)
@@ -154,14 +156,17 @@ vec2 boxHit(vec3 o, vec3 v, vec3 lo, vec3 hi)
 
 void main()
 {
-  vec2 ndc = (gl_FragCoord.xy - viewportOrigin) / viewportSize * 2.0 - 1.0;
+  // The window position of this fragment (a reduced-resolution target covers
+  // pixelScale x pixelScale window pixels per fragment).
+  vec2 windowXY = viewportOrigin + (gl_FragCoord.xy - fragOrigin) * pixelScale;
+  vec2 ndc = (windowXY - viewportOrigin) / viewportSize * 2.0 - 1.0;
   vec4 pn = invViewProj * vec4(ndc, -1.0, 1.0);
   vec4 pf = invViewProj * vec4(ndc, 1.0, 1.0);
   vec3 ro = pn.xyz / pn.w;
   vec3 rd = normalize(pf.xyz / pf.w - ro);
 
   // Rays stop at the opaque geometry already in the depth buffer.
-  ivec2 pix = ivec2(gl_FragCoord.xy - viewportOrigin);
+  ivec2 pix = min(ivec2(windowXY - viewportOrigin), ivec2(viewportSize) - 1);
   float zs = texelFetch(depthTex, pix, 0).r;
   vec4 ps = invViewProj * vec4(ndc, 2.0 * zs - 1.0, 1.0);
   float tScene = dot(ps.xyz / ps.w - ro, rd);

@@ -189,13 +189,40 @@ void CloudsSection::Build(SceneContext& ctx)
   }
 }
 
+void CloudsSection::GetDriftVelocity(double v[3]) const
+{
+  const double len = std::sqrt(
+    this->Wind[0] * this->Wind[0] + this->Wind[1] * this->Wind[1] + this->Wind[2] * this->Wind[2]);
+  for (int i = 0; i < 3; ++i)
+  {
+    v[i] = len > 0.0 && this->Frequency > 0.0
+      ? -this->Wind[i] / len * this->WindSpeed / this->Frequency
+      : 0.0;
+  }
+}
+
 void CloudsSection::SetTime(SceneContext&, double t)
 {
   if (!this->Source)
   {
     return;
   }
+  if (this->DriftMode == MoveGrid && this->Baked)
+  {
+    // The grid baked once, carried along with the noise: the shadow map
+    // follows the volume's matrix, nothing is baked in the frame path.
+    double v[3];
+    this->GetDriftVelocity(v);
+    const double dt = t - this->BuildTime;
+    this->Volume->SetPosition(v[0] * dt, v[1] * dt, v[2] * dt);
+    return;
+  }
   this->Source->SetTime(t);
+  if (this->DriftMode == MoveGrid)
+  {
+    this->BuildTime = t;
+    this->Baked = true;
+  }
   UpdateOrThrow(this->Source, this->File + ": clouds");
 }
 }

@@ -6,7 +6,9 @@
  * Holds exactly one of `cloud` (a single vtkMiniBayCloudSource) or `field` (a
  * vtkMiniBayCloudFieldSource), with the shared noise parameters beside them.
  * Build() bakes it and adds a volume drawn by vtkMiniBayCloudMapper (settings
- * from the `rendering` object); SetTime() re-bakes for the scene time.
+ * from the `rendering` object); SetTime() re-bakes for the scene time, or,
+ * with SetDriftMode(MoveGrid) (`minibay view`), moves the baked grid with the
+ * noise's drift instead (no bake in the frame path; see docs/interactive.md).
  * `minibay bake` uses MakeSource() without rendering.
  */
 #ifndef MiniBayCloudsSection_h
@@ -29,6 +31,21 @@ public:
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
   void Build(SceneContext& context) override;
   void SetTime(SceneContext& context, double t) override;
+
+  /// How SetTime() animates the clouds.
+  enum DriftModes
+  {
+    Rebake = 0,  ///< bake the field again for each time (default; `minibay render`)
+    MoveGrid = 1 ///< translate the grid baked at Build by the noise's drift velocity
+  };
+  void SetDriftMode(int mode) { this->DriftMode = mode; }
+  int GetDriftMode() const { return this->DriftMode; }
+  /**
+   * The drift of the noise pattern in scene meters per second: the noise is
+   * sampled at frequency × x + ŵ × windSpeed × t, so its features move by
+   * −ŵ × windSpeed / frequency (zero without wind or frequency).
+   */
+  void GetDriftVelocity(double velocity[3]) const;
 
   /// Whether the scene file has a `clouds` section.
   bool IsPresent() const { return this->Present; }
@@ -66,6 +83,10 @@ private:
   bool Shadows = true;
   double ShadowStrength = 1.0;
   int ShadowResolution = 256;
+
+  int DriftMode = Rebake;
+  double BuildTime = 0.0; ///< the time baked at Build (MoveGrid)
+  bool Baked = false;
 
   vtkSmartPointer<vtkMiniBayCloudSource> Source;
   vtkSmartPointer<vtkVolume> Volume;

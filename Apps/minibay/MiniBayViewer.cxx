@@ -15,6 +15,7 @@
 #include <vtkDataSet.h>
 #include <vtkInteractorEventRecorder.h>
 #include <vtkMath.h>
+#include <vtkMiniBayCloudMapper.h>
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkMiniBayStylizedShading.h>
 #include <vtkPropPicker.h>
@@ -160,6 +161,9 @@ Viewer::Viewer(Scene& scene)
   this->Style->AddObserver(vtkMiniBayFlightStyle::KeyEvent, this->Callback);
   this->Style->AddObserver(vtkMiniBayFlightStyle::HoverEvent, this->Callback);
   this->Style->AddObserver(vtkCommand::PickEvent, this->Callback);
+  this->Style->AddObserver(vtkCommand::InteractionEvent, this->Callback);
+  this->Style->AddObserver(vtkCommand::StartInteractionEvent, this->Callback);
+  this->Style->AddObserver(vtkCommand::EndInteractionEvent, this->Callback);
   this->Interactor->AddObserver(vtkCommand::TimerEvent, this->Callback);
   scene.GetRenderer()->AddObserver(vtkCommand::StartEvent, this->Callback);
 
@@ -179,6 +183,60 @@ Viewer::Viewer(Scene& scene)
   this->Status->PickableOff();
   this->CloudShadows = scene.GetContext().Atmosphere->GetCloudShadows();
   this->Time = scene.TimeStart;
+  if (vtkMiniBayCloudMapper* clouds = this->CloudMapper())
+  {
+    clouds->AccumulateOn();
+  }
+}
+
+vtkMiniBayCloudMapper* Viewer::CloudMapper() const
+{
+  auto* clouds = this->TheScene.FindSection<CloudsSection>();
+  vtkVolume* v = clouds ? clouds->GetVolume() : nullptr;
+  return v ? vtkMiniBayCloudMapper::SafeDownCast(v->GetMapper()) : nullptr;
+}
+
+int Viewer::GetCurrentReduction() const
+{
+  vtkMiniBayCloudMapper* m = this->CloudMapper();
+  return m ? m->GetReductionFactor() : 1;
+}
+
+void Viewer::SetCloudReduction(int f)
+{
+  if (vtkMiniBayCloudMapper* m = this->CloudMapper())
+  {
+    m->SetReductionFactor(f);
+  }
+}
+
+void Viewer::MarkMoving()
+{
+  this->LastMove = vtkTimerLog::GetUniversalTime();
+  this->SetCloudReduction(this->Reduction);
+}
+
+void Viewer::Idle(double now)
+{
+  // A quarter second after the last move: full resolution, then accumulate.
+  if (this->Playing || this->Style->IsMoving() || now - this->LastMove < 0.25)
+  {
+    return;
+  }
+  vtkMiniBayCloudMapper* m = this->CloudMapper();
+  if (!m || !this->CloudsVisible)
+  {
+    return;
+  }
+  if (m->GetReductionFactor() != 1)
+  {
+    m->SetReductionFactor(1);
+    this->Interactor->Render();
+  }
+  else if (m->GetAccumulatedFrames() < this->StillFrames)
+  {
+    this->Interactor->Render();
+  }
 }
 
 Viewer::~Viewer()
@@ -203,6 +261,11 @@ void Viewer::SetTime(double t)
 {
   this->Time = t;
   this->TheScene.SetTime(t);
+  // Trains and the cloud grid moved: the still average starts again.
+  if (vtkMiniBayCloudMapper* m = this->CloudMapper())
+  {
+    m->ResetAccumulation();
+  }
 }
 
 void Viewer::Start()
@@ -229,6 +292,7 @@ void Viewer::Tick(double wallSeconds)
   {
     return;
   }
+  this->MarkMoving();
   this->SetTime(this->Time + this->Rate * std::min(wallSeconds, 0.25));
   this->Interactor->Render();
 }
@@ -267,8 +331,16 @@ void Viewer::OnEvent(vtkObject*, unsigned long event, void* client, void* call)
         const double dt = self->LastTick < 0 ? 0.0 : now - self->LastTick;
         self->LastTick = now;
         self->Tick(dt);
+        self->Idle(now);
         break;
       }
+      case vtkCommand::StartInteractionEvent:
+      case vtkCommand::InteractionEvent:
+        self->MarkMoving();
+        break;
+      case vtkCommand::EndInteractionEvent:
+        self->LastMove = vtkTimerLog::GetUniversalTime();
+        break;
       case vtkCommand::StartEvent:
         self->UpdateStatus();
         break;
@@ -551,6 +623,8 @@ void Viewer::Screenshot()
     NumberedName(this->ScreenshotPattern, static_cast<int>(this->Screenshots.size()));
   try
   {
+    // A still, full-resolution frame (today's quality).
+    this->SetCloudReduction(1);
     this->Interactor->Render();
     WriteWindowPNG(this->TheScene.GetRenderWindow(), name);
     this->Screenshots.push_back(name);

@@ -25,6 +25,13 @@
  * change (instanced stock trains keep theirs). A status line (vtkTextActor)
  * shows the clock, the rate, the object under the cursor (its catalog id, a
  * model's height), the picked object and its style, and frames per second.
+ *
+ * Frame budget: while the camera moves (a drag, a flight key, the wheel) or
+ * the clock runs, the clouds are marched at 1/InteractiveReduction of the
+ * window's resolution (vtkMiniBayCloudMapper::ReductionFactor); a quarter
+ * second after the last move the frame is drawn at full resolution, and
+ * still frames then accumulate (up to StillFrames) so that the dithered
+ * march converges. Screenshots are full-resolution frames.
  */
 #ifndef MiniBayViewer_h
 #define MiniBayViewer_h
@@ -34,6 +41,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -43,6 +51,7 @@ class vtkObject;
 class vtkRenderWindowInteractor;
 class vtkTextActor;
 class vtkMiniBayFlightStyle;
+class vtkMiniBayCloudMapper;
 class vtkMiniBayStylizedMapper;
 
 namespace minibay
@@ -61,6 +70,13 @@ public:
   /// Scene clock at start, seconds, and whether it runs.
   void SetTime(double t);
   void SetPlaying(bool playing) { this->Playing = playing; }
+  /// Cloud resolution divisor while moving, 1 (off) to 8. Default 2.
+  void SetInteractiveReduction(int f) { this->Reduction = std::max(1, std::min(8, f)); }
+  int GetInteractiveReduction() const { return this->Reduction; }
+  /// Still frames accumulated after a move (0: none). Default 8.
+  void SetStillFrames(int n) { this->StillFrames = std::max(0, n); }
+  /// The cloud mapper's current reduction (1 when still).
+  int GetCurrentReduction() const;
 
   /// Render the first frame and run the event loop until the window closes.
   void Start();
@@ -88,12 +104,16 @@ private:
   static void OnEvent(vtkObject* caller, unsigned long event, void* client, void* call);
   void Key(char key);
   void Pick(int x, int y);
+  vtkMiniBayCloudMapper* CloudMapper() const;
   void CycleStyle(vtkMiniBayStylizedMapper* mapper, int step);
   void CycleAll(int step);
   void Screenshot();
   void JumpToEntry();
   void UpdateStatus();
   void ShowCloudsVisible(bool visible);
+  void SetCloudReduction(int f);
+  void MarkMoving();
+  void Idle(double now);
 
   Scene& TheScene;
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
@@ -114,6 +134,9 @@ private:
   bool CloudShadows = false;
   double Fps = 0.0;
   double LastTick = -1.0;
+  int Reduction = 2;
+  int StillFrames = 8;
+  double LastMove = -1.0;
 };
 }
 

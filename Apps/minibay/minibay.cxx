@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // minibay: render MiniBay scene files from the command line.
 #include "MiniBayBake.h"
+#include "MiniBayCloudsSection.h"
 #include "MiniBayScene.h"
 #include "MiniBayViewer.h"
 
@@ -107,6 +108,8 @@ CLI::App* AddBakeCommand(CLI::App& app, minibay::BakeOptions& o, bool& quiet)
 struct ViewOptions
 {
   std::string Scene, Size = "1280x720", DemDir, Screenshot = "minibay-view.png", Events;
+  std::string Drift = "move";
+  int Reduction = 2;
   double Time = 0.0;
   bool TimeGiven = false, Play = false, Verbose = false;
 };
@@ -126,6 +129,14 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions& o)
     ->capture_default_str();
   view->add_option("--events", o.Events,
     "Play a recorded event file (vtkInteractorEventRecorder format), then exit");
+  view->add_option("--drift", o.Drift,
+      "Cloud drift: move (the baked grid travels with the wind) or rebake (bake every frame, as render does)")
+    ->check(CLI::IsMember({ "move", "rebake" }))
+    ->capture_default_str();
+  view->add_option("--reduction", o.Reduction,
+      "Cloud resolution divisor while the camera or clock moves (1: full resolution)")
+    ->check(CLI::Range(1, 8))
+    ->capture_default_str();
   view->add_flag("-v,--verbose", o.Verbose, "Show VTK's own warnings");
   return view;
 }
@@ -160,6 +171,11 @@ int RunView(const ViewOptions& o)
     minibay::Scene scene;
     scene.Load(o.Scene);
     scene.SetInteractive(true);
+    if (auto* clouds = scene.FindSection<minibay::CloudsSection>())
+    {
+      clouds->SetDriftMode(o.Drift == "move" ? minibay::CloudsSection::MoveGrid
+                                             : minibay::CloudsSection::Rebake);
+    }
     scene.Build(w, h, o.DemDir);
     for (const std::string& warning : scene.GetContext().Warnings)
     {
@@ -169,6 +185,7 @@ int RunView(const ViewOptions& o)
     viewer.SetScreenshotPattern(o.Screenshot);
     viewer.SetTime(o.TimeGiven ? o.Time : scene.TimeStart);
     viewer.SetPlaying(o.Play);
+    viewer.SetInteractiveReduction(o.Reduction);
     if (!events.empty())
     {
       scene.GetRenderWindow()->Render();

@@ -13,6 +13,7 @@
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -26,11 +27,13 @@
 
 // Embedded GLSL (Shaders/)
 #include "MiniBayCloudFS.h"
+#include "MiniBayCloudUpsampleFS.h"
 #include "MiniBayCloudVS.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayCloudMapper);
@@ -50,10 +53,39 @@ struct vtkMiniBayCloudMapper::Internals
   vtkImageData* UploadedImage = nullptr;
   std::string UploadedArray;
   int DepthSize[2] = { 0, 0 };
+  // Frame budget: the offscreen cloud layer, its framebuffer and compositing pass.
+  vtkTextureObject* Layer = nullptr;
+  vtkOpenGLFramebufferObject* Framebuffer = nullptr;
+  vtkOpenGLQuadHelper* Upsample = nullptr;
+  int LayerSize[2] = { 0, 0 };
+  int Accumulated = 0;             // frames averaged in Layer
+  std::vector<unsigned char> LastKey; // what the accumulated rays depended on
 
   void Release(vtkWindow* win)
   {
-    for (vtkTextureObject** t : { &this->Density, &this->Depth, &this->Noise, &this->Occupancy })
+    if (this->Framebuffer)
+    {
+      if (win)
+      {
+        this->Framebuffer->ReleaseGraphicsResources(win);
+      }
+      this->Framebuffer->Delete();
+      this->Framebuffer = nullptr;
+    }
+    if (this->Upsample)
+    {
+      if (win)
+      {
+        this->Upsample->ReleaseGraphicsResources(win);
+      }
+      delete this->Upsample;
+      this->Upsample = nullptr;
+    }
+    this->LayerSize[0] = this->LayerSize[1] = 0;
+    this->Accumulated = 0;
+    this->LastKey.clear();
+    for (vtkTextureObject** t :
+      { &this->Density, &this->Depth, &this->Noise, &this->Occupancy, &this->Layer })
     {
       if (*t)
       {
@@ -557,7 +589,7 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("Render needs an OpenGL render window and a volume.");
     return;
   }
-  MarchParameters p;
+  MarchParameters p{}; // zeroed padding: the accumulation key compares its bytes
   if (!this->ComputeMarchParameters(ren, vol, p))
   {
     return;
@@ -718,6 +750,16 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   prog->SetUniformf("zHi", static_cast<float>(p.ZHi));
   vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
 
+  const bool layered =
+    (this->ReductionFactor > 1 || this->Accumulate) && this->FragmentShaderCode.empty();
+  const float fragOrigin[2] = { layered ? 0.0f : vpo[0], layered ? 0.0f : vpo[1] };
+  prog->SetUniform2f("fragOrigin", fragOrigin);
+  prog->SetUniformf("pixelScale", layered ? static_cast<float>(this->ReductionFactor) : 1.0f);
+  if (layered)
+  {
+    this->RenderLayered(ren, vol, &p);
+  }
+  else
   {
     // Premultiplied color over what is drawn; the cloud writes no depth.
     vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
@@ -731,6 +773,8 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     in.Quad->Render();
+    in.Accumulated = 1;
+    in.LastKey.clear();
   }
 
   in.Noise->Deactivate();
@@ -744,6 +788,148 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::ResetAccumulation()
+{
+  this->Internal->LastKey.clear();
+}
+
+int vtkMiniBayCloudMapper::GetAccumulatedFrames() const
+{
+  return this->Internal->Accumulated;
+}
+
+void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, const void* params)
+{
+  const MarchParameters& p = *static_cast<const MarchParameters*>(params);
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  Internals& in = *this->Internal;
+  vtkOpenGLState* ostate = renWin->GetState();
+  const int f = this->ReductionFactor;
+  const int w = p.Viewport[2], h = p.Viewport[3];
+  const int lw = (w + f - 1) / f, lh = (h + f - 1) / f;
+
+  // The layer: premultiplied RGBA in float (accumulation needs the precision).
+  if (!in.Layer)
+  {
+    in.Layer = vtkTextureObject::New();
+  }
+  in.Layer->SetContext(renWin);
+  bool fresh = false;
+  if (!in.Layer->GetHandle() || in.LayerSize[0] != lw || in.LayerSize[1] != lh)
+  {
+    in.Layer->ReleaseGraphicsResources(renWin);
+    in.Layer->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.Layer->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.Layer->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.Layer->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.Layer->SetInternalFormat(GL_RGBA32F);
+    in.Layer->SetFormat(GL_RGBA);
+    in.Layer->SetDataType(GL_FLOAT);
+    in.Layer->Allocate2D(lw, lh, 4, VTK_FLOAT);
+    in.LayerSize[0] = lw;
+    in.LayerSize[1] = lh;
+    fresh = true;
+  }
+
+  // What this frame's rays depend on; the same key as the last frame lets it
+  // join the average. The dither frame is left out on purpose.
+  std::vector<unsigned char> key;
+  if (this->Accumulate)
+  {
+    const vtkMTimeType times[4] = { this->GetMTime(), vol->GetMTime(),
+      this->GetInput() ? this->GetInput()->GetMTime() : 0,
+      static_cast<vtkMTimeType>(f) };
+    key.resize(sizeof(MarchParameters) + sizeof(times));
+    std::memcpy(key.data(), &p, sizeof(MarchParameters));
+    std::memcpy(key.data() + sizeof(MarchParameters), times, sizeof(times));
+  }
+  const bool join = this->Accumulate && !fresh && in.Accumulated > 0 && key == in.LastKey;
+  in.Accumulated = join ? std::min(in.Accumulated + 1, this->MaximumAccumulatedFrames) : 1;
+  in.LastKey = key;
+
+  if (!in.Framebuffer)
+  {
+    in.Framebuffer = vtkOpenGLFramebufferObject::New();
+  }
+  in.Framebuffer->SetContext(renWin);
+  {
+    vtkOpenGLState::ScopedglViewport viewport(ostate);
+    vtkOpenGLState::ScopedglScissor scissor(ostate);
+    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable scissorTest(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+    vtkOpenGLState::ScopedglClearColor clearColor(ostate);
+    ostate->PushFramebufferBindings();
+    in.Framebuffer->Bind(GL_FRAMEBUFFER);
+    in.Framebuffer->AddColorAttachment(0, in.Layer);
+    in.Framebuffer->ActivateDrawBuffer(0);
+    ostate->vtkglViewport(0, 0, lw, lh);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_CULL_FACE);
+    ostate->vtkglDepthMask(GL_FALSE);
+    if (in.Accumulated == 1)
+    {
+      ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+      ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    }
+    // layer = layer (1 - 1/n) + frame / n: the running mean of n frames.
+    ostate->vtkglEnable(GL_BLEND);
+    const float weight = 1.0f / static_cast<float>(in.Accumulated);
+    glBlendColor(0.0f, 0.0f, 0.0f, weight);
+    ostate->vtkglBlendFuncSeparate(
+      GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    in.Quad->Render();
+    glBlendColor(0.0f, 0.0f, 0.0f, 0.0f);
+    in.Framebuffer->RemoveColorAttachment(0);
+    ostate->PopFramebufferBindings();
+  }
+
+  // Composite the layer over the frame, upsampled with the opaque depth.
+  if (!in.Upsample)
+  {
+    in.Upsample = new vtkOpenGLQuadHelper(renWin, nullptr, MiniBayCloudUpsampleFS, "");
+  }
+  if (!in.Upsample->Program || !in.Upsample->Program->GetCompiled())
+  {
+    vtkErrorMacro("The cloud upsampling shader failed to compile; clouds are not drawn.");
+    return;
+  }
+  vtkShaderProgram* up = in.Upsample->Program;
+  renWin->GetShaderCache()->ReadyShaderProgram(up);
+  in.Layer->Activate();
+  up->SetUniformi("cloudTex", in.Layer->GetTextureUnit());
+  up->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  const int vps[2] = { w, h };
+  up->SetUniform2i("viewportSize", vps);
+  const int low[2] = { lw, lh };
+  up->SetUniform2i("lowSize", low);
+  up->SetUniformf("pixelScale", static_cast<float>(f));
+  double range[2];
+  ren->GetActiveCamera()->GetClippingRange(range);
+  const float clip[2] = { static_cast<float>(range[0]), static_cast<float>(range[1]) };
+  up->SetUniform2f("clipRange", clip);
+  up->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0);
+  up->SetUniformf("depthTolerance", 0.05f);
+  {
+    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_CULL_FACE);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    in.Upsample->Render();
+  }
+  in.Layer->Deactivate();
+}
+
 void vtkMiniBayCloudMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -779,6 +965,9 @@ void vtkMiniBayCloudMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Dithering: " << this->Dithering << "\n";
   os << indent << "DitherFrame: " << this->DitherFrame << "\n";
   os << indent << "AutoAdvanceDither: " << this->AutoAdvanceDither << "\n";
+  os << indent << "ReductionFactor: " << this->ReductionFactor << "\n";
+  os << indent << "Accumulate: " << this->Accumulate << "\n";
+  os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
   os << indent << "FragmentShaderCode: " << (this->FragmentShaderCode.empty() ? "(built-in)" : "(user)")
      << "\n";
 }

@@ -62,6 +62,18 @@
  * through 8³-cell blocks whose trilinear reads are all zero are not taken,
  * which changes no pixel.
  *
+ * Frame budget: with ReductionFactor f > 1 the rays are marched into an
+ * offscreen layer of 1/f of the viewport's width and height and composited
+ * with depth-aware upsampling (MiniBayCloudUpsampleFS: bilinear where the
+ * opaque depth under the four nearest layer texels agrees within 5 %, the
+ * texel of nearest depth across an opaque edge); about f² fewer rays. With
+ * Accumulate on, frames whose rays are unchanged (same camera, volume,
+ * input, parameters, viewport and factor) are averaged in that layer (the
+ * dither offset moves every frame, so the average converges to the
+ * undithered integral); any change, or ResetAccumulation() (call it when the
+ * opaque scene moves), starts again. Both default off: the frame is then
+ * drawn exactly as before, straight into the frame buffer.
+ *
  * @warning the grid is uploaded as 32-bit floats (4 bytes per voxel).
  * @sa vtkMiniBaySun, vtkOpenGLGPUVolumeRayCastMapper
  */
@@ -263,6 +275,30 @@ public:
   ///@}
 
   ///@{
+  /// March at 1/ReductionFactor of the viewport's resolution and upsample
+  /// with the opaque depth, in [1, 8]. Default 1 (full resolution, direct).
+  /// Ignored with a custom fragment shader.
+  vtkSetClampMacro(ReductionFactor, int, 1, 8);
+  vtkGetMacro(ReductionFactor, int);
+  ///@}
+
+  ///@{
+  /// Average successive unchanged frames (a still camera) in the cloud layer,
+  /// up to MaximumAccumulatedFrames (then a running average of that many).
+  /// Default off; 64 frames.
+  vtkSetMacro(Accumulate, bool);
+  vtkGetMacro(Accumulate, bool);
+  vtkBooleanMacro(Accumulate, bool);
+  vtkSetClampMacro(MaximumAccumulatedFrames, int, 1, 65536);
+  vtkGetMacro(MaximumAccumulatedFrames, int);
+  ///@}
+
+  /// Forget the accumulated frames (the next frame starts a new average).
+  void ResetAccumulation();
+  /// Frames averaged in the last image (1 without accumulation, 0 before any).
+  int GetAccumulatedFrames() const;
+
+  ///@{
   /// Replace the built-in fragment shader (GLSL source, see
   /// Shaders/MiniBayCloudFS.glsl for its uniforms). nullptr or empty: built-in.
   void SetFragmentShaderCode(const char* code);
@@ -316,6 +352,8 @@ protected:
 
   vtkImageData* ValidateInput();
   bool UploadDensity(vtkRenderer* ren, vtkImageData* image);
+  /// The march into the offscreen layer and its composite (ReductionFactor, Accumulate).
+  void RenderLayered(vtkRenderer* ren, vtkVolume* vol, const void* marchParameters);
 
   std::string DensityArrayName = "density";
   int BoundsShape = Sphere;
@@ -343,6 +381,9 @@ protected:
   int DitherFrame = 0;
   bool AutoAdvanceDither = true;
   std::string FragmentShaderCode;
+  int ReductionFactor = 1;
+  bool Accumulate = false;
+  int MaximumAccumulatedFrames = 64;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -8,6 +8,7 @@ minibay_add_cxx_tests(MiniBayCloudMapperTests
     TestMiniBayCloudMapperUpdate
   RENDER_TESTS
     TestMiniBayCloudMapperDithering
+    TestMiniBayCloudMapperFrameBudget
     TestMiniBayCloudMapperInside
     TestMiniBayCloudMapperLightingModes
     TestMiniBayCloudMapperModel

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `minibay view`'s frame budget: frames per second of Data/scenes/sf.json at
+// 1280x720 through the scene library, in one run, against today's path.
+//  - Still/Today:        a still frame at full resolution (what render draws);
+//  - Interact/Today:     the camera orbits 0.5 degree per frame, clouds at full resolution;
+//  - Interact/Half, /Quarter: the same, clouds marched at 1/2 or 1/4 resolution
+//                        and upsampled with the depth (what view draws while moving);
+//  - Time/Today:         the clock advances 1 s per frame, the field re-baked (render's path);
+//  - Time/MoveGrid:      the same with the baked grid moved, full resolution;
+//  - Time/MoveGridHalf:  moved grid and half resolution (what view draws while playing);
+//  - Fidelity:           one iteration that reports luma RMSE (0-255): 32 accumulated still
+//                        frames vs today's frame, half and quarter resolution vs today's frame,
+//                        and a grid moved for 60 s vs the field re-baked at +60 s.
+// Read fps off the counters; ratios against Interact/Today and Time/Today
+// are in docs/interactive.md.
+// Run: xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/BenchmarkMiniBayView
+#include "MiniBayCloudsSection.h"
+#include "MiniBayScene.h"
+
+#include <benchmark/benchmark.h>
+#include <vtkCamera.h>
+#include <vtkMiniBayCloudMapper.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::string SceneFile()
+{
+  const char* src = std::getenv("MINIBAY_SOURCE_DIR");
+  return std::string(src ? src : MINIBAY_BENCH_SOURCE_DIR) + "/Data/scenes/sf.json";
+}
+
+std::unique_ptr<minibay::Scene> MakeScene(bool moveGrid)
+{
+  auto scene = std::make_unique<minibay::Scene>();
+  scene->Load(SceneFile());
+  if (moveGrid)
+  {
+    scene->FindSection<minibay::CloudsSection>()->SetDriftMode(minibay::CloudsSection::MoveGrid);
+  }
+  scene->Build(1280, 720, MINIBAY_BENCH_DEM_DIR);
+  scene->GetRenderWindow()->Render(); // shaders and textures outside the timing
+  return scene;
+}
+
+vtkMiniBayCloudMapper* Clouds(minibay::Scene& scene)
+{
+  return vtkMiniBayCloudMapper::SafeDownCast(
+    scene.FindSection<minibay::CloudsSection>()->GetVolume()->GetMapper());
+}
+
+void Fps(benchmark::State& state)
+{
+  state.counters["fps"] = benchmark::Counter(
+    static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void Still(benchmark::State& state)
+{
+  auto scene = MakeScene(false);
+  for (auto _ : state)
+  {
+    scene->GetRenderWindow()->Render();
+  }
+  Fps(state);
+}
+
+void Interact(benchmark::State& state, int reduction)
+{
+  auto scene = MakeScene(true);
+  Clouds(*scene)->SetReductionFactor(reduction);
+  vtkCamera* cam = scene->GetRenderer()->GetActiveCamera();
+  for (auto _ : state)
+  {
+    cam->Azimuth(0.5);
+    scene->GetRenderWindow()->Render();
+  }
+  Fps(state);
+  state.SetLabel("clouds at 1/" + std::to_string(reduction));
+}
+
+void Time(benchmark::State& state, bool moveGrid, int reduction)
+{
+  auto scene = MakeScene(moveGrid);
+  Clouds(*scene)->SetReductionFactor(reduction);
+  double t = scene->TimeStart;
+  for (auto _ : state)
+  {
+    t += 1.0;
+    scene->SetTime(t);
+    scene->GetRenderWindow()->Render();
+  }
+  Fps(state);
+  state.SetLabel(std::string(moveGrid ? "grid moved" : "re-baked") + ", clouds at 1/" +
+    std::to_string(reduction));
+}
+
+std::vector<unsigned char> Pixels(minibay::Scene& scene)
+{
+  vtkRenderWindow* win = scene.GetRenderWindow();
+  const int* size = win->GetSize();
+  vtkNew<vtkUnsignedCharArray> data;
+  win->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, data);
+  return std::vector<unsigned char>(
+    data->GetPointer(0), data->GetPointer(0) + static_cast<size_t>(size[0]) * size[1] * 3);
+}
+
+double Rmse(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  double sum = 0.0;
+  const size_t n = a.size() / 3;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const double la = 0.2126 * a[3 * i] + 0.7152 * a[3 * i + 1] + 0.0722 * a[3 * i + 2];
+    const double lb = 0.2126 * b[3 * i] + 0.7152 * b[3 * i + 1] + 0.0722 * b[3 * i + 2];
+    sum += (la - lb) * (la - lb);
+  }
+  return std::sqrt(sum / n);
+}
+
+void Fidelity(benchmark::State& state)
+{
+  for (auto _ : state)
+  {
+    auto scene = MakeScene(false);
+    vtkMiniBayCloudMapper* m = Clouds(*scene);
+    m->SetDitherFrame(0);
+    scene->GetRenderWindow()->Render();
+    const std::vector<unsigned char> today = Pixels(*scene);
+    m->AccumulateOn();
+    for (int i = 0; i < 32; ++i)
+    {
+      scene->GetRenderWindow()->Render();
+    }
+    state.counters["rmse_converged32_vs_today"] = Rmse(Pixels(*scene), today);
+    m->AccumulateOff();
+    for (int f : { 2, 4 })
+    {
+      m->SetReductionFactor(f);
+      m->SetDitherFrame(0);
+      scene->GetRenderWindow()->Render();
+      state.counters["rmse_1/" + std::to_string(f) + "_vs_today"] = Rmse(Pixels(*scene), today);
+    }
+    // Drift: the re-baked field at +60 s against the grid baked at 0 and moved.
+    m->SetReductionFactor(1);
+    m->DitheringOff();
+    scene->SetTime(scene->TimeStart + 60.0);
+    scene->GetRenderWindow()->Render();
+    const std::vector<unsigned char> rebaked = Pixels(*scene);
+    auto moved = MakeScene(true);
+    Clouds(*moved)->DitheringOff();
+    moved->SetTime(moved->TimeStart + 60.0);
+    moved->GetRenderWindow()->Render();
+    state.counters["rmse_moved60s_vs_rebaked"] = Rmse(Pixels(*moved), rebaked);
+  }
+}
+}
+
+BENCHMARK(Still)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Interact, Today, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Time, MoveGrid, true, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(Time, MoveGridHalf, true, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(Fidelity)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_MAIN();
