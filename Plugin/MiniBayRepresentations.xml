@@ -273,6 +273,23 @@
           steps look smooth. Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CloudInteractiveReduction"
+                         label="Interactive Cloud Resolution"
+                         command="SetInteractiveReduction"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Full" />
+          <Entry value="2" text="Half" />
+          <Entry value="4" text="Quarter" />
+        </EnumerationDomain>
+        <Documentation>
+          While the view renders interactively with LOD (camera moves past
+          the LOD threshold), the clouds are marched at this fraction of the
+          view's resolution and upsampled with the depth, instead of the
+          outline; still renders are full resolution. Default Half.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CloudCastShadows"
                          label="Cast Shadows"
                          command="SetCastShadows"
@@ -369,6 +386,7 @@
             <Property name="CloudLightingMode" />
             <Property name="CloudLightSteps" panel_visibility="advanced" />
             <Property name="CloudDithering" />
+            <Property name="CloudInteractiveReduction" />
             <Property name="CloudCastShadows" />
             <Property name="CloudShadowStrength" />
             <Property name="CloudShadowResolution" panel_visibility="advanced" />

@@ -212,6 +212,17 @@ int vtkMiniBayCloudVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->PieceBounds);
   }
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // LOD: a cheaper cloud rather than the superclass's outline.
+    const bool lod = inInfo->Has(vtkPVRenderView::USE_LOD()) && inInfo->Get(vtkPVRenderView::USE_LOD());
+    const int reduction = lod ? this->InteractiveReduction : 1;
+    if (lod && this->InteractiveReduction > 1)
+    {
+      this->Actor->SetEnableLOD(0);
+    }
+    this->CloudMapper->SetReductionFactor(reduction);
+  }
   return 1;
 }
 
@@ -341,6 +352,7 @@ void vtkMiniBayCloudVolumeRepresentation::SetDithering(bool dithering)
 void vtkMiniBayCloudVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "InteractiveReduction: " << this->InteractiveReduction << "\n";
   os << indent << "PieceExtent: " << this->PieceExtent[0] << " " << this->PieceExtent[1] << " "
      << this->PieceExtent[2] << " " << this->PieceExtent[3] << " " << this->PieceExtent[4] << " "
      << this->PieceExtent[5] << "\n";

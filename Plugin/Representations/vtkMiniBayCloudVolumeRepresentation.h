@@ -34,6 +34,12 @@
  * default 256 texels, are the view's: the value set last applies). In
  * parallel each rank's surfaces receive the shadows of its own piece only.
  *
+ * Interaction: when the view renders interactively with LOD (the request
+ * carries vtkPVRenderView::USE_LOD(), e.g. past the view's LOD threshold),
+ * the cloud is drawn at 1/InteractiveReduction of the resolution
+ * (vtkMiniBayCloudMapper::ReductionFactor, depth-aware upsampling) instead of
+ * the outline; every still render is full resolution.
+ *
  * @sa vtkMiniBayCloudMapper, vtkImageVolumeRepresentation, vtkMiniBayAtmosphere
  */
 #ifndef vtkMiniBayCloudVolumeRepresentation_h
@@ -97,6 +103,13 @@ public:
   ///@}
   ///@}
 
+  ///@{
+  /// Cloud resolution divisor of interactive (LOD) renders, in [1, 8]; 1
+  /// keeps full resolution. Default 2.
+  vtkSetClampMacro(InteractiveReduction, int, 1, 8);
+  vtkGetMacro(InteractiveReduction, int);
+  ///@}
+
   /// The cloud mapper (for tests and C++ users).
   vtkMiniBayCloudMapper* GetCloudMapper() const { return this->CloudMapper; }
 
@@ -116,6 +129,7 @@ protected:
   void UpdateShadows();
 
   bool CastShadows = true;
+  int InteractiveReduction = 2;
   double ShadowStrength = 1.0;
   int ShadowResolution = 256;
   vtkWeakPointer<vtkRenderer> ViewRenderer;

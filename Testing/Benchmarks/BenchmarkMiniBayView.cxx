@@ -165,12 +165,12 @@ void Fidelity(benchmark::State& state)
 }
 }
 
-BENCHMARK(Still)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Interact, Today, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Time, MoveGrid, true, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(Time, MoveGridHalf, true, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(Still)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, Today, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Time, MoveGrid, true, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Time, MoveGridHalf, true, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK(Fidelity)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

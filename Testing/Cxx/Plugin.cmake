@@ -64,6 +64,7 @@ if (MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginModels SCRIPT TestPluginModels.py)
   minibay_add_plugin_test(PluginClouds SCRIPT TestPluginClouds.py)
   minibay_add_plugin_test(PluginAtmosphere SCRIPT TestPluginAtmosphere.py)
+  minibay_add_plugin_test(PluginCloudsInteractive SCRIPT TestPluginCloudsInteractive.py)
 endif ()
 
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
