@@ -70,7 +70,7 @@ public:
   /// Scene clock at start, seconds, and whether it runs.
   void SetTime(double t);
   void SetPlaying(bool playing) { this->Playing = playing; }
-  /// Cloud resolution divisor while moving, 1 (off) to 8. Default 2.
+  /// Cloud resolution divisor while moving, 1 (off) to 8. Default 2 (`minibay view`: 4).
   void SetInteractiveReduction(int f) { this->Reduction = std::max(1, std::min(8, f)); }
   int GetInteractiveReduction() const { return this->Reduction; }
   /// Still frames accumulated after a move (0: none). Default 8.

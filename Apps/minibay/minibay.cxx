@@ -109,7 +109,7 @@ struct ViewOptions
 {
   std::string Scene, Size = "1280x720", DemDir, Screenshot = "minibay-view.png", Events;
   std::string Drift = "move";
-  int Reduction = 2;
+  int Reduction = 4;
   double Time = 0.0;
   bool TimeGiven = false, Play = false, Verbose = false;
 };

@@ -277,19 +277,23 @@ public:
   ///@{
   /// March at 1/ReductionFactor of the viewport's resolution and upsample
   /// with the opaque depth, in [1, 8]. Default 1 (full resolution, direct).
-  /// Ignored with a custom fragment shader.
-  vtkSetClampMacro(ReductionFactor, int, 1, 8);
+  /// Ignored with a custom fragment shader. A render-time setting: changing
+  /// it does not modify the mapper (its MTime), so that what depends on the
+  /// clouds (the cloud shadow map) is not rebuilt when an application
+  /// switches it at every interaction.
+  void SetReductionFactor(int f) { this->ReductionFactor = f < 1 ? 1 : (f > 8 ? 8 : f); }
   vtkGetMacro(ReductionFactor, int);
   ///@}
 
   ///@{
   /// Average successive unchanged frames (a still camera) in the cloud layer,
   /// up to MaximumAccumulatedFrames (then a running average of that many).
-  /// Default off; 64 frames.
-  vtkSetMacro(Accumulate, bool);
+  /// Default off; 64 frames. Render-time settings, as ReductionFactor.
+  void SetAccumulate(bool on) { this->Accumulate = on; }
   vtkGetMacro(Accumulate, bool);
-  vtkBooleanMacro(Accumulate, bool);
-  vtkSetClampMacro(MaximumAccumulatedFrames, int, 1, 65536);
+  void AccumulateOn() { this->SetAccumulate(true); }
+  void AccumulateOff() { this->SetAccumulate(false); }
+  void SetMaximumAccumulatedFrames(int n) { this->MaximumAccumulatedFrames = n < 1 ? 1 : (n > 65536 ? 65536 : n); }
   vtkGetMacro(MaximumAccumulatedFrames, int);
   ///@}
 

@@ -31,6 +31,34 @@ namespace
 constexpr double MinimumSunZ = 0.0174524;
 
 /// One cloud grid as the march reads it.
+/// True, with the translation, when every matrix of `now` is the same-index
+/// matrix of `before` moved by one common translation (and nothing else).
+bool CommonTranslation(const std::vector<std::array<double, 16>>& before,
+  const std::vector<std::array<double, 16>>& now, double shift[3])
+{
+  if (before.empty() || before.size() != now.size())
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    shift[k] = now[0][4 * k + 3] - before[0][4 * k + 3];
+  }
+  for (size_t i = 0; i < now.size(); ++i)
+  {
+    for (int e = 0; e < 16; ++e)
+    {
+      const bool translation = (e % 4) == 3 && e < 12;
+      const double expected = before[i][e] + (translation ? shift[e / 4] : 0.0);
+      if (std::abs(now[i][e] - expected) > 1e-9 * (1.0 + std::abs(expected)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 struct Cloud
 {
   std::vector<float> Density; // x fastest, zero outside
@@ -120,6 +148,8 @@ struct vtkMiniBayCloudShadowMap::Internals
 {
   std::vector<vtkWeakPointer<vtkVolume>> Volumes;
   std::vector<vtkMTimeType> Stamps; // what the map was built from
+  std::vector<vtkMTimeType> ShapeStamps;      // the same without the volumes' own times
+  std::vector<std::array<double, 16>> Matrices; // the volumes' matrices when built (or moved)
   double StampSun[3] = { 0, 0, 0 };
   int StampResolution = 0;
 
@@ -199,7 +229,8 @@ bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
 {
   Internals& in = *this->Internal;
   // What the map depends on, gathered first (cheap), compared with the last build.
-  std::vector<vtkMTimeType> stamps;
+  std::vector<vtkMTimeType> stamps, shapeStamps;
+  std::vector<std::array<double, 16>> matrices;
   std::vector<std::pair<vtkVolume*, vtkMiniBayCloudMapper::MarchParameters>> clouds;
   double sun[3] = { 0, 0, 1 };
   bool haveSun = false;
@@ -224,6 +255,11 @@ bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
     stamps.push_back(vol->GetMTime());
     stamps.push_back(mapper->GetMTime());
     stamps.push_back(image->GetMTime());
+    shapeStamps.push_back(mapper->GetMTime());
+    shapeStamps.push_back(image->GetMTime());
+    std::array<double, 16> m;
+    std::copy(&vol->GetMatrix()->Element[0][0], &vol->GetMatrix()->Element[0][0] + 16, m.begin());
+    matrices.push_back(m);
     std::copy(p.SunDir, p.SunDir + 3, sun);
     haveSun = true;
     clouds.emplace_back(vol, p);
@@ -235,7 +271,38 @@ bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
   {
     return in.Valid;
   }
+  shapeStamps.push_back(static_cast<vtkMTimeType>(this->Resolution));
+  const bool sameSun = !haveSun ||
+    (sun[0] == in.StampSun[0] && sun[1] == in.StampSun[1] && sun[2] == in.StampSun[2]);
+  double shift[3];
+  if (this->BuildCount > 0 && in.Valid && sameSun && shapeStamps == in.ShapeStamps &&
+    CommonTranslation(in.Matrices, matrices, shift))
+  {
+    // Every cloud moved by the same translation (a drifting grid): the map
+    // moves with it, no rebuild. A point p reads the old map at p - shift.
+    in.Footprint[0] += shift[0];
+    in.Footprint[1] += shift[0];
+    in.Footprint[2] += shift[1];
+    in.Footprint[3] += shift[1];
+    in.Z0 += shift[2];
+    for (Cloud& c : in.Clouds)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        double* row = c.WorldToIndex + 4 * r;
+        row[3] -= row[0] * shift[0] + row[1] * shift[1] + row[2] * shift[2];
+        c.Bounds[2 * r] += shift[r];
+        c.Bounds[2 * r + 1] += shift[r];
+      }
+    }
+    in.Stamps = stamps;
+    in.Matrices = matrices;
+    ++this->MoveCount;
+    return true;
+  }
   in.Stamps = stamps;
+  in.ShapeStamps = shapeStamps;
+  in.Matrices = matrices;
   std::copy(sun, sun + 3, in.StampSun);
 
   const auto start = std::chrono::steady_clock::now();

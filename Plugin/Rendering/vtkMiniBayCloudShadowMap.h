@@ -100,6 +100,11 @@ public:
   vtkGetMacro(BuildCount, int);
   ///@}
 
+  /// How many updates moved the map instead of rebuilding it: when the only
+  /// change is one translation common to every cloud volume (a drifting
+  /// grid), the footprint and plane follow it and nothing is rebuilt.
+  vtkGetMacro(MoveCount, int);
+
 #ifndef __VTK_WRAP__
   /// The map as a single-channel float texture of this window (uploaded when it changed).
   vtkTextureObject* GetTexture(vtkOpenGLRenderWindow* window);
@@ -121,6 +126,7 @@ protected:
   int Resolution = 256;
   double LastBuildSeconds = 0.0;
   int BuildCount = 0;
+  int MoveCount = 0;
 
 private:
   vtkMiniBayCloudShadowMap(const vtkMiniBayCloudShadowMap&) = delete;

@@ -5,9 +5,11 @@
 //  - Interact/Today:     the camera orbits 0.5 degree per frame, clouds at full resolution;
 //  - Interact/Half, /Quarter: the same, clouds marched at 1/2 or 1/4 resolution
 //                        and upsampled with the depth (what view draws while moving);
+//  - Interact/NoClouds:  the same without clouds (the floor: terrain, haze, status);
 //  - Time/Today:         the clock advances 1 s per frame, the field re-baked (render's path);
 //  - Time/MoveGrid:      the same with the baked grid moved, full resolution;
-//  - Time/MoveGridHalf:  moved grid and half resolution (what view draws while playing);
+//  - Time/MoveGridHalf, /MoveGridQuarter: moved grid at 1/2, 1/4 resolution (view while playing);
+//  - Time/MoveGridQuarterNoShadows: the same without cloud shadows (the shadow map's rebuild);
 //  - Fidelity:           one iteration that reports luma RMSE (0-255): 32 accumulated still
 //                        frames vs today's frame, half and quarter resolution vs today's frame,
 //                        and a grid moved for 60 s vs the field re-baked at +60 s.
@@ -16,6 +18,8 @@
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/BenchmarkMiniBayView
 #include "MiniBayCloudsSection.h"
 #include "MiniBayScene.h"
+
+#include <vtkMiniBayAtmosphere.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkCamera.h>
@@ -78,6 +82,11 @@ void Interact(benchmark::State& state, int reduction)
 {
   auto scene = MakeScene(true);
   Clouds(*scene)->SetReductionFactor(reduction);
+  if (reduction == 0)
+  {
+    // The floor: everything but the clouds.
+    scene->FindSection<minibay::CloudsSection>()->GetVolume()->VisibilityOff();
+  }
   vtkCamera* cam = scene->GetRenderer()->GetActiveCamera();
   for (auto _ : state)
   {
@@ -88,10 +97,14 @@ void Interact(benchmark::State& state, int reduction)
   state.SetLabel("clouds at 1/" + std::to_string(reduction));
 }
 
-void Time(benchmark::State& state, bool moveGrid, int reduction)
+void Time(benchmark::State& state, bool moveGrid, int reduction, bool shadows = true)
 {
   auto scene = MakeScene(moveGrid);
   Clouds(*scene)->SetReductionFactor(reduction);
+  if (!shadows)
+  {
+    scene->GetContext().Atmosphere->SetCloudShadows(false);
+  }
   double t = scene->TimeStart;
   for (auto _ : state)
   {
@@ -169,8 +182,11 @@ BENCHMARK(Still)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, Today, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, NoClouds, 0)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, MoveGrid, true, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, MoveGridHalf, true, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Time, MoveGridQuarter, true, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Time, MoveGridQuarterNoShadows, true, 4, false)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK(Fidelity)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -163,15 +163,16 @@ int TestMiniBayCloudShadows(int argc, char* argv[])
   std::printf("shadow map %d x %d built in %.1f ms\n", air->GetShadowMap()->GetWidth(),
     air->GetShadowMap()->GetHeight(), 1000.0 * air->GetShadowMap()->GetLastBuildSeconds());
 
-  // Drifting: moving the cloud moves the shadow (and rebuilds the map once).
+  // Drifting: moving the cloud moves the shadow; a pure translation moves
+  // the map with it instead of rebuilding it.
   cloud->SetPosition(300, 0, 0);
   win->Render();
   const double moved = air->GetShadowMap()->GetTransmittance(sx + 300, 0, 0);
-  if (air->GetShadowMap()->GetBuildCount() != 2 ||
+  if (air->GetShadowMap()->GetBuildCount() != 1 || air->GetShadowMap()->GetMoveCount() != 1 ||
     std::abs(moved - air->GetShadowMap()->ComputeTransmittance(sx + 300, 0, 0, 0.1)) > 0.03)
   {
-    std::printf("FAIL: the shadow did not follow the cloud (builds %d, T %.3f)\n",
-      air->GetShadowMap()->GetBuildCount(), moved);
+    std::printf("FAIL: the shadow did not follow the cloud (builds %d, moves %d, T %.3f)\n",
+      air->GetShadowMap()->GetBuildCount(), air->GetShadowMap()->GetMoveCount(), moved);
     ++failures;
   }
   cloud->SetPosition(0, 0, 0);
