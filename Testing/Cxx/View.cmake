@@ -3,6 +3,7 @@
 minibay_add_cxx_tests(MiniBayViewTests
   TESTS
     TestMiniBayView
+    TestMiniBayViewClouds
   LIBS MiniBayScene MiniBay::Filters MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::IOImage VTK::InteractionStyle
   LABELS view)
