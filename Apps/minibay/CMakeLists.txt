@@ -21,7 +21,9 @@ add_library(MiniBayScene
   MiniBayBake.cxx
   MiniBayDisplay.cxx
   MiniBayMapSection.cxx
-  MiniBayBuildingsSection.cxx)
+  MiniBayBuildingsSection.cxx
+  MiniBayViewer.cxx
+  vtkMiniBayFlightStyle.cxx)
 # Transit: the `transit` section (GTFS feeds).
 target_sources(MiniBayScene PRIVATE MiniBayTransitSection.cxx MiniBayClock.cxx)
 find_package(date REQUIRED)
@@ -35,6 +37,8 @@ target_link_libraries(MiniBayScene
     nlohmann_json::nlohmann_json
     VTK::RenderingCore
     VTK::RenderingOpenGL2
+    VTK::InteractionStyle
+    VTK::RenderingFreeType
   PRIVATE
     VTK::IOImage
     VTK::FiltersCore
@@ -50,7 +54,7 @@ target_compile_definitions(MiniBayScene PRIVATE
   "MINIBAY_VERSION=\"${PROJECT_VERSION}\"")
 target_compile_definitions(MiniBayScene PUBLIC "MINIBAY_VERSION_STRING=\"${PROJECT_VERSION}\"")
 target_compile_options(MiniBayScene PRIVATE ${MINIBAY_WARNING_FLAGS})
-vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 MiniBay::Rendering VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS MiniBayScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType MiniBay::Rendering)
 set_target_properties(MiniBayScene PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_executable(minibay minibay.cxx)

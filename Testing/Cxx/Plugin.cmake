@@ -68,6 +68,7 @@ if (MINIBAY_PVPYTHON)
     minibay_add_plugin_test(PluginTransit SCRIPT TestPluginTransit.py)
     set_property(TEST "MiniBay::PluginTransit" APPEND PROPERTY LABELS transit)
   endif ()
+  minibay_add_plugin_test(PluginCloudsInteractive SCRIPT TestPluginCloudsInteractive.py)
 endif ()
 
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
