@@ -33,6 +33,9 @@ vtkStandardNewMacro(vtkMiniBayBuildings);
 
 namespace
 {
+/// Meters: the widest footprint taken as a building (the largest real ones are about 2 km).
+constexpr double MaximumFootprintSize = 10000.0;
+
 using XY = std::array<double, 2>;
 
 /// One footprint: consecutive rings of the input (outer first).
@@ -208,8 +211,20 @@ int vtkMiniBayBuildings::RequestData(
         f.Known = std::abs(h - this->DefaultHeight) > 0.005;
       }
       f.MinHeight = std::isnan(m) ? 0.0 : m;
+      // No building is wider than MaximumFootprintSize: a larger ring is bad
+      // input (it would also cost the ground search one sample per 2 m of it).
+      double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+      for (const XY& q : rings.back())
+      {
+        for (int k = 0; k < 2; ++k)
+        {
+          lo[k] = std::min(lo[k], q[k]);
+          hi[k] = std::max(hi[k], q[k]);
+        }
+      }
+      const bool tooLarge = !(hi[0] - lo[0] <= MaximumFootprintSize && hi[1] - lo[1] <= MaximumFootprintSize);
       if (!std::isfinite(f.Height) || f.Height <= 0.0 || !std::isfinite(f.MinHeight) ||
-        f.MinHeight < 0.0 || f.MinHeight >= f.Height || rings.back().size() < 3)
+        f.MinHeight < 0.0 || f.MinHeight >= f.Height || rings.back().size() < 3 || tooLarge)
       {
         f.Bad = true;
         ++skipped;
@@ -255,7 +270,8 @@ int vtkMiniBayBuildings::RequestData(
             const XY& p = ring[i];
             const XY& q = ring[(i + 1) % ring.size()];
             const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
-            const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+            // Holes are not size-checked: bound their samples too.
+            const int steps = std::max(1, static_cast<int>(std::min(std::ceil(len / spacing), 1.0e4)));
             for (int s = 0; s < steps; ++s)
             {
               const double t = static_cast<double>(s) / steps;

@@ -29,7 +29,8 @@
  * such buildings are drawn at DefaultHeight).
  *
  * Bad footprints (negative or non-finite heights, a min height not below the
- * height, a footprint off the terrain) are skipped, counted in
+ * height, fewer than three points, wider than 10 km on an axis, a footprint
+ * off the terrain) are skipped, counted in
  * NumberOfSkippedBuildings and reported in one warning. An input without
  * FeatureId treats every polygon as its own footprint.
  *
