@@ -117,6 +117,24 @@ namespace
 // Side, in trilinear cells, of the empty-space skipping blocks.
 constexpr int BlockSize = 8;
 
+// Draw premultiplied color over what is drawn (the cloud writes no depth),
+// restoring the GL state afterwards.
+template <class Draw>
+void DrawPremultipliedOver(vtkOpenGLState* ostate, const Draw& draw)
+{
+  vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  draw();
+}
+
 // Row-major 4x4 helpers.
 void Translation(double tx, double ty, double tz, double m[16])
 {
@@ -762,17 +780,7 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     // Premultiplied color over what is drawn; the cloud writes no depth.
-    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
-    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDisable(GL_CULL_FACE);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    in.Quad->Render();
+    DrawPremultipliedOver(ostate, [&in]() { in.Quad->Render(); });
     in.Accumulated = 1;
     in.LastKey.clear();
   }
@@ -915,17 +923,7 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
   up->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0);
   up->SetUniformf("depthTolerance", 0.05f);
   {
-    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
-    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDisable(GL_CULL_FACE);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    in.Upsample->Render();
+    DrawPremultipliedOver(ostate, [&in]() { in.Upsample->Render(); });
   }
   in.Layer->Deactivate();
 }
