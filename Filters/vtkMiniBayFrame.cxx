@@ -154,6 +154,25 @@ bool vtkMiniBayFrame::SameOrigin(const double a[3], const double b[3])
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayFrame::CheckOrigin(vtkDataObject* data, const double origin[3], std::string* message)
+{
+  double o[3];
+  if (!data || !vtkMiniBayFrame::ReadFieldData(data, o) || vtkMiniBayFrame::SameOrigin(o, origin))
+  {
+    return true;
+  }
+  if (message)
+  {
+    std::ostringstream m;
+    m.precision(10);
+    m << "its frame origin (" << o[0] << ", " << o[1] << ", " << o[2] << ") differs from Origin ("
+      << origin[0] << ", " << origin[1] << ", " << origin[2] << ")";
+    *message = m.str();
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMiniBayFrame::CheckCompatible(vtkDataObject* const* data, int count, std::string* message)
 {
   bool have = false;

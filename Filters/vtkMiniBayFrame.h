@@ -105,6 +105,13 @@ public:
    */
   static bool CheckCompatible(vtkDataObject* const* data, int count, std::string* message);
 
+  /**
+   * Check that `data`, if it carries a frame, is in the frame of `origin`
+   * (a filter's Origin property). On mismatch returns false and fills
+   * `message` with "its frame origin (...) differs from Origin (...)".
+   */
+  static bool CheckOrigin(vtkDataObject* data, const double origin[3], std::string* message);
+
 protected:
   vtkMiniBayFrame();
   ~vtkMiniBayFrame() override = default;

@@ -242,15 +242,10 @@ int vtkMiniBayModelPlacement::RequestData(
     vtkErrorMacro("model and terrain: " << message);
     return 0;
   }
-  double terrainOrigin[3];
-  if (terrain && vtkMiniBayFrame::ReadFieldData(terrain, terrainOrigin) &&
-    !vtkMiniBayFrame::SameOrigin(terrainOrigin, this->Origin))
+  std::string originError;
+  if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
   {
-    vtkErrorMacro("terrain: its frame origin (" << terrainOrigin[0] << ", " << terrainOrigin[1]
-                                                << ", " << terrainOrigin[2]
-                                                << ") differs from Origin (" << this->Origin[0]
-                                                << ", " << this->Origin[1] << ", "
-                                                << this->Origin[2] << ").");
+    vtkErrorMacro("terrain: " << originError << ".");
     return 0;
   }
 

@@ -206,11 +206,10 @@ int vtkMiniBayTrainSource::RequestData(
   }
   if (terrain)
   {
-    double o[3];
-    if (vtkMiniBayFrame::ReadFieldData(terrain, o) && !vtkMiniBayFrame::SameOrigin(o, this->Origin))
+    std::string originError;
+    if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
     {
-      vtkErrorMacro("terrain: its frame origin (" << o[0] << ", " << o[1] << ", " << o[2]
-                                                  << ") differs from Origin.");
+      vtkErrorMacro("terrain: " << originError << ".");
       return 0;
     }
   }
