@@ -63,23 +63,36 @@ if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Shaders/CMakeLists.txt")
   add_subdirectory(Shaders)
 endif ()
 
-set(minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module")
-set(minibay_request_modules MiniBay::Filters)
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
-  list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
-  list(APPEND minibay_request_modules MiniBay::Rendering)
-endif ()
-
-# Transit: GTFS feeds (network, stations, trains on their timetable).
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Transit/vtk.module")
-  list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Transit/vtk.module")
-  list(APPEND minibay_request_modules MiniBay::Transit)
-endif ()
-# The city from OpenStreetMap.
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Map/vtk.module")
-  list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Map/vtk.module")
-  list(APPEND minibay_request_modules MiniBay::Map)
-endif ()
+# One VTK module per folder; the folders read as the system:
+#   Filters/Core      the scene frame and geodesy
+#   Filters/Terrain   USGS DEMs to the terrain mesh, the terrain probe
+#   Filters/Models    glTF models, placement, the scene catalog, trains
+#   Filters/Clouds    the cloud model, cloud sources, OpenVDB I/O
+#   Filters/Transit   GTFS feeds
+#   Filters/Map       the city from OpenStreetMap
+#   Plugin/Rendering  the sun, the atmosphere, the stylized and cloud mappers
+#   Plugin/Scene      scene files: parser, sections, vtkMiniBaySceneReader
+#   Plugin/Representations  ParaView's representations (with the plugin only)
+set(minibay_module_dirs
+  Filters/Core
+  Filters/Terrain
+  Filters/Models
+  Filters/Clouds
+  Filters/Transit
+  Filters/Map
+  Plugin/Rendering
+  Plugin/Scene)
+set(minibay_module_files)
+set(minibay_request_modules)
+foreach (_dir IN LISTS minibay_module_dirs)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/vtk.module")
+    list(APPEND minibay_module_files "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/vtk.module")
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/vtk.module" _name LIMIT_COUNT 2)
+    list(GET _name 1 _name)
+    string(STRIP "${_name}" _name)
+    list(APPEND minibay_request_modules "${_name}")
+  endif ()
+endforeach ()
 
 # ParaView representations: only with the plugin (they link ParaView's remoting).
 if (MINIBAY_ENABLE_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representations/vtk.module")
@@ -120,8 +133,18 @@ if (MINIBAY_ENABLE_PYTHON)
   # The package's __init__.py
   file(GENERATE
     OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/__init__.py"
-    CONTENT "\"\"\"MiniBay: San Francisco in 3D on VTK. Import classes from minibay.MiniBayFilters and minibay.MiniBayRendering.\"\"\"\n")
+    CONTENT "\"\"\"MiniBay: San Francisco in 3D on VTK. One module per area: minibay.MiniBayCore (frame, geodesy), MiniBayTerrain, MiniBayModels, MiniBayClouds, MiniBayTransit, MiniBayMap, MiniBayRendering, MiniBayScene.\"\"\"\n")
+  # minibay.MiniBayFilters, the single data module of MiniBay 0.1, re-exports
+  # the data-side modules so that older scripts keep working.
+  file(GENERATE
+    OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/MiniBayFilters.py"
+    CONTENT "\"\"\"MiniBay 0.1's data module, now split by area (kept for older scripts).\"\"\"\nfrom .MiniBayCore import *\nfrom .MiniBayTerrain import *\nfrom .MiniBayModels import *\nfrom .MiniBayClouds import *\n")
+  # minibay.scene: OpenScene(), a scene file as a ParaView pipeline.
+  configure_file(Plugin/Scene/scene.py
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/scene.py" COPYONLY)
   install(FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/__init__.py"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/MiniBayFilters.py"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/scene.py"
     DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay")
 endif ()
 

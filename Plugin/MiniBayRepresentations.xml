@@ -25,6 +25,7 @@
           <Entry value="2" text="Edge" />
           <Entry value="3" text="Outline" />
           <Entry value="4" text="Pixel" />
+          <Entry value="5" text="Stock" />
         </EnumerationDomain>
         <Documentation>
           The shading style. Default Blinn-Phong: ambient, diffuse and

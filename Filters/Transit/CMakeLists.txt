@@ -14,8 +14,6 @@ vtk_module_add_module(MiniBay::Transit
   SOURCES ${sources}
   PRIVATE_HEADERS ${private_headers})
 
-# The train motion core (MiniBayTrainMotion.h) is MiniBay::Filters'.
-vtk_module_include(MiniBay::Transit PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 vtk_module_compile_options(MiniBay::Transit PRIVATE ${MINIBAY_WARNING_FLAGS})
 
 # Zip archives (libzip), RFC 4180 CSV (libcsv), time zones (date-tz, system tzdata).

@@ -5,9 +5,11 @@ set(minibay_plugin_xmls
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayModels.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayClouds.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayRepresentations.xml"
-  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayMap.xml")
+  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayMap.xml"
+  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayScene.xml")
 
-set(minibay_plugin_modules MiniBay::Filters MiniBay::Rendering MiniBay::Representations MiniBay::Map)
+set(minibay_plugin_modules MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds
+  MiniBay::Map MiniBay::Rendering MiniBay::Scene MiniBay::Representations)
 
 # Transit (GTFS feeds).
 if (TARGET MiniBay::Transit)

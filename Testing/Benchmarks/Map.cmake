@@ -4,7 +4,7 @@
 # Run: xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/BenchmarkMiniBayCity (see docs/city.md)
 add_executable(BenchmarkMiniBayCity "${CMAKE_CURRENT_LIST_DIR}/BenchmarkMiniBayCity.cxx")
 target_link_libraries(BenchmarkMiniBayCity PRIVATE
-  MiniBay::Map MiniBay::Filters MiniBay::Rendering VTK::RenderingOpenGL2 VTK::CommonSystem
+  MiniBay::Map MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingOpenGL2 VTK::CommonSystem
   benchmark::benchmark)
 target_compile_options(BenchmarkMiniBayCity PRIVATE ${MINIBAY_WARNING_FLAGS})
 target_compile_definitions(BenchmarkMiniBayCity PRIVATE

@@ -1,7 +1,7 @@
 # Models benchmarks: instanced vs separate-actor frames, scene-catalog updates.
 add_executable(BenchmarkMiniBayModels
   "${CMAKE_CURRENT_LIST_DIR}/BenchmarkMiniBayModels.cxx")
-target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBay::Filters benchmark::benchmark
+target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds benchmark::benchmark
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
   VTK::CommonTransforms VTK::CommonDataModel)
 target_compile_definitions(BenchmarkMiniBayModels PRIVATE

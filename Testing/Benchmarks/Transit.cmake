@@ -5,7 +5,7 @@ if (TARGET MiniBay::Transit)
   add_executable(BenchmarkMiniBayTransit "${CMAKE_CURRENT_LIST_DIR}/BenchmarkMiniBayTransit.cxx")
   target_include_directories(BenchmarkMiniBayTransit PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx"
     "${MINIBAY_LIBZIP_INCLUDE_DIR}")
-  target_link_libraries(BenchmarkMiniBayTransit PRIVATE MiniBayScene MiniBay::Transit
+  target_link_libraries(BenchmarkMiniBayTransit PRIVATE MiniBayApp MiniBay::Transit
     "${MINIBAY_LIBZIP_LIBRARY}" VTK::RenderingFreeType VTK::RenderingOpenGL2 benchmark::benchmark)
   target_compile_definitions(BenchmarkMiniBayTransit PRIVATE
     "MINIBAY_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\""

@@ -4,7 +4,7 @@ minibay_add_cxx_tests(MiniBayAtmosphereTests
     TestMiniBayHaze
   RENDER_TESTS
     TestMiniBayCloudShadows
-  LIBS MiniBay::Rendering MiniBay::Filters VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
+  LIBS MiniBay::Rendering MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
     VTK::RenderingVolume VTK::FiltersSources VTK::CommonDataModel
   LABELS atmosphere)
 
@@ -12,5 +12,5 @@ minibay_add_cxx_tests(MiniBayAtmosphereTests
 minibay_add_cxx_tests(MiniBayAtmosphereSceneTests
   RENDER_TESTS
     TestMiniBayCloudShadowsScene
-  LIBS MiniBayScene
+  LIBS MiniBayApp
   LABELS atmosphere)

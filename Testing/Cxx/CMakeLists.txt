@@ -6,7 +6,7 @@ minibay_add_cxx_tests(MiniBayFiltersTests
     TestMiniBayTerrainAccuracy
     TestMiniBayTerrainSeam
     TestMiniBayTerrainBadInput
-  LIBS MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel
+  LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel
   LABELS filters)
 target_link_libraries(MiniBayFiltersTests PRIVATE ${GeographicLib_LIBRARIES})
 target_include_directories(MiniBayFiltersTests PRIVATE ${GeographicLib_INCLUDE_DIRS})
@@ -24,7 +24,7 @@ endforeach ()
 minibay_add_cxx_tests(MiniBaySceneTests
   RENDER_TESTS
     TestMiniBayTerrainRender
-  LIBS MiniBayScene MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
+  LIBS MiniBayApp MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
   LABELS scene)
 
 # The interactive window (`minibay view`).

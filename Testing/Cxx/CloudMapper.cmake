@@ -14,7 +14,7 @@ minibay_add_cxx_tests(MiniBayCloudMapperTests
     TestMiniBayCloudMapperModel
     TestMiniBayCloudMapperSideLit
     TestMiniBayCloudMapperTerrain
-  LIBS MiniBay::Rendering MiniBay::Filters VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
+  LIBS MiniBay::Rendering MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2
     VTK::RenderingVolume VTK::FiltersSources VTK::CommonDataModel VTK::opengl
   LABELS cloudmapper)
 

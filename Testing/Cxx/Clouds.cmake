@@ -6,15 +6,15 @@ minibay_add_cxx_tests(MiniBayCloudTests
     TestMiniBayCloudField
     TestMiniBayVDBRoundTrip
     TestMiniBayVDBReaderBadInput
-  LIBS MiniBay::Filters
+  LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds
   LABELS clouds)
-target_include_directories(MiniBayCloudTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_include_directories(MiniBayCloudTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core" "${PROJECT_SOURCE_DIR}/Filters/Terrain" "${PROJECT_SOURCE_DIR}/Filters/Models" "${PROJECT_SOURCE_DIR}/Filters/Clouds")
 
 # The scene file's `clouds` section.
 minibay_add_cxx_tests(MiniBayCloudSceneTests
   RENDER_TESTS
     TestMiniBayCloudsScene
-  LIBS MiniBayScene
+  LIBS MiniBayApp
   LABELS clouds)
 
 # `minibay bake`: a scene's cloud field, and one cloud from options.

@@ -9,7 +9,7 @@ minibay_add_cxx_tests(MiniBayMapTests
     TestMiniBayBuildings
     TestMiniBayBuildingsOnTerrain
     TestMiniBayGroundMap
-  LIBS MiniBay::Map MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
+  LIBS MiniBay::Map MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
     VTK::CommonDataModel
   LABELS map)
 
@@ -19,7 +19,7 @@ minibay_add_cxx_tests(MiniBayMapSceneTests
     TestMiniBayCityDowntown
     TestMiniBayCityParkEdge
     TestMiniBayCityPiers
-  LIBS MiniBayScene MiniBay::Map MiniBay::Filters MiniBay::Rendering VTK::RenderingCore
+  LIBS MiniBayApp MiniBay::Map MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::IOImage VTK::CommonSystem
   LABELS map)
 

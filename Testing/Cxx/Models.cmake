@@ -8,7 +8,7 @@ minibay_add_cxx_tests(MiniBayModelsTests
     TestMiniBaySceneCatalog
     TestMiniBayTrainSource
     TestMiniBayTrainSourceBadInput
-  LIBS MiniBay::Filters VTK::FiltersSources VTK::FiltersCore VTK::CommonTransforms
+  LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersSources VTK::FiltersCore VTK::CommonTransforms
     VTK::CommonDataModel
   LABELS models)
 
@@ -19,9 +19,9 @@ minibay_add_cxx_tests(MiniBayModelsSceneTests
     TestMiniBayModelsScene
     TestMiniBayTrainsOnTerrain
     TestMiniBayTrainsStylized
-  LIBS MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel VTK::IOImage
+  LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonDataModel VTK::IOImage
   LABELS models)
-target_link_libraries(MiniBayModelsSceneTests PRIVATE MiniBayScene)
+target_link_libraries(MiniBayModelsSceneTests PRIVATE MiniBayApp)
 
 # Bad input through the command line: one clear line naming file and field, exit 1, no image.
 function(minibay_models_bad_input name regex)

@@ -71,6 +71,23 @@ if (MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginCloudsInteractive SCRIPT TestPluginCloudsInteractive.py)
 endif ()
 
+# One scene, two doors: for every scene in Data/scenes, `minibay render` and
+# pvpython through minibay.scene.OpenScene draw the same picture (VTK's
+# regression metric plus a per-pixel statistic; TestSceneSameness.py).
+if (MINIBAY_PVPYTHON AND TARGET minibay)
+  file(GLOB _sameness_scenes "${PROJECT_SOURCE_DIR}/Data/scenes/*.json")
+  foreach (_scene IN LISTS _sameness_scenes)
+    get_filename_component(_name "${_scene}" NAME_WE)
+    set(_limits "--max-differing" "1.0" "--max-mean" "1.0")
+    if (DEFINED MINIBAY_SAMENESS_LIMITS_${_name})
+      set(_limits ${MINIBAY_SAMENESS_LIMITS_${_name}})
+    endif ()
+    minibay_add_plugin_test("SceneSameness.${_name}" SCRIPT TestSceneSameness.py TIMEOUT 600
+      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 ${_limits})
+    set_property(TEST "MiniBay::SceneSameness.${_name}" APPEND PROPERTY LABELS sameness)
+  endforeach ()
+endif ()
+
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
 if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   minibay_add_plugin_test(PluginParallelTerrain SCRIPT TestPluginParallelTerrain.py
@@ -106,6 +123,19 @@ if (MINIBAY_PARAVIEW)
     PASS_REGULAR_EXPRESSION "MINIBAY-GUI-OK"
     FAIL_REGULAR_EXPRESSION "MINIBAY-GUI-FAILED;ERR\\|;Traceback;Segmentation"
     LABELS "plugin;render")
+endif ()
+
+# The same in the GUI: paraview opens bart.json with OpenScene and its
+# screenshot is compared with minibay render's.
+if (MINIBAY_PARAVIEW AND TARGET minibay)
+  add_test(NAME "MiniBay::SceneSamenessGui"
+    COMMAND "${MINIBAY_PARAVIEW}" --dr "--script=${_plugin_py_dir}/TestSceneGui.py")
+  set_tests_properties("MiniBay::SceneSamenessGui" PROPERTIES
+    ENVIRONMENT "${_gui_env};MINIBAY_SCENE=${PROJECT_SOURCE_DIR}/Data/scenes/bart.json;MINIBAY_COMMAND=$<TARGET_FILE:minibay>;MINIBAY_DEM_DIR=${MINIBAY_DEM_DIR};MINIBAY_TEST_TEMP_DIR=${MINIBAY_TEST_TEMP_DIR}/scene-gui"
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "MINIBAY-GUI-OK"
+    FAIL_REGULAR_EXPRESSION "MINIBAY-GUI-FAILED;ERR\\|;Traceback;Segmentation"
+    LABELS "plugin;render;sameness")
 endif ()
 
 # The Python example builds the whole scene and saves an animation: run it

@@ -19,7 +19,7 @@ minibay_add_cxx_tests(MiniBayStylizedSceneTests
     TestStylizedSceneStyle
   RENDER_TESTS
     TestStylizedSFScene
-  LIBS MiniBayScene MiniBay::Rendering
+  LIBS MiniBayApp MiniBay::Rendering
   LABELS stylized)
 
 # `minibay render` rejects bad styles with one line naming the field, and writes nothing.

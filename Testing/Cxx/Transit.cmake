@@ -11,11 +11,11 @@ minibay_add_cxx_tests(MiniBayTransitTests
     TestMiniBayGTFSFeed
     TestMiniBayGTFSBadInput
     TestMiniBayGTFSReaderBART
-  LIBS MiniBay::Transit MiniBay::Filters VTK::CommonDataModel VTK::CommonCore
+  LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
 # The tests use the plain-C++ cores (private headers) and write zips with libzip.
 target_include_directories(MiniBayTransitTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Filters/Transit" "${MINIBAY_LIBZIP_INCLUDE_DIR}")
+  "${PROJECT_SOURCE_DIR}/Filters/Core" "${PROJECT_SOURCE_DIR}/Filters/Terrain" "${PROJECT_SOURCE_DIR}/Filters/Models" "${PROJECT_SOURCE_DIR}/Filters/Clouds" "${PROJECT_SOURCE_DIR}/Filters/Transit" "${MINIBAY_LIBZIP_INCLUDE_DIR}")
 target_link_libraries(MiniBayTransitTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY}")
 foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFSReaderBART)
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
@@ -29,7 +29,7 @@ minibay_add_cxx_tests(MiniBayTransitSceneTests
   RENDER_TESTS
     TestMiniBayTransitNetwork
     TestMiniBayTransitStation
-  LIBS MiniBayScene MiniBay::Transit MiniBay::Filters MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
+  LIBS MiniBayApp MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::CommonDataModel VTK::IOImage
   LABELS transit)
 target_include_directories(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_INCLUDE_DIR}")

@@ -4,7 +4,7 @@ minibay_add_cxx_tests(MiniBayViewTests
   TESTS
     TestMiniBayView
     TestMiniBayViewClouds
-  LIBS MiniBayScene MiniBay::Filters MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
+  LIBS MiniBayApp MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::IOImage VTK::InteractionStyle
   LABELS view)
 

@@ -13,7 +13,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkExtentTranslator
 from vtkmodules.vtkRenderingCore import (vtkLight, vtkRenderWindow, vtkRenderer, vtkVolume,
                                          vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-from minibay.MiniBayFilters import vtkMiniBayCloudSource
+from minibay.MiniBayClouds import vtkMiniBayCloudSource
 from minibay.MiniBayRendering import vtkMiniBayCloudMapper
 
 W, H = 240, 180

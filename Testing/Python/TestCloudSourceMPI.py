@@ -13,7 +13,7 @@ from mpi4py import MPI
 from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
-from minibay.MiniBayFilters import vtkMiniBayCloudSource, vtkMiniBayVDBWriter, vtkMiniBayVDBReader
+from minibay.MiniBayClouds import vtkMiniBayCloudSource, vtkMiniBayVDBWriter, vtkMiniBayVDBReader
 
 comm = MPI.COMM_WORLD
 rank, size = comm.Get_rank(), comm.Get_size()

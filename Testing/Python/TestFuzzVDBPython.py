@@ -12,7 +12,7 @@ import sys
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
-from minibay.MiniBayFilters import vtkMiniBayVDBReader
+from minibay.MiniBayClouds import vtkMiniBayVDBReader
 
 EXPECT = {
     "regression-negative-chunk.vdb":

@@ -9,7 +9,7 @@ import numpy as np
 import pyopenvdb as vdb
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from minibay.MiniBayFilters import vtkMiniBayVDBReader
+from minibay.MiniBayClouds import vtkMiniBayVDBReader
 
 
 def main(path):

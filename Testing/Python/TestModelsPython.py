@@ -4,7 +4,7 @@ import os
 
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkFiltersSources import vtkPointSource
-from minibay.MiniBayFilters import (vtkMiniBayGLTFModelReader, vtkMiniBayModelPlacement,
+from minibay.MiniBayModels import (vtkMiniBayGLTFModelReader, vtkMiniBayModelPlacement,
                                     vtkMiniBaySceneCatalog, vtkMiniBayTrainCars,
                                     vtkMiniBayTrainSource)
 

@@ -31,7 +31,7 @@ T.check(15.0 < length < 30.0, "car length %.1f m" % length)
 terrain = MiniBayUSGSDEMTerrain(FileNames=dem_files)
 
 # Absolute placement: the origin of the model lands on the frame position.
-from minibay.MiniBayFilters import vtkMiniBayFrame
+from minibay.MiniBayCore import vtkMiniBayFrame
 lon, lat, alt = -122.4194, 37.7793, 50.0
 placed = MiniBayModelPlacement(Input=car, Longitude=lon, Latitude=lat, Altitude=alt,
                                Heading=90.0)

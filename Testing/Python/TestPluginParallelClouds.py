@@ -93,7 +93,7 @@ SaveData(vdb, proxy=cloud)
 T.check(os.path.isfile(vdb), "no .vdb written on %d rank(s)" % ranks)
 if ranks > 1:
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from minibay.MiniBayFilters import vtkMiniBayVDBReader
+    from minibay.MiniBayClouds import vtkMiniBayVDBReader
 
     def read(path):
         r = vtkMiniBayVDBReader()

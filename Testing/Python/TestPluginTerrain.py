@@ -56,7 +56,7 @@ xyz = servermanager.Fetch(geo)
 out = servermanager.Fetch(back)
 T.check(xyz.GetNumberOfPoints() == 9 and out.GetNumberOfPoints() == 9, "geolocate lost points")
 T.check(xyz.GetFieldData().GetArray("MiniBayFrameOrigin") is not None, "geolocate output lacks the frame")
-from minibay.MiniBayFilters import vtkMiniBayFrame
+from minibay.MiniBayCore import vtkMiniBayFrame
 origin = [-122.4375, 37.75, 0.0]
 for i in range(9):
     p, q, r = lla.GetPoint(i), xyz.GetPoint(i), out.GetPoint(i)

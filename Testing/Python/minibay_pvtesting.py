@@ -188,3 +188,35 @@ class CapturedStderr:
         self._file.close()
         sys.stderr.write(self.text)
         return False
+
+
+def render_cli(minibay, scene_file, size, png, dem_dir):
+    """`minibay render scene_file --size WxH -o png`; returns (exit code, output)."""
+    import subprocess
+    env = dict(os.environ, MINIBAY_DEM_DIR=dem_dir)
+    run = subprocess.run([minibay, "render", scene_file, "--size", "%dx%d" % tuple(size),
+                          "-o", png], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    return run.returncode, run.stdout.decode(errors="replace")
+
+
+def compare_doors(reference_png, png, threshold, temp):
+    """Compares two renders of one scene: (VTK's regression test passed, percent
+    of pixels whose largest channel difference exceeds 8/255, mean absolute
+    difference over all channels in 1/255)."""
+    import numpy
+    from vtkmodules.vtkTestingRendering import vtkTesting
+    w1, h1, a = png_stats(reference_png)
+    w2, h2, b = png_stats(png)
+    if (w1, h1) != (w2, h2):
+        return False, 100.0, 255.0
+    diff = numpy.abs(a.astype(numpy.int32) - b.astype(numpy.int32))
+    differing = 100.0 * float(numpy.mean(diff.max(axis=2) > 8))
+    mean = float(numpy.mean(diff))
+    testing = vtkTesting()
+    # vtkTesting writes its copies under -T by the baseline's name: keep them apart.
+    out = os.path.join(temp, "compare-" + os.path.splitext(os.path.basename(png))[0])
+    os.makedirs(out, exist_ok=True)
+    for arg in ("-T", out, "-V", reference_png):
+        testing.AddArgument(arg)
+    passed = testing.RegressionTest(png, threshold) == vtkTesting.PASSED
+    return passed, differing, mean

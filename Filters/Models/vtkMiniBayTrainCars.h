@@ -29,10 +29,10 @@
 #ifndef vtkMiniBayTrainCars_h
 #define vtkMiniBayTrainCars_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayTrainCars : public vtkPolyDataAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayTrainCars : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMiniBayTrainCars* New();

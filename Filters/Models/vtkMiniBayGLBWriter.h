@@ -17,10 +17,10 @@
 #ifndef vtkMiniBayGLBWriter_h
 #define vtkMiniBayGLBWriter_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkWriter.h"
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayGLBWriter : public vtkWriter
+class MINIBAYMODELS_EXPORT vtkMiniBayGLBWriter : public vtkWriter
 {
 public:
   static vtkMiniBayGLBWriter* New();

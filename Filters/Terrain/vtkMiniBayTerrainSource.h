@@ -36,12 +36,12 @@
 #ifndef vtkMiniBayTerrainSource_h
 #define vtkMiniBayTerrainSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayTerrainModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayTerrainSource : public vtkPolyDataAlgorithm
+class MINIBAYTERRAIN_EXPORT vtkMiniBayTerrainSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMiniBayTerrainSource* New();

@@ -36,7 +36,7 @@
 #ifndef vtkMiniBayVDBReader_h
 #define vtkMiniBayVDBReader_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -45,7 +45,7 @@
 #include <openvdb/openvdb.h> // For GetGrid (C++ only)
 #endif
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayVDBReader : public vtkImageAlgorithm
+class MINIBAYCLOUDS_EXPORT vtkMiniBayVDBReader : public vtkImageAlgorithm
 {
 public:
   static vtkMiniBayVDBReader* New();

@@ -29,8 +29,8 @@
 #include <unistd.h>
 #include <vector>
 
-#ifndef MINIBAY_FILTERS_VERSION
-#define MINIBAY_FILTERS_VERSION "unknown"
+#ifndef MINIBAY_CLOUDS_VERSION
+#define MINIBAY_CLOUDS_VERSION "unknown"
 #endif
 
 vtkStandardNewMacro(vtkMiniBayVDBWriter);
@@ -68,7 +68,7 @@ vtkMiniBayVDBWriter::~vtkMiniBayVDBWriter()
 //------------------------------------------------------------------------------
 const char* vtkMiniBayVDBWriter::GetCreator()
 {
-  return "MiniBay " MINIBAY_FILTERS_VERSION;
+  return "MiniBay " MINIBAY_CLOUDS_VERSION;
 }
 
 //------------------------------------------------------------------------------

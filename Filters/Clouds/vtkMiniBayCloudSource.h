@@ -35,7 +35,7 @@
 #ifndef vtkMiniBayCloudSource_h
 #define vtkMiniBayCloudSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -51,7 +51,7 @@ struct CloudNoiseParameters;
 }
 #endif
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayCloudSource : public vtkImageAlgorithm
+class MINIBAYCLOUDS_EXPORT vtkMiniBayCloudSource : public vtkImageAlgorithm
 {
 public:
   static vtkMiniBayCloudSource* New();

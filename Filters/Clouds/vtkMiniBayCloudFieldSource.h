@@ -19,10 +19,10 @@
 #ifndef vtkMiniBayCloudFieldSource_h
 #define vtkMiniBayCloudFieldSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 #include "vtkMiniBayCloudSource.h"
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayCloudFieldSource : public vtkMiniBayCloudSource
+class MINIBAYCLOUDS_EXPORT vtkMiniBayCloudFieldSource : public vtkMiniBayCloudSource
 {
 public:
   static vtkMiniBayCloudFieldSource* New();

@@ -4,11 +4,18 @@
 #include "MiniBayClock.h"
 #include "MiniBayImageOutput.h"
 
+#include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
 #include <vtkCamera.h>
+#include <vtkMapper.h>
+#include <vtkStringArray.h>
+#include <vtkVolume.h>
+#include <vtkAbstractVolumeMapper.h>
 #include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBaySun.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtksys/SystemTools.hxx>
@@ -25,6 +32,39 @@
 
 namespace minibay
 {
+namespace
+{
+/// The catalog id whose placed output a prop draws, or "".
+std::string CatalogIdOf(vtkMiniBaySceneCatalog* catalog, vtkProp* prop)
+{
+  vtkAbstractMapper* mapper = nullptr;
+  if (auto* actor = vtkActor::SafeDownCast(prop))
+  {
+    mapper = actor->GetMapper();
+  }
+  else if (auto* volume = vtkVolume::SafeDownCast(prop))
+  {
+    mapper = volume->GetMapper();
+  }
+  if (!mapper || mapper->GetNumberOfInputConnections(0) < 1)
+  {
+    return std::string();
+  }
+  vtkAlgorithmOutput* input = mapper->GetInputConnection(0, 0);
+  vtkNew<vtkStringArray> ids;
+  catalog->GetIds(ids);
+  for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
+  {
+    const std::string& id = ids->GetValue(i);
+    if (catalog->GetOutputPort(id) == input)
+    {
+      return id;
+    }
+  }
+  return std::string();
+}
+}
+
 std::string ResolveDemDir(const std::string& explicitDir)
 {
   if (!explicitDir.empty())
@@ -202,7 +242,6 @@ void Scene::Build(int width, int height, const std::string& demDir)
     throw SceneError("--size: " + std::to_string(width) + "x" + std::to_string(height) +
       " is outside 1x1 to 16384x16384");
   }
-  this->Context.DemDir = ResolveDemDir(demDir);
   CheckDisplay();
 
   this->Window->SetOffScreenRendering(this->Interactive ? 0 : 1);
@@ -213,24 +252,29 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Window->SetSize(width, height);
   this->Window->SetMultiSamples(0);
   this->Window->AddRenderer(this->Renderer);
+  this->BuildObjects(demDir);
+}
+
+void Scene::BuildObjects(const std::string& demDir)
+{
+  if (!this->Loaded)
+  {
+    throw SceneError("Scene::Build: no scene loaded");
+  }
+  if (this->Built)
+  {
+    throw SceneError("Scene::Build: the scene is already built");
+  }
+  this->Context.DemDir = ResolveDemDir(demDir);
   this->Renderer->GradientBackgroundOn();
   this->Renderer->SetBackground(this->BackgroundBottom);
   this->Renderer->SetBackground2(this->BackgroundTop);
 
-  // The sun: a directional scene light from azimuth (clockwise from north)
-  // and elevation; +X east, +Y north, +Z up. With sun.fromTime, the real sun
-  // at the scene's date and time over the origin.
+  // The sun: vtkMiniBaySun, a directional scene light from azimuth (clockwise
+  // from north) and elevation; +X east, +Y north, +Z up. With sun.fromTime,
+  // the real sun at the scene's date and time over the origin.
   this->UpdateSunFromTime(this->TimeStart);
-  const double az = vtkMath::RadiansFromDegrees(this->SunAzimuth);
-  const double el = vtkMath::RadiansFromDegrees(this->SunElevation);
-  double* d = this->Context.SunDirection;
-  d[0] = std::sin(az) * std::cos(el);
-  d[1] = std::cos(az) * std::cos(el);
-  d[2] = std::sin(el);
-  this->Sun->SetLightTypeToSceneLight();
-  this->Sun->PositionalOff();
-  this->Sun->SetPosition(d);
-  this->Sun->SetFocalPoint(0, 0, 0);
+  this->UpdateSun();
   this->Sun->SetColor(this->SunColor);
   this->Sun->SetIntensity(this->SunIntensity);
   this->Renderer->AutomaticLightCreationOff();
@@ -239,9 +283,43 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Renderer->SetAmbient(this->Ambient, this->Ambient, this->Ambient);
   vtkMiniBayAtmosphere::SetOnRenderer(this->Renderer, this->Context.Atmosphere);
 
+  // Each section's new props are its objects, named by their catalog id when
+  // they draw a catalog entry, else by the section's key.
+  this->Objects.clear();
   for (auto& section : this->Sections)
   {
+    std::vector<vtkProp*> before;
+    {
+      vtkPropCollection* props = this->Renderer->GetViewProps();
+      vtkCollectionSimpleIterator it;
+      props->InitTraversal(it);
+      while (vtkProp* prop = props->GetNextProp(it))
+      {
+        before.push_back(prop);
+      }
+    }
     section->Build(this->Context);
+    vtkPropCollection* props = this->Renderer->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    int count = 0;
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (std::find(before.begin(), before.end(), prop) != before.end())
+      {
+        continue;
+      }
+      Object object;
+      object.Section = section->Key();
+      object.Prop = prop;
+      object.Id = CatalogIdOf(this->Context.Catalog, prop);
+      if (object.Id.empty())
+      {
+        object.Id = object.Section + (count ? "-" + std::to_string(count) : std::string());
+      }
+      ++count;
+      this->Objects.push_back(object);
+    }
   }
 
   double eye[3], at[3];
@@ -263,6 +341,13 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->SetTime(this->TimeStart);
 }
 
+void Scene::UpdateSun()
+{
+  this->Sun->SetAzimuth(this->SunAzimuth);
+  this->Sun->SetElevation(this->SunElevation);
+  this->Sun->GetDirectionToSun(this->Context.SunDirection);
+}
+
 void Scene::SetTime(double t)
 {
   if (!std::isfinite(t))
@@ -271,13 +356,7 @@ void Scene::SetTime(double t)
   }
   if (this->Built && this->UpdateSunFromTime(t))
   {
-    const double az = vtkMath::RadiansFromDegrees(this->SunAzimuth);
-    const double el = vtkMath::RadiansFromDegrees(this->SunElevation);
-    double* d = this->Context.SunDirection;
-    d[0] = std::sin(az) * std::cos(el);
-    d[1] = std::cos(az) * std::cos(el);
-    d[2] = std::sin(el);
-    this->Sun->SetPosition(d);
+    this->UpdateSun();
   }
   for (auto& section : this->Sections)
   {

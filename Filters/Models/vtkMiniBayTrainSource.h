@@ -37,7 +37,7 @@
 #ifndef vtkMiniBayTrainSource_h
 #define vtkMiniBayTrainSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // For the locator
 
@@ -45,7 +45,7 @@
 
 class vtkStaticCellLocator;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMiniBayTrainSource* New();

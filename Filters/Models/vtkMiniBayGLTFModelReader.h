@@ -35,12 +35,12 @@
 #ifndef vtkMiniBayGLTFModelReader_h
 #define vtkMiniBayGLTFModelReader_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkMultiBlockDataSetAlgorithm.h"
 
 #include <string> // For CheckFile
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayGLTFModelReader : public vtkMultiBlockDataSetAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayGLTFModelReader : public vtkMultiBlockDataSetAlgorithm
 {
 public:
   static vtkMiniBayGLTFModelReader* New();

@@ -36,12 +36,12 @@
 #ifndef vtkMiniBayVDBWriter_h
 #define vtkMiniBayVDBWriter_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 #include "vtkWriter.h"
 
 class vtkImageData;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayVDBWriter : public vtkWriter
+class MINIBAYCLOUDS_EXPORT vtkMiniBayVDBWriter : public vtkWriter
 {
 public:
   static vtkMiniBayVDBWriter* New();

@@ -36,7 +36,7 @@
 #ifndef vtkMiniBayModelPlacement_h
 #define vtkMiniBayModelPlacement_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkPassInputTypeAlgorithm.h"
 #include "vtkSmartPointer.h" // For the locator
 
@@ -48,7 +48,7 @@ class vtkAlgorithmOutput;
 class vtkMatrix4x4;
 class vtkStaticCellLocator;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayModelPlacement : public vtkPassInputTypeAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayModelPlacement : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkMiniBayModelPlacement* New();

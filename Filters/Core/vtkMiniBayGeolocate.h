@@ -25,10 +25,10 @@
 #ifndef vtkMiniBayGeolocate_h
 #define vtkMiniBayGeolocate_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCoreModule.h" // For export macro
 #include "vtkPointSetAlgorithm.h"
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayGeolocate : public vtkPointSetAlgorithm
+class MINIBAYCORE_EXPORT vtkMiniBayGeolocate : public vtkPointSetAlgorithm
 {
 public:
   static vtkMiniBayGeolocate* New();

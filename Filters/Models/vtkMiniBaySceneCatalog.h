@@ -26,7 +26,7 @@
 #ifndef vtkMiniBaySceneCatalog_h
 #define vtkMiniBaySceneCatalog_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkObject.h"
 
 #include <memory> // For the implementation pointer
@@ -37,7 +37,7 @@ class vtkDataObject;
 class vtkMiniBayModelPlacement;
 class vtkStringArray;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBaySceneCatalog : public vtkObject
+class MINIBAYMODELS_EXPORT vtkMiniBaySceneCatalog : public vtkObject
 {
 public:
   static vtkMiniBaySceneCatalog* New();

@@ -26,7 +26,7 @@
 #define MiniBayCloudModel_h
 
 #include "MiniBayCloudNoise.h"
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 
 #include <cstdint>
 #include <string>
@@ -65,7 +65,7 @@ struct CloudSphere
   bool operator==(const CloudSphere& o) const;
 };
 
-class MINIBAYFILTERS_EXPORT CloudModel
+class MINIBAYCLOUDS_EXPORT CloudModel
 {
 public:
   CloudModel(const CloudNoiseParameters& noise, std::vector<CloudSphere> clouds);

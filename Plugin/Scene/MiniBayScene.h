@@ -16,6 +16,7 @@
 
 #include <vtkLight.h>
 #include <vtkMiniBayAtmosphere.h>
+#include <vtkMiniBaySun.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkNew.h>
@@ -94,6 +95,32 @@ public:
   bool GetInteractive() const { return this->Interactive; }
   /// Build the VTK scene in an offscreen (or, interactive, on-screen) window of the given size (throws SceneError).
   void Build(int width, int height, const std::string& demDir = std::string());
+  /**
+   * Build the scene's objects, sun and camera into the renderer without a
+   * window or a display (vtkMiniBaySceneReader's path; Build() calls it).
+   * Throws SceneError.
+   */
+  void BuildObjects(const std::string& demDir = std::string());
+  /// Whether BuildObjects() has run.
+  bool IsBuilt() const { return this->Built; }
+
+  /// One drawable object of a built scene: a prop of the renderer and its name.
+  struct Object
+  {
+    std::string Id;      ///< catalog id ("terrain", "BART-12") or <section>[-N] ("buildings", "map-2")
+    std::string Section; ///< the scene-file key that built it
+    vtkProp* Prop = nullptr;
+  };
+  /// The objects in the order the sections built them (valid once built).
+  const std::vector<Object>& GetObjects() const { return this->Objects; }
+
+  ///@{
+  /// The scene's sun, camera and background as the file sets them (valid once loaded).
+  vtkMiniBaySun* GetSun() const { return this->Sun; }
+  double GetAmbient() const { return this->Ambient; }
+  const double* GetBackgroundTop() const { return this->BackgroundTop; }
+  const double* GetBackgroundBottom() const { return this->BackgroundBottom; }
+  ///@}
   /// Move everything that animates to scene time t, seconds (throws SceneError).
   void SetTime(double t);
   /// Render and write a PNG atomically (throws SceneError).
@@ -130,7 +157,10 @@ private:
   vtkNew<vtkMiniBayFrame> Frame;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkLight> Sun;
+  vtkNew<vtkMiniBaySun> Sun;
+  std::vector<Object> Objects;
+  /// Point the sun at SunAzimuth/SunElevation (vtkMiniBaySun's convention).
+  void UpdateSun();
 
   double SunAzimuth = 225.0, SunElevation = 35.0, SunIntensity = 1.0, Ambient = 0.25;
   bool SunFromTime = false; ///< sun.fromTime: the real sun at time.date + scene time

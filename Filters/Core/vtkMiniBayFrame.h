@@ -28,14 +28,14 @@
 #ifndef vtkMiniBayFrame_h
 #define vtkMiniBayFrame_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCoreModule.h" // For export macro
 #include "vtkObject.h"
 
 #include <string> // For CheckCompatible
 
 class vtkDataObject;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayFrame : public vtkObject
+class MINIBAYCORE_EXPORT vtkMiniBayFrame : public vtkObject
 {
 public:
   static vtkMiniBayFrame* New();

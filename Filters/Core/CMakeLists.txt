@@ -1,0 +1,21 @@
+# MiniBay::Core: the scene frame and geodesy, which every other module uses.
+set(classes
+  vtkMiniBayFrame
+  vtkMiniBayGeolocate)
+# Plain-C++ cores shared with the other modules (installed, not wrapped).
+set(nowrap_headers
+  MiniBayGeodesy.h
+  MiniBayMercator.h)
+set(sources
+  MiniBayGeodesy.cxx)
+
+vtk_module_find_package(PACKAGE GeographicLib)
+
+vtk_module_add_module(MiniBay::Core
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${nowrap_headers})
+
+vtk_module_include(MiniBay::Core PRIVATE ${GeographicLib_INCLUDE_DIRS})
+vtk_module_link(MiniBay::Core PRIVATE ${GeographicLib_LIBRARIES})
+vtk_module_compile_options(MiniBay::Core PRIVATE ${MINIBAY_WARNING_FLAGS})

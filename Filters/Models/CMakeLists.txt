@@ -1,0 +1,28 @@
+# MiniBay::Models: glTF models, their placement, the scene catalog, trains.
+set(classes
+  vtkMiniBayGLBWriter
+  vtkMiniBayGLTFModelReader
+  vtkMiniBayModelPlacement
+  vtkMiniBaySceneCatalog
+  vtkMiniBayTrainCars
+  vtkMiniBayTrainSource)
+# The train motion core is shared with MiniBay::Transit (installed, not wrapped).
+set(nowrap_headers
+  MiniBayTrainMotion.h)
+set(private_headers
+  MiniBayGLTFCheck.h)
+set(sources
+  MiniBayGLTFCheck.cxx
+  MiniBayTrainMotion.cxx)
+
+vtk_module_add_module(MiniBay::Models
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${nowrap_headers}
+  PRIVATE_HEADERS ${private_headers})
+
+vtk_module_compile_options(MiniBay::Models PRIVATE ${MINIBAY_WARNING_FLAGS})
+
+# glTF checks and GLB writing use nlohmann-json.
+vtk_module_find_package(PACKAGE nlohmann_json)
+vtk_module_link(MiniBay::Models PRIVATE nlohmann_json::nlohmann_json)

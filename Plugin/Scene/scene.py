@@ -1,0 +1,226 @@
+"""minibay.scene: open a MiniBay scene file in pvpython or ParaView.
+
+    from paraview.simple import *
+    LoadPlugin("/path/to/MiniBay.so", remote=False, ns=globals())
+    from minibay.scene import OpenScene
+    scene = OpenScene("Data/scenes/sf.json")
+    SaveScreenshot("sf.png", scene.View, ImageResolution=[1280, 720])
+
+OpenScene builds the pipeline `minibay render` draws, from the scene's own
+description (vtkMiniBaySceneReader.GetSceneDescription): one MiniBay Scene
+source per object (named by its catalog id), shown as Stylized Surface with
+the object's style and material, or as Cloud Volume with the cloud mapper's
+settings; the sun as the view's one light; the camera, the gradient
+background and the haze; and the animation's time range from the file's
+"time". Only the mapping onto ParaView's proxies lives here: what each value
+means is decided by the reader and the representations.
+"""
+
+import json
+import os
+
+__all__ = ["OpenScene", "SceneObjects"]
+
+# Stylized Surface's style entries, by the scene file's style names.
+_STYLES = {
+    "blinn-phong": "Blinn-Phong",
+    "cel": "Cel",
+    "edge": "Edge",
+    "outline": "Outline",
+    "pixel": "Pixel",
+    "stock": "Stock",
+}
+
+
+class SceneObjects(object):
+    """What OpenScene made: the view, the scene source and one source and representation per object."""
+
+    def __init__(self, view, scene, description):
+        self.View = view
+        self.Scene = scene
+        self.Description = description
+        self.Sources = {}
+        self.Representations = {}
+        self.Light = None
+        self.Decorations = []
+
+
+def _description(source):
+    source.UpdatePipelineInformation()
+    prop = source.GetProperty("SceneDescription")
+    source.SMProxy.UpdatePropertyInformation(prop.SMProperty)
+    text = prop.GetData()
+    if isinstance(text, (list, tuple)):
+        text = text[0] if text else ""
+    if not text:
+        raise RuntimeError("%s: the scene could not be read (see the error above)"
+                           % source.FileName)
+    return json.loads(text)
+
+
+def _surface(simple, rep, obj, haze):
+    style = obj.get("style", {})
+    prop = obj.get("property", {})
+    kind = prop.get("representation", "surface")
+    if kind == "surface":
+        rep.SetRepresentationType("Stylized Surface")
+        rep.SurfaceStyle = _STYLES.get(style.get("name", "stock"), "Stock")
+        if "celThresholds" in style:
+            rep.CelThresholds = style["celThresholds"]
+            rep.CelFactors = style["celFactors"]
+            rep.StyleEdgeThreshold = style["edgeThreshold"]
+            rep.StyleEdgeWidth = style["edgeWidth"]
+            rep.StyleEdgeColor = style["edgeColor"]
+            rep.OutlineRange = style["outlineRange"]
+            rep.StyleOutlineColor = style["outlineColor"]
+            rep.PixelSize = style["pixelSize"]
+        rep.StyleHaze = 1 if haze.get("enabled") else 0
+        rep.StyleHazeDensity = haze.get("density", 2e-5)
+        rep.StyleHazeColor = haze.get("color", [0.78, 0.84, 0.91])
+        rep.StyleHazeHeightFalloff = haze.get("heightFalloff", 2000.0)
+    else:
+        rep.SetRepresentationType("Wireframe" if kind == "wireframe" else "Points")
+    rep.DiffuseColor = prop.get("color", [1, 1, 1])
+    rep.AmbientColor = prop.get("ambientColor", prop.get("color", [1, 1, 1]))
+    rep.SpecularColor = prop.get("specularColor", [1, 1, 1])
+    rep.Ambient = prop.get("ambient", 0.0)
+    rep.Diffuse = prop.get("diffuse", 1.0)
+    rep.Specular = prop.get("specular", 0.0)
+    rep.SpecularPower = prop.get("specularPower", 1.0)
+    rep.Opacity = prop.get("opacity", 1.0)
+    rep.LineWidth = prop.get("lineWidth", 1.0)
+    rep.PointSize = prop.get("pointSize", 1.0)
+    rep.RenderLinesAsTubes = 1 if prop.get("renderLinesAsTubes") else 0
+    rep.Interpolation = "Flat" if prop.get("interpolation") == "flat" else "Gouraud"
+    if prop.get("backfaceCulling"):
+        rep.BackfaceRepresentation = "Cull Backface"
+    coloring = obj.get("coloring")
+    if coloring:
+        assoc = "CELLS" if coloring.get("association") == "cells" else "POINTS"
+        simple.ColorBy(rep, (assoc, coloring["array"]))
+        rep.MapScalars = 1 if coloring.get("mapScalars") else 0
+    else:
+        rep.ColorArrayName = ["POINTS", ""]
+
+
+def _cloud(simple, rep, obj):
+    c = obj["cloud"]
+    rep.SetRepresentationType("Cloud Volume")
+    if c.get("densityArray"):
+        simple.ColorBy(rep, ("POINTS", c["densityArray"]))
+    rep.CloudStepFraction = c["stepFraction"]
+    rep.CloudMaximumNumberOfSteps = c["maximumNumberOfSteps"]
+    rep.CloudOpacityThreshold = c["opacityThreshold"]
+    rep.CloudBoundsShape = "Box" if c["boundsShape"] == "box" else "Sphere"
+    rep.CloudExtinction = c["extinction"]
+    rep.CloudColor = c["color"]
+    rep.CloudSkyColor = c["skyColor"]
+    rep.CloudAmbient = c["ambient"]
+    rep.CloudLightingMode = (
+        "Physically Based" if c["lightingMode"] == "physically-based" else "Density Drop")
+    rep.CloudLightSteps = c["lightSteps"]
+    rep.CloudDithering = 1 if c["dithering"] else 0
+    rep.CloudCastShadows = 1 if c["castShadows"] else 0
+    rep.CloudShadowStrength = c["shadowStrength"]
+    if c.get("shadowResolution"):
+        rep.CloudShadowResolution = c["shadowResolution"]
+
+
+def _view(simple, view, desc, result):
+    view.OrientationAxesVisibility = 0
+    bg = desc["background"]
+    view.UseColorPaletteForBackground = 0
+    view.BackgroundColorMode = "Gradient"
+    view.Background = bg["bottom"]
+    view.Background2 = bg["top"]
+    # The sun is the view's only light (the light kit and headlight off).
+    view.UseLight = 0
+    view.KeyLightIntensity = 0.0
+    sun = desc["sun"]
+    light = simple.AddLight(view=view)
+    light.Coords = "Scene"
+    light.Type = "Directional"
+    light.Position = sun["direction"]
+    light.FocalPoint = [0.0, 0.0, 0.0]
+    light.DiffuseColor = sun["color"]
+    light.Intensity = sun["intensity"]
+    result.Light = light
+    # paraview.simple resets the camera at a view's first render: render once
+    # before placing it.
+    simple.Render(view)
+    cam = desc["camera"]
+    view.CameraPosition = cam["position"]
+    view.CameraFocalPoint = cam["focalPoint"]
+    view.CameraViewUp = cam["viewUp"]
+    view.CameraViewAngle = cam["viewAngle"]
+    view.CameraParallelProjection = 1 if cam["parallel"] else 0
+    view.CameraParallelScale = cam["parallelScale"]
+
+
+def _decorations(simple, view, desc, result):
+    for deco in desc.get("decorations", []):
+        if deco.get("type") != "text" or not deco.get("text"):
+            continue
+        text = simple.Text(registrationName=deco["id"], Text=deco["text"])
+        rep = simple.Show(text, view)
+        rep.WindowLocation = (
+            "Lower Right Corner" if deco.get("justification") == "right" else "Lower Left Corner")
+        rep.FontSize = deco.get("fontSize", 12)
+        rep.Color = deco.get("color", [1, 1, 1])
+        rep.Opacity = deco.get("opacity", 1.0)
+        result.Decorations.append(text)
+
+
+def OpenScene(fileName, view=None, demDirectory=None):
+    """Open a MiniBay scene file as `minibay render` draws it; returns a SceneObjects.
+
+    fileName: the scene (.json). view: the render view (default: the active
+    one, created if needed). demDirectory: where DEM names resolve (default
+    $MINIBAY_DEM_DIR, else the build's folder). Errors in the file raise
+    RuntimeError after the reader's one-line message.
+    """
+    from paraview import simple, servermanager
+    if not hasattr(simple, "MiniBayScene"):
+        # LoadPlugin(..., ns=globals()) puts the constructors in the caller's
+        # namespace only: add them to paraview.simple as LoadPlugin(ns=None) does.
+        if not hasattr(servermanager.sources, "MiniBayScene"):
+            raise RuntimeError("OpenScene: load the MiniBay plugin first (LoadPlugin)")
+        simple._add_functions(vars(simple))
+    fileName = os.path.abspath(fileName)
+    name = os.path.basename(fileName)
+    dem = demDirectory or ""
+    scene = simple.MiniBayScene(registrationName=name, FileName=fileName,
+                                      DEMDirectory=dem, ObjectName="")
+    try:
+        desc = _description(scene)
+    except Exception:
+        simple.Delete(scene)
+        raise
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
+    result = SceneObjects(view, scene, desc)
+    haze = desc.get("haze", {})
+    for obj in desc["objects"]:
+        src = simple.MiniBayScene(registrationName=obj["id"], FileName=fileName,
+                                        DEMDirectory=dem, ObjectName=obj["id"])
+        if obj["kind"] == "cloud":
+            rep = simple.Show(src, view, "UniformGridRepresentation")
+            _cloud(simple, rep, obj)
+        else:
+            rep = simple.Show(src, view, "GeometryRepresentation")
+            _surface(simple, rep, obj, haze)
+        rep.Visibility = 1 if obj.get("visible", True) else 0
+        result.Sources[obj["id"]] = src
+        result.Representations[obj["id"]] = rep
+    _view(simple, view, desc, result)
+    _decorations(simple, view, desc, result)
+    t = desc["time"]
+    anim = simple.GetAnimationScene()
+    anim.UpdateAnimationUsingDataTimeSteps()
+    if t["end"] > t["start"]:
+        anim.StartTime = t["start"]
+        anim.EndTime = t["end"]
+    anim.AnimationTime = t["start"]
+    view.ViewTime = t["start"]
+    simple.SetActiveSource(scene)
+    return result

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBaySceneReader
+ * @brief   a MiniBay scene file as pipeline data: its objects and how to draw them
+ *
+ * Reads a scene file (the files of `Data/scenes`, docs/scene-format.md) with the
+ * same parser, validation and sections as `minibay render`, builds the scene
+ * once, and hands out its objects: the terrain, the models and trains (by
+ * catalog id, e.g. `BART-12`), the city's layers, the transit network, the
+ * clouds. With ObjectName empty the output is a vtkMultiBlockDataSet, one
+ * block per object named by its id; with ObjectName set it is that object
+ * alone (vtkPolyData, or vtkImageData for a cloud field), which is what
+ * ParaView's Stylized Surface and Cloud Volume representations take.
+ *
+ * GetSceneDescription() is a JSON document (available after
+ * UpdateInformation) with everything a view needs to draw the scene as
+ * `minibay render` does: for each object its id, kind ("surface" or
+ * "cloud"), style and display settings (color, material, coloring array;
+ * the cloud mapper's settings); the sun (direction, color, intensity), the
+ * ambient light, the camera, the background, the haze and cloud shadows,
+ * the time range, and the decorations the file draws that are not data
+ * (attribution text, labels). The Python function `minibay.scene.OpenScene`
+ * (pvpython and ParaView's Python shell) turns it into a pipeline, one
+ * source per object with the right representation.
+ *
+ * The scene's time range ("time": {"start", "end"}, seconds) is advertised
+ * as TIME_RANGE; each update moves trains, the sun and the clouds to the
+ * requested time, as `minibay render --time`.
+ *
+ * Readers of the same file (and DEM folder) share one built scene, so a
+ * pipeline of one reader per object loads the file once. Bad input is the
+ * CLI's one-line error (file, section and field) through vtkErrorMacro and a
+ * failed request; a scene whose DEMs are missing opens without the terrain
+ * and warns naming the missing quads.
+ *
+ * @sa minibay::Scene
+ */
+#ifndef vtkMiniBaySceneReader_h
+#define vtkMiniBaySceneReader_h
+
+#include "MiniBaySceneModule.h" // For export macro
+#include "vtkDataObjectAlgorithm.h"
+
+#include <memory> // for std::shared_ptr
+#include <string> // for std::string
+
+class MINIBAYSCENE_EXPORT vtkMiniBaySceneReader : public vtkDataObjectAlgorithm
+{
+public:
+  static vtkMiniBaySceneReader* New();
+  vtkTypeMacro(vtkMiniBaySceneReader, vtkDataObjectAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The scene file (JSON). Required.
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Where the scene's DEM file names resolve. Default empty: $MINIBAY_DEM_DIR,
+   * else the build's default (as `minibay render` without --dem-dir).
+   */
+  vtkSetStdStringFromCharMacro(DEMDirectory);
+  vtkGetCharFromStdStringMacro(DEMDirectory);
+  ///@}
+
+  ///@{
+  /**
+   * The one object to produce, by its id in the scene description. Default
+   * empty: every object, as a multiblock dataset.
+   */
+  vtkSetStdStringFromCharMacro(ObjectName);
+  vtkGetCharFromStdStringMacro(ObjectName);
+  ///@}
+
+  /// The scene description (JSON, see the class documentation); empty before UpdateInformation or after an error.
+  const char* GetSceneDescription() const { return this->SceneDescription.c_str(); }
+
+  /// Whether a file name looks like a MiniBay scene (a JSON object with a known top-level key).
+  static bool CanReadFile(const char* fileName);
+
+  /// One built scene, shared by the readers of the same file (implementation detail).
+  struct Shared;
+
+protected:
+  vtkMiniBaySceneReader();
+  ~vtkMiniBaySceneReader() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMiniBaySceneReader(const vtkMiniBaySceneReader&) = delete;
+  void operator=(const vtkMiniBaySceneReader&) = delete;
+
+  /// Load and build the scene (shared with other readers of the same file); false after an error.
+  bool Prepare();
+
+  std::string FileName;
+  std::string DEMDirectory;
+  std::string ObjectName;
+  std::string SceneDescription;
+  std::shared_ptr<Shared> Scene;
+  std::string SceneKey;
+};
+
+#endif
