@@ -116,6 +116,17 @@
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>The pixel style's block size N, in screen pixels. Default 10.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="StyleCoincidentOffset"
+                            label="Coincident Offset"
+                            command="SetCoincidentOffset"
+                            number_of_elements="2"
+                            default_values="0 0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Polygon offset (factor, units) against coincident geometry;
+          negative values draw this surface in front. Default 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="StyleHaze"
                          label="Haze"
                          command="SetHaze"
@@ -215,6 +226,20 @@
                             default_values="10">
         <DoubleRangeDomain name="range" min="0" max="1000000" />
         <Documentation>Optical depth per reference length at density 1. Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudReferenceLength"
+                            label="Reference Length"
+                            command="SetReferenceLength"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Length unit of Extinction and Step Fraction, in world units.
+          Default 0: the bounding-sphere radius of the grid. Scene files
+          set it to the cloud radius, so a field of many clouds marches
+          like one.
+        </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CloudColor"
                             label="Cloud Color"
@@ -347,6 +372,7 @@
             <Property name="OutlineRange" />
             <Property name="StyleOutlineColor" />
             <Property name="PixelSize" />
+            <Property name="StyleCoincidentOffset" />
             <Property name="StyleHaze" />
             <Property name="StyleHazeDensity" />
             <Property name="StyleHazeColor" />
@@ -381,6 +407,7 @@
             <Property name="CloudOpacityThreshold" panel_visibility="advanced" />
             <Property name="CloudBoundsShape" />
             <Property name="CloudExtinction" />
+            <Property name="CloudReferenceLength" panel_visibility="advanced" />
             <Property name="CloudColor" />
             <Property name="CloudSkyColor" />
             <Property name="CloudAmbient" />

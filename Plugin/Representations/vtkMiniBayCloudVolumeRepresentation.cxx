@@ -290,6 +290,11 @@ void vtkMiniBayCloudVolumeRepresentation::SetStepFraction(double fraction)
   this->CloudMapper->SetStepFraction(fraction);
 }
 
+void vtkMiniBayCloudVolumeRepresentation::SetReferenceLength(double length)
+{
+  this->CloudMapper->SetReferenceLength(length);
+}
+
 void vtkMiniBayCloudVolumeRepresentation::SetMaximumNumberOfSteps(int steps)
 {
   this->CloudMapper->SetMaximumNumberOfSteps(steps);

@@ -79,6 +79,8 @@ public:
   /// cloud color (default white), sky color (default (0.62, 0.72, 0.86)),
   /// ambient factor (default 0.5).
   void SetExtinction(double extinction);
+  /// Length unit of the extinction and steps, world units (vtkMiniBayCloudMapper::SetReferenceLength). Default 0: the bounding-sphere radius.
+  void SetReferenceLength(double length);
   void SetCloudColor(double r, double g, double b);
   void SetSkyColor(double r, double g, double b);
   void SetCloudAmbient(double ambient);

@@ -94,6 +94,22 @@ void vtkMiniBayStylizedRepresentation::SetStyle(int style)
   this->Shading->SetStyle(style);
 }
 
+void vtkMiniBayStylizedRepresentation::SetCoincidentOffset(double factor, double units)
+{
+  if (factor == this->CoincidentOffset[0] && units == this->CoincidentOffset[1])
+  {
+    return;
+  }
+  this->CoincidentOffset[0] = factor;
+  this->CoincidentOffset[1] = units;
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    m->SetRelativeCoincidentTopologyPolygonOffsetParameters(factor, units);
+    m->SetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
+  }
+  this->Modified();
+}
+
 int vtkMiniBayStylizedRepresentation::GetStyle() const
 {
   return this->Shading->GetStyle();

@@ -93,6 +93,17 @@ public:
   /// The shading shared by both mappers.
   vtkMiniBayStylizedShading* GetShading() const { return this->Shading; }
 
+  ///@{
+  /**
+   * Polygon offset of this surface against coincident geometry, as
+   * vtkMapper::SetRelativeCoincidentTopologyPolygonOffsetParameters (factor,
+   * units; negative draws in front). Default (0, 0): ParaView's global offset
+   * only. Scenes use it for lines drawn on the water or the ground.
+   */
+  void SetCoincidentOffset(double factor, double units);
+  vtkGetVector2Macro(CoincidentOffset, double);
+  ///@}
+
 protected:
   vtkMiniBayStylizedRepresentation();
   ~vtkMiniBayStylizedRepresentation() override;
@@ -107,6 +118,7 @@ protected:
   double HazeColor[3] = { 0.78, 0.84, 0.91 };
   double HazeHeightFalloff = 5.0e-4;
   vtkWeakPointer<vtkRenderer> ViewRenderer;
+  double CoincidentOffset[2] = { 0.0, 0.0 };
 
 private:
   vtkMiniBayStylizedRepresentation(const vtkMiniBayStylizedRepresentation&) = delete;

@@ -73,8 +73,7 @@ void AddMapAttribution(SceneContext& ctx)
   vtkNew<vtkTextActor> credit;
   credit->SetInput(Attribution);
   vtkTextProperty* p = credit->GetTextProperty();
-  int* size = ctx.Renderer->GetRenderWindow() ? ctx.Renderer->GetRenderWindow()->GetSize() : nullptr;
-  p->SetFontSize(std::max(10, size ? size[1] / 60 : 12));
+  p->SetFontSize(std::max(10, ctx.WindowSize[1] / 60));
   p->SetColor(0.15, 0.15, 0.15);
   p->SetBackgroundColor(1.0, 1.0, 1.0);
   p->SetBackgroundOpacity(0.65);
@@ -332,9 +331,8 @@ void MapSection::Build(SceneContext& ctx)
     hierarchy->SetInputData(points);
     hierarchy->SetLabelArrayName("Name");
     hierarchy->SetPriorityArrayName("Priority");
-    int* size = ctx.Renderer->GetRenderWindow()->GetSize();
     vtkTextProperty* tp = hierarchy->GetTextProperty();
-    tp->SetFontSize(std::max(8, this->LabelSize * size[1] / 900));
+    tp->SetFontSize(std::max(8, this->LabelSize * ctx.WindowSize[1] / 900));
     tp->SetColor(0.12, 0.12, 0.16);
     tp->SetBold(true);
     tp->SetBackgroundColor(1.0, 1.0, 1.0);

@@ -252,6 +252,8 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Window->SetSize(width, height);
   this->Window->SetMultiSamples(0);
   this->Window->AddRenderer(this->Renderer);
+  this->Context.WindowSize[0] = width;
+  this->Context.WindowSize[1] = height;
   this->BuildObjects(demDir);
 }
 

@@ -44,6 +44,8 @@ struct SceneContext
   vtkMiniBayFrame* Frame = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkLight* Sun = nullptr;
+  /// The size the scene is drawn at (Build's size; 1280x720 when built without a window).
+  int WindowSize[2] = { 1280, 720 };
   double SunDirection[3] = { 0, 0, 1 }; ///< unit vector toward the sun, scene frame
   std::vector<std::string> Warnings;    ///< printed by the caller, one line each
   /// Every object of the scene by id (models, trains); see vtkMiniBaySceneCatalog.

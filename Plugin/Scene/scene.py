@@ -92,6 +92,9 @@ def _surface(simple, rep, obj, haze):
     rep.PointSize = prop.get("pointSize", 1.0)
     rep.RenderLinesAsTubes = 1 if prop.get("renderLinesAsTubes") else 0
     rep.Interpolation = "Flat" if prop.get("interpolation") == "flat" else "Gouraud"
+    offset = prop.get("coincidentOffset", [0.0, 0.0])
+    if kind == "surface" and (offset[0] or offset[1]):
+        rep.StyleCoincidentOffset = offset
     if prop.get("backfaceCulling"):
         rep.BackfaceRepresentation = "Cull Backface"
     coloring = obj.get("coloring")
@@ -113,6 +116,7 @@ def _cloud(simple, rep, obj):
     rep.CloudOpacityThreshold = c["opacityThreshold"]
     rep.CloudBoundsShape = "Box" if c["boundsShape"] == "box" else "Sphere"
     rep.CloudExtinction = c["extinction"]
+    rep.CloudReferenceLength = c.get("referenceLength", 0.0)
     rep.CloudColor = c["color"]
     rep.CloudSkyColor = c["skyColor"]
     rep.CloudAmbient = c["ambient"]
@@ -159,6 +163,20 @@ def _view(simple, view, desc, result):
 
 def _decorations(simple, view, desc, result):
     for deco in desc.get("decorations", []):
+        if deco.get("type") == "label" and deco.get("text"):
+            # A station name standing in the scene (vtkBillboardTextActor3D).
+            text = simple.Text(registrationName=deco["id"], Text=deco["text"])
+            rep = simple.Show(text, view)
+            rep.TextPropMode = "Billboard 3D Text"
+            rep.BillboardPosition = deco["position"]
+            rep.FontSize = deco.get("fontSize", 12)
+            rep.Color = deco.get("color", [1, 1, 1])
+            rep.Bold = 1 if deco.get("bold") else 0
+            rep.Shadow = 1 if deco.get("shadow") else 0
+            rep.Justification = "Center"
+            rep.VerticalJustification = "Bottom"
+            result.Decorations.append(text)
+            continue
         if deco.get("type") != "text" or not deco.get("text"):
             continue
         text = simple.Text(registrationName=deco["id"], Text=deco["text"])

@@ -24,6 +24,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMiniBayAtmosphere.h"
+#include "vtkMiniBayBuildingsLOD.h"
 #include "vtkMiniBayCloudMapper.h"
 #include "vtkMiniBayCloudShadowMap.h"
 #include "vtkMiniBayStylizedMapper.h"
@@ -128,9 +129,15 @@ json DescribeSurface(vtkActor* actor, vtkDataObject* data)
   prop["renderLinesAsTubes"] = p->GetRenderLinesAsTubes();
   prop["interpolation"] = p->GetInterpolation() == VTK_FLAT ? "flat" : "gouraud";
   prop["backfaceCulling"] = p->GetBackfaceCulling();
+  vtkMapper* mapper = actor->GetMapper();
+  double offset[2] = { 0.0, 0.0 };
+  if (mapper->GetResolveCoincidentTopology() == VTK_RESOLVE_POLYGON_OFFSET)
+  {
+    mapper->GetRelativeCoincidentTopologyPolygonOffsetParameters(offset[0], offset[1]);
+  }
+  prop["coincidentOffset"] = Vec(offset, 2);
   d["property"] = prop;
 
-  vtkMapper* mapper = actor->GetMapper();
   d["style"] = DescribeStyle(mapper);
   json coloring = nullptr;
   auto* ds = vtkDataSet::SafeDownCast(data);
@@ -176,6 +183,7 @@ json DescribeCloud(vtkMiniBayCloudMapper* m, vtkMiniBayAtmosphere* air)
   c["opacityThreshold"] = m->GetOpacityThreshold();
   c["boundsShape"] = m->GetBoundsShape() == vtkMiniBayCloudMapper::Box ? "box" : "sphere";
   c["extinction"] = m->GetExtinction();
+  c["referenceLength"] = m->GetReferenceLength();
   c["color"] = Vec(m->GetCloudColor(), 3);
   c["skyColor"] = Vec(m->GetSkyColor(), 3);
   c["ambient"] = m->GetAmbient();
@@ -306,11 +314,22 @@ vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
   }
   else
   {
-    if (vtkAlgorithm* input = mapper->GetInputAlgorithm())
+    vtkDataObject* data = nullptr;
+    if (auto* cull = vtkMiniBayBuildingsLOD::SafeDownCast(mapper->GetInputAlgorithm()))
+    {
+      // The screen-size cull follows a camera: hand out every building.
+      cull->GetInputAlgorithm()->Update();
+      data = cull->GetInputDataObject(0, 0);
+    }
+    else if (vtkAlgorithm* input = mapper->GetInputAlgorithm())
     {
       input->Update();
+      data = mapper->GetInputDataObject(0, 0);
     }
-    vtkDataObject* data = mapper->GetInputDataObject(0, 0);
+    else
+    {
+      data = mapper->GetInputDataObject(0, 0);
+    }
     if (auto* pd = vtkPolyData::SafeDownCast(data))
     {
       poly = vtkSmartPointer<vtkPolyData>::New();
@@ -414,9 +433,12 @@ json Describe(minibay::Scene& scene)
     }
     else if (auto* label = vtkBillboardTextActor3D::SafeDownCast(object.Prop))
     {
+      vtkTextProperty* tp = label->GetTextProperty();
       decorations.push_back({ { "id", object.Id }, { "type", "label" },
         { "text", label->GetInput() ? label->GetInput() : "" },
-        { "position", Vec(label->GetPosition(), 3) }, { "drawn", false } });
+        { "position", Vec(label->GetPosition(), 3) }, { "fontSize", tp->GetFontSize() },
+        { "color", Vec(tp->GetColor(), 3) }, { "bold", tp->GetBold() != 0 },
+        { "shadow", tp->GetShadow() != 0 }, { "drawn", true } });
     }
     else
     {
@@ -593,6 +615,21 @@ int vtkMiniBaySceneReader::RequestInformation(
     info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   }
   info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  // A cloud field is image data: the pipeline needs its structure up front.
+  for (const minibay::Scene::Object& object : scene.GetObjects())
+  {
+    if (object.Id != this->ObjectName || !vtkVolume::SafeDownCast(object.Prop))
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataObject> data = ObjectData(object.Prop);
+    if (auto* image = vtkImageData::SafeDownCast(data))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
+      info->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
+      info->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+    }
+  }
   return 1;
 }
 

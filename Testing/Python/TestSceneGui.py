@@ -15,7 +15,6 @@ def _say(line):
 
 
 try:
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import minibay_pvtesting as t
     from paraview.simple import *  # noqa: F401,F403
     from paraview import simple
