@@ -45,6 +45,19 @@
           object, as a multiblock dataset.
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="ViewSize"
+                         label="View Size"
+                         command="SetViewSize"
+                         number_of_elements="2"
+                         default_values="1280 720"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1 1" max="16384 16384" />
+        <Documentation>
+          The size the scene is drawn at, in pixels (minibay render's
+          --size): text sizes and the buildings' screen-size cull at the
+          scene's camera follow it. Default 1280 720.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="SceneDescription"
                             command="GetSceneDescription"
                             number_of_elements="1"

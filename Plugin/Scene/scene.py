@@ -163,20 +163,6 @@ def _view(simple, view, desc, result):
 
 def _decorations(simple, view, desc, result):
     for deco in desc.get("decorations", []):
-        if deco.get("type") == "label" and deco.get("text"):
-            # A station name standing in the scene (vtkBillboardTextActor3D).
-            text = simple.Text(registrationName=deco["id"], Text=deco["text"])
-            rep = simple.Show(text, view)
-            rep.TextPropMode = "Billboard 3D Text"
-            rep.BillboardPosition = deco["position"]
-            rep.FontSize = deco.get("fontSize", 12)
-            rep.Color = deco.get("color", [1, 1, 1])
-            rep.Bold = 1 if deco.get("bold") else 0
-            rep.Shadow = 1 if deco.get("shadow") else 0
-            rep.Justification = "Center"
-            rep.VerticalJustification = "Bottom"
-            result.Decorations.append(text)
-            continue
         if deco.get("type") != "text" or not deco.get("text"):
             continue
         text = simple.Text(registrationName=deco["id"], Text=deco["text"])
@@ -189,12 +175,14 @@ def _decorations(simple, view, desc, result):
         result.Decorations.append(text)
 
 
-def OpenScene(fileName, view=None, demDirectory=None):
+def OpenScene(fileName, view=None, demDirectory=None, size=None):
     """Open a MiniBay scene file as `minibay render` draws it; returns a SceneObjects.
 
     fileName: the scene (.json). view: the render view (default: the active
     one, created if needed). demDirectory: where DEM names resolve (default
-    $MINIBAY_DEM_DIR, else the build's folder). Errors in the file raise
+    $MINIBAY_DEM_DIR, else the build's folder). size: the picture's size in
+    pixels, as minibay render --size (default the view's size): text sizes
+    and the buildings' screen-size cull follow it. Errors in the file raise
     RuntimeError after the reader's one-line message.
     """
     from paraview import simple, servermanager
@@ -207,20 +195,23 @@ def OpenScene(fileName, view=None, demDirectory=None):
     fileName = os.path.abspath(fileName)
     name = os.path.basename(fileName)
     dem = demDirectory or ""
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
+    size = list(size) if size else [int(v) for v in view.ViewSize]
+    if size[0] < 16 or size[1] < 16:
+        size = [1280, 720]
     scene = simple.MiniBayScene(registrationName=name, FileName=fileName,
-                                      DEMDirectory=dem, ObjectName="")
+                                DEMDirectory=dem, ObjectName="", ViewSize=size)
     try:
         desc = _description(scene)
     except Exception:
         simple.Delete(scene)
         raise
-    if view is None:
-        view = simple.GetActiveViewOrCreate("RenderView")
     result = SceneObjects(view, scene, desc)
     haze = desc.get("haze", {})
     for obj in desc["objects"]:
         src = simple.MiniBayScene(registrationName=obj["id"], FileName=fileName,
-                                        DEMDirectory=dem, ObjectName=obj["id"])
+                                  DEMDirectory=dem, ObjectName=obj["id"], ViewSize=size)
         if obj["kind"] == "cloud":
             rep = simple.Show(src, view, "UniformGridRepresentation")
             _cloud(simple, rep, obj)

@@ -314,22 +314,11 @@ vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
   }
   else
   {
-    vtkDataObject* data = nullptr;
-    if (auto* cull = vtkMiniBayBuildingsLOD::SafeDownCast(mapper->GetInputAlgorithm()))
-    {
-      // The screen-size cull follows a camera: hand out every building.
-      cull->GetInputAlgorithm()->Update();
-      data = cull->GetInputDataObject(0, 0);
-    }
-    else if (vtkAlgorithm* input = mapper->GetInputAlgorithm())
+    if (vtkAlgorithm* input = mapper->GetInputAlgorithm())
     {
       input->Update();
-      data = mapper->GetInputDataObject(0, 0);
     }
-    else
-    {
-      data = mapper->GetInputDataObject(0, 0);
-    }
+    vtkDataObject* data = mapper->GetInputDataObject(0, 0);
     if (auto* pd = vtkPolyData::SafeDownCast(data))
     {
       poly = vtkSmartPointer<vtkPolyData>::New();
@@ -361,6 +350,25 @@ vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
     poly->ShallowCopy(tf->GetOutput());
   }
   return poly;
+}
+
+/// Screen-size culls (vtkMiniBayBuildingsLOD) see the scene's camera and view height, as in a render.
+void AimCulls(minibay::Scene& scene)
+{
+  vtkCamera* cam = scene.GetRenderer()->GetActiveCamera();
+  for (const minibay::Scene::Object& object : scene.GetObjects())
+  {
+    auto* actor = vtkActor::SafeDownCast(object.Prop);
+    auto* cull = actor && actor->GetMapper()
+      ? vtkMiniBayBuildingsLOD::SafeDownCast(actor->GetMapper()->GetInputAlgorithm())
+      : nullptr;
+    if (cull)
+    {
+      cull->SetCameraPosition(cam->GetPosition());
+      cull->SetViewAngle(cam->GetViewAngle());
+      cull->SetViewHeight(scene.GetContext().WindowSize[1]);
+    }
+  }
 }
 
 /// Everything a view needs to draw the built scene as `minibay render` does.
@@ -438,7 +446,7 @@ json Describe(minibay::Scene& scene)
         { "text", label->GetInput() ? label->GetInput() : "" },
         { "position", Vec(label->GetPosition(), 3) }, { "fontSize", tp->GetFontSize() },
         { "color", Vec(tp->GetColor(), 3) }, { "bold", tp->GetBold() != 0 },
-        { "shadow", tp->GetShadow() != 0 }, { "drawn", true } });
+        { "shadow", tp->GetShadow() != 0 }, { "drawn", false } });
     }
     else
     {
@@ -470,6 +478,7 @@ void vtkMiniBaySceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "DEMDirectory: " << this->DEMDirectory << "\n";
   os << indent << "ObjectName: " << this->ObjectName << "\n";
+  os << indent << "ViewSize: " << this->ViewSize[0] << " x " << this->ViewSize[1] << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -519,6 +528,7 @@ bool vtkMiniBaySceneReader::Prepare()
     return false;
   }
   const std::string key = path + "\n" + minibay::ResolveDemDir(this->DEMDirectory) + "\n" +
+    std::to_string(this->ViewSize[0]) + "x" + std::to_string(this->ViewSize[1]) + "\n" +
     std::to_string(vtksys::SystemTools::ModifiedTime(path));
   if (this->Scene && key == this->SceneKey)
   {
@@ -538,7 +548,10 @@ bool vtkMiniBaySceneReader::Prepare()
     try
     {
       shared->Scene.Load(this->FileName);
+      shared->Scene.GetContext().WindowSize[0] = this->ViewSize[0];
+      shared->Scene.GetContext().WindowSize[1] = this->ViewSize[1];
       shared->Scene.BuildObjects(this->DEMDirectory);
+      AimCulls(shared->Scene);
       shared->Description = Describe(shared->Scene).dump();
     }
     catch (const std::exception& e)

@@ -75,6 +75,17 @@ public:
   vtkGetCharFromStdStringMacro(ObjectName);
   ///@}
 
+  ///@{
+  /**
+   * The size, in pixels, the scene will be drawn at, as `minibay render
+   * --size`: text sizes and the buildings' screen-size cull (buildings
+   * smaller than the scene's buildings.minPixels at the scene's camera are
+   * left out, as the command line draws them) follow it. Default 1280 x 720.
+   */
+  vtkSetVector2Macro(ViewSize, int);
+  vtkGetVector2Macro(ViewSize, int);
+  ///@}
+
   /// The scene description (JSON, see the class documentation); empty before UpdateInformation or after an error.
   const char* GetSceneDescription() const { return this->SceneDescription.c_str(); }
 
@@ -103,6 +114,7 @@ private:
   std::string FileName;
   std::string DEMDirectory;
   std::string ObjectName;
+  int ViewSize[2] = { 1280, 720 };
   std::string SceneDescription;
   std::shared_ptr<Shared> Scene;
   std::string SceneKey;

@@ -83,7 +83,7 @@ if (MINIBAY_PVPYTHON AND TARGET minibay)
       set(_limits ${MINIBAY_SAMENESS_LIMITS_${_name}})
     endif ()
     minibay_add_plugin_test("SceneSameness.${_name}" SCRIPT TestSceneSameness.py TIMEOUT 600
-      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 ${_limits})
+      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 --no-labels ${_limits})
     set_property(TEST "MiniBay::SceneSameness.${_name}" APPEND PROPERTY LABELS sameness)
   endforeach ()
 endif ()

@@ -34,7 +34,7 @@ try:
     LoadPlugin(env["MINIBAY_PLUGIN"], remote=False, ns=globals())
     from minibay.scene import OpenScene
     view = simple.GetActiveViewOrCreate("RenderView")
-    opened = OpenScene(scene_file, view=view, demDirectory=dem_dir)
+    opened = OpenScene(scene_file, view=view, demDirectory=dem_dir, size=size)
     simple.Render(view)
     simple.SaveScreenshot(gui_png, view, ImageResolution=list(size), TransparentBackground=0)
     passed, differing, mean = t.compare_doors(cli_png, gui_png, 0.15, temp)

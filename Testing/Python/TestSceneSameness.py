@@ -7,7 +7,8 @@ and time, then compares the two images with VTK's regression metric
 fraction of pixels whose largest channel difference exceeds 8/255 must stay
 below --max-differing (percent), and the mean absolute difference over all
 channels below --max-mean (in 1/255). Prints one SAMENESS line with the
-figures.
+figures. With --no-labels both doors draw a copy of the scene with its
+labels off (ParaView does not draw them; the scene description lists them).
 """
 import os
 import sys
@@ -32,6 +33,9 @@ max_mean = float(opt("--max-mean", "1.0"))
 name = os.path.splitext(os.path.basename(scene_file))[0]
 t.dems(args)
 os.makedirs(args.temp, exist_ok=True)
+if "--no-labels" in extra:
+    # Labels are decorations ParaView does not draw: compare without them.
+    scene_file = t.scene_without_labels(scene_file, os.path.join(args.temp, "scenes-no-labels"))
 cli_png = os.path.join(args.temp, "sameness_%s_cli.png" % name)
 pv_png = os.path.join(args.temp, "sameness_%s_pvpython.png" % name)
 

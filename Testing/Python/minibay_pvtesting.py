@@ -220,3 +220,37 @@ def compare_doors(reference_png, png, threshold, temp):
         testing.AddArgument(arg)
     passed = testing.RegressionTest(png, threshold) == vtkTesting.PASSED
     return passed, differing, mean
+
+
+def scene_without_labels(scene_file, out_dir):
+    """A copy of a scene file with its labels off (map.labels, transit
+    stations' labels), which ParaView does not draw; relative file names are
+    made absolute so the copy reads the same data. Returns the copy's path."""
+    import json
+    with open(scene_file) as f:
+        doc = json.load(f)
+    base = os.path.dirname(os.path.abspath(scene_file))
+
+    def absolute(node):
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if key in ("file", "feed", "dir") and isinstance(value, str) \
+                        and not os.path.isabs(value) and os.path.exists(os.path.join(base, value)):
+                    node[key] = os.path.normpath(os.path.join(base, value))
+                else:
+                    absolute(value)
+        elif isinstance(node, list):
+            for value in node:
+                absolute(value)
+
+    absolute(doc)
+    if isinstance(doc.get("map"), dict):
+        doc["map"]["labels"] = False
+    stations = doc.get("transit", {}).get("stations") if isinstance(doc.get("transit"), dict) else None
+    if isinstance(stations, dict):
+        stations["labels"] = False
+    os.makedirs(out_dir, exist_ok=True)
+    copy = os.path.join(out_dir, os.path.basename(scene_file))
+    with open(copy, "w") as f:
+        json.dump(doc, f, indent=1)
+    return copy
