@@ -74,6 +74,14 @@ endif ()
 # One scene, two doors: for every scene in Data/scenes, `minibay render` and
 # pvpython through minibay.scene.OpenScene draw the same picture (VTK's
 # regression metric plus a per-pixel statistic; TestSceneSameness.py).
+# Limits per scene (VTK threshold, percent of pixels off by more than 8/255,
+# mean difference in 1/255): 1.5 x the figures measured when they were set,
+# docs/paraview.md says what makes up the difference in each scene.
+set(MINIBAY_SAMENESS_LIMITS_bart --threshold 0.15 --max-differing 1.0 --max-mean 1.0)
+set(MINIBAY_SAMENESS_LIMITS_sf-stylized --threshold 0.15 --max-differing 3.5 --max-mean 0.5)
+set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0)
+set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 20.0 --max-mean 6.0)
+set(MINIBAY_SAMENESS_LIMITS_sf --threshold 0.4 --max-differing 11.0 --max-mean 3.2)
 if (MINIBAY_PVPYTHON AND TARGET minibay)
   file(GLOB _sameness_scenes "${PROJECT_SOURCE_DIR}/Data/scenes/*.json")
   foreach (_scene IN LISTS _sameness_scenes)
