@@ -139,6 +139,8 @@ if (MINIBAY_ENABLE_PYTHON)
   file(GENERATE
     OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/MiniBayFilters.py"
     CONTENT "\"\"\"MiniBay 0.1's data module, now split by area (kept for older scripts).\"\"\"\nfrom .MiniBayCore import *\nfrom .MiniBayTerrain import *\nfrom .MiniBayModels import *\nfrom .MiniBayClouds import *\n")
+  # The GUI macro that runs OpenScene on a scene opened with File > Open.
+  install(FILES Plugin/Scene/MiniBayOpenScene.py DESTINATION "${CMAKE_INSTALL_DATADIR}/minibay")
   # minibay.scene: OpenScene(), a scene file as a ParaView pipeline.
   configure_file(Plugin/Scene/scene.py
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/scene.py" COPYONLY)
