@@ -48,6 +48,20 @@ info = opened.Scene.GetDataInformation()
 T.check(info.GetNumberOfPoints() > 0 and info.DataInformation.GetNumberOfDataSets() == 3,
         "the scene source holds %d datasets" % info.DataInformation.GetNumberOfDataSets())
 
+# File > Open: the .json extension picks the MiniBay Scene reader, and the
+# GUI macro draws the opened scene through OpenScene.
+for src in list(GetSources().values()):
+    Delete(src)
+opened_file = OpenDataFile(scene_file)
+T.check(opened_file is not None and opened_file.GetXMLName() == "MiniBaySceneReader",
+        "OpenDataFile(%s) gave %s" % (scene_file, opened_file and opened_file.GetXMLName()))
+SetActiveSource(opened_file)
+SetActiveView(view)
+macro = os.path.join(here, "..", "..", "Plugin", "Scene", "MiniBayOpenScene.py")
+exec(compile(open(macro).read(), macro, "exec"), {})
+names = sorted(k[0] for k in GetSources())
+T.check(all(i in names for i in ids), "the macro made %s" % names)
+
 # A state file saves and reloads it.
 state = os.path.join(args.temp, "plugin_scene.pvsm")
 SaveState(state)
