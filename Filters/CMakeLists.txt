@@ -38,6 +38,8 @@ set(cloud_classes
   vtkMiniBayCloudFieldSource
   vtkMiniBayVDBReader
   vtkMiniBayVDBWriter)
+set(cloud_headers
+  MiniBayCloudParameters.h)
 set(cloud_private_headers
   MiniBayCloudGrid.h
   MiniBayCloudModel.h
@@ -55,6 +57,7 @@ vtk_module_find_package(PACKAGE GeographicLib)
 vtk_module_add_module(MiniBay::Filters
   CLASSES ${frame_classes} ${model_classes} ${cloud_classes}
   SOURCES ${frame_sources} ${model_sources} ${cloud_sources}
+  HEADERS ${cloud_headers}
   PRIVATE_HEADERS ${frame_private_headers} ${model_private_headers} ${cloud_private_headers})
 
 vtk_module_include(MiniBay::Filters PRIVATE ${GeographicLib_INCLUDE_DIRS})

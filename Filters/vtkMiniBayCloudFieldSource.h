@@ -31,7 +31,8 @@ public:
 
   ///@{
   /// Number of clouds, 1-100000. Default 20.
-  vtkSetClampMacro(NumberOfClouds, int, 1, 100000);
+  vtkSetClampMacro(NumberOfClouds, int, minibay::CloudFieldParameters::NumberOfClouds.IntMin(),
+    minibay::CloudFieldParameters::NumberOfClouds.IntMax());
   vtkGetMacro(NumberOfClouds, int);
   ///@}
 
@@ -68,7 +69,7 @@ protected:
     std::string& error) override;
 #endif
 
-  int NumberOfClouds = 20;
+  int NumberOfClouds = minibay::CloudFieldParameters::NumberOfClouds.IntDefault();
   double LongitudeRange[2] = { -122.52, -122.36 };
   double LatitudeRange[2] = { 37.70, 37.82 };
   double AltitudeRange[2] = { 1200.0, 1800.0 };

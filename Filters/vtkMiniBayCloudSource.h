@@ -26,6 +26,10 @@
  * any thread count. The dense output is checked against MemoryBudget before
  * anything is allocated.
  *
+ * Every numeric parameter's unit, default and range is one entry of
+ * MiniBayCloudParameters.h (CloudSourceParameters), which the scene file's
+ * checks and the ParaView XML follow.
+ *
  * @warning Radius and VoxelSize must be positive and finite, FalloffStart
  * below FalloffEnd: otherwise the request fails with an error naming the
  * parameter.
@@ -37,6 +41,8 @@
 
 #include "MiniBayFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+
+#include "MiniBayCloudParameters.h" // For the parameters' defaults and ranges
 
 #include <memory> // For std::unique_ptr
 #include <string> // For BuildClouds
@@ -72,43 +78,50 @@ public:
 
   ///@{
   /// Cloud radius in meters, > 0. Default 1000.
-  vtkSetClampMacro(Radius, double, 0.0, 1.0e6);
+  vtkSetClampMacro(Radius, double, minibay::CloudSourceParameters::Radius.Min,
+    minibay::CloudSourceParameters::Radius.Max);
   vtkGetMacro(Radius, double);
   ///@}
 
   ///@{
   /// Lattice spacing in meters, > 0. Default 25.
-  vtkSetClampMacro(VoxelSize, double, 0.0, 1.0e5);
+  vtkSetClampMacro(VoxelSize, double, minibay::CloudSourceParameters::VoxelSize.Min,
+    minibay::CloudSourceParameters::VoxelSize.Max);
   vtkGetMacro(VoxelSize, double);
   ///@}
 
   ///@{
   /// Octaves of the fractal noise, 1-12. Default 4.
-  vtkSetClampMacro(Octaves, int, 1, 12);
+  vtkSetClampMacro(Octaves, int, minibay::CloudSourceParameters::Octaves.IntMin(),
+    minibay::CloudSourceParameters::Octaves.IntMax());
   vtkGetMacro(Octaves, int);
   ///@}
 
   ///@{
   /// Amplitude ratio between octaves, 0-1. Default 0.5.
-  vtkSetClampMacro(Persistence, double, 0.0, 1.0);
+  vtkSetClampMacro(Persistence, double, minibay::CloudSourceParameters::Persistence.Min,
+    minibay::CloudSourceParameters::Persistence.Max);
   vtkGetMacro(Persistence, double);
   ///@}
 
   ///@{
   /// Frequency ratio between octaves, 1-8. Default 2.
-  vtkSetClampMacro(Lacunarity, double, 1.0, 8.0);
+  vtkSetClampMacro(Lacunarity, double, minibay::CloudSourceParameters::Lacunarity.Min,
+    minibay::CloudSourceParameters::Lacunarity.Max);
   vtkGetMacro(Lacunarity, double);
   ///@}
 
   ///@{
   /// Base noise frequency in cycles per meter, 0-1. Default 1/400 (features of about 400 m).
-  vtkSetClampMacro(Frequency, double, 0.0, 1.0);
+  vtkSetClampMacro(Frequency, double, minibay::CloudSourceParameters::Frequency.Min,
+    minibay::CloudSourceParameters::Frequency.Max);
   vtkGetMacro(Frequency, double);
   ///@}
 
   ///@{
   /// Noise amplitude added to the distance (in radii), 0-10. Default 0.6.
-  vtkSetClampMacro(NoiseStrength, double, 0.0, 10.0);
+  vtkSetClampMacro(NoiseStrength, double, minibay::CloudSourceParameters::NoiseStrength.Min,
+    minibay::CloudSourceParameters::NoiseStrength.Max);
   vtkGetMacro(NoiseStrength, double);
   ///@}
 
@@ -117,15 +130,18 @@ public:
    * Soft edge, in radii: the density fades from FalloffStart * Radius to
    * exactly 0 at FalloffEnd * Radius; 0-10, start < end. Default 0.8 and 1.2.
    */
-  vtkSetClampMacro(FalloffStart, double, 0.0, 10.0);
+  vtkSetClampMacro(FalloffStart, double, minibay::CloudSourceParameters::FalloffStart.Min,
+    minibay::CloudSourceParameters::FalloffStart.Max);
   vtkGetMacro(FalloffStart, double);
-  vtkSetClampMacro(FalloffEnd, double, 0.0, 10.0);
+  vtkSetClampMacro(FalloffEnd, double, minibay::CloudSourceParameters::FalloffEnd.Min,
+    minibay::CloudSourceParameters::FalloffEnd.Max);
   vtkGetMacro(FalloffEnd, double);
   ///@}
 
   ///@{
   /// Density multiplier before the clamp to [0, 1], 0-1000. Default 1.
-  vtkSetClampMacro(DensityScale, double, 0.0, 1000.0);
+  vtkSetClampMacro(DensityScale, double, minibay::CloudSourceParameters::DensityScale.Min,
+    minibay::CloudSourceParameters::DensityScale.Max);
   vtkGetMacro(DensityScale, double);
   ///@}
 
@@ -140,13 +156,15 @@ public:
    * Drift speed along the wind, in noise-space units per second (a speed s
    * moves the pattern s / Frequency meters per second), 0-1000. Default 0.005.
    */
-  vtkSetClampMacro(WindSpeed, double, 0.0, 1000.0);
+  vtkSetClampMacro(WindSpeed, double, minibay::CloudSourceParameters::WindSpeed.Min,
+    minibay::CloudSourceParameters::WindSpeed.Max);
   vtkGetMacro(WindSpeed, double);
   ///@}
 
   ///@{
   /// Seed of the gradient noise (and of the scatter of a field), >= 0. Default 1.
-  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(Seed, int, minibay::CloudSourceParameters::Seed.IntMin(),
+    minibay::CloudSourceParameters::Seed.IntMax());
   vtkGetMacro(Seed, int);
   ///@}
 
@@ -163,19 +181,23 @@ public:
    */
   vtkSetVector2Macro(TimeRange, double);
   vtkGetVector2Macro(TimeRange, double);
-  vtkSetClampMacro(NumberOfTimeSteps, int, 0, 1000000);
+  vtkSetClampMacro(NumberOfTimeSteps, int,
+    minibay::CloudSourceParameters::NumberOfTimeSteps.IntMin(),
+    minibay::CloudSourceParameters::NumberOfTimeSteps.IntMax());
   vtkGetMacro(NumberOfTimeSteps, int);
   ///@}
 
   ///@{
   /// Largest dense output allowed, in MiB (checked before allocating), 1-1e7. Default 4096.
-  vtkSetClampMacro(MemoryBudget, double, 1.0, 1.0e7);
+  vtkSetClampMacro(MemoryBudget, double, minibay::CloudSourceParameters::MemoryBudget.Min,
+    minibay::CloudSourceParameters::MemoryBudget.Max);
   vtkGetMacro(MemoryBudget, double);
   ///@}
 
   ///@{
   /// Threads of the bake, 0 (default) for all cores.
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkSetClampMacro(NumberOfThreads, int, minibay::CloudSourceParameters::NumberOfThreads.IntMin(),
+    minibay::CloudSourceParameters::NumberOfThreads.IntMax());
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -223,24 +245,24 @@ protected:
 
   double Origin[3];
   double Center[3] = { -122.45, 37.77, 1500.0 };
-  double Radius = 1000.0;
-  double VoxelSize = 25.0;
-  int Octaves = 4;
-  double Persistence = 0.5;
-  double Lacunarity = 2.0;
-  double Frequency = 1.0 / 400.0;
-  double NoiseStrength = 0.6;
-  double FalloffStart = 0.8;
-  double FalloffEnd = 1.2;
-  double DensityScale = 1.0;
+  double Radius = minibay::CloudSourceParameters::Radius.Default;
+  double VoxelSize = minibay::CloudSourceParameters::VoxelSize.Default;
+  int Octaves = minibay::CloudSourceParameters::Octaves.IntDefault();
+  double Persistence = minibay::CloudSourceParameters::Persistence.Default;
+  double Lacunarity = minibay::CloudSourceParameters::Lacunarity.Default;
+  double Frequency = minibay::CloudSourceParameters::Frequency.Default;
+  double NoiseStrength = minibay::CloudSourceParameters::NoiseStrength.Default;
+  double FalloffStart = minibay::CloudSourceParameters::FalloffStart.Default;
+  double FalloffEnd = minibay::CloudSourceParameters::FalloffEnd.Default;
+  double DensityScale = minibay::CloudSourceParameters::DensityScale.Default;
   double Wind[3] = { 1.0, 0.0, 0.0 };
-  double WindSpeed = 0.005;
-  int Seed = 1;
+  double WindSpeed = minibay::CloudSourceParameters::WindSpeed.Default;
+  int Seed = minibay::CloudSourceParameters::Seed.IntDefault();
   double Time = 0.0;
   double TimeRange[2] = { 0.0, 60.0 };
-  int NumberOfTimeSteps = 61;
-  double MemoryBudget = 4096.0;
-  int NumberOfThreads = 0;
+  int NumberOfTimeSteps = minibay::CloudSourceParameters::NumberOfTimeSteps.IntDefault();
+  double MemoryBudget = minibay::CloudSourceParameters::MemoryBudget.Default;
+  int NumberOfThreads = minibay::CloudSourceParameters::NumberOfThreads.IntDefault();
   int BakeCount = 0;
   double BakedTime = 0.0;
 

@@ -167,17 +167,19 @@
         by default the array named density) as clouds lit by the view's
         first directional light, composited with the opaque geometry.
       </Documentation>
-      <DoubleVectorProperty name="CloudStepFraction"
-                            label="Step Fraction"
-                            command="SetStepFraction"
-                            number_of_elements="1"
-                            default_values="0.02">
-        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+      <IntVectorProperty name="CloudSteps"
+                         label="Steps"
+                         command="SetSteps"
+                         number_of_elements="1"
+                         default_values="100">
+        <IntRangeDomain name="range" min="1" max="65536" />
         <Documentation>
-          The ray step as a fraction of the cloud's reference length (by
-          default its bounding-sphere radius). Default 0.02.
+          Ray steps across twice the cloud's reference length (by default its
+          bounding-sphere radius: steps across its diameter); the step is
+          2 / Steps of the reference length. As a scene file's
+          clouds.rendering.steps. Default 100.
         </Documentation>
-      </DoubleVectorProperty>
+      </IntVectorProperty>
       <IntVectorProperty name="CloudMaximumNumberOfSteps"
                          label="Maximum Steps"
                          command="SetMaximumNumberOfSteps"
@@ -213,7 +215,31 @@
                             number_of_elements="1"
                             default_values="10">
         <DoubleRangeDomain name="range" min="0" max="1000000" />
-        <Documentation>Optical depth per reference length at density 1. Default 10.</Documentation>
+        <Documentation>Optical depth per reference length at density 1 (not used with Opacity Per Voxel). Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CloudUseOpacityPerVoxel"
+                         label="Opacity Per Voxel"
+                         command="SetUseOpacityPerVoxel"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Give the extinction as the opacity of one voxel at density 1
+          (Voxel Opacity) instead of Extinction, as a scene file's
+          clouds.opacity. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CloudOpacityPerVoxel"
+                            label="Voxel Opacity"
+                            command="SetOpacityPerVoxel"
+                            number_of_elements="1"
+                            default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Opacity Per Voxel on: the opacity of one voxel (the grid's
+          shortest spacing) at density 1; the extinction per meter is
+          -ln(1 - opacity) / voxel. Default 0.8.
+        </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CloudColor"
                             label="Cloud Color"
@@ -375,11 +401,13 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Cloud Volume">
-            <Property name="CloudStepFraction" />
+            <Property name="CloudSteps" />
             <Property name="CloudMaximumNumberOfSteps" panel_visibility="advanced" />
             <Property name="CloudOpacityThreshold" panel_visibility="advanced" />
             <Property name="CloudBoundsShape" />
             <Property name="CloudExtinction" />
+            <Property name="CloudUseOpacityPerVoxel" />
+            <Property name="CloudOpacityPerVoxel" />
             <Property name="CloudColor" />
             <Property name="CloudSkyColor" />
             <Property name="CloudAmbient" />

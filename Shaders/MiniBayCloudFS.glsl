@@ -3,7 +3,10 @@
 // the "local" frame: world coordinates shifted so that the bounding sphere's
 // center is the origin (keeps float precision at scene-frame magnitudes).
 // The CPU reference in Testing/Cxx/MiniBayCloudReference.h follows this file
-// line by line; change both together.
+// line by line; change both together. Every uniform below is set from
+// minibay::CloudMarchParameters through one table (MiniBayCloudMarch.h,
+// CloudMarchUniforms; TestMiniBayCloudMarch checks the two agree), the
+// samplers by the mapper and the haze by vtkMiniBayAtmosphere.
 
 uniform mat4 invViewProj;    // NDC -> local
 uniform mat4 localToTex;     // local -> 3D texture coordinates

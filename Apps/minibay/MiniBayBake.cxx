@@ -68,9 +68,11 @@ std::string Bake(const BakeOptions& o)
     }
     Positive(o.Radius, "--radius");
     Positive(o.VoxelSize, "--voxel-size");
-    if (o.Octaves < 1 || o.Octaves > 12)
+    const Parameter& octaves = CloudSourceParameters::Octaves;
+    if (!octaves.Accepts(o.Octaves))
     {
-      throw SceneError("--octaves: " + std::to_string(o.Octaves) + " is outside 1-12");
+      throw SceneError("--octaves: " + std::to_string(o.Octaves) + " is outside " +
+        std::to_string(octaves.IntMin()) + "-" + std::to_string(octaves.IntMax()));
     }
     if (!(o.FalloffStart < o.FalloffEnd))
     {

@@ -6,6 +6,8 @@
 #ifndef MiniBayBake_h
 #define MiniBayBake_h
 
+#include <MiniBayCloudParameters.h>
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -18,18 +20,27 @@ struct BakeOptions
   std::string Output = "clouds.vdb";
   double Time = 0.0;                ///< seconds; the scene's time.start when not given
   bool TimeGiven = false;
-  // One cloud from parameters (without a scene): vtkMiniBayCloudSource's defaults.
+  // One cloud from parameters (without a scene): vtkMiniBayCloudSource's
+  // defaults (MiniBayCloudParameters.h).
   double Lon = std::numeric_limits<double>::quiet_NaN();
   double Lat = std::numeric_limits<double>::quiet_NaN();
-  double Alt = 1500.0, Radius = 1000.0, VoxelSize = 25.0;
-  int Octaves = 4;
-  double Persistence = 0.5, Lacunarity = 2.0, Frequency = 1.0 / 400.0, NoiseStrength = 0.6;
-  double FalloffStart = 0.8, FalloffEnd = 1.2, DensityScale = 1.0, WindSpeed = 0.005;
+  double Alt = 1500.0;
+  double Radius = CloudSourceParameters::Radius.Default;
+  double VoxelSize = CloudSourceParameters::VoxelSize.Default;
+  int Octaves = CloudSourceParameters::Octaves.IntDefault();
+  double Persistence = CloudSourceParameters::Persistence.Default;
+  double Lacunarity = CloudSourceParameters::Lacunarity.Default;
+  double Frequency = CloudSourceParameters::Frequency.Default;
+  double NoiseStrength = CloudSourceParameters::NoiseStrength.Default;
+  double FalloffStart = CloudSourceParameters::FalloffStart.Default;
+  double FalloffEnd = CloudSourceParameters::FalloffEnd.Default;
+  double DensityScale = CloudSourceParameters::DensityScale.Default;
+  double WindSpeed = CloudSourceParameters::WindSpeed.Default;
   double Wind[3] = { 1.0, 0.0, 0.0 };
-  int Seed = 1;
+  int Seed = CloudSourceParameters::Seed.IntDefault();
   std::vector<double> Origin; ///< lon, lat, alt; empty for vtkMiniBayFrame's default
-  double MemoryBudget = 4096.0;
-  int Threads = 0;
+  double MemoryBudget = CloudSourceParameters::MemoryBudget.Default;
+  int Threads = CloudSourceParameters::NumberOfThreads.IntDefault();
 };
 
 /**

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayCloudRendering.h"
 
+#include <MiniBayCloudMapperParameters.h>
 #include <vtkMiniBayCloudMapper.h>
 
 namespace minibay
@@ -10,8 +11,12 @@ void CloudRenderSettings::Parse(
 {
   reader.RequireObject(value, path);
   reader.CheckKeys(value, path, { "steps", "maxSteps", "lighting", "dithering", "bounds" });
-  this->Steps = reader.Integer(value, "steps", path, this->Steps, 1, 65536);
-  this->MaxSteps = reader.Integer(value, "maxSteps", path, this->MaxSteps, 1, 65536);
+  const Parameter& steps = CloudMapperParameters::Steps;
+  const Parameter& maxSteps = CloudMapperParameters::MaximumNumberOfSteps;
+  this->Steps =
+    reader.Integer(value, steps.Key, path, this->Steps, steps.IntMin(), steps.IntMax());
+  this->MaxSteps =
+    reader.Integer(value, maxSteps.Key, path, this->MaxSteps, maxSteps.IntMin(), maxSteps.IntMax());
   const std::string lighting = reader.String(value, "lighting", path,
     this->PhysicallyBased ? "physical" : "densityDrop");
   if (lighting != "densityDrop" && lighting != "physical")
@@ -33,7 +38,7 @@ void CloudRenderSettings::Parse(
 void CloudRenderSettings::Apply(vtkMiniBayCloudMapper* mapper, double radius) const
 {
   mapper->SetReferenceLength(radius);
-  mapper->SetStepFraction(2.0 / this->Steps);
+  mapper->SetSteps(this->Steps);
   mapper->SetMaximumNumberOfSteps(this->MaxSteps);
   mapper->SetLightingMode(this->PhysicallyBased ? vtkMiniBayCloudMapper::PhysicallyBased
                                                 : vtkMiniBayCloudMapper::DensityDrop);

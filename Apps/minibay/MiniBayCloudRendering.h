@@ -14,6 +14,8 @@
 
 #include "MiniBayJson.h"
 
+#include <MiniBayCloudMapperParameters.h>
+
 #include <string>
 
 class vtkMiniBayCloudMapper;
@@ -22,8 +24,11 @@ namespace minibay
 {
 struct CloudRenderSettings
 {
-  int Steps = 100;         ///< steps across a cloud's diameter (StepFraction = 2 / steps of its radius)
-  int MaxSteps = 8192;     ///< MaximumNumberOfSteps (a field's rays cross many clouds)
+  /// Steps across a cloud's diameter (vtkMiniBayCloudMapper::SetSteps; the mapper's default).
+  int Steps = CloudMapperParameters::Steps.IntDefault();
+  /// MaximumNumberOfSteps: the scene file's own default, above the mapper's
+  /// (a field's rays cross many clouds).
+  int MaxSteps = 8192;
   bool PhysicallyBased = false;
   bool Dithering = true;
   bool Box = false;

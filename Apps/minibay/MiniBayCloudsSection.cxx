@@ -2,6 +2,8 @@
 #include "MiniBayCloudsSection.h"
 
 #include <vtkMiniBayCloudFieldSource.h>
+#include <MiniBayCloudMapperParameters.h>
+#include <MiniBayCloudParameters.h>
 #include <vtkMiniBayCloudMapper.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
@@ -12,6 +14,24 @@ namespace minibay
 {
 namespace
 {
+/// The number at `path`.`p.Key`, within p's range (and > 0 when p.Positive); `def` without the key.
+double Number(const JsonReader& reader, const nlohmann::json& obj, const std::string& path,
+  const Parameter& p, double def)
+{
+  const double value = reader.Number(obj, p.Key, path, def, p.Min, p.Max);
+  if (p.Positive && !(value > 0.0))
+  {
+    reader.Fail(JsonReader::Join(path, p.Key), "must be > 0");
+  }
+  return value;
+}
+
+int Integer(const JsonReader& reader, const nlohmann::json& obj, const std::string& path,
+  const Parameter& p, int def)
+{
+  return reader.Integer(obj, p.Key, path, def, p.IntMin(), p.IntMax());
+}
+
 /// [min, max] with min <= max, each within [lo, hi].
 void Range(const JsonReader& reader, const nlohmann::json& obj, const char* key,
   const std::string& path, double out[2], double lo, double hi)
@@ -43,28 +63,29 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
                              "noiseStrength", "falloffStart", "falloffEnd", "densityScale",
                              "wind", "windSpeed", "seed", "memoryBudget", "opacity", "color",
                              "rendering", "cloud", "field", "shadows" });
-  this->VoxelSize = reader.Number(v, "voxelSize", key, this->VoxelSize, 0.01, 1e5);
-  this->Octaves = reader.Integer(v, "octaves", key, this->Octaves, 1, 12);
-  this->Persistence = reader.Number(v, "persistence", key, this->Persistence, 0.0, 1.0);
-  this->Lacunarity = reader.Number(v, "lacunarity", key, this->Lacunarity, 1.0, 8.0);
-  this->Frequency = reader.Number(v, "frequency", key, this->Frequency, 0.0, 1.0);
-  this->NoiseStrength = reader.Number(v, "noiseStrength", key, this->NoiseStrength, 0.0, 10.0);
-  this->FalloffStart = reader.Number(v, "falloffStart", key, this->FalloffStart, 0.0, 10.0);
-  this->FalloffEnd = reader.Number(v, "falloffEnd", key, this->FalloffEnd, 0.0, 10.0);
+  namespace P = CloudSourceParameters;
+  this->VoxelSize = Number(reader, v, key, P::VoxelSize, this->VoxelSize);
+  this->Octaves = Integer(reader, v, key, P::Octaves, this->Octaves);
+  this->Persistence = Number(reader, v, key, P::Persistence, this->Persistence);
+  this->Lacunarity = Number(reader, v, key, P::Lacunarity, this->Lacunarity);
+  this->Frequency = Number(reader, v, key, P::Frequency, this->Frequency);
+  this->NoiseStrength = Number(reader, v, key, P::NoiseStrength, this->NoiseStrength);
+  this->FalloffStart = Number(reader, v, key, P::FalloffStart, this->FalloffStart);
+  this->FalloffEnd = Number(reader, v, key, P::FalloffEnd, this->FalloffEnd);
   if (!(this->FalloffStart < this->FalloffEnd))
   {
     reader.Fail("clouds.falloffStart", "must be below clouds.falloffEnd (" +
         std::to_string(this->FalloffEnd) + ")");
   }
-  this->DensityScale = reader.Number(v, "densityScale", key, this->DensityScale, 0.0, 1000.0);
+  this->DensityScale = Number(reader, v, key, P::DensityScale, this->DensityScale);
   if (v.contains("wind"))
   {
     reader.Vector(v, "wind", key, this->Wind, 3);
   }
-  this->WindSpeed = reader.Number(v, "windSpeed", key, this->WindSpeed, 0.0, 1000.0);
-  this->Seed = reader.Integer(v, "seed", key, this->Seed, 0, 2147483647);
-  this->MemoryBudget = reader.Number(v, "memoryBudget", key, this->MemoryBudget, 1.0, 1e7);
-  this->Opacity = reader.Number(v, "opacity", key, this->Opacity, 0.0, 1.0);
+  this->WindSpeed = Number(reader, v, key, P::WindSpeed, this->WindSpeed);
+  this->Seed = Integer(reader, v, key, P::Seed, this->Seed);
+  this->MemoryBudget = Number(reader, v, key, P::MemoryBudget, this->MemoryBudget);
+  this->Opacity = Number(reader, v, key, CloudMapperParameters::OpacityPerVoxel, this->Opacity);
   reader.Color(v, "color", key, this->Color);
   if (v.contains("shadows"))
   {
@@ -78,9 +99,10 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     {
       reader.CheckKeys(sh, path, { "enabled", "strength", "resolution" });
       this->Shadows = reader.Bool(sh, "enabled", path, true);
-      this->ShadowStrength = reader.Number(sh, "strength", path, this->ShadowStrength, 0.0, 1.0);
+      this->ShadowStrength =
+        Number(reader, sh, path, CloudShadowParameters::ShadowStrength, this->ShadowStrength);
       this->ShadowResolution =
-        reader.Integer(sh, "resolution", path, this->ShadowResolution, 16, 4096);
+        Integer(reader, sh, path, CloudShadowParameters::ShadowResolution, this->ShadowResolution);
     }
     else
     {
@@ -104,14 +126,14 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     const std::string path = "clouds.cloud";
     reader.CheckKeys(c, path, { "center", "radius" });
     reader.LonLatAlt(c, "center", path, this->Center);
-    this->Radius = reader.Number(c, "radius", path, this->Radius, 1.0, 1e6);
+    this->Radius = Number(reader, c, path, P::Radius, this->Radius);
   }
   else
   {
     const nlohmann::json& f = v.at("field");
     const std::string path = "clouds.field";
     reader.CheckKeys(f, path, { "count", "lon", "lat", "alt", "radius" });
-    this->Count = reader.Integer(f, "count", path, this->Count, 1, 100000);
+    this->Count = Integer(reader, f, path, CloudFieldParameters::NumberOfClouds, this->Count);
     Range(reader, f, "lon", path, this->Lon, -180.0, 180.0);
     Range(reader, f, "lat", path, this->Lat, -85.0, 85.0);
     Range(reader, f, "alt", path, this->Alt, -1000.0, 1e5);
@@ -172,10 +194,9 @@ void CloudsSection::Build(SceneContext& ctx)
   // Lengths follow a typical cloud, so a field is marched like one cloud.
   const double radius = this->IsField ? 0.5 * (this->Radii[0] + this->Radii[1]) : this->Radius;
   this->Render.Apply(mapper, radius);
-  // `opacity` is per voxel at density 1: extinction -ln(1 - opacity) / voxel,
-  // expressed per reference length (the radius).
-  const double opacity = std::min(this->Opacity, 0.999999);
-  mapper->SetExtinction(-std::log(1.0 - opacity) / this->VoxelSize * radius);
+  // `opacity` is per voxel at density 1 (the mapper's OpacityPerVoxel).
+  mapper->UseOpacityPerVoxelOn();
+  mapper->SetOpacityPerVoxel(this->Opacity);
   this->Volume = vtkSmartPointer<vtkVolume>::New();
   this->Volume->SetMapper(mapper);
   ctx.Renderer->AddVolume(this->Volume);

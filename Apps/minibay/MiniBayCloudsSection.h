@@ -17,6 +17,9 @@
 #include "MiniBayCloudRendering.h"
 #include "MiniBayScene.h"
 
+#include <MiniBayCloudMapperParameters.h>
+#include <MiniBayCloudParameters.h>
+
 #include <vtkMiniBayCloudSource.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
@@ -59,30 +62,36 @@ private:
   bool Present = false;
   bool IsField = false;
   std::string File;
-  // Shared noise and shape parameters (vtkMiniBayCloudSource's defaults).
-  double VoxelSize = 25.0;
-  int Octaves = 4;
-  double Persistence = 0.5, Lacunarity = 2.0, Frequency = 1.0 / 400.0, NoiseStrength = 0.6;
-  double FalloffStart = 0.8, FalloffEnd = 1.2, DensityScale = 1.0;
+  // Shared noise and shape parameters (vtkMiniBayCloudSource's defaults,
+  // MiniBayCloudParameters.h).
+  double VoxelSize = CloudSourceParameters::VoxelSize.Default;
+  int Octaves = CloudSourceParameters::Octaves.IntDefault();
+  double Persistence = CloudSourceParameters::Persistence.Default;
+  double Lacunarity = CloudSourceParameters::Lacunarity.Default;
+  double Frequency = CloudSourceParameters::Frequency.Default;
+  double NoiseStrength = CloudSourceParameters::NoiseStrength.Default;
+  double FalloffStart = CloudSourceParameters::FalloffStart.Default;
+  double FalloffEnd = CloudSourceParameters::FalloffEnd.Default;
+  double DensityScale = CloudSourceParameters::DensityScale.Default;
   double Wind[3] = { 1.0, 0.0, 0.0 };
-  double WindSpeed = 0.005;
-  int Seed = 1;
-  double MemoryBudget = 4096.0;
+  double WindSpeed = CloudSourceParameters::WindSpeed.Default;
+  int Seed = CloudSourceParameters::Seed.IntDefault();
+  double MemoryBudget = CloudSourceParameters::MemoryBudget.Default;
   // Single cloud.
   double Center[3] = { -122.45, 37.77, 1500.0 };
-  double Radius = 1000.0;
+  double Radius = CloudSourceParameters::Radius.Default;
   // Field.
-  int Count = 20;
+  int Count = CloudFieldParameters::NumberOfClouds.IntDefault();
   double Lon[2] = { -122.52, -122.36 }, Lat[2] = { 37.70, 37.82 };
   double Alt[2] = { 1200.0, 1800.0 }, Radii[2] = { 300.0, 700.0 };
-  // Rendering.
-  double Opacity = 0.8;
+  // Rendering: opacity per voxel (vtkMiniBayCloudMapper's OpacityPerVoxel).
+  double Opacity = CloudMapperParameters::OpacityPerVoxel.Default;
   double Color[3] = { 1.0, 1.0, 1.0 };
   CloudRenderSettings Render;
   // Shadows on the ground (clouds.shadows).
   bool Shadows = true;
-  double ShadowStrength = 1.0;
-  int ShadowResolution = 256;
+  double ShadowStrength = CloudShadowParameters::ShadowStrength.Default;
+  int ShadowResolution = CloudShadowParameters::ShadowResolution.IntDefault();
 
   int DriftMode = Rebake;
   double BuildTime = 0.0; ///< the time baked at Build (MoveGrid)

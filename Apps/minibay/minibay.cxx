@@ -117,7 +117,9 @@ CLI::App* AddBakeCommand(CLI::App& app, minibay::BakeOptions& o, bool& quiet)
   one->add_option("--origin", o.Origin, "Scene origin lon lat alt (default: the standard origin)")
     ->expected(3);
   bake->add_option("--memory-budget", o.MemoryBudget, "Largest dense grid, MiB")->capture_default_str();
-  bake->add_option("--threads", o.Threads, "Bake threads (0: all cores)")->check(CLI::Range(0, 1024));
+  const minibay::Parameter& threads = minibay::CloudSourceParameters::NumberOfThreads;
+  bake->add_option("--threads", o.Threads, "Bake threads (0: all cores)")
+    ->check(CLI::Range(threads.IntMin(), threads.IntMax()));
   bake->add_flag("-q,--quiet", quiet, "No summary line");
   return bake;
 }

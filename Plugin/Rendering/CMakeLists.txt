@@ -28,16 +28,21 @@ set(stylized_sources)
 # Cloud volume rendering.
 set(cloud_classes
   vtkMiniBayCloudMapper)
+set(cloud_headers
+  MiniBayCloudMapperParameters.h
+  MiniBayCloudMarch.h)
 set(cloud_private_headers
   MiniBayBlueNoise.h)
 set(cloud_sources
-  MiniBayBlueNoise.cxx)
+  MiniBayBlueNoise.cxx
+  MiniBayCloudMarch.cxx)
 
 
 
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
+  HEADERS ${cloud_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.

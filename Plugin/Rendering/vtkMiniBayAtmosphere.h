@@ -61,7 +61,8 @@ public:
 
   ///@{
   /// How much of the clouds' shadow reaches the surface, in [0, 1]: 0 none, 1 Beer–Lambert. Default 1.
-  vtkSetClampMacro(ShadowStrength, double, 0.0, 1.0);
+  vtkSetClampMacro(ShadowStrength, double, minibay::CloudShadowParameters::ShadowStrength.Min,
+    minibay::CloudShadowParameters::ShadowStrength.Max);
   vtkGetMacro(ShadowStrength, double);
   ///@}
 
@@ -162,7 +163,7 @@ protected:
   ~vtkMiniBayAtmosphere() override;
 
   bool CloudShadows = true;
-  double ShadowStrength = 1.0;
+  double ShadowStrength = minibay::CloudShadowParameters::ShadowStrength.Default;
   bool Haze = false;
   double HazeDensity = 2.0e-5;
   double HazeColor[3] = { 0.78, 0.84, 0.91 };

@@ -2,6 +2,7 @@
 #include "vtkMiniBayCloudMapper.h"
 
 #include "MiniBayBlueNoise.h"
+#include "MiniBayCloudMarch.h"
 #include "vtkMiniBayAtmosphere.h"
 #include "vtkMiniBaySun.h"
 
@@ -33,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <vector>
 
@@ -44,7 +46,6 @@ struct vtkMiniBayCloudMapper::Internals
   vtkTextureObject* Depth = nullptr;
   vtkTextureObject* Noise = nullptr;
   vtkTextureObject* Occupancy = nullptr;
-  int OccupancyDims[3] = { 0, 0, 0 };
   vtkOpenGLQuadHelper* Quad = nullptr;
   vtkTimeStamp QuadBuildTime;      // when Quad was built from the shader sources
   vtkTimeStamp ShaderChangeTime;   // when the fragment shader source last changed
@@ -114,9 +115,6 @@ struct vtkMiniBayCloudMapper::Internals
 
 namespace
 {
-// Side, in trilinear cells, of the empty-space skipping blocks.
-constexpr int BlockSize = 8;
-
 // Draw premultiplied color over what is drawn (the cloud writes no depth),
 // restoring the GL state afterwards.
 template <class Draw>
@@ -135,38 +133,75 @@ void DrawPremultipliedOver(vtkOpenGLState* ostate, const Draw& draw)
   draw();
 }
 
-// Row-major 4x4 helpers.
-void Translation(double tx, double ty, double tz, double m[16])
+// Set every uniform of MiniBayCloudMarch's table from the parameters, as floats and ints.
+void SetMarchUniforms(vtkShaderProgram* prog, const minibay::CloudMarchParameters& p)
 {
-  vtkMatrix4x4::Identity(m);
-  m[3] = tx;
-  m[7] = ty;
-  m[11] = tz;
-}
-
-void ToColumnMajorFloat(const double m[16], float out[16])
-{
-  for (int r = 0; r < 4; ++r)
+  const unsigned char* base = reinterpret_cast<const unsigned char*>(&p);
+  for (const minibay::CloudUniform& u : minibay::CloudMarchUniforms())
   {
-    for (int c = 0; c < 4; ++c)
+    const unsigned char* field = base + u.Offset;
+    float f[16];
+    auto load = [&](int n) {
+      for (int i = 0; i < n; ++i)
+      {
+        if (u.FromInt)
+        {
+          int v;
+          std::memcpy(&v, field + i * sizeof(int), sizeof(int));
+          f[i] = static_cast<float>(v);
+        }
+        else
+        {
+          double v;
+          std::memcpy(&v, field + i * sizeof(double), sizeof(double));
+          f[i] = static_cast<float>(v);
+        }
+      }
+    };
+    switch (u.Type)
     {
-      out[c * 4 + r] = static_cast<float>(m[r * 4 + c]);
+      case minibay::CloudUniform::Int:
+      {
+        int v;
+        std::memcpy(&v, field, sizeof(int));
+        prog->SetUniformi(u.Name, v);
+        break;
+      }
+      case minibay::CloudUniform::Float:
+        load(1);
+        prog->SetUniformf(u.Name, f[0]);
+        break;
+      case minibay::CloudUniform::Vec2:
+        load(2);
+        prog->SetUniform2f(u.Name, f);
+        break;
+      case minibay::CloudUniform::Vec3:
+        load(3);
+        prog->SetUniform3f(u.Name, f);
+        break;
+      case minibay::CloudUniform::Vec4:
+        load(4);
+        prog->SetUniform4f(u.Name, f);
+        break;
+      case minibay::CloudUniform::Mat4:
+      {
+        // Row-major doubles to column-major floats.
+        load(16);
+        float m[16];
+        for (int r = 0; r < 4; ++r)
+        {
+          for (int c = 0; c < 4; ++c)
+          {
+            m[c * 4 + r] = f[r * 4 + c];
+          }
+        }
+        prog->SetUniformMatrix4x4(u.Name, m);
+        break;
+      }
+      default:
+        break;
     }
   }
-}
-
-void SetMatrix(vtkShaderProgram* prog, const char* name, const double m[16])
-{
-  float f[16];
-  ToColumnMajorFloat(m, f);
-  prog->SetUniformMatrix4x4(name, f);
-}
-
-void SetVec3(vtkShaderProgram* prog, const char* name, const double v[3])
-{
-  const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]),
-    static_cast<float>(v[2]) };
-  prog->SetUniform3f(name, f);
 }
 }
 
@@ -194,6 +229,19 @@ void vtkMiniBayCloudMapper::SetFragmentShaderCode(const char* code)
     this->Internal->ShaderChangeTime.Modified();
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::SetSteps(int steps)
+{
+  const minibay::Parameter& p = minibay::CloudMapperParameters::Steps;
+  steps = std::min(std::max(steps, p.IntMin()), p.IntMax());
+  this->SetStepFraction(2.0 / steps);
+}
+
+int vtkMiniBayCloudMapper::GetSteps() const
+{
+  return this->StepFraction > 0.0 ? static_cast<int>(std::lround(2.0 / this->StepFraction)) : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -247,18 +295,39 @@ vtkImageData* vtkMiniBayCloudMapper::ValidateInput()
                                   << "' is not a one-component numeric (scalar) array.");
     return nullptr;
   }
-  if (!(this->StepFraction > 0.0) || !std::isfinite(this->StepFraction))
-  {
-    vtkErrorMacro("StepFraction must be > 0 (got " << this->StepFraction << ").");
-    return nullptr;
-  }
-  if (this->MaximumNumberOfSteps < 1 || this->MaximumNumberOfSteps > 65536)
-  {
-    vtkErrorMacro(
-      "MaximumNumberOfSteps must be in [1, 65536] (got " << this->MaximumNumberOfSteps << ").");
-    return nullptr;
-  }
   return image;
+}
+
+//------------------------------------------------------------------------------
+minibay::CloudMarchSettings vtkMiniBayCloudMapper::GetMarchSettings() const
+{
+  minibay::CloudMarchSettings s;
+  s.BoundsShape = this->BoundsShape;
+  s.ReferenceLength = this->ReferenceLength;
+  std::copy(this->WholeExtent, this->WholeExtent + 6, s.WholeExtent);
+  std::copy(this->PieceExtent, this->PieceExtent + 6, s.PieceExtent);
+  s.ClampColorToOpacity = this->ClampColorToOpacity;
+  s.StepFraction = this->StepFraction;
+  s.MaximumNumberOfSteps = this->MaximumNumberOfSteps;
+  s.OpacityThreshold = this->OpacityThreshold;
+  s.Extinction = this->Extinction;
+  s.UseOpacityPerVoxel = this->UseOpacityPerVoxel;
+  s.OpacityPerVoxel = this->OpacityPerVoxel;
+  std::copy(this->CloudColor, this->CloudColor + 3, s.CloudColor);
+  std::copy(this->SkyColor, this->SkyColor + 3, s.SkyColor);
+  s.Ambient = this->Ambient;
+  s.LightingMode = this->LightingMode;
+  s.LightOffset = this->LightOffset;
+  s.ShadowDensityRange = this->ShadowDensityRange;
+  s.LightSteps = this->LightSteps;
+  s.LightMarchLength = this->LightMarchLength;
+  s.ForwardG = this->ForwardG;
+  s.BackwardG = this->BackwardG;
+  s.ForwardWeight = this->ForwardWeight;
+  s.ScatterOctaves = this->ScatterOctaves;
+  s.Dithering = this->Dithering;
+  s.DitherFrame = this->DitherFrame;
+  return s;
 }
 
 //------------------------------------------------------------------------------
@@ -270,214 +339,37 @@ bool vtkMiniBayCloudMapper::ComputeMarchParameters(
   {
     return false;
   }
-
-  // The whole grid and the drawn piece (both default to the input's extent).
-  int dims[3];
-  image->GetDimensions(dims);
-  const int* ext = image->GetExtent();
-  auto valid = [](const int* e) { return e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5]; };
-  auto inside = [](const int* inner, const int* outer) {
-    return inner[0] >= outer[0] && inner[1] <= outer[1] && inner[2] >= outer[2] &&
-      inner[3] <= outer[3] && inner[4] >= outer[4] && inner[5] <= outer[5];
-  };
-  int whole[6], piece[6];
-  std::copy(ext, ext + 6, whole);
-  std::copy(ext, ext + 6, piece);
-  if (valid(this->WholeExtent))
-  {
-    if (!inside(ext, this->WholeExtent))
-    {
-      vtkErrorMacro("WholeExtent (" << this->WholeExtent[0] << ".." << this->WholeExtent[1] << ", "
-                                    << this->WholeExtent[2] << ".." << this->WholeExtent[3] << ", "
-                                    << this->WholeExtent[4] << ".." << this->WholeExtent[5]
-                                    << ") does not contain the input's extent.");
-      return false;
-    }
-    std::copy(this->WholeExtent, this->WholeExtent + 6, whole);
-  }
-  if (valid(this->PieceExtent))
-  {
-    if (!inside(this->PieceExtent, ext))
-    {
-      vtkErrorMacro("PieceExtent (" << this->PieceExtent[0] << ".." << this->PieceExtent[1] << ", "
-                                    << this->PieceExtent[2] << ".." << this->PieceExtent[3] << ", "
-                                    << this->PieceExtent[4] << ".." << this->PieceExtent[5]
-                                    << ") is not inside the input's extent.");
-      return false;
-    }
-    std::copy(this->PieceExtent, this->PieceExtent + 6, piece);
-  }
-
-  // Corners of the whole grid and of the piece in world coordinates.
-  double modelToWorld[16];
-  vtkMatrix4x4::DeepCopy(modelToWorld, vol->GetMatrix());
-  double indexToPhysical[16];
-  vtkMatrix4x4::DeepCopy(indexToPhysical, image->GetIndexToPhysicalMatrix());
-  double indexToWorld[16];
-  vtkMatrix4x4::Multiply4x4(modelToWorld, indexToPhysical, indexToWorld);
-  auto cornersOf = [&indexToWorld](const int* e) {
-    std::array<std::array<double, 3>, 8> out;
-    for (int c = 0; c < 8; ++c)
-    {
-      const double ijk[4] = { static_cast<double>((c & 1) ? e[1] : e[0]),
-        static_cast<double>((c & 2) ? e[3] : e[2]), static_cast<double>((c & 4) ? e[5] : e[4]),
-        1.0 };
-      double w[4];
-      vtkMatrix4x4::MultiplyPoint(indexToWorld, ijk, w);
-      for (int k = 0; k < 3; ++k)
-      {
-        out[c][k] = w[k] / w[3];
-      }
-    }
-    return out;
-  };
-  const auto wholeCorners = cornersOf(whole);
-  const auto corners = cornersOf(piece);
-  double center[3] = { 0, 0, 0 };
-  for (const auto& c : wholeCorners)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      center[k] += c[k] / 8.0;
-    }
-  }
-  double radius = 0.0;
-  p.ZLo = VTK_DOUBLE_MAX;
-  p.ZHi = -VTK_DOUBLE_MAX;
-  for (const auto& c : wholeCorners)
-  {
-    radius = std::max(radius,
-      std::sqrt((c[0] - center[0]) * (c[0] - center[0]) + (c[1] - center[1]) * (c[1] - center[1]) +
-        (c[2] - center[2]) * (c[2] - center[2])));
-    p.ZLo = std::min(p.ZLo, c[2] - center[2]);
-    p.ZHi = std::max(p.ZHi, c[2] - center[2]);
-  }
-  if (!(radius > 0.0) || !std::isfinite(radius))
-  {
-    vtkErrorMacro("Input grid has zero size in world coordinates (check spacing and volume scale).");
-    return false;
-  }
-  std::copy(center, center + 3, p.Center);
-  p.Radius = radius;
-
-  // NDC -> local: translate(-center) * inverse(world -> NDC).
+  // The scene as the march sees it: grid, volume, camera, viewport, sun.
+  minibay::CloudMarchScene scene;
+  image->GetExtent(scene.Extent);
+  vtkMatrix4x4::DeepCopy(scene.IndexToPhysical, image->GetIndexToPhysicalMatrix());
+  vtkMatrix4x4::DeepCopy(scene.PhysicalToIndex, image->GetPhysicalToIndexMatrix());
+  vtkMatrix4x4::DeepCopy(scene.ModelToWorld, vol->GetMatrix());
   int vpSize[2], vpOrigin[2];
   ren->GetTiledSizeAndOrigin(&vpSize[0], &vpSize[1], &vpOrigin[0], &vpOrigin[1]);
-  p.Viewport[0] = vpOrigin[0];
-  p.Viewport[1] = vpOrigin[1];
-  p.Viewport[2] = std::max(vpSize[0], 1);
-  p.Viewport[3] = std::max(vpSize[1], 1);
-  vtkCamera* cam = ren->GetActiveCamera();
-  double worldToNdc[16];
-  vtkMatrix4x4::DeepCopy(worldToNdc,
-    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0));
-  double ndcToWorld[16];
-  vtkMatrix4x4::Invert(worldToNdc, ndcToWorld);
-  double shift[16];
-  Translation(-center[0], -center[1], -center[2], shift);
-  vtkMatrix4x4::Multiply4x4(shift, ndcToWorld, p.InvViewProj);
-
-  // local -> texture: scale to texel centers * physical-to-index * inverse(model) * translate(+center).
-  double worldToModel[16];
-  vtkMatrix4x4::Invert(modelToWorld, worldToModel);
-  double physicalToIndex[16];
-  vtkMatrix4x4::DeepCopy(physicalToIndex, image->GetPhysicalToIndexMatrix());
-  double indexToTex[16];
-  vtkMatrix4x4::Identity(indexToTex);
-  for (int k = 0; k < 3; ++k)
-  {
-    // index i (extent-relative i - ext[2k]) maps to texel center (i + 0.5) / dim
-    indexToTex[k * 4 + k] = 1.0 / dims[k];
-    indexToTex[k * 4 + 3] = (0.5 - ext[2 * k]) / dims[k];
-    // The whole grid's box and the piece, in this input's texture coordinates.
-    // The piece's faces on the whole grid's boundary reach out to the
-    // trilinear support (one voxel further); inner faces are shared planes,
-    // so every sample belongs to exactly one piece.
-    p.TexLo[k] = (whole[2 * k] - ext[2 * k] + 0.5) / dims[k];
-    p.TexHi[k] = (whole[2 * k + 1] - ext[2 * k] + 0.5) / dims[k];
-    const double lo = piece[2 * k] - (piece[2 * k] == whole[2 * k] ? 1.0 : 0.0);
-    const double hi = piece[2 * k + 1] + (piece[2 * k + 1] == whole[2 * k + 1] ? 1.0 : 0.0);
-    p.PieceLo[k] = (lo - ext[2 * k] + 0.5) / dims[k];
-    p.PieceHi[k] = (hi - ext[2 * k] + 0.5) / dims[k];
-  }
-  double unshift[16];
-  Translation(center[0], center[1], center[2], unshift);
-  double tmp[16], tmp2[16];
-  vtkMatrix4x4::Multiply4x4(worldToModel, unshift, tmp);
-  vtkMatrix4x4::Multiply4x4(physicalToIndex, tmp, tmp2);
-  vtkMatrix4x4::Multiply4x4(indexToTex, tmp2, p.LocalToTex);
-
-  const double length = this->ReferenceLength > 0.0 ? this->ReferenceLength : radius;
-  p.UseBox = this->BoundsShape == Box ? 1 : 0;
-  p.StepSize = this->StepFraction * length;
-  p.MaxSteps = this->MaximumNumberOfSteps;
-  p.AlphaThreshold = this->OpacityThreshold;
-  p.Extinction = this->Extinction / length;
-  p.LightingMode = this->LightingMode;
-  p.LightOffset = this->LightOffset * length;
-  p.ShadowDensityRange = this->ShadowDensityRange;
-  p.LightSteps = this->LightSteps;
-  p.LightMarchLength = this->LightMarchLength * length;
-  p.ForwardG = this->ForwardG;
-  p.BackwardG = this->BackwardG;
-  p.ForwardWeight = this->ForwardWeight;
-  p.ScatterOctaves = this->ScatterOctaves;
-  for (int k = 0; k < 3; ++k)
-  {
-    p.CloudColor[k] = this->CloudColor[k];
-    p.AmbientRadiance[k] = this->SkyColor[k] * this->Ambient;
-  }
-
+  scene.Viewport[0] = vpOrigin[0];
+  scene.Viewport[1] = vpOrigin[1];
+  scene.Viewport[2] = vpSize[0];
+  scene.Viewport[3] = vpSize[1];
+  vtkMatrix4x4::DeepCopy(scene.WorldToNdc,
+    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      ren->GetTiledAspectRatio(), -1.0, 1.0));
   // The sun: the renderer's first switched-on directional light.
-  p.SunRadiance[0] = p.SunRadiance[1] = p.SunRadiance[2] = 1.0;
-  if (vtkLight* light = vtkMiniBaySun::FindSunLight(ren, p.SunDir))
+  scene.SunRadiance[0] = scene.SunRadiance[1] = scene.SunRadiance[2] = 1.0;
+  if (vtkLight* light = vtkMiniBaySun::FindSunLight(ren, scene.SunDir))
   {
     const double* color = light->GetDiffuseColor();
     for (int k = 0; k < 3; ++k)
     {
-      p.SunRadiance[k] = color[k] * light->GetIntensity();
+      scene.SunRadiance[k] = color[k] * light->GetIntensity();
     }
   }
-
-  // The screen rectangle covering the grid's box (whole viewport if a corner
-  // is behind the eye, e.g. with the camera inside the cloud).
-  double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
-  bool full = false;
-  for (const auto& c : corners)
+  std::string error;
+  if (!minibay::ComputeCloudMarch(this->GetMarchSettings(), scene, p, error))
   {
-    const double w[4] = { c[0], c[1], c[2], 1.0 };
-    double clip[4];
-    vtkMatrix4x4::MultiplyPoint(worldToNdc, w, clip);
-    if (!(clip[3] > 1e-9 * std::abs(clip[2])) || clip[2] < -clip[3])
-    {
-      full = true;
-      break;
-    }
-    for (int k = 0; k < 2; ++k)
-    {
-      lo[k] = std::min(lo[k], clip[k] / clip[3]);
-      hi[k] = std::max(hi[k], clip[k] / clip[3]);
-    }
+    vtkErrorMacro(<< error);
+    return false;
   }
-  if (full)
-  {
-    lo[0] = lo[1] = -1.0;
-    hi[0] = hi[1] = 1.0;
-  }
-  else
-  {
-    // One pixel of margin, clamped to the viewport.
-    for (int k = 0; k < 2; ++k)
-    {
-      const double pixel = 2.0 / p.Viewport[2 + k];
-      lo[k] = std::max(-1.0, lo[k] - pixel);
-      hi[k] = std::min(1.0, hi[k] + pixel);
-    }
-  }
-  p.QuadRect[0] = lo[0];
-  p.QuadRect[1] = lo[1];
-  p.QuadRect[2] = hi[0];
-  p.QuadRect[3] = hi[1];
   return true;
 }
 
@@ -534,45 +426,10 @@ bool vtkMiniBayCloudMapper::UploadDensity(vtkRenderer* ren, vtkImageData* image)
     return false;
   }
 
-  // Occupancy of BlockSize^3 blocks. With x' = u dim + 0.5 (u: texture
-  // coordinate), block b covers x' in [bB, (b+1)B) and its trilinear samples
-  // read voxels bB - 1 .. (b+1)B - 1: voxel i is read by block (i+1)/B and, when
-  // (i+1) is a multiple of B, by the block before.
+  // The empty-space skipping blocks (MiniBayCloudMarch).
   int nb[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    nb[k] = (dims[k] + 1) / BlockSize + 1;
-  }
-  std::vector<unsigned char> occupancy(static_cast<size_t>(nb[0]) * nb[1] * nb[2], 0);
-  auto blocks = [](int i, int b[2]) {
-    b[0] = (i + 1) / BlockSize;
-    b[1] = ((i + 1) % BlockSize == 0 && b[0] > 0) ? b[0] - 1 : b[0];
-  };
-  size_t id = 0;
-  for (int z = 0; z < dims[2]; ++z)
-  {
-    int bz[2];
-    blocks(z, bz);
-    for (int y = 0; y < dims[1]; ++y)
-    {
-      int by[2];
-      blocks(y, by);
-      for (int x = 0; x < dims[0]; ++x, ++id)
-      {
-        if (!(values[id] > 0.0f))
-        {
-          continue;
-        }
-        int bx[2];
-        blocks(x, bx);
-        for (int c = 0; c < 8; ++c)
-        {
-          occupancy[(static_cast<size_t>(bz[(c >> 2) & 1]) * nb[1] + by[(c >> 1) & 1]) * nb[0] +
-            bx[c & 1]] = 255;
-        }
-      }
-    }
-  }
+  minibay::CloudOccupancyDims(dims, nb);
+  std::vector<unsigned char> occupancy = minibay::CloudOccupancy(values.data(), dims);
   if (!in.Occupancy)
   {
     in.Occupancy = vtkTextureObject::New();
@@ -590,7 +447,6 @@ bool vtkMiniBayCloudMapper::UploadDensity(vtkRenderer* ren, vtkImageData* image)
     vtkErrorMacro("Could not create the occupancy texture.");
     return false;
   }
-  std::copy(nb, nb + 3, in.OccupancyDims);
 
   in.UploadedImage = image;
   in.UploadedArray = this->DensityArrayName;
@@ -698,81 +554,24 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkShaderProgram* prog = in.Quad->Program;
   renWin->GetShaderCache()->ReadyShaderProgram(prog);
 
-  in.Density->Activate();
-  in.Depth->Activate();
-  in.Noise->Activate();
-  prog->SetUniformi("densityTex", in.Density->GetTextureUnit());
-  in.Occupancy->Activate();
-  prog->SetUniformi("occupancyTex", in.Occupancy->GetTextureUnit());
-  const float occupancyDims[3] = { static_cast<float>(in.OccupancyDims[0]),
-    static_cast<float>(in.OccupancyDims[1]), static_cast<float>(in.OccupancyDims[2]) };
-  prog->SetUniform3f("occupancyDims", occupancyDims);
-  int gridDims[3];
-  image->GetDimensions(gridDims);
-  const float gridDimsF[3] = { static_cast<float>(gridDims[0]), static_cast<float>(gridDims[1]),
-    static_cast<float>(gridDims[2]) };
-  prog->SetUniform3f("gridDims", gridDimsF);
-  prog->SetUniformi("blockSize", BlockSize);
-  prog->SetUniformi("depthTex", in.Depth->GetTextureUnit());
-  prog->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
-  prog->SetUniformi("noiseSize", minibay::BlueNoiseSize);
-
-  const float rect[4] = { static_cast<float>(p.QuadRect[0]), static_cast<float>(p.QuadRect[1]),
-    static_cast<float>(p.QuadRect[2]), static_cast<float>(p.QuadRect[3]) };
-  prog->SetUniform4f("quadRect", rect);
-  SetMatrix(prog, "invViewProj", p.InvViewProj);
-  SetMatrix(prog, "localToTex", p.LocalToTex);
-  const float vpo[2] = { static_cast<float>(p.Viewport[0]), static_cast<float>(p.Viewport[1]) };
-  const float vps[2] = { static_cast<float>(p.Viewport[2]), static_cast<float>(p.Viewport[3]) };
-  prog->SetUniform2f("viewportOrigin", vpo);
-  prog->SetUniform2f("viewportSize", vps);
-  prog->SetUniformf("radius", static_cast<float>(p.Radius));
-  prog->SetUniformi("useBox", p.UseBox);
-  SetVec3(prog, "texLo", p.TexLo);
-  SetVec3(prog, "texHi", p.TexHi);
-  SetVec3(prog, "pieceLo", p.PieceLo);
-  prog->SetUniformi("clampToAlpha", this->ClampColorToOpacity ? 1 : 0);
-  SetVec3(prog, "pieceHi", p.PieceHi);
-  double supportLo[3], supportHi[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    // Texels floor(u dim - 0.5) and the next are both outside [0, dim - 1]
-    // for u < -0.5 / dim and u >= 1 + 0.5 / dim.
-    supportLo[k] = -0.5 / gridDims[k];
-    supportHi[k] = 1.0 + 0.5 / gridDims[k];
-  }
-  SetVec3(prog, "texSupportLo", supportLo);
-  SetVec3(prog, "texSupportHi", supportHi);
-  prog->SetUniformf("stepSize", static_cast<float>(p.StepSize));
-  prog->SetUniformi("maxSteps", p.MaxSteps);
-  prog->SetUniformf("alphaThreshold", static_cast<float>(p.AlphaThreshold));
-  prog->SetUniformf("extinction", static_cast<float>(p.Extinction));
-  prog->SetUniformi("useDither", this->Dithering ? 1 : 0);
-  const double golden = 0.6180339887498949;
-  const double offset = std::fmod(static_cast<double>(this->DitherFrame) * golden, 1.0);
-  prog->SetUniformf("ditherOffset", static_cast<float>(offset < 0.0 ? offset + 1.0 : offset));
-  prog->SetUniformi("lightingMode", p.LightingMode);
-  SetVec3(prog, "sunDir", p.SunDir);
-  SetVec3(prog, "sunRadiance", p.SunRadiance);
-  SetVec3(prog, "ambientRadiance", p.AmbientRadiance);
-  SetVec3(prog, "cloudColor", p.CloudColor);
-  prog->SetUniformf("lightOffset", static_cast<float>(p.LightOffset));
-  prog->SetUniformf("shadowDensityRange", static_cast<float>(p.ShadowDensityRange));
-  prog->SetUniformi("lightSteps", p.LightSteps);
-  prog->SetUniformf("lightMarchLength", static_cast<float>(p.LightMarchLength));
-  prog->SetUniformf("forwardG", static_cast<float>(p.ForwardG));
-  prog->SetUniformf("backwardG", static_cast<float>(p.BackwardG));
-  prog->SetUniformf("forwardWeight", static_cast<float>(p.ForwardWeight));
-  prog->SetUniformi("scatterOctaves", p.ScatterOctaves);
-  prog->SetUniformf("zLo", static_cast<float>(p.ZLo));
-  prog->SetUniformf("zHi", static_cast<float>(p.ZHi));
-  vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
-
+  // Every uniform of the march from the parameters (MiniBayCloudMarch's table).
   const bool layered =
     (this->ReductionFactor > 1 || this->Accumulate) && this->FragmentShaderCode.empty();
-  const float fragOrigin[2] = { layered ? 0.0f : vpo[0], layered ? 0.0f : vpo[1] };
-  prog->SetUniform2f("fragOrigin", fragOrigin);
-  prog->SetUniformf("pixelScale", layered ? static_cast<float>(this->ReductionFactor) : 1.0f);
+  if (layered)
+  {
+    p.FragOrigin[0] = p.FragOrigin[1] = 0.0;
+    p.PixelScale = this->ReductionFactor;
+  }
+  SetMarchUniforms(prog, p);
+  vtkTextureObject* const textures[4] = { in.Density, in.Occupancy, in.Depth, in.Noise };
+  const std::vector<const char*>& samplers = minibay::CloudMarchSamplers();
+  for (size_t i = 0; i < samplers.size(); ++i)
+  {
+    textures[i]->Activate();
+    prog->SetUniformi(samplers[i], textures[i]->GetTextureUnit());
+  }
+  vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
+
   if (layered)
   {
     this->RenderLayered(ren, vol, &p);
@@ -849,6 +648,8 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
       static_cast<vtkMTimeType>(f) };
     key.resize(sizeof(MarchParameters) + sizeof(times));
     std::memcpy(key.data(), &p, sizeof(MarchParameters));
+    // The dither offset moves every frame: left out.
+    std::memset(key.data() + offsetof(MarchParameters, DitherOffset), 0, sizeof(p.DitherOffset));
     std::memcpy(key.data() + sizeof(MarchParameters), times, sizeof(times));
   }
   const bool join = this->Accumulate && !fresh && in.Accumulated > 0 && key == in.LastKey;
@@ -945,6 +746,8 @@ void vtkMiniBayCloudMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "Extinction: " << this->Extinction << "\n";
+  os << indent << "UseOpacityPerVoxel: " << this->UseOpacityPerVoxel << "\n";
+  os << indent << "OpacityPerVoxel: " << this->OpacityPerVoxel << "\n";
   os << indent << "CloudColor: " << this->CloudColor[0] << " " << this->CloudColor[1] << " "
      << this->CloudColor[2] << "\n";
   os << indent << "SkyColor: " << this->SkyColor[0] << " " << this->SkyColor[1] << " "

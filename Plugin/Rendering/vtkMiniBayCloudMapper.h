@@ -17,7 +17,8 @@
  *   texture, as vtkOpenGLGPUVolumeRayCastMapper does);
  * - uniform steps of StepFraction × L (L is ReferenceLength, by default the
  *   bounding-sphere radius), at most MaximumNumberOfSteps;
- * - per step, opacity a = 1 − exp(−Extinction · density · step / L) and color
+ * - per step, opacity a = 1 − exp(−Extinction · density · step / L) (or, with
+ *   UseOpacityPerVoxel, the extinction that gives one voxel OpacityPerVoxel) and color
  *   c = radiance · a, blended front to back: C ← C + c(1 − α),
  *   α ← α + a(1 − α); the march stops once α ≥ OpacityThreshold;
  * - lighting, LightingMode DensityDrop (default): the drop of density from p
@@ -74,6 +75,10 @@
  * opaque scene moves), starts again. Both default off: the frame is then
  * drawn exactly as before, straight into the frame buffer.
  *
+ * Every numeric parameter's unit, default and range is one entry of
+ * MiniBayCloudMapperParameters.h, which the scene file's checks and the
+ * Cloud Volume representation's XML follow.
+ *
  * @warning the grid is uploaded as 32-bit floats (4 bytes per voxel).
  * @sa vtkMiniBaySun, vtkOpenGLGPUVolumeRayCastMapper
  */
@@ -83,8 +88,14 @@
 #include "MiniBayRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
+#include "MiniBayCloudMapperParameters.h" // For the parameters' defaults and ranges
+
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
+
+#ifndef __VTK_WRAP__
+#include "MiniBayCloudMarch.h" // For MarchParameters
+#endif
 
 class vtkImageData;
 class vtkOpenGLQuadHelper;
@@ -130,7 +141,8 @@ public:
   /// Length unit L of the relative lengths below, in world units. Default 0:
   /// the bounding-sphere radius R. Set it (for example to a typical cloud's
   /// radius) when one grid holds a whole cloud field.
-  vtkSetClampMacro(ReferenceLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ReferenceLength, double, minibay::CloudMapperParameters::ReferenceLength.Min,
+    minibay::CloudMapperParameters::ReferenceLength.Max);
   vtkGetMacro(ReferenceLength, double);
   ///@}
 
@@ -170,6 +182,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The ray step as a number of steps across 2 L (a cloud's diameter when L
+   * is its radius): SetSteps(n) sets StepFraction to 2 / n, n in [1, 65536].
+   * GetSteps() is 2 / StepFraction rounded (100 for the default 0.02).
+   */
+  void SetSteps(int steps);
+  int GetSteps() const;
+  ///@}
+
+  ///@{
   /// Maximum number of steps per ray. Default 1024. Must be in [1, 65536]
   /// (an error at render time otherwise, nothing drawn).
   vtkSetMacro(MaximumNumberOfSteps, int);
@@ -178,14 +200,35 @@ public:
 
   ///@{
   /// Accumulated opacity at which a ray stops, in [0, 1]. Default 0.99.
-  vtkSetClampMacro(OpacityThreshold, double, 0.0, 1.0);
+  vtkSetClampMacro(OpacityThreshold, double, minibay::CloudMapperParameters::OpacityThreshold.Min,
+    minibay::CloudMapperParameters::OpacityThreshold.Max);
   vtkGetMacro(OpacityThreshold, double);
   ///@}
 
   ///@{
-  /// Optical depth per length L at density 1, ≥ 0. Default 10.
-  vtkSetClampMacro(Extinction, double, 0.0, 1.0e6);
+  /// Optical depth per length L at density 1, ≥ 0. Default 10. Not used
+  /// with UseOpacityPerVoxel on.
+  vtkSetClampMacro(Extinction, double, minibay::CloudMapperParameters::Extinction.Min,
+    minibay::CloudMapperParameters::Extinction.Max);
   vtkGetMacro(Extinction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Give the extinction as the opacity of one voxel at density 1 instead:
+   * with UseOpacityPerVoxel on (default off), the extinction per world unit
+   * is −ln(1 − OpacityPerVoxel) / voxel, the voxel being the input's shortest
+   * lattice step in world units, and Extinction is not used. OpacityPerVoxel
+   * in [0, 1] (values above 0.999999 count as 0.999999), default 0.8; it does
+   * not depend on L, so a grid baked at another voxel size keeps its look
+   * per voxel.
+   */
+  vtkSetMacro(UseOpacityPerVoxel, bool);
+  vtkGetMacro(UseOpacityPerVoxel, bool);
+  vtkBooleanMacro(UseOpacityPerVoxel, bool);
+  vtkSetClampMacro(OpacityPerVoxel, double, minibay::CloudMapperParameters::OpacityPerVoxel.Min,
+    minibay::CloudMapperParameters::OpacityPerVoxel.Max);
+  vtkGetMacro(OpacityPerVoxel, double);
   ///@}
 
   ///@{
@@ -202,7 +245,8 @@ public:
 
   ///@{
   /// Ambient intensity (multiplies SkyColor), ≥ 0. Default 0.5.
-  vtkSetClampMacro(Ambient, double, 0.0, 100.0);
+  vtkSetClampMacro(Ambient, double, minibay::CloudMapperParameters::Ambient.Min,
+    minibay::CloudMapperParameters::Ambient.Max);
   vtkGetMacro(Ambient, double);
   ///@}
 
@@ -217,25 +261,30 @@ public:
   ///@{
   /// DensityDrop: distance toward the sun of the second sample, as a fraction
   /// of L, in (0, 1]. Default 0.1.
-  vtkSetClampMacro(LightOffset, double, 1.0e-6, 1.0);
+  vtkSetClampMacro(LightOffset, double, minibay::CloudMapperParameters::LightOffset.Min,
+    minibay::CloudMapperParameters::LightOffset.Max);
   vtkGetMacro(LightOffset, double);
   ///@}
 
   ///@{
   /// DensityDrop: density drop that counts as fully lit, in (0, 1]. Default 0.25.
-  vtkSetClampMacro(ShadowDensityRange, double, 1.0e-6, 1.0);
+  vtkSetClampMacro(ShadowDensityRange, double,
+    minibay::CloudMapperParameters::ShadowDensityRange.Min,
+    minibay::CloudMapperParameters::ShadowDensityRange.Max);
   vtkGetMacro(ShadowDensityRange, double);
   ///@}
 
   ///@{
   /// PhysicallyBased: number of light-march steps toward the sun, in [1, 64]. Default 6.
-  vtkSetClampMacro(LightSteps, int, 1, 64);
+  vtkSetClampMacro(LightSteps, int, minibay::CloudMapperParameters::LightSteps.IntMin(),
+    minibay::CloudMapperParameters::LightSteps.IntMax());
   vtkGetMacro(LightSteps, int);
   ///@}
 
   ///@{
   /// PhysicallyBased: length of the light march as a fraction of L, in (0, 4]. Default 1.
-  vtkSetClampMacro(LightMarchLength, double, 1.0e-6, 4.0);
+  vtkSetClampMacro(LightMarchLength, double, minibay::CloudMapperParameters::LightMarchLength.Min,
+    minibay::CloudMapperParameters::LightMarchLength.Max);
   vtkGetMacro(LightMarchLength, double);
   ///@}
 
@@ -243,17 +292,21 @@ public:
   /// PhysicallyBased: Henyey–Greenstein asymmetry of the forward lobe, in
   /// [0, 0.99] (default 0.7), of the backward lobe, in [-0.99, 0] (default
   /// -0.3), and the forward lobe's weight, in [0, 1] (default 0.7).
-  vtkSetClampMacro(ForwardG, double, 0.0, 0.99);
+  vtkSetClampMacro(ForwardG, double, minibay::CloudMapperParameters::ForwardG.Min,
+    minibay::CloudMapperParameters::ForwardG.Max);
   vtkGetMacro(ForwardG, double);
-  vtkSetClampMacro(BackwardG, double, -0.99, 0.0);
+  vtkSetClampMacro(BackwardG, double, minibay::CloudMapperParameters::BackwardG.Min,
+    minibay::CloudMapperParameters::BackwardG.Max);
   vtkGetMacro(BackwardG, double);
-  vtkSetClampMacro(ForwardWeight, double, 0.0, 1.0);
+  vtkSetClampMacro(ForwardWeight, double, minibay::CloudMapperParameters::ForwardWeight.Min,
+    minibay::CloudMapperParameters::ForwardWeight.Max);
   vtkGetMacro(ForwardWeight, double);
   ///@}
 
   ///@{
   /// PhysicallyBased: multiple-scattering octaves, in [1, 8]. Default 4.
-  vtkSetClampMacro(ScatterOctaves, int, 1, 8);
+  vtkSetClampMacro(ScatterOctaves, int, minibay::CloudMapperParameters::ScatterOctaves.IntMin(),
+    minibay::CloudMapperParameters::ScatterOctaves.IntMax());
   vtkGetMacro(ScatterOctaves, int);
   ///@}
 
@@ -281,7 +334,11 @@ public:
   /// it does not modify the mapper (its MTime), so that what depends on the
   /// clouds (the cloud shadow map) is not rebuilt when an application
   /// switches it at every interaction.
-  void SetReductionFactor(int f) { this->ReductionFactor = f < 1 ? 1 : (f > 8 ? 8 : f); }
+  void SetReductionFactor(int f)
+  {
+    const minibay::Parameter& p = minibay::CloudMapperParameters::ReductionFactor;
+    this->ReductionFactor = f < p.IntMin() ? p.IntMin() : (f > p.IntMax() ? p.IntMax() : f);
+  }
   vtkGetMacro(ReductionFactor, int);
   ///@}
 
@@ -293,7 +350,12 @@ public:
   vtkGetMacro(Accumulate, bool);
   void AccumulateOn() { this->SetAccumulate(true); }
   void AccumulateOff() { this->SetAccumulate(false); }
-  void SetMaximumAccumulatedFrames(int n) { this->MaximumAccumulatedFrames = n < 1 ? 1 : (n > 65536 ? 65536 : n); }
+  void SetMaximumAccumulatedFrames(int n)
+  {
+    const minibay::Parameter& p = minibay::CloudMapperParameters::MaximumAccumulatedFrames;
+    this->MaximumAccumulatedFrames =
+      n < p.IntMin() ? p.IntMin() : (n > p.IntMax() ? p.IntMax() : n);
+  }
   vtkGetMacro(MaximumAccumulatedFrames, int);
   ///@}
 
@@ -314,34 +376,14 @@ public:
 
 #ifndef __VTK_WRAP__
   /**
-   * Everything one frame's rays depend on, as the shader receives it.
-   * Matrices are row-major (VTK's convention). The test suite's CPU reference
-   * renderer uses it to march the same rays.
+   * Everything one frame's rays depend on, as the shader receives it
+   * (MiniBayCloudMarch.h). The test suite's CPU reference renderer and
+   * vtkMiniBayCloudShadowMap use it to march the same rays.
    */
-  struct MarchParameters
-  {
-    double InvViewProj[16];  ///< NDC -> local (world minus Center)
-    double LocalToTex[16];   ///< local -> 3D texture coordinates
-    double Center[3];        ///< bounding-sphere center, world
-    double Radius;           ///< bounding-sphere radius, world units
-    int UseBox;
-    double TexLo[3], TexHi[3]; ///< the whole grid's box (first, last voxel centers)
-    double PieceLo[3], PieceHi[3]; ///< the drawn piece: samples outside are not taken
-    double StepSize;         ///< world units
-    int MaxSteps;
-    double AlphaThreshold;
-    double Extinction;       ///< per world unit at density 1
-    int LightingMode;
-    double SunDir[3], SunRadiance[3], AmbientRadiance[3], CloudColor[3];
-    double LightOffset, ShadowDensityRange;
-    int LightSteps;
-    double LightMarchLength;
-    double ForwardG, BackwardG, ForwardWeight;
-    int ScatterOctaves;
-    double ZLo, ZHi;
-    int Viewport[4];         ///< x, y, width, height in window pixels
-    double QuadRect[4];      ///< NDC rectangle drawn
-  };
+  using MarchParameters = minibay::CloudMarchParameters;
+
+  /// The properties a march depends on, as MiniBayCloudMarch takes them.
+  minibay::CloudMarchSettings GetMarchSettings() const;
 
   /**
    * Fill `p` for this renderer and volume (input updated and validated).
@@ -361,33 +403,36 @@ protected:
 
   std::string DensityArrayName = "density";
   int BoundsShape = Sphere;
-  double ReferenceLength = 0.0;
+  double ReferenceLength = minibay::CloudMapperParameters::ReferenceLength.Default;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   bool ClampColorToOpacity = false;
-  double StepFraction = 0.02;
-  int MaximumNumberOfSteps = 1024;
-  double OpacityThreshold = 0.99;
-  double Extinction = 10.0;
+  double StepFraction = 2.0 / minibay::CloudMapperParameters::Steps.Default;
+  int MaximumNumberOfSteps = minibay::CloudMapperParameters::MaximumNumberOfSteps.IntDefault();
+  double OpacityThreshold = minibay::CloudMapperParameters::OpacityThreshold.Default;
+  double Extinction = minibay::CloudMapperParameters::Extinction.Default;
+  bool UseOpacityPerVoxel = false;
+  double OpacityPerVoxel = minibay::CloudMapperParameters::OpacityPerVoxel.Default;
   double CloudColor[3] = { 1.0, 1.0, 1.0 };
   double SkyColor[3] = { 0.62, 0.72, 0.86 };
-  double Ambient = 0.5;
+  double Ambient = minibay::CloudMapperParameters::Ambient.Default;
   int LightingMode = DensityDrop;
-  double LightOffset = 0.1;
-  double ShadowDensityRange = 0.25;
-  int LightSteps = 6;
-  double LightMarchLength = 1.0;
-  double ForwardG = 0.7;
-  double BackwardG = -0.3;
-  double ForwardWeight = 0.7;
-  int ScatterOctaves = 4;
+  double LightOffset = minibay::CloudMapperParameters::LightOffset.Default;
+  double ShadowDensityRange = minibay::CloudMapperParameters::ShadowDensityRange.Default;
+  int LightSteps = minibay::CloudMapperParameters::LightSteps.IntDefault();
+  double LightMarchLength = minibay::CloudMapperParameters::LightMarchLength.Default;
+  double ForwardG = minibay::CloudMapperParameters::ForwardG.Default;
+  double BackwardG = minibay::CloudMapperParameters::BackwardG.Default;
+  double ForwardWeight = minibay::CloudMapperParameters::ForwardWeight.Default;
+  int ScatterOctaves = minibay::CloudMapperParameters::ScatterOctaves.IntDefault();
   bool Dithering = true;
   int DitherFrame = 0;
   bool AutoAdvanceDither = true;
   std::string FragmentShaderCode;
-  int ReductionFactor = 1;
+  int ReductionFactor = minibay::CloudMapperParameters::ReductionFactor.IntDefault();
   bool Accumulate = false;
-  int MaximumAccumulatedFrames = 64;
+  int MaximumAccumulatedFrames =
+    minibay::CloudMapperParameters::MaximumAccumulatedFrames.IntDefault();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

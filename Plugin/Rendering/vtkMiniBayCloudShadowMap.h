@@ -36,6 +36,8 @@
 #include "MiniBayRenderingModule.h" // For export macro
 #include "vtkObject.h"
 
+#include "MiniBayCloudMapperParameters.h" // For the resolution's default and range
+
 #include <memory> // For std::unique_ptr
 
 class vtkOpenGLRenderWindow;
@@ -65,7 +67,8 @@ public:
    * Texels along the longer side of the footprint, in [16, 4096]; the other
    * side keeps the footprint's aspect. Default 256.
    */
-  vtkSetClampMacro(Resolution, int, 16, 4096);
+  vtkSetClampMacro(Resolution, int, minibay::CloudShadowParameters::ShadowResolution.IntMin(),
+    minibay::CloudShadowParameters::ShadowResolution.IntMax());
   vtkGetMacro(Resolution, int);
   ///@}
 
@@ -123,7 +126,7 @@ protected:
   vtkMiniBayCloudShadowMap();
   ~vtkMiniBayCloudShadowMap() override;
 
-  int Resolution = 256;
+  int Resolution = minibay::CloudShadowParameters::ShadowResolution.IntDefault();
   double LastBuildSeconds = 0.0;
   int BuildCount = 0;
   int MoveCount = 0;

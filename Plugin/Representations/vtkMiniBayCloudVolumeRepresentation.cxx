@@ -275,14 +275,21 @@ void vtkMiniBayCloudVolumeRepresentation::SetCastShadows(bool cast)
 
 void vtkMiniBayCloudVolumeRepresentation::SetShadowStrength(double strength)
 {
-  this->ShadowStrength = std::min(std::max(strength, 0.0), 1.0);
+  const minibay::Parameter& p = minibay::CloudShadowParameters::ShadowStrength;
+  this->ShadowStrength = std::min(std::max(strength, p.Min), p.Max);
   this->UpdateShadows();
 }
 
 void vtkMiniBayCloudVolumeRepresentation::SetShadowResolution(int texels)
 {
-  this->ShadowResolution = std::min(std::max(texels, 16), 4096);
+  const minibay::Parameter& p = minibay::CloudShadowParameters::ShadowResolution;
+  this->ShadowResolution = std::min(std::max(texels, p.IntMin()), p.IntMax());
   this->UpdateShadows();
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetSteps(int steps)
+{
+  this->CloudMapper->SetSteps(steps);
 }
 
 void vtkMiniBayCloudVolumeRepresentation::SetStepFraction(double fraction)
@@ -308,6 +315,16 @@ void vtkMiniBayCloudVolumeRepresentation::SetBoundsShape(int shape)
 void vtkMiniBayCloudVolumeRepresentation::SetExtinction(double extinction)
 {
   this->CloudMapper->SetExtinction(extinction);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetUseOpacityPerVoxel(bool use)
+{
+  this->CloudMapper->SetUseOpacityPerVoxel(use);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetOpacityPerVoxel(double opacity)
+{
+  this->CloudMapper->SetOpacityPerVoxel(opacity);
 }
 
 void vtkMiniBayCloudVolumeRepresentation::SetCloudColor(double r, double g, double b)

@@ -49,6 +49,8 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkWeakPointer.h" // For the view's renderer
 
+#include "MiniBayCloudMapperParameters.h" // For the shadow parameters' defaults
+
 class vtkRenderer;
 
 class vtkMiniBayCloudMapper;
@@ -62,8 +64,10 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// March: step as a fraction of the reference length (default 0.02), the
-  /// step budget (default 1024), early-exit opacity (default 0.99).
+  /// March: steps across twice the reference length (default 100, a step of
+  /// 0.02 of it; or the step as that fraction directly), the step budget
+  /// (default 1024), early-exit opacity (default 0.99).
+  void SetSteps(int steps);
   void SetStepFraction(double fraction);
   void SetMaximumNumberOfSteps(int steps);
   void SetOpacityThreshold(double threshold);
@@ -79,6 +83,9 @@ public:
   /// cloud color (default white), sky color (default (0.62, 0.72, 0.86)),
   /// ambient factor (default 0.5).
   void SetExtinction(double extinction);
+  /// Or the opacity of one voxel at density 1 (default off, 0.8), as a scene file's `opacity`.
+  void SetUseOpacityPerVoxel(bool use);
+  void SetOpacityPerVoxel(double opacity);
   void SetCloudColor(double r, double g, double b);
   void SetSkyColor(double r, double g, double b);
   void SetCloudAmbient(double ambient);
@@ -130,8 +137,8 @@ protected:
 
   bool CastShadows = true;
   int InteractiveReduction = 2;
-  double ShadowStrength = 1.0;
-  int ShadowResolution = 256;
+  double ShadowStrength = minibay::CloudShadowParameters::ShadowStrength.Default;
+  int ShadowResolution = minibay::CloudShadowParameters::ShadowResolution.IntDefault();
   vtkWeakPointer<vtkRenderer> ViewRenderer;
 
   /// Ghost layers (in voxels) the lighting needs around a piece of `whole`.

@@ -98,7 +98,7 @@ void BM_MiniBayCloudMapper(benchmark::State& state)
   mapper->SetInputData(Grid());
   if (state.range(1) > 0)
   {
-    mapper->SetStepFraction(2.0 / state.range(1));
+    mapper->SetSteps(static_cast<int>(state.range(1)));
   }
   if (state.range(2))
   {

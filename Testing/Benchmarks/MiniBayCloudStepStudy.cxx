@@ -91,7 +91,7 @@ int main(int argc, char* argv[])
   ren->ResetCameraClippingRange();
 
   auto render = [&](int steps, bool dither, int frame) {
-    mapper->SetStepFraction(2.0 / steps);
+    mapper->SetSteps(steps);
     mapper->SetDithering(dither);
     mapper->SetDitherFrame(frame);
     win->Render();

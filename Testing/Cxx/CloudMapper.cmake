@@ -18,6 +18,17 @@ minibay_add_cxx_tests(MiniBayCloudMapperTests
     VTK::RenderingVolume VTK::FiltersSources VTK::CommonDataModel VTK::opengl
   LABELS cloudmapper)
 
+# The march's plain C++ core and the cloud parameter tables (against the
+# shaders and the ParaView XML, read from the source tree).
+minibay_add_cxx_tests(MiniBayCloudParameterTests
+  TESTS
+    TestMiniBayCloudMarch
+    TestMiniBayCloudParameters
+  LIBS MiniBay::Rendering MiniBay::Filters VTK::IOXMLParser VTK::CommonMath
+  LABELS cloudmapper)
+target_compile_definitions(MiniBayCloudParameterTests PRIVATE
+  "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
 # The wrapped mapper from pvpython.
 find_program(MINIBAY_PVPYTHON pvpython)
 if (MINIBAY_PVPYTHON AND MINIBAY_ENABLE_PYTHON)

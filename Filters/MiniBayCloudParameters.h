@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MiniBayCloudParameters.h
+ * @brief One table of the cloud sources' numeric parameters: name, unit, default, range.
+ *
+ * Each parameter of vtkMiniBayCloudSource and vtkMiniBayCloudFieldSource is
+ * one fact here, read by every place that needs it: the sources' defaults and
+ * set-clamps (vtkSetClampMacro with the table's Min and Max), the scene
+ * file's `clouds` checks (`key`, default, range), `minibay bake`'s defaults
+ * and the documentation. The ParaView XML (Plugin/MiniBayClouds.xml) is
+ * static; TestMiniBayCloudParameters parses it and checks that each
+ * property's default and range domain equal the table.
+ *
+ * A parameter with Positive set must also be > 0: its set-clamp keeps
+ * [Min, Max] with Min = 0, so that a zero reaches the request, which fails
+ * with an error naming it, and the scene file rejects zero.
+ */
+#ifndef MiniBayCloudParameters_h
+#define MiniBayCloudParameters_h
+
+namespace minibay
+{
+/// A numeric parameter of a class: its property, scene-file key, unit, default and range.
+struct Parameter
+{
+  const char* Name;  ///< the property: Set<Name>/Get<Name>, the ParaView XML property
+  const char* Key;   ///< the scene-file key, or nullptr when the scene file has none
+  const char* Unit;  ///< "" when unitless
+  double Default;
+  double Min;        ///< inclusive
+  double Max;        ///< inclusive
+  bool Integer;
+  bool Positive;     ///< must also be > 0
+
+  constexpr int IntDefault() const { return static_cast<int>(this->Default); }
+  constexpr int IntMin() const { return static_cast<int>(this->Min); }
+  constexpr int IntMax() const { return static_cast<int>(this->Max); }
+  /// Whether `v` is valid (in range, > 0 when Positive; NaN is not).
+  constexpr bool Accepts(double v) const
+  {
+    return v >= this->Min && v <= this->Max && (!this->Positive || v > 0.0);
+  }
+};
+
+/// vtkMiniBayCloudSource's (and so vtkMiniBayCloudFieldSource's) parameters.
+namespace CloudSourceParameters
+{
+constexpr Parameter Radius{ "Radius", "radius", "m", 1000.0, 0.0, 1.0e6, false, true };
+constexpr Parameter VoxelSize{ "VoxelSize", "voxelSize", "m", 25.0, 0.0, 1.0e5, false, true };
+constexpr Parameter Octaves{ "Octaves", "octaves", "", 4, 1, 12, true, false };
+constexpr Parameter Persistence{ "Persistence", "persistence", "", 0.5, 0.0, 1.0, false, false };
+constexpr Parameter Lacunarity{ "Lacunarity", "lacunarity", "", 2.0, 1.0, 8.0, false, false };
+constexpr Parameter Frequency{ "Frequency", "frequency", "1/m", 1.0 / 400.0, 0.0, 1.0, false,
+  false };
+constexpr Parameter NoiseStrength{ "NoiseStrength", "noiseStrength", "radii", 0.6, 0.0, 10.0,
+  false, false };
+constexpr Parameter FalloffStart{ "FalloffStart", "falloffStart", "radii", 0.8, 0.0, 10.0, false,
+  false };
+constexpr Parameter FalloffEnd{ "FalloffEnd", "falloffEnd", "radii", 1.2, 0.0, 10.0, false,
+  false };
+constexpr Parameter DensityScale{ "DensityScale", "densityScale", "", 1.0, 0.0, 1000.0, false,
+  false };
+constexpr Parameter WindSpeed{ "WindSpeed", "windSpeed", "noise units/s", 0.005, 0.0, 1000.0,
+  false, false };
+constexpr Parameter Seed{ "Seed", "seed", "", 1, 0, 2147483647, true, false };
+constexpr Parameter NumberOfTimeSteps{ "NumberOfTimeSteps", nullptr, "", 61, 0, 1000000, true,
+  false };
+constexpr Parameter MemoryBudget{ "MemoryBudget", "memoryBudget", "MiB", 4096.0, 1.0, 1.0e7,
+  false, false };
+constexpr Parameter NumberOfThreads{ "NumberOfThreads", nullptr, "", 0, 0, 1024, true, false };
+
+constexpr const Parameter* All[] = { &Radius, &VoxelSize, &Octaves, &Persistence, &Lacunarity,
+  &Frequency, &NoiseStrength, &FalloffStart, &FalloffEnd, &DensityScale, &WindSpeed, &Seed,
+  &NumberOfTimeSteps, &MemoryBudget, &NumberOfThreads };
+}
+
+/// vtkMiniBayCloudFieldSource's own parameters (beside CloudSourceParameters but Radius).
+namespace CloudFieldParameters
+{
+constexpr Parameter NumberOfClouds{ "NumberOfClouds", "count", "", 20, 1, 100000, true, false };
+
+constexpr const Parameter* All[] = { &NumberOfClouds };
+}
+}
+
+#endif
