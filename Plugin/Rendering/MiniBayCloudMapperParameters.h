@@ -3,7 +3,8 @@
  * @file MiniBayCloudMapperParameters.h
  * @brief One table of the cloud mapper's and cloud shadows' numeric parameters.
  *
- * As MiniBayCloudParameters.h does for the cloud sources: each numeric
+ * As MiniBayCloudParameters.h does for the cloud sources (minibay::Parameter,
+ * MiniBayParameter.h): each numeric
  * parameter of vtkMiniBayCloudMapper (and the shadow strength and resolution
  * of vtkMiniBayAtmosphere / vtkMiniBayCloudShadowMap) is one entry, name,
  * scene-file key, unit, default and range, read by the set-clamps, the
@@ -18,7 +19,7 @@
 #ifndef MiniBayCloudMapperParameters_h
 #define MiniBayCloudMapperParameters_h
 
-#include "MiniBayCloudParameters.h" // For minibay::Parameter
+#include "MiniBayParameter.h" // For minibay::Parameter
 
 #include <limits> // For the reference length's range
 

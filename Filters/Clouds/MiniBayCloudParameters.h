@@ -11,37 +11,17 @@
  * static; TestMiniBayCloudParameters parses it and checks that each
  * property's default and range domain equal the table.
  *
- * A parameter with Positive set must also be > 0: its set-clamp keeps
- * [Min, Max] with Min = 0, so that a zero reaches the request, which fails
- * with an error naming it, and the scene file rejects zero.
+ * Radius and VoxelSize are Positive (minibay::Parameter): their set-clamps
+ * keep [0, Max], so that a zero reaches the request, which fails with an
+ * error naming it, and the scene file rejects zero.
  */
 #ifndef MiniBayCloudParameters_h
 #define MiniBayCloudParameters_h
 
+#include "MiniBayParameter.h" // For minibay::Parameter
+
 namespace minibay
 {
-/// A numeric parameter of a class: its property, scene-file key, unit, default and range.
-struct Parameter
-{
-  const char* Name;  ///< the property: Set<Name>/Get<Name>, the ParaView XML property
-  const char* Key;   ///< the scene-file key, or nullptr when the scene file has none
-  const char* Unit;  ///< "" when unitless
-  double Default;
-  double Min;        ///< inclusive
-  double Max;        ///< inclusive
-  bool Integer;
-  bool Positive;     ///< must also be > 0
-
-  constexpr int IntDefault() const { return static_cast<int>(this->Default); }
-  constexpr int IntMin() const { return static_cast<int>(this->Min); }
-  constexpr int IntMax() const { return static_cast<int>(this->Max); }
-  /// Whether `v` is valid (in range, > 0 when Positive; NaN is not).
-  constexpr bool Accepts(double v) const
-  {
-    return v >= this->Min && v <= this->Max && (!this->Positive || v > 0.0);
-  }
-};
-
 /// vtkMiniBayCloudSource's (and so vtkMiniBayCloudFieldSource's) parameters.
 namespace CloudSourceParameters
 {

@@ -39,7 +39,7 @@
 #ifndef vtkMiniBayCloudSource_h
 #define vtkMiniBayCloudSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayCloudsModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include "MiniBayCloudParameters.h" // For the parameters' defaults and ranges
@@ -57,7 +57,7 @@ struct CloudNoiseParameters;
 }
 #endif
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayCloudSource : public vtkImageAlgorithm
+class MINIBAYCLOUDS_EXPORT vtkMiniBayCloudSource : public vtkImageAlgorithm
 {
 public:
   static vtkMiniBayCloudSource* New();
