@@ -116,6 +116,17 @@
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>The pixel style's block size N, in screen pixels. Default 10.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="StyleCoincidentOffset"
+                            label="Coincident Offset"
+                            command="SetCoincidentOffset"
+                            number_of_elements="2"
+                            default_values="0 0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Polygon offset (factor, units) against coincident geometry;
+          negative values draw this surface in front. Default 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="StyleHaze"
                          label="Haze"
                          command="SetHaze"
@@ -240,6 +251,20 @@
           With Opacity Per Voxel on: the opacity of one voxel (the grid's
           shortest spacing) at density 1; the extinction per meter is
           -ln(1 - opacity) / voxel. Default 0.8.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudReferenceLength"
+                            label="Reference Length"
+                            command="SetReferenceLength"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Length unit of Extinction and Steps, in world units.
+          Default 0: the bounding-sphere radius of the grid. Scene files
+          set it to the cloud radius, so a field of many clouds marches
+          like one.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CloudColor"
@@ -373,6 +398,7 @@
             <Property name="OutlineRange" />
             <Property name="StyleOutlineColor" />
             <Property name="PixelSize" />
+            <Property name="StyleCoincidentOffset" />
             <Property name="StyleHaze" />
             <Property name="StyleHazeDensity" />
             <Property name="StyleHazeColor" />
@@ -409,6 +435,7 @@
             <Property name="CloudExtinction" />
             <Property name="CloudUseOpacityPerVoxel" />
             <Property name="CloudOpacityPerVoxel" />
+            <Property name="CloudReferenceLength" panel_visibility="advanced" />
             <Property name="CloudColor" />
             <Property name="CloudSkyColor" />
             <Property name="CloudAmbient" />

@@ -86,6 +86,8 @@ public:
   /// Or the opacity of one voxel at density 1 (default off, 0.8), as a scene file's `opacity`.
   void SetUseOpacityPerVoxel(bool use);
   void SetOpacityPerVoxel(double opacity);
+  /// Length unit of the extinction and steps, world units (vtkMiniBayCloudMapper::SetReferenceLength). Default 0: the bounding-sphere radius.
+  void SetReferenceLength(double length);
   void SetCloudColor(double r, double g, double b);
   void SetSkyColor(double r, double g, double b);
   void SetCloudAmbient(double ambient);

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -59,6 +60,17 @@ double Attribute(vtkXMLDataElement* e, const char* name)
 {
   const char* v = e ? e->GetAttribute(name) : nullptr;
   return v ? std::strtod(v, nullptr) : std::nan("");
+}
+
+/// A range domain's bound: the attribute, or unbounded (±max double) without one.
+double Bound(vtkXMLDataElement* range, const char* name)
+{
+  if (range && !range->GetAttribute(name))
+  {
+    return std::string(name) == "max" ? std::numeric_limits<double>::max()
+                                      : -std::numeric_limits<double>::max();
+  }
+  return Attribute(range, name);
 }
 
 /**
@@ -109,7 +121,7 @@ int CheckProxy(vtkXMLDataElement* root, const std::string& proxyName, const std:
     seen.insert(name);
     const minibay::Parameter& p = *it->second;
     const double def = Attribute(prop, "default_values");
-    const double lo = Attribute(range, "min"), hi = Attribute(range, "max");
+    const double lo = Bound(range, "min"), hi = Bound(range, "max");
     if (!scalar || !Same(def, p.Default) || !Same(lo, p.Min) || !Same(hi, p.Max) ||
       (tag == "IntVectorProperty") != p.Integer)
     {
@@ -176,8 +188,8 @@ int TestMiniBayCloudParameters(int, char*[])
     mapper.push_back(p);
   }
   errors += CheckProxy(reps, "MiniBayCloudVolumeRepresentation", "Cloud", mapper,
-    { "Steps", "MaximumNumberOfSteps", "OpacityThreshold", "Extinction", "OpacityPerVoxel",
-      "Ambient", "LightSteps", "ShadowStrength", "ShadowResolution" },
+    { "ReferenceLength", "Steps", "MaximumNumberOfSteps", "OpacityThreshold", "Extinction",
+      "OpacityPerVoxel", "Ambient", "LightSteps", "ShadowStrength", "ShadowResolution" },
     {});
   MINIBAY_CHECK(errors == 0);
 
