@@ -5,7 +5,8 @@ set(classes
 # Plain-C++ cores shared with the other modules (installed, not wrapped).
 set(nowrap_headers
   MiniBayGeodesy.h
-  MiniBayMercator.h)
+  MiniBayMercator.h
+  MiniBayParameter.h)
 set(sources
   MiniBayGeodesy.cxx)
 

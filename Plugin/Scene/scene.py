@@ -111,11 +111,13 @@ def _cloud(simple, rep, obj):
     rep.SetRepresentationType("Cloud Volume")
     if c.get("densityArray"):
         simple.ColorBy(rep, ("POINTS", c["densityArray"]))
-    rep.CloudStepFraction = c["stepFraction"]
+    rep.CloudSteps = c["steps"]
     rep.CloudMaximumNumberOfSteps = c["maximumNumberOfSteps"]
     rep.CloudOpacityThreshold = c["opacityThreshold"]
     rep.CloudBoundsShape = "Box" if c["boundsShape"] == "box" else "Sphere"
     rep.CloudExtinction = c["extinction"]
+    rep.CloudUseOpacityPerVoxel = 1 if c["useOpacityPerVoxel"] else 0
+    rep.CloudOpacityPerVoxel = c["opacityPerVoxel"]
     rep.CloudReferenceLength = c.get("referenceLength", 0.0)
     rep.CloudColor = c["color"]
     rep.CloudSkyColor = c["skyColor"]

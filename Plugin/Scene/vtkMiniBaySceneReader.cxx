@@ -179,10 +179,13 @@ json DescribeCloud(vtkMiniBayCloudMapper* m, vtkMiniBayAtmosphere* air)
   json c;
   c["densityArray"] = m->GetDensityArrayName() ? m->GetDensityArrayName() : "";
   c["stepFraction"] = m->GetStepFraction();
+  c["steps"] = m->GetSteps();
   c["maximumNumberOfSteps"] = m->GetMaximumNumberOfSteps();
   c["opacityThreshold"] = m->GetOpacityThreshold();
   c["boundsShape"] = m->GetBoundsShape() == vtkMiniBayCloudMapper::Box ? "box" : "sphere";
   c["extinction"] = m->GetExtinction();
+  c["useOpacityPerVoxel"] = m->GetUseOpacityPerVoxel();
+  c["opacityPerVoxel"] = m->GetOpacityPerVoxel();
   c["referenceLength"] = m->GetReferenceLength();
   c["color"] = Vec(m->GetCloudColor(), 3);
   c["skyColor"] = Vec(m->GetSkyColor(), 3);
