@@ -94,13 +94,11 @@ sun.Position = [-1.0, -0.6, 1.2]
 sun.FocalPoint = [0.0, 0.0, 0.0]
 sun.Intensity = 1.1
 
+# The terrain in its own colors (its TerrainColors array: the hypsometric
+# tint and water of `minibay render`), which Stylized Surface shows by default.
 ground = Show(terrain, view)
 ground.SetRepresentationType("Stylized Surface")
 ground.SurfaceStyle = "Cel"
-ColorBy(ground, ("POINTS", "Elevation"))
-lut = GetColorTransferFunction("Elevation")
-lut.ApplyPreset("Viridis (matplotlib)", True)
-lut.RescaleTransferFunction(-20.0, 300.0)
 ground.SetScalarBarVisibility(view, False)
 
 cars = Show(trains, view)

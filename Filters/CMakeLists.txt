@@ -6,11 +6,16 @@ set(frame_classes
   vtkMiniBayGeolocate
   vtkMiniBayTerrainSource)
 set(frame_private_headers
+  MiniBayDEMMosaic.h
   MiniBayGeodesy.h
   MiniBayMercator.h
   MiniBayUSGSDEM.h)
+set(frame_headers
+  MiniBayTerrainProbe.h)
 set(frame_sources
+  MiniBayDEMMosaic.cxx
   MiniBayGeodesy.cxx
+  MiniBayTerrainProbe.cxx
   MiniBayUSGSDEM.cxx)
 
 
@@ -55,6 +60,7 @@ vtk_module_find_package(PACKAGE GeographicLib)
 vtk_module_add_module(MiniBay::Filters
   CLASSES ${frame_classes} ${model_classes} ${cloud_classes}
   SOURCES ${frame_sources} ${model_sources} ${cloud_sources}
+  HEADERS ${frame_headers}
   PRIVATE_HEADERS ${frame_private_headers} ${model_private_headers} ${cloud_private_headers})
 
 vtk_module_include(MiniBay::Filters PRIVATE ${GeographicLib_INCLUDE_DIRS})

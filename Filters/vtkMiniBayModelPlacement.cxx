@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayModelPlacement.h"
 
+#include "MiniBayTerrainProbe.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -21,7 +22,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkTransform.h"
 
 #include <cmath>
@@ -280,24 +280,24 @@ int vtkMiniBayModelPlacement::RequestData(
     }
     else
     {
-      if (!this->Locator || this->LocatorData != terrain || this->LocatorTime < terrain->GetMTime())
+      if (!this->Probe || this->ProbeData != terrain || this->ProbeTime != terrain->GetMTime())
       {
-        this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-        this->Locator->SetDataSet(terrain);
-        this->Locator->BuildLocator();
-        this->LocatorData = terrain;
-        this->LocatorTime = terrain->GetMTime();
+        this->Probe = minibay::TerrainProbe::For(terrain);
+        this->ProbeData = terrain;
+        this->ProbeTime = terrain->GetMTime();
       }
-      double p0[3] = { pos[0], pos[1], 1e6 }, p1[3] = { pos[0], pos[1], -1e6 }, hit[3], pc[3], t;
-      int sub;
-      vtkIdType cell;
-      if (!this->Locator->IntersectWithLine(p0, p1, 0.0, t, hit, pc, sub, cell))
+      if (!this->Probe)
+      {
+        vtkErrorMacro("AltitudeMode: RELATIVE_TO_TERRAIN needs a terrain surface (polygons) on "
+                      "input port 1.");
+        return 0;
+      }
+      if (!this->Probe->Height(pos[0], pos[1], ground))
       {
         vtkErrorMacro("Longitude/Latitude (" << this->Longitude << ", " << this->Latitude
                                              << "): outside the terrain, cannot ground clamp.");
         return 0;
       }
-      ground = hit[2];
     }
     double zmin = std::numeric_limits<double>::infinity();
     if (inComposite)

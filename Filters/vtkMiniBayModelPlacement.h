@@ -18,8 +18,9 @@
  * meter a meter away from the frame's origin latitude.
  *
  * With RELATIVE_TO_TERRAIN the model is ground clamped: its lowest point
- * (after rotation and scale) sits at the terrain height sampled under its
- * position (or at GroundHeight, if no terrain is connected and
+ * (after rotation and scale) sits at the terrain height under its position
+ * (MiniBayTerrainProbe, shared with every other ground clamp of the terrain;
+ * or at GroundHeight, if no terrain is connected and
  * UseGroundHeight is on), plus Altitude meters.
  *
  * Bad parameters are not clamped silently: a non-finite value, a latitude
@@ -38,15 +39,18 @@
 
 #include "MiniBayFiltersModule.h" // For export macro
 #include "vtkPassInputTypeAlgorithm.h"
-#include "vtkSmartPointer.h" // For the locator
+#include <memory> // For the terrain probe
 
 class vtkTransform;
 
 #include <string> // For CheckPlacement
 
 class vtkAlgorithmOutput;
+namespace minibay
+{
+class TerrainProbe;
+}
 class vtkMatrix4x4;
-class vtkStaticCellLocator;
 
 class MINIBAYFILTERS_EXPORT vtkMiniBayModelPlacement : public vtkPassInputTypeAlgorithm
 {
@@ -199,10 +203,11 @@ protected:
   int ExecutionCount = 0;
   double Matrix[16];
 
-  // Ground sampling, rebuilt only when the terrain changes.
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
-  vtkMTimeType LocatorTime = 0;
-  vtkDataObject* LocatorData = nullptr;
+  // Ground sampling (the shared MiniBayTerrainProbe), looked up again only
+  // when the terrain changes.
+  std::shared_ptr<const minibay::TerrainProbe> Probe;
+  vtkMTimeType ProbeTime = 0;
+  vtkDataObject* ProbeData = nullptr;
 
 private:
   vtkMiniBayModelPlacement(const vtkMiniBayModelPlacement&) = delete;

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayTerrainSource.h"
 
+#include "MiniBayDEMMosaic.h"
 #include "MiniBayGeodesy.h"
 #include "MiniBayUSGSDEM.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkDecimatePro.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -43,27 +45,222 @@ struct vtkMiniBayTerrainSource::Internals
 
 namespace
 {
-// Limits of the mosaic grid (see RequestData).
-constexpr long long MosaicPostsPerPost = 4;
-constexpr long long MaxMosaicPosts = 400000000LL;
-
-bool DatumFromCode(int code, minibay::geodesy::Datum& datum)
+// The terrain's colors, one table: water first, then the land's hypsometric
+// tint by elevation (meters), interpolated linearly in RGB and held beyond
+// its ends.
+struct TerrainColor
 {
-  switch (code)
+  const char* Name;
+  double Elevation;
+  double RGB[3];
+};
+constexpr TerrainColor TerrainColorTable[] = {
+  { "water", 0.0, { 0.17, 0.39, 0.58 } },
+  { "beach", 0.0, { 0.78, 0.72, 0.55 } },
+  { "lowland", 5.0, { 0.58, 0.62, 0.44 } },
+  { "grass", 40.0, { 0.42, 0.55, 0.33 } },
+  { "woods", 140.0, { 0.33, 0.47, 0.27 } },
+  { "upland", 240.0, { 0.50, 0.45, 0.33 } },
+  { "summit", 400.0, { 0.68, 0.64, 0.58 } },
+};
+constexpr int NumberOfLandColors =
+  static_cast<int>(sizeof(TerrainColorTable) / sizeof(TerrainColorTable[0])) - 1;
+
+// The land tint at an elevation, evaluated as vtkColorTransferFunction
+// evaluates it (RGB space, linear, clamped), so the colors match the
+// transfer function's to the last bit.
+void LandTint(double x, double rgb[3])
+{
+  const TerrainColor* land = TerrainColorTable + 1;
+  const int n = NumberOfLandColors;
+  const double* c = nullptr;
+  if (!(x >= land[0].Elevation) || std::abs(x - land[0].Elevation) < 1e-6)
   {
-    case 0:
-    case 1:
-      datum = minibay::geodesy::Datum::NAD27;
-      return true;
-    case 3:
-      datum = minibay::geodesy::Datum::WGS84;
-      return true;
-    case 4:
-      datum = minibay::geodesy::Datum::NAD83;
-      return true;
-    default:
-      return false; // WGS72 has no shift here
+    c = land[0].RGB;
   }
+  else if (x > land[n - 1].Elevation)
+  {
+    c = land[n - 1].RGB;
+  }
+  if (c)
+  {
+    std::copy(c, c + 3, rgb);
+    return;
+  }
+  int idx = 0;
+  while (idx < n && x > land[idx].Elevation)
+  {
+    ++idx;
+  }
+  const double s = (x - land[idx - 1].Elevation) / (land[idx].Elevation - land[idx - 1].Elevation);
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = (1 - s) * land[idx - 1].RGB[k] + s * land[idx].RGB[k];
+  }
+}
+
+// Posts in the scene frame (double precision) with their Elevation and
+// Water arrays; pointId maps a mosaic post to its point (-1: none).
+bool ProjectPosts(const minibay::DEMMosaic& mosaic, const double origin[3], double seaLevel,
+  vtkPolyData* mesh, std::vector<vtkIdType>& pointId)
+{
+  pointId.assign(mosaic.State.size(), -1);
+  vtkIdType npts = 0;
+  for (size_t k = 0; k < mosaic.State.size(); ++k)
+  {
+    if (mosaic.State[k] == minibay::DEMMosaic::VALID_POST)
+    {
+      pointId[k] = npts++;
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(npts);
+  vtkNew<vtkFloatArray> elevation;
+  elevation->SetName("Elevation");
+  elevation->SetNumberOfTuples(npts);
+  vtkNew<vtkUnsignedCharArray> water;
+  water->SetName("Water");
+  water->SetNumberOfTuples(npts);
+  const double o[3] = { origin[0], origin[1], origin[2] };
+  std::atomic<bool> bad(false);
+  vtkSMPTools::For(0, mosaic.NY, [&](long long jb, long long je) {
+    for (long long j = jb; j < je; ++j)
+    {
+      for (long long i = 0; i < mosaic.NX; ++i)
+      {
+        const size_t k = mosaic.Index(i, j);
+        const vtkIdType id = pointId[k];
+        if (id < 0)
+        {
+          continue;
+        }
+        double lat, lon, wlat, wlon;
+        minibay::geodesy::UTMToGeographic(
+          mosaic.Datum, mosaic.Zone, true, mosaic.Easting(i), mosaic.Northing(j), lat, lon);
+        minibay::geodesy::HorizontalToWGS84(mosaic.Datum, lat, lon, wlat, wlon);
+        const float z = mosaic.Elevation[k];
+        const bool isWater = z <= seaLevel;
+        const double e = isWater ? seaLevel : z;
+        const double lla[3] = { wlon, wlat, e };
+        double xyz[3] = { 0, 0, 0 };
+        if (!vtkMiniBayFrame::GeographicToScene(o, lla, xyz))
+        {
+          bad = true;
+        }
+        points->SetPoint(id, xyz);
+        elevation->SetValue(id, static_cast<float>(e));
+        water->SetValue(id, isWater ? 1 : 0);
+      }
+    }
+  });
+  if (bad)
+  {
+    return false;
+  }
+  mesh->SetPoints(points);
+  mesh->GetPointData()->AddArray(elevation);
+  mesh->GetPointData()->AddArray(water);
+  mesh->GetPointData()->SetActiveScalars("Elevation");
+  return true;
+}
+
+// Two triangles per grid cell with four valid posts, one where three are.
+vtkSmartPointer<vtkCellArray> Triangulate(
+  const minibay::DEMMosaic& mosaic, const std::vector<vtkIdType>& pointId)
+{
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (long long j = 0; j + 1 < mosaic.NY; ++j)
+  {
+    for (long long i = 0; i + 1 < mosaic.NX; ++i)
+    {
+      const vtkIdType a = pointId[mosaic.Index(i, j)], b = pointId[mosaic.Index(i + 1, j)];
+      const vtkIdType c = pointId[mosaic.Index(i + 1, j + 1)], d = pointId[mosaic.Index(i, j + 1)];
+      const int valid = (a >= 0) + (b >= 0) + (c >= 0) + (d >= 0);
+      if (valid == 4)
+      {
+        const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
+        polys->InsertNextCell(3, t0);
+        polys->InsertNextCell(3, t1);
+      }
+      else if (valid == 3)
+      {
+        vtkIdType t[3];
+        int n = 0;
+        for (vtkIdType v : { a, b, c, d })
+        {
+          if (v >= 0)
+          {
+            t[n++] = v;
+          }
+        }
+        polys->InsertNextCell(3, t);
+      }
+    }
+  }
+  return polys;
+}
+
+// vtkDecimatePro (topology not preserved) to about target triangles; the
+// mesh itself when target is 0 or not below its triangle count.
+vtkSmartPointer<vtkPolyData> Decimate(vtkPolyData* mesh, vtkIdType target)
+{
+  const vtkIdType ntri = mesh->GetNumberOfPolys();
+  if (target <= 0 || target >= ntri)
+  {
+    return mesh;
+  }
+  vtkNew<vtkDecimatePro> decimate;
+  decimate->SetInputData(mesh);
+  decimate->SetTargetReduction(1.0 - static_cast<double>(target) / ntri);
+  decimate->PreserveTopologyOff();
+  decimate->SplittingOff();
+  decimate->BoundaryVertexDeletionOff();
+  decimate->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  decimate->Update();
+  return decimate->GetOutput();
+}
+
+// Point normals, no splitting (the surface stays one piece).
+vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* surface)
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(surface);
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  normals->Update();
+  return normals->GetOutput();
+}
+
+// The TerrainColors array: water color where Water is set, else the land tint.
+vtkSmartPointer<vtkUnsignedCharArray> ComputeTerrainColors(vtkPolyData* mesh)
+{
+  vtkDataArray* elevation = mesh->GetPointData()->GetArray("Elevation");
+  vtkDataArray* water = mesh->GetPointData()->GetArray("Water");
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("TerrainColors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double rgb[3];
+    if (water && water->GetTuple1(i) > 0)
+    {
+      std::copy(TerrainColorTable[0].RGB, TerrainColorTable[0].RGB + 3, rgb);
+    }
+    else
+    {
+      LandTint(elevation ? elevation->GetTuple1(i) : 0.0, rgb);
+    }
+    const unsigned char c[3] = { static_cast<unsigned char>(rgb[0] * 255.0 + 0.5),
+      static_cast<unsigned char>(rgb[1] * 255.0 + 0.5),
+      static_cast<unsigned char>(rgb[2] * 255.0 + 0.5) };
+    colors->SetTypedTuple(i, c);
+  }
+  return colors;
 }
 }
 
@@ -178,13 +375,55 @@ int vtkMiniBayTerrainSource::BuildMosaic(
 
   // 1. Parse (or reuse) every file.
   std::vector<const minibay::USGSDEM*> dems;
+  if (!this->ReadFiles(dems))
+  {
+    return 0;
+  }
+
+  // 2. One post grid, seams and voids filled.
+  minibay::DEMMosaic mosaic;
+  std::string error;
+  if (!minibay::BuildDEMMosaic(dems, mosaic, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  minibay::FillSeamGaps(mosaic);
+  minibay::FillVoids(mosaic);
+  this->SharedPosts = mosaic.SharedPosts;
+  this->SharedPostMaxDifference = mosaic.SharedPostMaxDifference;
+  this->SeamGapPosts = mosaic.SeamGapPosts;
+  this->FilledVoidPosts = mosaic.FilledVoidPosts;
+
+  // 3. The mesh: posts in the scene frame, triangles, decimation, normals.
+  vtkNew<vtkPolyData> mesh;
+  std::vector<vtkIdType> pointId;
+  if (!ProjectPosts(mosaic, this->Origin, this->SeaLevel, mesh, pointId))
+  {
+    vtkErrorMacro("FileNames: a DEM post maps outside Web Mercator's latitude range.");
+    return 0;
+  }
+  mesh->SetPolys(Triangulate(mosaic, pointId));
+  vtkSmartPointer<vtkPolyData> surface = Decimate(mesh, this->TargetTriangleCount);
+  output->ShallowCopy(WithNormals(surface));
+  if (this->GenerateTerrainColors)
+  {
+    output->GetPointData()->AddArray(ComputeTerrainColors(output));
+  }
+  vtkMiniBayFrame::StampFieldData(output, this->Origin);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayTerrainSource::ReadFiles(std::vector<const minibay::USGSDEM*>& dems)
+{
   for (const std::string& name : this->Internal->FileNames)
   {
     vtksys::SystemTools::Stat_t st;
     if (vtksys::SystemTools::Stat(name, &st) != 0)
     {
       vtkErrorMacro("FileNames: DEM file not found: " << name);
-      return 0;
+      return false;
     }
     const long mtime = static_cast<long>(st.st_mtime) ^ static_cast<long>(st.st_size);
     auto it = this->Internal->Cache.find(name);
@@ -196,318 +435,44 @@ int vtkMiniBayTerrainSource::BuildMosaic(
       {
         this->Internal->Cache.erase(name);
         vtkErrorMacro(<< error);
-        return 0;
+        return false;
       }
       entry.MTime = mtime;
       it = this->Internal->Cache.insert_or_assign(name, std::move(entry)).first;
     }
     dems.push_back(&it->second.DEM);
   }
+  return true;
+}
 
-  // 2. All files must share one post grid.
-  const minibay::USGSDEM& ref = *dems[0];
-  minibay::geodesy::Datum datum = minibay::geodesy::Datum::NAD27;
-  DatumFromCode(ref.HorizontalDatum, datum);
-  for (const minibay::USGSDEM* d : dems)
-  {
-    minibay::geodesy::Datum own;
-    if (!DatumFromCode(d->HorizontalDatum, own))
-    {
-      vtkErrorMacro(<< d->FileName << ": Record A horizontal datum " << d->DatumName()
-                    << " is not supported (NAD27, WGS84, NAD83 are).");
-      return 0;
-    }
-    if (d->Zone != ref.Zone || own != datum ||
-      std::abs(d->Resolution[0] - ref.Resolution[0]) > 1e-6 ||
-      std::abs(d->Resolution[1] - ref.Resolution[1]) > 1e-6)
-    {
-      vtkErrorMacro(<< d->FileName << ": zone " << d->Zone << ", datum " << d->DatumName()
-                    << ", spacing " << d->Resolution[0] << " m differ from " << ref.FileName
-                    << " (zone " << ref.Zone << ", " << ref.DatumName() << ", "
-                    << ref.Resolution[0] << " m): cannot mosaic them.");
-      return 0;
-    }
-  }
-  const double dx = ref.Resolution[0], dy = ref.Resolution[1];
+//------------------------------------------------------------------------------
+void vtkMiniBayTerrainSource::GetWaterColor(double rgb[3])
+{
+  std::copy(TerrainColorTable[0].RGB, TerrainColorTable[0].RGB + 3, rgb);
+}
 
-  long long imin = std::numeric_limits<long long>::max(), imax = std::numeric_limits<long long>::min();
-  long long jmin = imin, jmax = imax;
-  for (const minibay::USGSDEM* d : dems)
-  {
-    for (const auto& p : d->Profiles)
-    {
-      const double fi = p.X / dx, fj = p.Y / dy;
-      if (std::abs(fi - std::round(fi)) > 1e-3 || std::abs(fj - std::round(fj)) > 1e-3)
-      {
-        vtkErrorMacro(<< d->FileName << ": Record B profile " << p.Column << " first post ("
-                      << p.X << ", " << p.Y << ") is not on the " << dx
-                      << " m post grid: cannot mosaic.");
-        return 0;
-      }
-      const long long i = std::llround(fi), j = std::llround(fj);
-      imin = std::min(imin, i);
-      imax = std::max(imax, i);
-      jmin = std::min(jmin, j);
-      jmax = std::max(jmax, j + static_cast<long long>(p.Elevations.size()) - 1);
-    }
-  }
-  // The mosaic is bounded by the posts actually present: quads are nearly
-  // rectangles in UTM, so their bounding grid holds little more than their
-  // posts. Profiles scattered far apart (a corrupt file) would otherwise ask
-  // for gigabytes of empty grid. The arithmetic is overflow-checked, although
-  // the parser's coordinate ranges keep indices below 1e9.
-  long long posts = 0;
-  for (const minibay::USGSDEM* d : dems)
-  {
-    for (const auto& p : d->Profiles)
-    {
-      posts += static_cast<long long>(p.Elevations.size());
-    }
-  }
-  long long nx = 0, ny = 0, cells = 0;
-  if (__builtin_sub_overflow(imax, imin, &nx) || __builtin_add_overflow(nx, 1LL, &nx) ||
-    __builtin_sub_overflow(jmax, jmin, &ny) || __builtin_add_overflow(ny, 1LL, &ny) ||
-    __builtin_mul_overflow(nx, ny, &cells) || nx < 1 || ny < 1 ||
-    cells > MosaicPostsPerPost * std::max(posts, 1024LL) || cells > MaxMosaicPosts)
-  {
-    vtkErrorMacro(<< ref.FileName
-                  << (dems.size() > 1 ? " (and the other DEMs)" : "")
-                  << ": Record B profile positions span a mosaic of " << nx << " x " << ny
-                  << " posts for the " << posts << " posts present (at most "
-                  << MosaicPostsPerPost << " times as many, and " << MaxMosaicPosts
-                  << "): profiles scattered far apart (corrupt first-post coordinates?).");
-    return 0;
-  }
+//------------------------------------------------------------------------------
+int vtkMiniBayTerrainSource::GetNumberOfLandColors()
+{
+  return NumberOfLandColors;
+}
 
-  // 3. Mosaic: 0 = absent, 1 = valid, 2 = void.
-  std::vector<float> z(static_cast<size_t>(nx * ny), 0.0f);
-  std::vector<unsigned char> state(static_cast<size_t>(nx * ny), 0);
-  auto at = [nx](long long i, long long j) { return static_cast<size_t>(j * nx + i); };
-  for (const minibay::USGSDEM* d : dems)
+//------------------------------------------------------------------------------
+bool vtkMiniBayTerrainSource::GetLandColor(int i, double& elevation, double rgb[3])
+{
+  if (i < 0 || i >= NumberOfLandColors)
   {
-    for (const auto& p : d->Profiles)
-    {
-      const long long i = std::llround(p.X / dx) - imin;
-      const long long j0 = std::llround(p.Y / dy) - jmin;
-      for (size_t k = 0; k < p.Elevations.size(); ++k)
-      {
-        const size_t idx = at(i, j0 + static_cast<long long>(k));
-        const double e = p.Elevations[k];
-        if (state[idx] == 1)
-        {
-          ++this->SharedPosts;
-          if (!std::isnan(e))
-          {
-            this->SharedPostMaxDifference =
-              std::max(this->SharedPostMaxDifference, std::abs(e - z[idx]));
-          }
-          continue;
-        }
-        if (std::isnan(e))
-        {
-          if (state[idx] == 0)
-          {
-            state[idx] = 2;
-          }
-          continue;
-        }
-        state[idx] = 1;
-        z[idx] = static_cast<float>(e);
-      }
-    }
+    return false;
   }
+  elevation = TerrainColorTable[i + 1].Elevation;
+  std::copy(TerrainColorTable[i + 1].RGB, TerrainColorTable[i + 1].RGB + 3, rgb);
+  return true;
+}
 
-  // Where two quads meet, a post can fall between the last post of one
-  // file's profile and the first of the other's: a gap of one or two posts
-  // inside a column is filled like a void, so the mosaic has no crack.
-  for (long long i = 0; i < nx; ++i)
-  {
-    long long lastValid = -1;
-    for (long long j = 0; j < ny; ++j)
-    {
-      if (state[at(i, j)] == 0)
-      {
-        continue;
-      }
-      if (lastValid >= 0 && j - lastValid > 1 && j - lastValid <= 3)
-      {
-        for (long long g = lastValid + 1; g < j; ++g)
-        {
-          state[at(i, g)] = 2;
-          ++this->SeamGapPosts;
-        }
-      }
-      lastValid = j;
-    }
-  }
-
-  // 4. Fill voids from valid neighbours, a ring at a time (bounded passes).
-  for (int pass = 0; pass < 64; ++pass)
-  {
-    std::vector<std::pair<size_t, float>> fills;
-    for (long long j = 0; j < ny; ++j)
-    {
-      for (long long i = 0; i < nx; ++i)
-      {
-        if (state[at(i, j)] != 2)
-        {
-          continue;
-        }
-        double sum = 0.0;
-        int count = 0;
-        for (int dj = -1; dj <= 1; ++dj)
-        {
-          for (int di = -1; di <= 1; ++di)
-          {
-            const long long a = i + di, b = j + dj;
-            if (a >= 0 && a < nx && b >= 0 && b < ny && state[at(a, b)] == 1)
-            {
-              sum += z[at(a, b)];
-              ++count;
-            }
-          }
-        }
-        if (count >= 3)
-        {
-          fills.emplace_back(at(i, j), static_cast<float>(sum / count));
-        }
-      }
-    }
-    if (fills.empty())
-    {
-      break;
-    }
-    for (const auto& f : fills)
-    {
-      state[f.first] = 1;
-      z[f.first] = f.second;
-      ++this->FilledVoidPosts;
-    }
-  }
-
-  // 5. Points in the scene frame.
-  std::vector<vtkIdType> pointId(static_cast<size_t>(nx * ny), -1);
-  vtkIdType npts = 0;
-  for (size_t k = 0; k < state.size(); ++k)
-  {
-    if (state[k] == 1)
-    {
-      pointId[k] = npts++;
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(npts);
-  vtkNew<vtkFloatArray> elevation;
-  elevation->SetName("Elevation");
-  elevation->SetNumberOfTuples(npts);
-  vtkNew<vtkUnsignedCharArray> water;
-  water->SetName("Water");
-  water->SetNumberOfTuples(npts);
-  const double seaLevel = this->SeaLevel;
-  const double origin[3] = { this->Origin[0], this->Origin[1], this->Origin[2] };
-  const int zone = ref.Zone;
-  std::atomic<bool> bad(false);
-  vtkSMPTools::For(0, ny, [&](long long jb, long long je) {
-    for (long long j = jb; j < je; ++j)
-    {
-      for (long long i = 0; i < nx; ++i)
-      {
-        const size_t k = at(i, j);
-        const vtkIdType id = pointId[k];
-        if (id < 0)
-        {
-          continue;
-        }
-        double lat, lon, wlat, wlon;
-        minibay::geodesy::UTMToGeographic(
-          datum, zone, true, (i + imin) * dx, (j + jmin) * dy, lat, lon);
-        minibay::geodesy::HorizontalToWGS84(datum, lat, lon, wlat, wlon);
-        const bool isWater = z[k] <= seaLevel;
-        const double e = isWater ? seaLevel : z[k];
-        const double lla[3] = { wlon, wlat, e };
-        double xyz[3] = { 0, 0, 0 };
-        if (!vtkMiniBayFrame::GeographicToScene(origin, lla, xyz))
-        {
-          bad = true;
-        }
-        points->SetPoint(id, xyz);
-        elevation->SetValue(id, static_cast<float>(e));
-        water->SetValue(id, isWater ? 1 : 0);
-      }
-    }
-  });
-  if (bad)
-  {
-    vtkErrorMacro("FileNames: a DEM post maps outside Web Mercator's latitude range.");
-    return 0;
-  }
-
-  // 6. Two triangles per cell with four valid posts, one where three are.
-  vtkNew<vtkCellArray> polys;
-  for (long long j = 0; j + 1 < ny; ++j)
-  {
-    for (long long i = 0; i + 1 < nx; ++i)
-    {
-      const vtkIdType a = pointId[at(i, j)], b = pointId[at(i + 1, j)];
-      const vtkIdType c = pointId[at(i + 1, j + 1)], d = pointId[at(i, j + 1)];
-      const int valid = (a >= 0) + (b >= 0) + (c >= 0) + (d >= 0);
-      if (valid == 4)
-      {
-        const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
-        polys->InsertNextCell(3, t0);
-        polys->InsertNextCell(3, t1);
-      }
-      else if (valid == 3)
-      {
-        vtkIdType t[3];
-        int n = 0;
-        for (vtkIdType v : { a, b, c, d })
-        {
-          if (v >= 0)
-          {
-            t[n++] = v;
-          }
-        }
-        polys->InsertNextCell(3, t);
-      }
-    }
-  }
-
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  mesh->GetPointData()->AddArray(elevation);
-  mesh->GetPointData()->AddArray(water);
-  mesh->GetPointData()->SetActiveScalars("Elevation");
-
-  vtkSmartPointer<vtkPolyData> surface = mesh;
-  const vtkIdType ntri = polys->GetNumberOfCells();
-  if (this->TargetTriangleCount > 0 && this->TargetTriangleCount < ntri)
-  {
-    vtkNew<vtkDecimatePro> decimate;
-    decimate->SetInputData(mesh);
-    decimate->SetTargetReduction(1.0 - static_cast<double>(this->TargetTriangleCount) / ntri);
-    decimate->PreserveTopologyOff();
-    decimate->SplittingOff();
-    decimate->BoundaryVertexDeletionOff();
-    decimate->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-    decimate->Update();
-    surface = decimate->GetOutput();
-  }
-
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(surface);
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  normals->ComputePointNormalsOn();
-  normals->ComputeCellNormalsOff();
-  normals->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  normals->Update();
-
-  output->ShallowCopy(normals->GetOutput());
-  vtkMiniBayFrame::StampFieldData(output, this->Origin);
-  return 1;
+//------------------------------------------------------------------------------
+void vtkMiniBayTerrainSource::LandColor(double elevation, double rgb[3])
+{
+  LandTint(elevation, rgb);
 }
 
 //------------------------------------------------------------------------------
@@ -522,4 +487,5 @@ void vtkMiniBayTerrainSource::PrintSelf(ostream& os, vtkIndent indent)
      << this->Origin[2] << ")\n";
   os << indent << "TargetTriangleCount: " << this->TargetTriangleCount << "\n";
   os << indent << "SeaLevel: " << this->SeaLevel << "\n";
+  os << indent << "GenerateTerrainColors: " << this->GenerateTerrainColors << "\n";
 }

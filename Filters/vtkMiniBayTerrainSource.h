@@ -12,14 +12,33 @@
  * datum). Posts are mapped UTM -> geographic on the datum's ellipsoid
  * (GeographicLib) -> WGS84 (3-parameter shift for NAD27) -> scene frame.
  *
- * Output point arrays: `Elevation` (float, meters above sea level), `Water`
- * (unsigned char, 1 at or below SeaLevel) and `Normals`. Void posts
+ * Output point arrays: `Elevation` (float, meters above sea level, the
+ * active scalars), `Water` (unsigned char, 1 at or below SeaLevel),
+ * `Normals` and, unless GenerateTerrainColors is off, `TerrainColors`
+ * (unsigned char RGB, for direct coloring): the water color on water posts,
+ * elsewhere a hypsometric tint interpolated linearly in RGB between
+ *
+ * | elevation (m) | color (RGB 0-1)    |
+ * |---------------|--------------------|
+ * | water         | 0.17, 0.39, 0.58   |
+ * | <= 0          | 0.78, 0.72, 0.55   |
+ * | 5             | 0.58, 0.62, 0.44   |
+ * | 40            | 0.42, 0.55, 0.33   |
+ * | 140           | 0.33, 0.47, 0.27   |
+ * | 240           | 0.50, 0.45, 0.33   |
+ * | >= 400        | 0.68, 0.64, 0.58   |
+ *
+ * (GetWaterColor, GetLandColor). Void posts
  * (-32767) are filled from their valid neighbours (never drawn as pits);
  * voids that cannot be filled are left as holes. The frame travels as field
  * data (vtkMiniBayFrame).
  *
  * Optional decimation (vtkDecimatePro, topology not preserved) to
  * TargetTriangleCount; 0 keeps every post.
+ *
+ * The steps: the DEM mosaic (MiniBayDEMMosaic.h: one post grid, seams and
+ * voids filled, no VTK), then the mesh: posts projected into the scene
+ * frame, two triangles per grid cell, decimation, normals, colors.
  *
  * Parsed files are cached by name and modification time, so changing the
  * origin or the triangle target does not re-read them.
@@ -40,6 +59,12 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
+#include <vector> // For ReadFiles
+
+namespace minibay
+{
+struct USGSDEM;
+}
 
 class MINIBAYFILTERS_EXPORT vtkMiniBayTerrainSource : public vtkPolyDataAlgorithm
 {
@@ -78,6 +103,25 @@ public:
   ///@}
 
   ///@{
+  /// Add the `TerrainColors` point array (default on).
+  vtkSetMacro(GenerateTerrainColors, bool);
+  vtkGetMacro(GenerateTerrainColors, bool);
+  vtkBooleanMacro(GenerateTerrainColors, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The colors of `TerrainColors`: the water color, the land tint's points
+   * (elevation in meters, RGB in [0, 1]; GetLandColor is false past the
+   * last) and the land tint at an elevation.
+   */
+  static void GetWaterColor(double rgb[3]);
+  static int GetNumberOfLandColors();
+  static bool GetLandColor(int i, double& elevation, double rgb[3]);
+  static void LandColor(double elevation, double rgb[3]);
+  ///@}
+
+  ///@{
   /// Statistics of the last mosaic: posts shared by two files and the
   /// largest elevation difference between the two copies (meters).
   vtkGetMacro(SharedPosts, vtkIdType);
@@ -95,6 +139,7 @@ protected:
   double Origin[3];
   vtkIdType TargetTriangleCount = 0;
   double SeaLevel = 0.0;
+  bool GenerateTerrainColors = true;
   vtkIdType SharedPosts = 0;
   double SharedPostMaxDifference = 0.0;
   vtkIdType FilledVoidPosts = 0;
@@ -106,6 +151,8 @@ private:
 
   // RequestData's work; RequestData turns its exceptions into errors.
   int BuildMosaic(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  // Parses the files, or takes them from the cache.
+  bool ReadFiles(std::vector<const minibay::USGSDEM*>& dems);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

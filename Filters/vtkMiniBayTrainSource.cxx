@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayTrainSource.h"
 
+#include "MiniBayTerrainProbe.h"
 #include "MiniBayTrainMotion.h"
 #include "vtkMiniBayFrame.h"
 #include "vtkMiniBayModelPlacement.h"
@@ -16,7 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStaticCellLocator.h"
+#include "vtkGenericCell.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <array>
@@ -54,9 +55,9 @@ struct vtkMiniBayTrainSource::Internals
   std::vector<double> StationS;
   bool TrackValid = false;
   std::string TrackKey;
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
-  vtkDataObject* LocatorData = nullptr;
-  vtkMTimeType LocatorTime = 0;
+  std::shared_ptr<const minibay::TerrainProbe> Probe; // the ground, MiniBayTerrainProbe
+  vtkDataObject* ProbeData = nullptr;
+  vtkMTimeType ProbeTime = 0;
 };
 
 //------------------------------------------------------------------------------
@@ -272,21 +273,24 @@ int vtkMiniBayTrainSource::RequestData(
         vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain on input port 0.");
         return 0;
       }
-      if (!impl.Locator || impl.LocatorData != terrain || impl.LocatorTime < terrain->GetMTime())
+      if (!impl.Probe || impl.ProbeData != terrain || impl.ProbeTime != terrain->GetMTime())
       {
-        impl.Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-        impl.Locator->SetDataSet(terrain);
-        impl.Locator->BuildLocator();
-        impl.LocatorData = terrain;
-        impl.LocatorTime = terrain->GetMTime();
+        impl.Probe = minibay::TerrainProbe::For(terrain);
+        impl.ProbeData = terrain;
+        impl.ProbeTime = terrain->GetMTime();
+      }
+      if (!impl.Probe)
+      {
+        vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain surface (polygons) "
+                      "on input port 0.");
+        return 0;
       }
       const double k = frame->AltitudeScale(this->Origin[1]);
+      vtkNew<vtkGenericCell> cell;
       for (auto& p : xyz)
       {
-        double p0[3] = { p[0], p[1], 1e6 }, p1[3] = { p[0], p[1], -1e6 }, hit[3], pc[3], tt;
-        int sub;
-        vtkIdType cell;
-        if (!impl.Locator->IntersectWithLine(p0, p1, 0.0, tt, hit, pc, sub, cell))
+        double ground;
+        if (!impl.Probe->Height(p[0], p[1], ground, cell))
         {
           double s[3] = { p[0], p[1], 0 }, lla[3];
           frame->SceneToGeographic(s, lla);
@@ -294,7 +298,7 @@ int vtkMiniBayTrainSource::RequestData(
                                    << ") is outside the terrain, cannot ground clamp.");
           return 0;
         }
-        p[2] = hit[2] + p[2] * k;
+        p[2] = ground + p[2] * k;
       }
     }
     std::string message;

@@ -6,7 +6,8 @@
  * A route is a polyline of longitude/latitude points, with altitudes
  * (ABSOLUTE) or ground clamped (RELATIVE_TO_TERRAIN: the route is resampled
  * every ClampSpacing meters and each sample set on the terrain of optional
- * input 0, plus its altitude). Stations are longitude/latitude points snapped
+ * input 0, plus its altitude; the terrain height comes from
+ * MiniBayTerrainProbe, shared with every other ground clamp of the terrain). Stations are longitude/latitude points snapped
  * to the route; they must come in route order.
  *
  * Each train runs in one direction (+1: route order, -1: reverse) with a
@@ -39,11 +40,8 @@
 
 #include "MiniBayFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
-#include "vtkSmartPointer.h" // For the locator
 
 #include <memory> // For the implementation pointer
-
-class vtkStaticCellLocator;
 
 class MINIBAYFILTERS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
 {

@@ -12,8 +12,23 @@
         the object's screen image), outline (silhouettes where the surface
         turns away from the viewer) or pixel (drawn in N x N pixel blocks).
         Coloring by array, opacity, selection and Shader Replacements work as
-        for Surface.
+        for Surface. A MiniBay terrain is shown in its own colors (its
+        TerrainColors array) unless Terrain Colors is off.
       </Documentation>
+      <IntVectorProperty name="UseTerrainColors"
+                         label="Terrain Colors"
+                         command="SetUseTerrainColors"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When the input has a TerrainColors point array (RGB bytes, as the
+          MiniBay terrain makes: a hypsometric tint with water), show those
+          colors directly, whatever Color By says, so the terrain looks as in
+          minibay render. Default on; turn it off to color the terrain by an
+          array or a solid color. Inputs without the array are not affected.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SurfaceStyle"
                          label="Style"
                          command="SetStyle"
@@ -338,6 +353,7 @@
         <ExposedProperties>
           <PropertyGroup label="Stylized Surface">
             <Property name="SurfaceStyle" />
+            <Property name="UseTerrainColors" />
             <Property name="CelThresholds" />
             <Property name="CelFactors" />
             <Property name="StyleEdgeThreshold" />

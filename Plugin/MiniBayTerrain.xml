@@ -12,7 +12,9 @@
         one seamless polygonal surface in the MiniBay scene frame (meters, +X
         east, +Y north, +Z up, relative to the frame origin). Point arrays:
         Elevation (meters above sea level), Water (1 at or below the sea
-        level) and Normals. All files must share UTM zone, datum and post
+        level), Normals and TerrainColors (RGB bytes: water blue, else a
+        hypsometric tint; the Stylized Surface representation shows it by
+        default). All files must share UTM zone, datum and post
         spacing. Select several .dem files in File &gt; Open to mosaic them.
       </Documentation>
       <StringVectorProperty name="FileNames"
@@ -46,6 +48,20 @@
           they are flagged in the Water array and flattened to it.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="GenerateTerrainColors"
+                         command="SetGenerateTerrainColors"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Add the TerrainColors point array (default on): RGB bytes, water
+          (0.17, 0.39, 0.58) on water posts, elsewhere a tint interpolated
+          in RGB over the elevation: 0 m (0.78, 0.72, 0.55), 5 m (0.58, 0.62,
+          0.44), 40 m (0.42, 0.55, 0.33), 140 m (0.33, 0.47, 0.27), 240 m
+          (0.50, 0.45, 0.33), 400 m and above (0.68, 0.64, 0.58).
+        </Documentation>
+      </IntVectorProperty>
       <IdTypeVectorProperty name="TargetTriangleCount"
                             command="SetTargetTriangleCount"
                             number_of_elements="1"
@@ -78,6 +94,7 @@
       <PropertyGroup label="Terrain">
         <Property name="SeaLevel" />
         <Property name="TargetTriangleCount" />
+        <Property name="GenerateTerrainColors" />
       </PropertyGroup>
       <Hints>
         <ReaderFactory extensions="dem"
@@ -127,6 +144,20 @@
           Posts at or below this elevation (meters, default 0) are water.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="GenerateTerrainColors"
+                         command="SetGenerateTerrainColors"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Add the TerrainColors point array (default on): RGB bytes, water
+          (0.17, 0.39, 0.58) on water posts, elsewhere a tint interpolated
+          in RGB over the elevation: 0 m (0.78, 0.72, 0.55), 5 m (0.58, 0.62,
+          0.44), 40 m (0.42, 0.55, 0.33), 140 m (0.33, 0.47, 0.27), 240 m
+          (0.50, 0.45, 0.33), 400 m and above (0.68, 0.64, 0.58).
+        </Documentation>
+      </IntVectorProperty>
       <IdTypeVectorProperty name="TargetTriangleCount"
                             command="SetTargetTriangleCount"
                             number_of_elements="1"
@@ -145,6 +176,7 @@
       <PropertyGroup label="Terrain">
         <Property name="SeaLevel" />
         <Property name="TargetTriangleCount" />
+        <Property name="GenerateTerrainColors" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MiniBay" />

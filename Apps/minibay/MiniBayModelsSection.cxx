@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayModelsSection.h"
 
+#include "MiniBayTerrainSection.h"
+
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkCompositeDataGeometryFilter.h>
@@ -194,11 +196,12 @@ void ModelsSection::Build(SceneContext& ctx)
         const double lla[3] = { in.Lon, in.Lat, 0.0 };
         ctx.Frame->GeographicToScene(lla, xyz);
         double z = 0.0;
-        if (ctx.TerrainHeight && ctx.TerrainHeight(xyz[0], xyz[1], z))
+        if (catalog->HasEntry(TerrainSection::TerrainId) && ctx.TerrainHeight &&
+          ctx.TerrainHeight(xyz[0], xyz[1], z))
         {
+          // Ground clamped by the placement itself, on the terrain's port.
           place->SetAltitudeModeToRelativeToTerrain();
-          place->UseGroundHeightOn();
-          place->SetGroundHeight(z);
+          place->SetTerrainConnection(catalog->GetOutputPort(TerrainSection::TerrainId));
         }
         else if (!warnedTerrain)
         {

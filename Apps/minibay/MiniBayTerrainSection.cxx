@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayTerrainSection.h"
 
-#include <vtkColorTransferFunction.h>
-#include <vtkDataArray.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
@@ -14,53 +12,14 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkStaticCellLocator.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtksys/SystemTools.hxx>
 
 namespace minibay
 {
 namespace
 {
-constexpr double WaterColor[3] = { 0.17, 0.39, 0.58 };
 // Diffuse weight of the terrain and the water (ambient 1, scaled by the sun's ambient).
 constexpr double TerrainDiffuse = 0.72;
-
-/// Hypsometric tint for land, water blue for posts flagged as water.
-vtkSmartPointer<vtkUnsignedCharArray> TerrainColors(vtkPolyData* mesh)
-{
-  vtkNew<vtkColorTransferFunction> land;
-  land->AddRGBPoint(0.0, 0.78, 0.72, 0.55);
-  land->AddRGBPoint(5.0, 0.58, 0.62, 0.44);
-  land->AddRGBPoint(40.0, 0.42, 0.55, 0.33);
-  land->AddRGBPoint(140.0, 0.33, 0.47, 0.27);
-  land->AddRGBPoint(240.0, 0.50, 0.45, 0.33);
-  land->AddRGBPoint(400.0, 0.68, 0.64, 0.58);
-  vtkDataArray* elevation = mesh->GetPointData()->GetArray("Elevation");
-  vtkDataArray* water = mesh->GetPointData()->GetArray("Water");
-  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colors->SetName("TerrainColors");
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double rgb[3];
-    if (water && water->GetTuple1(i) > 0)
-    {
-      std::copy(WaterColor, WaterColor + 3, rgb);
-    }
-    else
-    {
-      land->GetColor(elevation ? elevation->GetTuple1(i) : 0.0, rgb);
-    }
-    colors->SetTypedTuple(i,
-      std::array<unsigned char, 3>{ static_cast<unsigned char>(rgb[0] * 255.0 + 0.5),
-        static_cast<unsigned char>(rgb[1] * 255.0 + 0.5),
-        static_cast<unsigned char>(rgb[2] * 255.0 + 0.5) }
-        .data());
-  }
-  return colors;
-}
 }
 
 const char* const TerrainSection::TerrainId = "terrain";
@@ -138,8 +97,7 @@ void TerrainSection::Build(SceneContext& ctx)
     this->Source->SetTargetTriangleCount(this->Triangles);
     this->Source->SetSeaLevel(this->SeaLevel);
     UpdateOrThrow(this->Source, this->File + ": terrain");
-    vtkPolyData* mesh = this->Source->GetOutput();
-    mesh->GetPointData()->AddArray(TerrainColors(mesh));
+    vtkPolyData* mesh = this->Source->GetOutput(); // with its TerrainColors
 
     // The terrain is the catalog entry "terrain" (already in the scene frame:
     // Z-up axes at the frame's origin, an identity placement); it is drawn
@@ -170,20 +128,14 @@ void TerrainSection::Build(SceneContext& ctx)
     this->Actor->GetProperty()->SetSpecular(this->Specular);
     ctx.Renderer->AddActor(this->Actor);
 
-    this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-    this->Locator->SetDataSet(mesh);
-    this->Locator->BuildLocator();
-    vtkStaticCellLocator* locator = this->Locator;
-    ctx.TerrainHeight = [locator](double x, double y, double& z) {
-      double p0[3] = { x, y, 1e5 }, p1[3] = { x, y, -1e5 }, hit[3], pc[3], t;
-      int sub;
-      vtkIdType cell;
-      if (!locator->IntersectWithLine(p0, p1, 0.0, t, hit, pc, sub, cell))
-      {
-        return false;
-      }
-      z = hit[2];
-      return true;
+    // The ground lookup of the labels and the viewer's clearance: the probe
+    // of the catalog entry, which the filters that clamp to the ground share
+    // through their terrain ports.
+    this->Probe = TerrainProbe::For(
+      vtkPolyData::SafeDownCast(catalog->GetPlacement(TerrainId)->GetOutputDataObject(0)));
+    std::shared_ptr<const TerrainProbe> probe = this->Probe;
+    ctx.TerrainHeight = [probe](double x, double y, double& z) {
+      return probe && probe->Height(x, y, z);
     };
   }
 
@@ -202,7 +154,9 @@ void TerrainSection::Build(SceneContext& ctx)
     mapper->SetInputConnection(plane->GetOutputPort());
     this->Water = vtkSmartPointer<vtkActor>::New();
     this->Water->SetMapper(mapper);
-    this->Water->GetProperty()->SetColor(WaterColor[0], WaterColor[1], WaterColor[2]);
+    double water[3];
+    vtkMiniBayTerrainSource::GetWaterColor(water);
+    this->Water->GetProperty()->SetColor(water);
     // Same lighting as the terrain's own water posts, so the coast has no seam.
     this->Water->GetProperty()->SetAmbient(1.0);
     this->Water->GetProperty()->SetDiffuse(TerrainDiffuse);

@@ -2,16 +2,21 @@
 /**
  * @file MiniBayTerrainSection.h
  * @brief The scene file's `terrain` section: USGS DEMs, hillshaded, with water.
+ *
+ * The terrain is drawn in its own colors (vtkMiniBayTerrainSource's
+ * `TerrainColors`, direct scalars) and is the scene catalog's "terrain"
+ * entry, which the sections that clamp to the ground connect to their
+ * filters' terrain ports (models, trains, transit, the city).
  */
 #ifndef MiniBayTerrainSection_h
 #define MiniBayTerrainSection_h
 
 #include "MiniBayScene.h"
 #include "MiniBayStyle.h"
+#include "MiniBayTerrainProbe.h"
 
 #include <vtkActor.h>
 #include <vtkMiniBayTerrainSource.h>
-#include <vtkStaticCellLocator.h>
 #include <vtkSmartPointer.h>
 
 
@@ -45,7 +50,7 @@ private:
   vtkSmartPointer<vtkMiniBayTerrainSource> Source;
   vtkSmartPointer<vtkActor> Actor;
   vtkSmartPointer<vtkActor> Water;
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  std::shared_ptr<const TerrainProbe> Probe;
 };
 }
 

@@ -2,6 +2,7 @@
 #include "MiniBayTrainsSection.h"
 
 #include "MiniBayModelsSection.h"
+#include "MiniBayTerrainSection.h"
 
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
@@ -246,53 +247,24 @@ void TrainsSection::Build(SceneContext& ctx)
     const Line& line = this->Lines[li];
     auto src = vtkSmartPointer<vtkMiniBayTrainSource>::New();
     src->SetOrigin(ctx.Frame->GetOrigin());
-    src->SetAltitudeMode(vtkMiniBayTrainSource::ABSOLUTE);
-    const bool clamp = line.Terrain && static_cast<bool>(ctx.TerrainHeight);
+    const bool clamp = line.Terrain && catalog->HasEntry(TerrainSection::TerrainId);
     if (line.Terrain && !clamp)
     {
       ctx.Warnings.push_back(this->File + ": " + line.Path +
         ": no terrain (DEMs missing); running the trains at their route altitudes");
     }
-    // Ground clamping: resample the route every 10 m onto the terrain.
-    for (size_t i = 0; i < line.Route.size(); ++i)
+    // Ground clamping by the source itself, on the terrain's port (the route
+    // resampled every 10 m onto the terrain).
+    src->SetAltitudeMode(
+      clamp ? vtkMiniBayTrainSource::RELATIVE_TO_TERRAIN : vtkMiniBayTrainSource::ABSOLUTE);
+    if (clamp)
     {
-      const Point& p = line.Route[i];
-      if (!clamp)
-      {
-        src->AddRoutePoint(p.Lon, p.Lat, p.Alt + line.Height);
-        continue;
-      }
-      double a[3], b[3];
-      const double llb[3] = { p.Lon, p.Lat, 0.0 };
-      ctx.Frame->GeographicToScene(llb, b);
-      int n = 1;
-      if (i > 0)
-      {
-        const double lla[3] = { line.Route[i - 1].Lon, line.Route[i - 1].Lat, 0.0 };
-        ctx.Frame->GeographicToScene(lla, a);
-        n = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / 10.0)));
-      }
-      for (int s = (i == 0 ? n : 1); s <= n; ++s)
-      {
-        const double f = static_cast<double>(s) / n;
-        double q[3] = { i > 0 ? a[0] + f * (b[0] - a[0]) : b[0],
-          i > 0 ? a[1] + f * (b[1] - a[1]) : b[1], 0.0 };
-        double z;
-        if (!ctx.TerrainHeight(q[0], q[1], z))
-        {
-          double lla[3];
-          ctx.Frame->SceneToGeographic(q, lla);
-          throw SceneError(this->File + ": " + JsonReader::Index(line.Path + ".route", i) +
-            ": the route near (" + std::to_string(lla[0]) + ", " + std::to_string(lla[1]) +
-            ") leaves the terrain; use \"altitude\": \"absolute\" there");
-        }
-        const double alt = (i > 0 ? line.Route[i - 1].Alt + f * (p.Alt - line.Route[i - 1].Alt)
-                                  : p.Alt) + line.Height;
-        q[2] = z + alt * k;
-        double lla[3];
-        ctx.Frame->SceneToGeographic(q, lla);
-        src->AddRoutePoint(lla[0], lla[1], lla[2]);
-      }
+      src->SetInputConnection(0, catalog->GetOutputPort(TerrainSection::TerrainId));
+      src->SetClampSpacing(10.0);
+    }
+    for (const Point& p : line.Route)
+    {
+      src->AddRoutePoint(p.Lon, p.Lat, p.Alt + line.Height);
     }
     for (const Station& s : line.Stations)
     {

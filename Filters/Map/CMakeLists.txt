@@ -8,11 +8,9 @@ set(map_classes
   vtkMiniBayGroundMap)
 set(map_private_headers
   MiniBayPolygonMask.h
-  MiniBayTerrainProbe.h
   MiniBayTiles.h)
 set(map_sources
-  MiniBayPolygonMask.cxx
-  MiniBayTerrainProbe.cxx)
+  MiniBayPolygonMask.cxx)
 
 vtk_module_find_package(PACKAGE GDAL)
 

@@ -154,8 +154,9 @@ int vtkMiniBayBuildings::RequestData(
       return 0;
     }
   }
-  minibay::TerrainProbe probe;
-  if (terrain && !probe.SetTerrain(terrain))
+  std::shared_ptr<const minibay::TerrainProbe> probe =
+    terrain ? minibay::TerrainProbe::For(terrain) : nullptr;
+  if (terrain && !probe)
   {
     vtkErrorMacro("the terrain input has no cells");
     return 0;
@@ -234,7 +235,7 @@ int vtkMiniBayBuildings::RequestData(
   }
 
   // Ground level of every footprint: the lowest terrain point under it.
-  if (probe.IsValid())
+  if (probe)
   {
     vtkSMPThreadLocalObject<vtkGenericCell> cells;
     vtkSMPThreadLocalObject<vtkIdList> near;
@@ -276,7 +277,7 @@ int vtkMiniBayBuildings::RequestData(
             {
               const double t = static_cast<double>(s) / steps;
               double z;
-              if (probe.Height(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), z, cell))
+              if (probe->Height(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), z, cell))
               {
                 zmin = std::min(zmin, z);
               }
@@ -286,11 +287,11 @@ int vtkMiniBayBuildings::RequestData(
         // The terrain's own vertices inside.
         ids->Reset();
         const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-        probe.VerticesNear(cx, cy, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-6, ids);
+        probe->VerticesNear(cx, cy, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-6, ids);
         for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
         {
           double v[3];
-          probe.Vertex(ids->GetId(k), v);
+          probe->Vertex(ids->GetId(k), v);
           if (v[0] >= lo[0] && v[0] <= hi[0] && v[1] >= lo[1] && v[1] <= hi[1] && Inside(fr, v[0], v[1]))
           {
             zmin = std::min(zmin, v[2]);

@@ -113,8 +113,8 @@ int vtkMiniBayDrape::RequestData(
       return 0;
     }
   }
-  minibay::TerrainProbe probe;
-  if (!probe.SetTerrain(terrain))
+  std::shared_ptr<const minibay::TerrainProbe> probe = minibay::TerrainProbe::For(terrain);
+  if (!probe)
   {
     vtkErrorMacro("the terrain input has no cells");
     return 0;
@@ -198,7 +198,7 @@ int vtkMiniBayDrape::RequestData(
   for (size_t k = 0; k < parent.size(); ++k)
   {
     double z;
-    if (degree[k] == 1 && probe.Height(nodeXY[k][0], nodeXY[k][1], z, cell))
+    if (degree[k] == 1 && probe->Height(nodeXY[k][0], nodeXY[k][1], z, cell))
     {
       freeEnds[find(static_cast<int>(k))].push_back({ nodeXY[k][0], nodeXY[k][1], z });
     }
@@ -274,8 +274,8 @@ int vtkMiniBayDrape::RequestData(
     }
     // Deck of a bridge: straight between the terrain at its ends.
     double z0 = 0.0, z1 = 0.0;
-    if (bridge && !(probe.Height(path.front()[0], path.front()[1], z0, cell) &&
-                    probe.Height(path.back()[0], path.back()[1], z1, cell)))
+    if (bridge && !(probe->Height(path.front()[0], path.front()[1], z0, cell) &&
+                    probe->Height(path.back()[0], path.back()[1], z1, cell)))
     {
       ++this->NumberOfLinesOffTerrain;
       continue;
@@ -298,7 +298,7 @@ int vtkMiniBayDrape::RequestData(
         const double s = side == 0 ? half : -half;
         const double x = path[i][0] - ty * s, y = path[i][1] + tx * s;
         double z;
-        if (!probe.Height(x, y, z, cell) && !probe.Height(path[i][0], path[i][1], z, cell))
+        if (!probe->Height(x, y, z, cell) && !probe->Height(path[i][0], path[i][1], z, cell))
         {
           off = true;
           break;

@@ -3,12 +3,14 @@
 
 #include "MiniBayGTFSFeed.h"
 #include "MiniBayGTFSSchedule.h"
+#include "MiniBayTerrainProbe.h"
 #include "vtkMiniBayFrame.h"
 #include "vtkMiniBayModelPlacement.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -19,7 +21,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -48,7 +49,7 @@ struct vtkMiniBayGTFSReader::Internals
   bool GeometryValid = false;
   std::set<std::string> Routes;
   std::map<std::string, int> RouteCars;
-  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  std::shared_ptr<const minibay::TerrainProbe> Probe; // the ground, MiniBayTerrainProbe
   std::vector<gtfs::Schedule::Train> Running;
   // Network and stations do not change with time: built once per geometry and route choice.
   std::string StaticKey;
@@ -322,36 +323,22 @@ int vtkMiniBayGTFSReader::RequestData(
   gkey.precision(17);
   gkey << impl.FeedKey << " " << this->Origin[0] << " " << this->Origin[1] << " "
        << this->Origin[2] << " " << terrain << " " << (terrain ? terrain->GetMTime() : 0);
-  double bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkNew<vtkGenericCell> cell;
   auto project = [&](double lon, double lat) {
     std::array<double, 3> p{ { 0, 0, 0 } };
     const double lla[3] = { lon, lat, 0.0 };
     frame->GeographicToScene(lla, p.data());
-    if (impl.Locator && p[0] >= bounds[0] && p[0] <= bounds[1] && p[1] >= bounds[2] &&
-      p[1] <= bounds[3])
+    double z;
+    if (impl.Probe && impl.Probe->Height(p[0], p[1], z, cell))
     {
-      double p0[3] = { p[0], p[1], bounds[5] + 1e3 }, p1[3] = { p[0], p[1], bounds[4] - 1e3 };
-      double hit[3], pc[3], tt;
-      int sub;
-      vtkIdType cell;
-      if (impl.Locator->IntersectWithLine(p0, p1, 0.0, tt, hit, pc, sub, cell))
-      {
-        p[2] = hit[2];
-      }
+      p[2] = z;
     }
     return p;
   };
   if (!impl.GeometryValid || impl.GeometryKey != gkey.str())
   {
     impl.GeometryValid = false;
-    impl.Locator = nullptr;
-    if (terrain)
-    {
-      impl.Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-      impl.Locator->SetDataSet(terrain);
-      impl.Locator->BuildLocator();
-      terrain->GetBounds(bounds);
-    }
+    impl.Probe = minibay::TerrainProbe::For(terrain);
     std::vector<std::string> warnings;
     std::string message;
     if (!impl.Schedule.Build(project, &warnings, &message))
@@ -366,10 +353,6 @@ int vtkMiniBayGTFSReader::RequestData(
     }
     impl.GeometryKey = gkey.str();
     impl.GeometryValid = true;
-  }
-  else if (terrain)
-  {
-    terrain->GetBounds(bounds);
   }
   const auto& tracks = impl.Schedule.Tracks();
 

@@ -4,7 +4,14 @@
 #include "vtkMiniBayStylizedCompositeMapper.h"
 #include "vtkMiniBayStylizedShading.h"
 
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkMapper.h>
 #include <vtkMiniBayAtmosphere.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVRenderView.h>
 #include <vtkRenderer.h>
@@ -87,6 +94,73 @@ void vtkMiniBayStylizedRepresentation::SetHazeHeightFalloff(double falloff)
   this->UpdateHazeRequest();
 }
 
+namespace
+{
+// True when the data (a polydata or a composite of them) carries a
+// TerrainColors point array of RGB bytes.
+bool HasTerrainColors(vtkDataObject* data)
+{
+  auto isColored = [](vtkDataObject* d) {
+    auto* pd = vtkPolyData::SafeDownCast(d);
+    auto* colors = pd ? vtkUnsignedCharArray::SafeDownCast(
+                          pd->GetPointData()->GetAbstractArray("TerrainColors"))
+                      : nullptr;
+    return colors && colors->GetNumberOfComponents() == 3;
+  };
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (isColored(it->GetCurrentDataObject()))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  return isColored(data);
+}
+}
+
+void vtkMiniBayStylizedRepresentation::SetUseTerrainColors(bool on)
+{
+  if (this->UseTerrainColors != on)
+  {
+    // Picked up by UpdateColoringParameters before the next render.
+    this->UseTerrainColors = on;
+    this->Modified();
+  }
+}
+
+void vtkMiniBayStylizedRepresentation::SetMapScalars(int val)
+{
+  this->MapScalars = val;
+  this->Superclass::SetMapScalars(val);
+}
+
+void vtkMiniBayStylizedRepresentation::UpdateColoringParameters()
+{
+  this->Superclass::UpdateColoringParameters();
+  for (vtkMapper* mapper : { this->Mapper, this->LODMapper })
+  {
+    if (this->UseTerrainColors && HasTerrainColors(mapper->GetInputDataObject(0, 0)))
+    {
+      mapper->SetScalarVisibility(1);
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->SelectColorArray("TerrainColors");
+      mapper->SetColorModeToDirectScalars();
+    }
+    else
+    {
+      // As the superclass left it, with the color mode Map Scalars asks for.
+      mapper->SetColorMode(
+        this->MapScalars ? VTK_COLOR_MODE_MAP_SCALARS : VTK_COLOR_MODE_DIRECT_SCALARS);
+    }
+  }
+}
+
 void vtkMiniBayStylizedRepresentation::SetStyle(int style)
 {
   // Uniform and shader changes need a render, not a pipeline update, so the
@@ -142,6 +216,7 @@ void vtkMiniBayStylizedRepresentation::SetPixelSize(int size)
 void vtkMiniBayStylizedRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "UseTerrainColors: " << this->UseTerrainColors << "\n";
   os << indent << "Shading:\n";
   this->Shading->PrintSelf(os, indent.GetNextIndent());
 }

@@ -16,6 +16,13 @@
  * parameter's range and default; out-of-order pairs are rejected there with
  * an error and the previous values kept.
  *
+ * Terrain colors: when UseTerrainColors is on (the default) and the input
+ * has a `TerrainColors` point array (3-component unsigned char, as
+ * vtkMiniBayTerrainSource makes), the surface shows those colors directly,
+ * whatever Color By and Map Scalars say, so a terrain looks as in
+ * `minibay render`. Turn it off to color the terrain by an array or a solid
+ * color; other inputs are not affected.
+ *
  * The surface receives the shadows of the view's Cloud Volumes (those with
  * Cast Shadows on) and the view's haze (vtkMiniBayAtmosphere, one per view).
  * Haze is asked for here: the view is hazy while any Stylized Surface in it
@@ -90,6 +97,15 @@ public:
   void SetHazeHeightFalloff(double falloff);
   ///@}
 
+  ///@{
+  /// Show an input's `TerrainColors` point array directly. Default on.
+  void SetUseTerrainColors(bool on);
+  vtkGetMacro(UseTerrainColors, bool);
+  ///@}
+
+  /// Overridden to remember the choice (terrain colors set the mappers' color mode).
+  void SetMapScalars(int val) override;
+
   /// The shading shared by both mappers.
   vtkMiniBayStylizedShading* GetShading() const { return this->Shading; }
 
@@ -100,8 +116,11 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
   void UpdateHazeRequest();
+  void UpdateColoringParameters() override;
 
   vtkSmartPointer<vtkMiniBayStylizedShading> Shading;
+  bool UseTerrainColors = true;
+  int MapScalars = 1;
   bool Haze = false;
   double HazeDensity = 2.0e-5;
   double HazeColor[3] = { 0.78, 0.84, 0.91 };

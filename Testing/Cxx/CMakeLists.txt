@@ -6,6 +6,7 @@ minibay_add_cxx_tests(MiniBayFiltersTests
     TestMiniBayTerrainAccuracy
     TestMiniBayTerrainSeam
     TestMiniBayTerrainBadInput
+    TestMiniBayDEMMosaic
   LIBS MiniBay::Filters VTK::FiltersCore VTK::FiltersGeneral VTK::CommonDataModel
   LABELS filters)
 target_link_libraries(MiniBayFiltersTests PRIVATE ${GeographicLib_LIBRARIES})
@@ -22,6 +23,8 @@ foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin Tra
 endforeach ()
 
 minibay_add_cxx_tests(MiniBaySceneTests
+  TESTS
+    TestMiniBayTerrainColors
   RENDER_TESTS
     TestMiniBayTerrainRender
   LIBS MiniBayScene MiniBay::Filters VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage

@@ -59,6 +59,7 @@ endfunction()
 
 if (MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginTerrain SCRIPT TestPluginTerrain.py)
+  minibay_add_plugin_test(PluginTerrainColors SCRIPT TestPluginTerrainColors.py)
   minibay_add_plugin_test(PluginBadInput SCRIPT TestPluginBadInput.py)
   minibay_add_plugin_test(PluginRepresentations SCRIPT TestPluginRepresentations.py)
   minibay_add_plugin_test(PluginModels SCRIPT TestPluginModels.py)

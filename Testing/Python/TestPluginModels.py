@@ -101,6 +101,7 @@ view.ViewTime = 160.0
 ground_display = Show(terrain, view)
 ground_display.ColorArrayName = ["POINTS", ""]
 ground_display.SetRepresentationType("Stylized Surface")
+ground_display.UseTerrainColors = 0  # a plain green ground, not the terrain's own colors
 ground_display.SurfaceStyle = "Cel"
 ground_display.DiffuseColor = [0.55, 0.75, 0.45]
 # each car as a sphere point on the track
