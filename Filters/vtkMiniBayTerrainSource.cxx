@@ -470,7 +470,7 @@ bool vtkMiniBayTerrainSource::GetLandColor(int i, double& elevation, double rgb[
 }
 
 //------------------------------------------------------------------------------
-void vtkMiniBayTerrainSource::LandColor(double elevation, double rgb[3])
+void vtkMiniBayTerrainSource::GetLandTint(double elevation, double rgb[3])
 {
   LandTint(elevation, rgb);
 }

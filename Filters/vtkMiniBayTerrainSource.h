@@ -28,7 +28,7 @@
  * | 240           | 0.50, 0.45, 0.33   |
  * | >= 400        | 0.68, 0.64, 0.58   |
  *
- * (GetWaterColor, GetLandColor). Void posts
+ * (GetWaterColor, GetLandColor, GetLandTint). Void posts
  * (-32767) are filled from their valid neighbours (never drawn as pits);
  * voids that cannot be filled are left as holes. The frame travels as field
  * data (vtkMiniBayFrame).
@@ -118,7 +118,7 @@ public:
   static void GetWaterColor(double rgb[3]);
   static int GetNumberOfLandColors();
   static bool GetLandColor(int i, double& elevation, double rgb[3]);
-  static void LandColor(double elevation, double rgb[3]);
+  static void GetLandTint(double elevation, double rgb[3]);
   ///@}
 
   ///@{

@@ -31,11 +31,11 @@ int TestMiniBayTerrainColors(int argc, char* argv[])
     land->AddRGBPoint(e, rgb[0], rgb[1], rgb[2]);
   }
   // Halfway between 40 m and 140 m, below and above the table.
-  vtkMiniBayTerrainSource::LandColor(90.0, rgb);
+  vtkMiniBayTerrainSource::GetLandTint(90.0, rgb);
   MINIBAY_CHECK_NEAR(rgb[1], 0.51, 1e-12);
-  vtkMiniBayTerrainSource::LandColor(-3.0, rgb);
+  vtkMiniBayTerrainSource::GetLandTint(-3.0, rgb);
   MINIBAY_CHECK_NEAR(rgb[0], 0.78, 1e-12);
-  vtkMiniBayTerrainSource::LandColor(900.0, rgb);
+  vtkMiniBayTerrainSource::GetLandTint(900.0, rgb);
   MINIBAY_CHECK_NEAR(rgb[2], 0.58, 1e-12);
 
   const std::string north = minibay_test::Dem(argc, argv, "sf_north.dem");
