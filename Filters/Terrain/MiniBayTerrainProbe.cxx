@@ -68,8 +68,7 @@ bool TerrainProbe::SetTerrain(vtkPolyData* terrain)
   this->Flat->BuildCells(); // before threads query it
   this->Cells->SetDataSet(this->Flat);
   this->Cells->BuildLocator();
-  this->Points->SetDataSet(this->Flat);
-  this->Points->BuildLocator();
+  this->PointsBuilt = std::make_unique<std::once_flag>();
   this->Z = std::move(z);
   return true;
 }
@@ -108,6 +107,12 @@ void TerrainProbe::VerticesNear(double x, double y, double radius, vtkIdList* id
   {
     return;
   }
+  vtkStaticPointLocator* points = this->Points;
+  vtkPolyData* flat = this->Flat;
+  std::call_once(*this->PointsBuilt, [points, flat]() {
+    points->SetDataSet(flat);
+    points->BuildLocator();
+  });
   const double p[3] = { x, y, 0.0 };
   this->Points->FindPointsWithinRadius(radius, p, ids);
 }

@@ -24,7 +24,7 @@
 #ifndef MiniBayTerrainProbe_h
 #define MiniBayTerrainProbe_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayTerrainModule.h" // For export macro
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -33,11 +33,12 @@
 #include "vtkStaticPointLocator.h"
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace minibay
 {
-class MINIBAYFILTERS_EXPORT TerrainProbe
+class MINIBAYTERRAIN_EXPORT TerrainProbe
 {
 public:
   /**
@@ -65,6 +66,8 @@ private:
   std::vector<double> Z; ///< the terrain's heights, per vertex
   vtkNew<vtkPolyData> Flat;
   vtkNew<vtkStaticCellLocator> Cells;
+  // Built on the first VerticesNear (only the buildings ask), once.
+  std::unique_ptr<std::once_flag> PointsBuilt = std::make_unique<std::once_flag>();
   vtkNew<vtkStaticPointLocator> Points;
 };
 }

@@ -55,7 +55,7 @@
 #ifndef vtkMiniBayTerrainSource_h
 #define vtkMiniBayTerrainSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayTerrainModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -66,7 +66,7 @@ namespace minibay
 struct USGSDEM;
 }
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayTerrainSource : public vtkPolyDataAlgorithm
+class MINIBAYTERRAIN_EXPORT vtkMiniBayTerrainSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMiniBayTerrainSource* New();

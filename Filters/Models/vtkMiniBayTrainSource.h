@@ -7,8 +7,9 @@
  * (ABSOLUTE) or ground clamped (RELATIVE_TO_TERRAIN: the route is resampled
  * every ClampSpacing meters and each sample set on the terrain of optional
  * input 0, plus its altitude; the terrain height comes from
- * MiniBayTerrainProbe, shared with every other ground clamp of the terrain). Stations are longitude/latitude points snapped
- * to the route; they must come in route order.
+ * MiniBayTerrainProbe, shared with every other ground clamp of the
+ * terrain). Stations are longitude/latitude points snapped to the route;
+ * they must come in route order.
  *
  * Each train runs in one direction (+1: route order, -1: reverse) with a
  * timetable: either generated from a departure time, DwellTime and the speed
@@ -38,12 +39,12 @@
 #ifndef vtkMiniBayTrainSource_h
 #define vtkMiniBayTrainSource_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For the implementation pointer
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMiniBayTrainSource* New();

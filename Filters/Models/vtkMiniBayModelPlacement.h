@@ -37,7 +37,7 @@
 #ifndef vtkMiniBayModelPlacement_h
 #define vtkMiniBayModelPlacement_h
 
-#include "MiniBayFiltersModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkPassInputTypeAlgorithm.h"
 #include <memory> // For the terrain probe
 
@@ -52,7 +52,7 @@ class TerrainProbe;
 }
 class vtkMatrix4x4;
 
-class MINIBAYFILTERS_EXPORT vtkMiniBayModelPlacement : public vtkPassInputTypeAlgorithm
+class MINIBAYMODELS_EXPORT vtkMiniBayModelPlacement : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkMiniBayModelPlacement* New();

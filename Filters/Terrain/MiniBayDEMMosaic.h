@@ -23,6 +23,7 @@
 #define MiniBayDEMMosaic_h
 
 #include "MiniBayGeodesy.h"
+#include "MiniBayTerrainModule.h" // For export macro
 #include "MiniBayUSGSDEM.h"
 
 #include <cstddef>
@@ -65,27 +66,27 @@ constexpr long long MosaicPostsPerPost = 4;
 constexpr long long MaxMosaicPosts = 400000000LL;
 
 /// The datum of a Record A datum code; false for codes without a shift (WGS72).
-bool DEMDatum(int code, geodesy::Datum& datum);
+MINIBAYTERRAIN_EXPORT bool DEMDatum(int code, geodesy::Datum& datum);
 
 /**
  * Merges the DEMs' posts into `mosaic` (its statistics reset). False with a
  * one-line `error` when the DEMs cannot share one grid.
  */
-bool BuildDEMMosaic(
+MINIBAYTERRAIN_EXPORT bool BuildDEMMosaic(
   const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, std::string& error);
 
 /// Marks gaps of one or two posts inside a column as voids (counted in SeamGapPosts).
-void FillSeamGaps(DEMMosaic& mosaic);
+MINIBAYTERRAIN_EXPORT void FillSeamGaps(DEMMosaic& mosaic);
 
 /**
  * Fills voids with the mean of their valid 8-neighbours (at least 3 of
  * them), a ring at a time, at most maxPasses rings; voids left over stay
  * voids (holes in the surface).
  */
-void FillVoids(DEMMosaic& mosaic, int maxPasses = 64);
+MINIBAYTERRAIN_EXPORT void FillVoids(DEMMosaic& mosaic, int maxPasses = 64);
 
 /// Reads the files, then BuildDEMMosaic, FillSeamGaps and FillVoids.
-bool ReadDEMMosaic(
+MINIBAYTERRAIN_EXPORT bool ReadDEMMosaic(
   const std::vector<std::string>& fileNames, DEMMosaic& mosaic, std::string& error);
 }
 
