@@ -48,7 +48,9 @@ struct SceneContext
   std::vector<std::string> Warnings;    ///< printed by the caller, one line each
   /// Every object of the scene by id (models, trains); see vtkMiniBaySceneCatalog.
   vtkSmartPointer<vtkMiniBaySceneCatalog> Catalog = vtkSmartPointer<vtkMiniBaySceneCatalog>::New();
-  /// Sections register what other sections may use (e.g. the terrain for ground clamping).
+  /// The terrain height under (x, y), on the terrain's MiniBayTerrainProbe (set by the
+  /// terrain section), for the lookups the scene makes itself (labels, the viewer's
+  /// clearance); filters clamp to the ground on their terrain ports instead.
   std::function<bool(double x, double y, double& z)> TerrainHeight;
   /// The renderer's air (cloud shadows, haze), read by every MiniBay mapper; see vtkMiniBayAtmosphere.
   vtkSmartPointer<vtkMiniBayAtmosphere> Atmosphere = vtkSmartPointer<vtkMiniBayAtmosphere>::New();

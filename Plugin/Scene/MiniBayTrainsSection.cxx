@@ -293,7 +293,23 @@ void TrainsSection::Build(SceneContext& ctx)
       catalog->SetShading(id, ResolveStyle(this->Style, ctx).Name);
       this->TrainIds.emplace_back(static_cast<int>(li), id);
     }
-    UpdateOrThrow(src, this->File + ": " + line.Path);
+    try
+    {
+      UpdateOrThrow(src, this->File + ": " + line.Path);
+    }
+    catch (const SceneError& e)
+    {
+      std::string what = e.what();
+      if (clamp && what.find("outside the terrain") != std::string::npos)
+      {
+        if (!what.empty() && what.back() == '.')
+        {
+          what.pop_back();
+        }
+        throw SceneError(what + "; use \"altitude\": \"absolute\" for this line");
+      }
+      throw;
+    }
     this->Sources.push_back(src);
     this->AllCars->AddInputConnection(src->GetOutputPort());
   }

@@ -43,6 +43,7 @@ minibay_models_bad_input(duplicate "models\\[1\\]\\.id: duplicate id 'm'")
 minibay_models_bad_input(route "trains\\.lines\\[0\\]\\.route: needs at least 2 points, got 1")
 minibay_models_bad_input(timetable "trains\\.lines\\[0\\]\\.trains\\[0\\]\\.stops\\[1\\]: timetable out of order")
 minibay_models_bad_input(unknownid "bad_unknownid\\.json: trains\\.model: unknown id 'tram-car'")
+minibay_models_bad_input(offterrain "bad_offterrain\\.json: trains\\.lines\\[0\\]: .*route: \\(-122\\.3[0-9]*, 37\\.76[0-9]*\\) is outside the terrain.*\"altitude\": \"absolute\"")
 
 # The committed BART car is what minibay-bart-car generates, and it reads back.
 add_test(NAME MiniBay::ModelsBartCarGenerate
