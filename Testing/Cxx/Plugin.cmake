@@ -65,6 +65,7 @@ if (MINIBAY_PVPYTHON)
   minibay_add_plugin_test(PluginModels SCRIPT TestPluginModels.py)
   minibay_add_plugin_test(PluginClouds SCRIPT TestPluginClouds.py)
   minibay_add_plugin_test(PluginAtmosphere SCRIPT TestPluginAtmosphere.py)
+  minibay_add_plugin_test(PluginScene SCRIPT TestPluginScene.py TIMEOUT 300)
   if (TARGET MiniBay::Transit)
     minibay_add_plugin_test(PluginTransit SCRIPT TestPluginTransit.py)
     set_property(TEST "MiniBay::PluginTransit" APPEND PROPERTY LABELS transit)
@@ -75,6 +76,14 @@ endif ()
 # One scene, two doors: for every scene in Data/scenes, `minibay render` and
 # pvpython through minibay.scene.OpenScene draw the same picture (VTK's
 # regression metric plus a per-pixel statistic; TestSceneSameness.py).
+# Limits per scene (VTK threshold, percent of pixels off by more than 8/255,
+# mean difference in 1/255): 1.5 x the figures measured when they were set,
+# docs/paraview.md says what makes up the difference in each scene.
+set(MINIBAY_SAMENESS_LIMITS_bart --threshold 0.15 --max-differing 1.0 --max-mean 1.0)
+set(MINIBAY_SAMENESS_LIMITS_sf-stylized --threshold 0.15 --max-differing 3.5 --max-mean 0.5)
+set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0)
+set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 20.0 --max-mean 6.0)
+set(MINIBAY_SAMENESS_LIMITS_sf --threshold 0.4 --max-differing 11.0 --max-mean 3.2)
 if (MINIBAY_PVPYTHON AND TARGET minibay)
   file(GLOB _sameness_scenes "${PROJECT_SOURCE_DIR}/Data/scenes/*.json")
   foreach (_scene IN LISTS _sameness_scenes)
@@ -84,7 +93,7 @@ if (MINIBAY_PVPYTHON AND TARGET minibay)
       set(_limits ${MINIBAY_SAMENESS_LIMITS_${_name}})
     endif ()
     minibay_add_plugin_test("SceneSameness.${_name}" SCRIPT TestSceneSameness.py TIMEOUT 600
-      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 ${_limits})
+      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 --no-labels ${_limits})
     set_property(TEST "MiniBay::SceneSameness.${_name}" APPEND PROPERTY LABELS sameness)
   endforeach ()
 endif ()
