@@ -28,10 +28,10 @@
  * | 240           | 0.50, 0.45, 0.33   |
  * | >= 400        | 0.68, 0.64, 0.58   |
  *
- * (GetWaterColor, GetLandColor, GetLandTint). Void posts
- * (-32767) are filled from their valid neighbours (never drawn as pits);
- * voids that cannot be filled are left as holes. The frame travels as field
- * data (vtkMiniBayFrame).
+ * (GetWaterColor, GetLandColor, GetLandTint). Void posts (-32767) are
+ * filled from their valid neighbours (never drawn as pits); voids that
+ * cannot be filled are left as holes. The frame travels as field data
+ * (vtkMiniBayFrame).
  *
  * Optional decimation (vtkDecimatePro, topology not preserved) to
  * TargetTriangleCount; 0 keeps every post.
@@ -50,7 +50,7 @@
  * the posts present (and 4e8): scattered profiles are an error, not gigabytes
  * of empty grid. An exception (out of memory) fails the request too.
  *
- * @sa vtkMiniBayFrame
+ * @sa vtkMiniBayFrame, MiniBayDEMMosaic.h, MiniBayTerrainProbe.h
  */
 #ifndef vtkMiniBayTerrainSource_h
 #define vtkMiniBayTerrainSource_h
