@@ -1,12 +1,15 @@
 # MiniBay::Terrain: USGS DEMs to a terrain mesh; the terrain probe.
 set(classes
   vtkMiniBayTerrainSource)
-# Plain-C++ cores (installed, not wrapped): the DEM parser and the probe
-# used by model placement, trains, buildings and roads.
+# Plain-C++ cores (installed, not wrapped): the DEM parser, the DEM mosaic,
+# and the probe every ground clamp uses (model placement, trains, transit,
+# buildings, roads, the command line).
 set(nowrap_headers
+  MiniBayDEMMosaic.h
   MiniBayTerrainProbe.h
   MiniBayUSGSDEM.h)
 set(sources
+  MiniBayDEMMosaic.cxx
   MiniBayTerrainProbe.cxx
   MiniBayUSGSDEM.cxx)
 
