@@ -69,13 +69,17 @@ void BuildingsSection::Build(SceneContext& ctx)
   this->LOD = vtkSmartPointer<vtkMiniBayBuildingsLOD>::New();
   this->LOD->SetInputData(city);
   this->LOD->SetMinPixels(this->MinPixels);
-  vtkMiniBayBuildingsLOD* lod = this->LOD;
   vtkRenderer* renderer = ctx.Renderer;
   vtkNew<vtkCallbackCommand> follow;
-  follow->SetClientData(lod);
+  follow->SetClientData(this);
   follow->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
     auto* ren = static_cast<vtkRenderer*>(caller);
-    auto* cull = static_cast<vtkMiniBayBuildingsLOD*>(data);
+    auto* self = static_cast<BuildingsSection*>(data);
+    if (self->Interacting)
+    {
+      return; // frozen while the camera moves
+    }
+    vtkMiniBayBuildingsLOD* cull = self->LOD;
     vtkCamera* cam = ren->GetActiveCamera();
     cull->SetCameraPosition(cam->GetPosition()); // Modified only when it changed
     cull->SetViewAngle(cam->GetViewAngle());
@@ -97,5 +101,14 @@ void BuildingsSection::Build(SceneContext& ctx)
   p->SetSpecular(0.05);
   ctx.Renderer->AddActor(this->Actor);
   AddMapAttribution(ctx);
+}
+
+void BuildingsSection::SetInteracting(SceneContext&, bool interacting)
+{
+  this->Interacting = interacting;
+  if (this->LOD)
+  {
+    this->LOD->SetMinPixels(interacting ? this->InteractiveMinPixels : this->MinPixels);
+  }
 }
 }

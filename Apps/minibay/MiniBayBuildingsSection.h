@@ -15,6 +15,7 @@
 #include <vtkMiniBayBuildingsLOD.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,15 @@ public:
   int Order() const override { return 30; }
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
   void Build(SceneContext& context) override;
+  /**
+   * Moving: the culling keeps the camera of the interaction's start (no
+   * re-cull and re-upload per frame) and culls at InteractiveMinPixels;
+   * still again, MinPixels for the camera of each render.
+   */
+  void SetInteracting(SceneContext& context, bool interacting) override;
+  bool GetInteracting() const { return this->Interacting; }
+  /// The on-screen height (pixels) below which buildings are culled while interacting. Default 4.
+  void SetInteractiveMinPixels(double px) { this->InteractiveMinPixels = std::max(0.0, px); }
 
   vtkMiniBayBuildings* GetFilter() const { return this->Filter; }
   vtkMiniBayBuildingsLOD* GetLOD() const { return this->LOD; }
@@ -40,6 +50,8 @@ private:
   double Box[4] = { -122.52, 37.70, -122.35, 37.84 };
   double Color[3] = { 0.84, 0.81, 0.76 };
   double MinPixels = 1.5;
+  double InteractiveMinPixels = 4.0;
+  bool Interacting = false;
   std::optional<StyleSettings> Style;
   vtkSmartPointer<vtkMiniBayBuildings> Filter;
   vtkSmartPointer<vtkMiniBayBuildingsLOD> LOD;

@@ -2,8 +2,10 @@
 #include "MiniBayMapSection.h"
 
 #include <vtkActor2DCollection.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkLabelPlacementMapper.h>
 #include <vtkMiniBayDrape.h>
@@ -351,5 +353,45 @@ void MapSection::Build(SceneContext& ctx)
     ctx.Renderer->AddActor2D(this->LabelActor);
   }
   AddMapAttribution(ctx);
+}
+
+void MapSection::SetInteracting(SceneContext& ctx, bool interacting)
+{
+  if (!this->RoadActor)
+  {
+    return;
+  }
+  if (interacting && !this->MajorRoadActor)
+  {
+    auto* roads = vtkPolyData::SafeDownCast(this->RoadActor->GetMapper()->GetInputDataObject(0, 0));
+    vtkDataArray* width = roads ? roads->GetCellData()->GetArray("Width") : nullptr;
+    if (!width || roads->GetNumberOfVerts() + roads->GetNumberOfLines() + roads->GetNumberOfStrips() > 0)
+    {
+      return;
+    }
+    // The ribbons are polygons only: cell i is polygon i.
+    vtkNew<vtkPolyData> major;
+    major->SetPoints(roads->GetPoints());
+    major->GetPointData()->PassData(roads->GetPointData());
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkIdList> cell;
+    major->GetCellData()->CopyAllocate(roads->GetCellData());
+    vtkCellArray* in = roads->GetPolys();
+    for (vtkIdType i = 0; i < in->GetNumberOfCells(); ++i)
+    {
+      if (width->GetTuple1(i) >= this->InteractiveRoadWidth)
+      {
+        in->GetCellAtId(i, cell);
+        major->GetCellData()->CopyData(roads->GetCellData(), i, polys->InsertNextCell(cell));
+      }
+    }
+    major->SetPolys(polys);
+    this->MajorRoadActor = MakeStandInActor(this->RoadActor, major, ctx.Renderer);
+  }
+  if (this->MajorRoadActor)
+  {
+    this->MajorRoadActor->SetVisibility(interacting);
+    this->RoadActor->SetVisibility(!interacting);
+  }
 }
 }

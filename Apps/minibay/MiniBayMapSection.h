@@ -44,6 +44,13 @@ public:
   int Order() const override { return 20; } // after the terrain, before buildings and models
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
   void Build(SceneContext& context) override;
+  /// Moving: only the roads at least InteractiveRoadWidth wide are drawn.
+  void SetInteracting(SceneContext& context, bool interacting) override;
+  /// The roads' actor (null without roads) and its stand-in while interacting (null until then).
+  vtkActor* GetRoadActor() const { return this->RoadActor; }
+  vtkActor* GetInteractiveRoadActor() const { return this->MajorRoadActor; }
+  /// Narrowest road (ribbon width, m) drawn while interacting. Default 9 (no minor streets).
+  void SetInteractiveRoadWidth(double w) { this->InteractiveRoadWidth = w; }
 
   /// The default box: San Francisco (lon/lat, degrees).
   static constexpr double DefaultBox[4] = { -122.52, 37.70, -122.35, 37.84 };
@@ -63,6 +70,8 @@ private:
   int MaxLabels = 60;
   std::optional<StyleSettings> Style;
   vtkSmartPointer<vtkActor> RoadActor;
+  vtkSmartPointer<vtkActor> MajorRoadActor;
+  double InteractiveRoadWidth = 9.0;
   vtkSmartPointer<vtkActor2D> LabelActor;
 };
 }

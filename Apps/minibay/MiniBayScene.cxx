@@ -8,7 +8,10 @@
 #include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkMiniBayFrame.h>
+#include <vtkMiniBayStylizedMapper.h>
 #include <vtkMiniBaySun.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtksys/SystemTools.hxx>
@@ -261,6 +264,44 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Renderer->ResetCameraClippingRange();
   this->Built = true;
   this->SetTime(this->TimeStart);
+}
+
+void Scene::SetInteracting(bool interacting)
+{
+  if (interacting == this->Interacting || !this->Built)
+  {
+    return;
+  }
+  this->Interacting = interacting;
+  for (auto& section : this->Sections)
+  {
+    section->SetInteracting(this->Context, interacting);
+  }
+}
+
+vtkSmartPointer<vtkActor> MakeStandInActor(vtkActor* full, vtkPolyData* data, vtkRenderer* ren)
+{
+  vtkMapper* fullMapper = full->GetMapper();
+  vtkSmartPointer<vtkPolyDataMapper> mapper;
+  mapper.TakeReference(vtkPolyDataMapper::SafeDownCast(fullMapper->NewInstance()));
+  mapper->ShallowCopy(fullMapper); // colors, scalar mode, selected array
+  auto* stylized = vtkMiniBayStylizedMapper::SafeDownCast(fullMapper);
+  if (stylized)
+  {
+    vtkMiniBayStylizedMapper::SafeDownCast(mapper)->SetShading(stylized->GetShading());
+  }
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetProperty(full->GetProperty());
+  actor->SetPosition(full->GetPosition());
+  actor->SetOrientation(full->GetOrientation());
+  actor->SetScale(full->GetScale());
+  actor->SetUserMatrix(full->GetUserMatrix());
+  actor->PickableOff();
+  actor->VisibilityOff();
+  ren->AddActor(actor);
+  return actor;
 }
 
 void Scene::SetTime(double t)

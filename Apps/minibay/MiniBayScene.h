@@ -14,6 +14,7 @@
 
 #include "MiniBayJson.h"
 
+#include <vtkActor.h>
 #include <vtkLight.h>
 #include <vtkMiniBayAtmosphere.h>
 #include <vtkMiniBayFrame.h>
@@ -27,6 +28,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+class vtkPolyData;
 
 namespace minibay
 {
@@ -68,12 +71,25 @@ public:
   virtual void Parse(const nlohmann::json& value, const JsonReader& reader) = 0;
   virtual void Build(SceneContext& context) = 0;
   virtual void SetTime(SceneContext&, double /*t*/) {}
+  /**
+   * Interaction level of detail (`minibay view` while the camera moves): on,
+   * the section draws a cheaper stand-in (a coarser mesh, fewer objects); off,
+   * the full drawing again. Default: nothing changes.
+   */
+  virtual void SetInteracting(SceneContext&, bool /*interacting*/) {}
   /// Sections built earlier come first (terrain before models).
   virtual int Order() const { return 100; }
 };
 
 /// The registered sections, one new instance each.
 std::vector<std::unique_ptr<SceneSection>> MakeSceneSections();
+
+/**
+ * A stand-in for `full` drawing `data`: a new actor of the same property
+ * (shared), placement and mapper settings (a stylized mapper shares the
+ * shading, so style changes reach both), not pickable, hidden, added to `ren`.
+ */
+vtkSmartPointer<vtkActor> MakeStandInActor(vtkActor* full, vtkPolyData* data, vtkRenderer* ren);
 
 /// Throws SceneError when no X display can be opened (rendering needs GLX).
 void CheckDisplay();
@@ -96,6 +112,9 @@ public:
   void Build(int width, int height, const std::string& demDir = std::string());
   /// Move everything that animates to scene time t, seconds (throws SceneError).
   void SetTime(double t);
+  /// Interaction level of detail on every section (SceneSection::SetInteracting). Default off.
+  void SetInteracting(bool interacting);
+  bool GetInteracting() const { return this->Interacting; }
   /// Render and write a PNG atomically (throws SceneError).
   void RenderToPNG(const std::string& fileName);
 
@@ -133,6 +152,7 @@ private:
   vtkNew<vtkLight> Sun;
 
   double SunAzimuth = 225.0, SunElevation = 35.0, SunIntensity = 1.0, Ambient = 0.25;
+  bool Interacting = false;
   bool SunFromTime = false; ///< sun.fromTime: the real sun at time.date + scene time
   /// With sun.fromTime, set SunAzimuth/SunElevation for scene time t; false otherwise.
   bool UpdateSunFromTime(double t);

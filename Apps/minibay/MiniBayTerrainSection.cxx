@@ -12,11 +12,17 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricClustering.h>
+#include <vtkStaticPointLocator.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkStaticCellLocator.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
 
 namespace minibay
 {
@@ -61,6 +67,72 @@ vtkSmartPointer<vtkUnsignedCharArray> TerrainColors(vtkPolyData* mesh)
   }
   return colors;
 }
+
+/// The full terrain clustered to about `triangles` (vtkQuadricClustering: one
+/// vertex per grid bin, linear time); each vertex takes the point data of the
+/// nearest full-mesh post (colors, water, elevation), normals recomputed.
+vtkSmartPointer<vtkPolyData> CoarseTerrain(vtkPolyData* full, long long triangles)
+{
+  double b[6];
+  full->GetBounds(b);
+  const double w = std::max(b[1] - b[0], 1.0), h = std::max(b[3] - b[2], 1.0);
+  // A full grid of nx x ny bins gives about 2 nx ny triangles.
+  const double bin = std::sqrt(w * h / (triangles / 2.0));
+  vtkNew<vtkQuadricClustering> cluster;
+  cluster->SetInputData(full);
+  cluster->AutoAdjustNumberOfDivisionsOff();
+  cluster->SetNumberOfDivisions(std::max(2, static_cast<int>(std::ceil(w / bin))),
+    std::max(2, static_cast<int>(std::ceil(h / bin))), 1);
+  cluster->Update();
+  vtkPolyData* coarse = cluster->GetOutput();
+
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(full);
+  locator->BuildLocator();
+  vtkNew<vtkPolyData> out;
+  out->SetPoints(coarse->GetPoints());
+  out->SetPolys(coarse->GetPolys());
+  vtkPointData* in = full->GetPointData();
+  out->GetPointData()->CopyNormalsOff();
+  out->GetPointData()->CopyAllocate(in, coarse->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < coarse->GetNumberOfPoints(); ++i)
+  {
+    out->GetPointData()->CopyData(in, locator->FindClosestPoint(coarse->GetPoint(i)), i);
+  }
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(out);
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  vtkSmartPointer<vtkPolyData> result = normals->GetOutput();
+  return result;
+}
+}
+
+void TerrainSection::SetInteracting(SceneContext& ctx, bool interacting)
+{
+  if (!this->Actor)
+  {
+    return;
+  }
+  if (interacting && !this->CoarseActor)
+  {
+    // Built at the first interaction from the catalog's (possibly map-painted) terrain.
+    this->Actor->GetMapper()->Update();
+    vtkPolyData* full = vtkPolyData::SafeDownCast(this->Actor->GetMapper()->GetInput());
+    if (!full || full->GetNumberOfPolys() <= 2 * this->InteractiveTriangles)
+    {
+      return; // already small: drawn as it is
+    }
+    this->CoarseActor =
+      MakeStandInActor(this->Actor, CoarseTerrain(full, this->InteractiveTriangles), ctx.Renderer);
+  }
+  if (this->CoarseActor)
+  {
+    this->CoarseActor->SetVisibility(interacting);
+    this->Actor->SetVisibility(!interacting);
+  }
 }
 
 const char* const TerrainSection::TerrainId = "terrain";

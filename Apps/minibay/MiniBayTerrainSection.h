@@ -14,6 +14,8 @@
 #include <vtkStaticCellLocator.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+
 
 namespace minibay
 {
@@ -24,10 +26,16 @@ public:
   int Order() const override { return 10; }
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
   void Build(SceneContext& context) override;
+  /// Moving: a coarse terrain (about InteractiveTriangles) stands in for the full mesh.
+  void SetInteracting(SceneContext& context, bool interacting) override;
 
   /// The terrain actor (null when no DEM was found).
   vtkActor* GetActor() const { return this->Actor; }
   vtkMiniBayTerrainSource* GetSource() const { return this->Source; }
+  /// The coarse terrain drawn while interacting (null until the first interaction).
+  vtkActor* GetInteractiveActor() const { return this->CoarseActor; }
+  /// Triangles of the coarse terrain (quadric clustering of the full mesh). Default 150000.
+  void SetInteractiveTriangles(long long n) { this->InteractiveTriangles = std::max(2LL, n); }
   /// Names of the USGS quads the default scene uses, for the "not found" hint.
   static const char* QuadHint();
   /// The terrain's id in the scene catalog.
@@ -45,6 +53,8 @@ private:
   vtkSmartPointer<vtkMiniBayTerrainSource> Source;
   vtkSmartPointer<vtkActor> Actor;
   vtkSmartPointer<vtkActor> Water;
+  vtkSmartPointer<vtkActor> CoarseActor;
+  long long InteractiveTriangles = 150000;
   vtkSmartPointer<vtkStaticCellLocator> Locator;
 };
 }

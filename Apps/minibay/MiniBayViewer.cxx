@@ -210,30 +210,39 @@ void Viewer::SetCloudReduction(int f)
   }
 }
 
-void Viewer::MarkMoving()
+void Viewer::MarkMoving(bool camera)
 {
   this->LastMove = vtkTimerLog::GetUniversalTime();
   this->SetCloudReduction(this->Reduction);
+  if (camera)
+  {
+    this->LastCameraMove = this->LastMove;
+    this->TheScene.SetInteracting(this->InteractionLOD);
+  }
 }
 
 void Viewer::Idle(double now)
 {
-  // A quarter second after the last move: full resolution, then accumulate.
-  if (this->Playing || this->Style->IsMoving() || now - this->LastMove < 0.25)
+  // A quarter second after the last move: full quality, then accumulate.
+  if (this->Style->IsMoving())
   {
     return;
+  }
+  bool changed = false;
+  if (this->TheScene.GetInteracting() && now - this->LastCameraMove >= 0.25)
+  {
+    this->TheScene.SetInteracting(false); // even while the clock plays
+    this->Style->ResetClippingRange();     // for the full scene's bounds
+    changed = true;
   }
   vtkMiniBayCloudMapper* m = this->CloudMapper();
-  if (!m || !this->CloudsVisible)
-  {
-    return;
-  }
-  if (m->GetReductionFactor() != 1)
+  const bool clouds = m && this->CloudsVisible && !this->Playing && now - this->LastMove >= 0.25;
+  if (clouds && m->GetReductionFactor() != 1)
   {
     m->SetReductionFactor(1);
-    this->Interactor->Render();
+    changed = true;
   }
-  else if (m->GetAccumulatedFrames() < this->StillFrames)
+  if (changed || (clouds && m->GetAccumulatedFrames() < this->StillFrames))
   {
     this->Interactor->Render();
   }
@@ -292,7 +301,7 @@ void Viewer::Tick(double wallSeconds)
   {
     return;
   }
-  this->MarkMoving();
+  this->MarkMoving(false);
   this->SetTime(this->Time + this->Rate * std::min(wallSeconds, 0.25));
   this->Interactor->Render();
 }
@@ -335,11 +344,13 @@ void Viewer::OnEvent(vtkObject*, unsigned long event, void* client, void* call)
         break;
       }
       case vtkCommand::StartInteractionEvent:
+        self->MarkMoving(false); // a press may be a click (a pick wants the full scene)
+        break;
       case vtkCommand::InteractionEvent:
-        self->MarkMoving();
+        self->MarkMoving(true);
         break;
       case vtkCommand::EndInteractionEvent:
-        self->LastMove = vtkTimerLog::GetUniversalTime();
+        self->LastMove = self->LastCameraMove = vtkTimerLog::GetUniversalTime();
         break;
       case vtkCommand::StartEvent:
         self->UpdateStatus();
@@ -545,6 +556,13 @@ std::string Viewer::IdAt(int x, int y, std::string* description)
 void Viewer::Pick(int x, int y)
 {
   vtkRenderer* ren = this->TheScene.GetRenderer();
+  if (this->TheScene.GetInteracting())
+  {
+    // Pick the full scene's actors, not their stand-ins.
+    this->TheScene.SetInteracting(false);
+    this->Style->ResetClippingRange();
+    this->Interactor->Render();
+  }
   vtkNew<vtkPropPicker> picker;
   this->PickedActor = nullptr;
   this->PickedId.clear();
@@ -623,8 +641,13 @@ void Viewer::Screenshot()
     NumberedName(this->ScreenshotPattern, static_cast<int>(this->Screenshots.size()));
   try
   {
-    // A still, full-resolution frame (today's quality).
+    // A still, full-quality frame (today's).
     this->SetCloudReduction(1);
+    if (this->TheScene.GetInteracting())
+    {
+      this->TheScene.SetInteracting(false);
+      this->Style->ResetClippingRange();
+    }
     this->Interactor->Render();
     WriteWindowPNG(this->TheScene.GetRenderWindow(), name);
     this->Screenshots.push_back(name);

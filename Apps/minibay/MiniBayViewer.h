@@ -31,7 +31,11 @@
  * window's resolution (vtkMiniBayCloudMapper::ReductionFactor); a quarter
  * second after the last move the frame is drawn at full resolution, and
  * still frames then accumulate (up to StillFrames) so that the dithered
- * march converges. Screenshots are full-resolution frames.
+ * march converges. While the camera moves (not while only the clock runs),
+ * the opaque scene draws its interaction level of detail too
+ * (Scene::SetInteracting: a coarse terrain, the major roads, the buildings'
+ * culling frozen and raised); a quarter second after the last camera move the
+ * full scene is back. Screenshots are full-quality frames.
  */
 #ifndef MiniBayViewer_h
 #define MiniBayViewer_h
@@ -77,6 +81,9 @@ public:
   void SetStillFrames(int n) { this->StillFrames = std::max(0, n); }
   /// The cloud mapper's current reduction (1 when still).
   int GetCurrentReduction() const;
+  /// The opaque scene's interaction level of detail while the camera moves. Default on.
+  void SetInteractionLOD(bool on) { this->InteractionLOD = on; }
+  bool GetInteractionLOD() const { return this->InteractionLOD; }
 
   /// Render the first frame and run the event loop until the window closes.
   void Start();
@@ -84,6 +91,12 @@ public:
   void PlayEvents(const std::string& events);
   /// Advance a playing clock by `wallSeconds` of real time and render (the timer's work).
   void Tick(double wallSeconds);
+  /**
+   * The timer's other work at time `now` (vtkTimerLog::GetUniversalTime()):
+   * a quarter second after the last move, back to full quality (clouds,
+   * level of detail) and render; then accumulate still frames.
+   */
+  void Idle(double now);
 
   /// Catalog id of the object at a display position ("" for none), with a short description.
   std::string IdAt(int x, int y, std::string* description = nullptr);
@@ -112,8 +125,7 @@ private:
   void UpdateStatus();
   void ShowCloudsVisible(bool visible);
   void SetCloudReduction(int f);
-  void MarkMoving();
-  void Idle(double now);
+  void MarkMoving(bool camera);
 
   Scene& TheScene;
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
@@ -137,6 +149,8 @@ private:
   int Reduction = 2;
   int StillFrames = 8;
   double LastMove = -1.0;
+  double LastCameraMove = -1.0;
+  bool InteractionLOD = true;
 };
 }
 

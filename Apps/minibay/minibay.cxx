@@ -129,7 +129,7 @@ struct ViewOptions
   std::string Drift = "move";
   int Reduction = 4;
   double Time = 0.0;
-  bool TimeGiven = false, Play = false, Verbose = false;
+  bool TimeGiven = false, Play = false, Verbose = false, NoLod = false;
 };
 
 CLI::App* AddViewCommand(CLI::App& app, ViewOptions& o)
@@ -155,6 +155,8 @@ CLI::App* AddViewCommand(CLI::App& app, ViewOptions& o)
       "Cloud resolution divisor while the camera or clock moves (1: full resolution)")
     ->check(CLI::Range(1, 8))
     ->capture_default_str();
+  view->add_flag("--no-lod", o.NoLod,
+    "Draw the full terrain, roads and buildings while the camera moves (no interaction level of detail)");
   view->add_flag("-v,--verbose", o.Verbose, "Show VTK's own warnings");
   return view;
 }
@@ -204,6 +206,7 @@ int RunView(const ViewOptions& o)
     viewer.SetTime(o.TimeGiven ? o.Time : scene.TimeStart);
     viewer.SetPlaying(o.Play);
     viewer.SetInteractiveReduction(o.Reduction);
+    viewer.SetInteractionLOD(!o.NoLod);
     if (!events.empty())
     {
       scene.GetRenderWindow()->Render();

@@ -60,7 +60,9 @@ void vtkMiniBayFlightStyle::ResetToHome()
   {
     return;
   }
-  this->CurrentRenderer->GetActiveCamera()->DeepCopy(this->Home);
+  vtkCamera* cam = this->CurrentRenderer->GetActiveCamera();
+  cam->DeepCopy(this->Home);
+  cam->Modified(); // DeepCopy keeps the MTime: the renderer would keep the last view's matrices
   this->Moved();
 }
 
@@ -203,9 +205,8 @@ void vtkMiniBayFlightStyle::DollyBy(double factor)
   cam->SetPosition(p);
 }
 
-void vtkMiniBayFlightStyle::Moved()
+void vtkMiniBayFlightStyle::ResetClippingRange()
 {
-  this->ClampToTerrain();
   if (this->AutoAdjustCameraClippingRange && this->CurrentRenderer)
   {
     this->CurrentRenderer->ResetCameraClippingRange();
@@ -215,6 +216,12 @@ void vtkMiniBayFlightStyle::Moved()
     range[0] = std::max(range[0], range[1] * 1e-5);
     cam->SetClippingRange(range);
   }
+}
+
+void vtkMiniBayFlightStyle::Moved()
+{
+  this->ClampToTerrain();
+  this->ResetClippingRange();
   this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
   if (this->Interactor)
   {

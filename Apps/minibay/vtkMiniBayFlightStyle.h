@@ -90,6 +90,9 @@ public:
   void ResetToHome();
   /// Whether a drag is in progress.
   bool IsMoving() const { return this->Dragging; }
+
+  /// The clipping range for the visible props (what every move does; call it when they change).
+  void ResetClippingRange();
   /// Keep the current camera's eye above the terrain (called after every move).
   void ClampToTerrain();
 

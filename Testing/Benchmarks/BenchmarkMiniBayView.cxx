@@ -5,18 +5,24 @@
 //  - Interact/Today:     the camera orbits 0.5 degree per frame, clouds at full resolution;
 //  - Interact/Half, /Quarter: the same, clouds marched at 1/2 or 1/4 resolution
 //                        and upsampled with the depth (what view draws while moving);
-//  - Interact/NoClouds:  the same without clouds (the floor: terrain, haze, status);
+//  - Interact/NoClouds:  the same without clouds (terrain, roads, buildings, haze, status);
+//  - Interact/QuarterLOD, /EighthLOD, /NoCloudsLOD: clouds at 1/4, 1/8 or none with the
+//                        opaque scene's interaction level of detail (Scene::SetInteracting:
+//                        coarse terrain, major roads, buildings' culling frozen at 4 px;
+//                        what view draws while the camera moves);
 //  - Time/Today:         the clock advances 1 s per frame, the field re-baked (render's path);
 //  - Time/MoveGrid:      the same with the baked grid moved, full resolution;
 //  - Time/MoveGridHalf, /MoveGridQuarter: moved grid at 1/2, 1/4 resolution (view while playing);
 //  - Time/MoveGridQuarterNoShadows: the same without cloud shadows (the shadow map's rebuild);
 //  - Fidelity:           one iteration that reports luma RMSE (0-255): 32 accumulated still
 //                        frames vs today's frame, half and quarter resolution vs today's frame,
-//                        and a grid moved for 60 s vs the field re-baked at +60 s.
+//                        a grid moved for 60 s vs the field re-baked at +60 s, and one
+//                        interaction-LOD frame (full-resolution clouds) vs today's frame.
 // Read fps off the counters; ratios against Interact/Today and Time/Today
 // are in docs/interactive.md.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/BenchmarkMiniBayView
 #include "MiniBayCloudsSection.h"
+#include "MiniBayImageOutput.h"
 #include "MiniBayScene.h"
 
 #include <vtkMiniBayAtmosphere.h>
@@ -29,6 +35,7 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -78,10 +85,16 @@ void Still(benchmark::State& state)
   Fps(state);
 }
 
-void Interact(benchmark::State& state, int reduction)
+void Interact(benchmark::State& state, int reduction, bool lod = false)
 {
   auto scene = MakeScene(true);
-  Clouds(*scene)->SetReductionFactor(reduction);
+  Clouds(*scene)->SetReductionFactor(std::max(reduction, 1));
+  if (lod)
+  {
+    // The stand-ins are built at the first interaction, outside the timing.
+    scene->SetInteracting(true);
+    scene->GetRenderWindow()->Render();
+  }
   if (reduction == 0)
   {
     // The floor: everything but the clouds.
@@ -94,7 +107,8 @@ void Interact(benchmark::State& state, int reduction)
     scene->GetRenderWindow()->Render();
   }
   Fps(state);
-  state.SetLabel("clouds at 1/" + std::to_string(reduction));
+  state.SetLabel((reduction ? "clouds at 1/" + std::to_string(reduction) : std::string("no clouds")) +
+    (lod ? ", interaction LOD" : ""));
 }
 
 void Time(benchmark::State& state, bool moveGrid, int reduction, bool shadows = true)
@@ -174,6 +188,18 @@ void Fidelity(benchmark::State& state)
     moved->SetTime(moved->TimeStart + 60.0);
     moved->GetRenderWindow()->Render();
     state.counters["rmse_moved60s_vs_rebaked"] = Rmse(Pixels(*moved), rebaked);
+    // The interaction level of detail alone (clouds at full resolution, undithered).
+    auto lod = MakeScene(false);
+    Clouds(*lod)->SetDitherFrame(0);
+    lod->GetRenderWindow()->Render();
+    const std::vector<unsigned char> full = Pixels(*lod);
+    lod->SetInteracting(true);
+    lod->GetRenderWindow()->Render();
+    state.counters["rmse_lod_vs_today"] = Rmse(Pixels(*lod), full);
+    if (const char* png = std::getenv("MINIBAY_BENCH_LOD_PNG"))
+    {
+      minibay::WriteWindowPNG(lod->GetRenderWindow(), png); // to look at the interaction LOD
+    }
   }
 }
 }
@@ -183,6 +209,9 @@ BENCHMARK_CAPTURE(Interact, Today, 1)->Unit(benchmark::kMillisecond)->MinTime(3.
 BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, NoClouds, 0)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, QuarterLOD, 4, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, EighthLOD, 8, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, NoCloudsLOD, 0, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, MoveGrid, true, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, MoveGridHalf, true, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();

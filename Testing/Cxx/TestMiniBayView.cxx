@@ -7,6 +7,7 @@
 // + 1 x 2 s, paused; P writes a PNG atomically. Then: Q pressed 60 times never
 // takes the eye below the terrain, M gives every object one style, R resets.
 #include "MiniBayScene.h"
+#include "MiniBayTerrainSection.h"
 #include "MiniBayTestUtilities.h"
 #include "MiniBayViewer.h"
 #include "vtkMiniBayFlightStyle.h"
@@ -23,6 +24,7 @@
 #include "vtkPNGReader.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTimerLog.h"
 
 #include <cmath>
 #include <cstdio>
@@ -164,6 +166,31 @@ int TestMiniBayView(int argc, char* argv[])
     }
   }
   MINIBAY_CHECK(styled >= 1);
+
+  // Interaction level of detail: a drag draws the coarse terrain (the small
+  // scene's is already coarse, so ask for fewer triangles), released and a
+  // quarter second later the full terrain again.
+  viewer.Idle(vtkTimerLog::GetUniversalTime() + 1.0); // the flight above was a move too
+  MINIBAY_CHECK(!scene.GetInteracting());
+  auto* terrain = scene.FindSection<minibay::TerrainSection>();
+  terrain->SetInteractiveTriangles(2000);
+  viewer.PlayEvents("# StreamVersion 1\n"
+                    "LeftButtonPressEvent 160 120 0 0 0 0 0\n"
+                    "MouseMoveEvent 165 120 0 0 0 0 0\n");
+  vtkActor* coarse = terrain->GetInteractiveActor();
+  MINIBAY_CHECK(scene.GetInteracting() && coarse && coarse->GetVisibility());
+  MINIBAY_CHECK(!terrain->GetActor()->GetVisibility());
+  viewer.PlayEvents("# StreamVersion 1\nLeftButtonReleaseEvent 165 120 0 0 0 0 0\n");
+  viewer.Idle(vtkTimerLog::GetUniversalTime() + 1.0);
+  MINIBAY_CHECK(!scene.GetInteracting() && !coarse->GetVisibility());
+  MINIBAY_CHECK(terrain->GetActor()->GetVisibility());
+  // A flight key is a move too; a click goes back to the full scene (to pick it).
+  viewer.PlayEvents("# StreamVersion 1\n" + Key('w', "w"));
+  MINIBAY_CHECK(scene.GetInteracting() && coarse->GetVisibility());
+  viewer.PlayEvents("# StreamVersion 1\n"
+                    "LeftButtonPressEvent 160 120 0 0 0 0 0\n"
+                    "LeftButtonReleaseEvent 160 120 0 0 0 0 0\n");
+  MINIBAY_CHECK(!scene.GetInteracting() && terrain->GetActor()->GetVisibility());
 
   // C hides the clouds (none here: the flag still toggles); R resets the camera.
   viewer.PlayEvents("# StreamVersion 1\n" + Key('c', "c") + Key('r', "r"));

@@ -15,6 +15,7 @@
 #include "vtkMiniBayCloudShadowMap.h"
 #include "vtkMiniBayCloudSource.h"
 #include "vtkRenderWindow.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
 #include <cmath>
@@ -62,8 +63,19 @@ int TestMiniBayViewClouds(int, char*[])
                     "LeftButtonPressEvent 160 120 0 0 0 0 0\n"
                     "MouseMoveEvent 170 120 0 0 0 0 0\n");
   MINIBAY_CHECK(mapper->GetReductionFactor() == 4);
+  MINIBAY_CHECK(scene.GetInteracting()); // the opaque scene's level of detail too
   viewer.PlayEvents("# StreamVersion 1\nLeftButtonReleaseEvent 170 120 0 0 0 0 0\n");
   MINIBAY_CHECK(shadows->GetBuildCount() == builds); // a camera move rebuilds nothing
+  // Within a quarter second of the move: still reduced; after it, full quality.
+  viewer.Idle(vtkTimerLog::GetUniversalTime());
+  MINIBAY_CHECK(mapper->GetReductionFactor() == 4 && scene.GetInteracting());
+  viewer.Idle(vtkTimerLog::GetUniversalTime() + 1.0);
+  MINIBAY_CHECK(mapper->GetReductionFactor() == 1 && !scene.GetInteracting());
+  // The clock alone reduces the clouds but not the opaque scene.
+  viewer.SetPlaying(true);
+  viewer.Tick(0.1);
+  MINIBAY_CHECK(mapper->GetReductionFactor() == 4 && !scene.GetInteracting());
+  viewer.SetPlaying(false);
 
   // A screenshot is a still full-resolution frame; still frames then accumulate.
   viewer.PlayEvents("# StreamVersion 1\nCharEvent 160 120 0 0 112 1 p\n");

@@ -4,8 +4,9 @@ minibay_add_cxx_tests(MiniBayViewTests
   TESTS
     TestMiniBayView
     TestMiniBayViewClouds
-  LIBS MiniBayScene MiniBay::Filters MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::IOImage VTK::InteractionStyle
+    TestMiniBayViewCity
+  LIBS MiniBayScene MiniBay::Filters MiniBay::Map MiniBay::Rendering VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle VTK::CommonSystem
   LABELS view)
 
 set(_mb "$<TARGET_FILE:minibay>")
