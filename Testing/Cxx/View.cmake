@@ -5,8 +5,9 @@ minibay_add_cxx_tests(MiniBayViewTests
     TestMiniBayView
     TestMiniBayViewClouds
     TestMiniBayViewCity
-  LIBS MiniBayScene MiniBay::Filters MiniBay::Map MiniBay::Rendering VTK::RenderingCore
-    VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle VTK::CommonSystem
+  LIBS MiniBayApp MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Map
+    MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle
+    VTK::CommonSystem
   LABELS view)
 
 set(_mb "$<TARGET_FILE:minibay>")
