@@ -15,7 +15,7 @@
 //  - Time/MoveGridHalf, /MoveGridQuarter: moved grid at 1/2, 1/4 resolution (view while playing);
 //  - Time/MoveGridQuarterNoShadows: the same without cloud shadows (the shadow map's rebuild);
 //  - Fidelity:           one iteration that reports luma RMSE (0-255): 32 accumulated still
-//                        frames vs today's frame, half and quarter resolution vs today's frame,
+//                        frames vs today's frame, 1/2, 1/4 and 1/8 resolution vs today's frame,
 //                        a grid moved for 60 s vs the field re-baked at +60 s, and one
 //                        interaction-LOD frame (full-resolution clouds) vs today's frame.
 // Read fps off the counters; ratios against Interact/Today and Time/Today
@@ -170,7 +170,7 @@ void Fidelity(benchmark::State& state)
     }
     state.counters["rmse_converged32_vs_today"] = Rmse(Pixels(*scene), today);
     m->AccumulateOff();
-    for (int f : { 2, 4 })
+    for (int f : { 2, 4, 8 })
     {
       m->SetReductionFactor(f);
       m->SetDitherFrame(0);
