@@ -19,6 +19,8 @@
 #include <vtkMiniBayTerrainSource.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+
 
 namespace minibay
 {
@@ -29,10 +31,16 @@ public:
   int Order() const override { return 10; }
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
   void Build(SceneContext& context) override;
+  /// Moving: a coarse terrain (about InteractiveTriangles) stands in for the full mesh.
+  void SetInteracting(SceneContext& context, bool interacting) override;
 
   /// The terrain actor (null when no DEM was found).
   vtkActor* GetActor() const { return this->Actor; }
   vtkMiniBayTerrainSource* GetSource() const { return this->Source; }
+  /// The coarse terrain drawn while interacting (null until the first interaction).
+  vtkActor* GetInteractiveActor() const { return this->CoarseActor; }
+  /// Triangles of the coarse terrain (quadric clustering of the full mesh). Default 150000.
+  void SetInteractiveTriangles(long long n) { this->InteractiveTriangles = std::max(2LL, n); }
   /// Names of the USGS quads the default scene uses, for the "not found" hint.
   static const char* QuadHint();
   /// The terrain's id in the scene catalog.
@@ -51,6 +59,8 @@ private:
   vtkSmartPointer<vtkActor> Actor;
   vtkSmartPointer<vtkActor> Water;
   std::shared_ptr<const TerrainProbe> Probe;
+  vtkSmartPointer<vtkActor> CoarseActor;
+  long long InteractiveTriangles = 150000;
 };
 }
 

@@ -4,8 +4,10 @@ minibay_add_cxx_tests(MiniBayViewTests
   TESTS
     TestMiniBayView
     TestMiniBayViewClouds
-  LIBS MiniBayApp MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::IOImage VTK::InteractionStyle
+    TestMiniBayViewCity
+  LIBS MiniBayApp MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Map
+    MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle
+    VTK::CommonSystem
   LABELS view)
 
 set(_mb "$<TARGET_FILE:minibay>")
