@@ -22,6 +22,9 @@ set(stylized_classes
   vtkMiniBayStylizedShading)
 set(stylized_private_headers)
 set(stylized_sources)
+# The mappers' hooks into VTK, a template over the mapper base (not wrapped).
+set(stylized_nowrap_headers
+  vtkMiniBayStylizedHooks.h)
 
 
 
@@ -38,6 +41,7 @@ set(cloud_sources
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
+  NOWRAP_HEADERS ${stylized_nowrap_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.

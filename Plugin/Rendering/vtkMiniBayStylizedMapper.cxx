@@ -4,17 +4,11 @@
 #include "vtkMiniBayStylizedShading.h"
 
 #include <vtkObjectFactory.h>
-#include <vtkOpenGLHelper.h>
-#include <vtkRenderer.h>
-#include <vtkShader.h>
 
 vtkStandardNewMacro(vtkMiniBayStylizedMapper);
 
 //------------------------------------------------------------------------------
-vtkMiniBayStylizedMapper::vtkMiniBayStylizedMapper()
-  : Shading(vtkSmartPointer<vtkMiniBayStylizedShading>::New())
-{
-}
+vtkMiniBayStylizedMapper::vtkMiniBayStylizedMapper() = default;
 
 //------------------------------------------------------------------------------
 vtkMiniBayStylizedMapper::~vtkMiniBayStylizedMapper() = default;
@@ -46,76 +40,6 @@ void vtkMiniBayStylizedMapper::SetStyle(int style)
 int vtkMiniBayStylizedMapper::GetStyle() const
 {
   return this->Shading->GetStyle();
-}
-
-//------------------------------------------------------------------------------
-void vtkMiniBayStylizedMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
-{
-  if (!this->Program.Fallback && this->Shading->NeedsScreenPass(ren, act))
-  {
-    this->Shading->RenderScreenPass(ren, act, [&]() { this->Superclass::RenderPiece(ren, act); });
-  }
-  else
-  {
-    this->Superclass::RenderPiece(ren, act);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkMiniBayStylizedMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
-{
-  if (!this->Program.Fallback)
-  {
-    const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
-    this->Shading->ReplaceShaderValues(
-      this->Program, shaders, ren, info.LastLightComplexity, info.LastLightCount);
-  }
-  this->Superclass::ReplaceShaderValues(shaders, ren, act);
-  if (!this->Program.Fallback)
-  {
-    this->Shading->FinishShaderValues(this->Program, shaders);
-  }
-}
-
-//------------------------------------------------------------------------------
-bool vtkMiniBayStylizedMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
-{
-  if (this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act))
-  {
-    return true;
-  }
-  return this->Shading->NeedToRebuild(this->Program, cellBO.ShaderSourceTime.GetMTime(), ren);
-}
-
-//------------------------------------------------------------------------------
-void vtkMiniBayStylizedMapper::UpdateShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
-{
-  this->LastBoundBO = &cellBO;
-  this->Shading->PrepareProgram(
-    this->Program, ren, [&]() { return this->GetNeedToRebuildShaders(cellBO, ren, act); },
-    [&](std::map<vtkShader::Type, vtkShader*>& shaders) { this->BuildShaders(shaders, ren, act); });
-  this->Superclass::UpdateShaders(cellBO, ren, act);
-}
-
-//------------------------------------------------------------------------------
-void vtkMiniBayStylizedMapper::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
-{
-  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
-  if (!this->Program.Fallback)
-  {
-    this->Shading->SetShaderParameters(this->Program, cellBO.Program, ren);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkMiniBayStylizedMapper::ReleaseGraphicsResources(vtkWindow* window)
-{
-  this->Shading->ReleaseGraphicsResources(window);
-  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------

@@ -20,20 +20,27 @@
  * becomes true and the object is drawn with VTK's stock shading until the
  * style or the custom code changes.
  *
- * @sa vtkMiniBayStylizedShading, vtkOpenGLPolyDataMapper
+ * The hooks into vtkOpenGLPolyDataMapper are vtkMiniBayStylizedHooks's,
+ * shared with vtkMiniBayStylizedCompositeMapper's per-block helpers.
+ *
+ * @sa vtkMiniBayStylizedShading, vtkMiniBayStylizedHooks, vtkOpenGLPolyDataMapper
  */
 #ifndef vtkMiniBayStylizedMapper_h
 #define vtkMiniBayStylizedMapper_h
 
 #include "MiniBayRenderingModule.h" // for export macro
 
+#include "vtkMiniBayStylizedHooks.h" // for the hooks base
 #include <vtkOpenGLPolyDataMapper.h>
-#include "vtkMiniBayStylizedShading.h" // for the Shading member
-#include <vtkSmartPointer.h>            // for vtkSmartPointer
 
 class vtkMiniBayStylizedShading;
 
-class MINIBAYRENDERING_EXPORT vtkMiniBayStylizedMapper : public vtkOpenGLPolyDataMapper
+class MINIBAYRENDERING_EXPORT vtkMiniBayStylizedMapper
+#ifndef __VTK_WRAP__
+  : public vtkMiniBayStylizedHooks<vtkOpenGLPolyDataMapper>
+#else
+  : public vtkOpenGLPolyDataMapper // the hooks add no wrapped API
+#endif
 {
 public:
   static vtkMiniBayStylizedMapper* New();
@@ -64,22 +71,9 @@ public:
   /// How many times a stylized shader source was built (tests use it to check rebuilds).
   int GetShaderBuildCount() const { return this->Program.BuildCount; }
 
-  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
-
 protected:
   vtkMiniBayStylizedMapper();
   ~vtkMiniBayStylizedMapper() override;
-
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
-  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
-  void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
-  void SetMapperShaderParameters(
-    vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
-
-  vtkSmartPointer<vtkMiniBayStylizedShading> Shading;
-  vtkMiniBayStylizedShading::ProgramState Program;
 
 private:
   vtkMiniBayStylizedMapper(const vtkMiniBayStylizedMapper&) = delete;

@@ -14,9 +14,10 @@
  * the object's depth.
  *
  * A mapper (a vtkOpenGLPolyDataMapper subclass) uses it from six overrides,
- * keeping one ProgramState of its own; vtkMiniBayStylizedMapper and the
- * helper of vtkMiniBayStylizedCompositeMapper (a vtkCompositeMapperHelper2,
- * what ParaView's surface representations draw with) are the two models:
+ * keeping one ProgramState of its own. vtkMiniBayStylizedHooks writes them
+ * once, over any such mapper base; vtkMiniBayStylizedMapper and the helper
+ * of vtkMiniBayStylizedCompositeMapper (a vtkCompositeMapperHelper2, what
+ * ParaView's surface representations draw with) are built on it:
  *  - UpdateShaders(): PrepareProgram(state, ren, needRebuild, build), then the superclass;
  *  - GetNeedToRebuildShaders(): the superclass's, or NeedToRebuild(state, ShaderSourceTime);
  *  - ReplaceShaderValues(): unless state.Fallback, ReplaceShaderValues(shaders,

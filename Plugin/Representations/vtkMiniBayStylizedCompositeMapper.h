@@ -6,8 +6,8 @@
  * ParaView 5.11's surface representations feed their mapper composite data
  * (a vtkCompositePolyDataMapper2); the per-block drawing is done by
  * vtkCompositeMapperHelper2 instances. This mapper creates helpers that do
- * the stylized shading exactly as vtkMiniBayStylizedMapper does, through the
- * same vtkMiniBayStylizedShading object (GLSL injected in the fragment
+ * the stylized shading exactly as vtkMiniBayStylizedMapper does, with the
+ * same hooks (vtkMiniBayStylizedHooks) and the same vtkMiniBayStylizedShading object (GLSL injected in the fragment
  * shader, uniforms per frame, the screen pass for the edge and pixel styles,
  * and stock shading as the fallback when the stylized shader fails to
  * compile). All helpers share the mapper's shading; several mappers may
@@ -18,7 +18,8 @@
  * property, so ParaView's own Shader Replacements property (which clears
  * the actor's replacements) does not remove the style.
  *
- * @sa vtkMiniBayStylizedShading, vtkMiniBayStylizedMapper, vtkMiniBayStylizedRepresentation
+ * @sa vtkMiniBayStylizedShading, vtkMiniBayStylizedHooks, vtkMiniBayStylizedMapper,
+ *     vtkMiniBayStylizedRepresentation
  */
 #ifndef vtkMiniBayStylizedCompositeMapper_h
 #define vtkMiniBayStylizedCompositeMapper_h
