@@ -7,9 +7,14 @@ set(frame_classes
   vtkMiniBayTerrainSource)
 set(frame_private_headers
   MiniBayGeodesy.h
-  MiniBayMercator.h
   MiniBayUSGSDEM.h)
+# Plain C++ headers for every MiniBay library: Web Mercator (its latitude
+# limit included) and atomic file output.
+set(frame_public_headers
+  MiniBayAtomicFile.h
+  MiniBayMercator.h)
 set(frame_sources
+  MiniBayAtomicFile.cxx
   MiniBayGeodesy.cxx
   MiniBayUSGSDEM.cxx)
 
@@ -55,6 +60,7 @@ vtk_module_find_package(PACKAGE GeographicLib)
 vtk_module_add_module(MiniBay::Filters
   CLASSES ${frame_classes} ${model_classes} ${cloud_classes}
   SOURCES ${frame_sources} ${model_sources} ${cloud_sources}
+  NOWRAP_HEADERS ${frame_public_headers}
   PRIVATE_HEADERS ${frame_private_headers} ${model_private_headers} ${cloud_private_headers})
 
 vtk_module_include(MiniBay::Filters PRIVATE ${GeographicLib_INCLUDE_DIRS})

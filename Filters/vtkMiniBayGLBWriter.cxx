@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayGLBWriter.h"
 
+#include "MiniBayAtomicFile.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCompositeDataIterator.h"
@@ -20,9 +22,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <vector>
 
@@ -248,23 +248,10 @@ void vtkMiniBayGLBWriter::WriteData()
   Append(out, bin.data(), bin.size());
 
   const std::string file = this->FileName;
-  const std::string temp = file + ".tmp";
+  std::string error;
+  if (!minibay::WriteBytesAtomically(file, out.data(), out.size(), error))
   {
-    std::ofstream os(temp, std::ios::binary | std::ios::trunc);
-    os.write(out.data(), static_cast<std::streamsize>(out.size()));
-    os.close();
-    if (!os)
-    {
-      std::remove(temp.c_str());
-      vtkErrorMacro(<< file << ": cannot write the model.");
-      this->SetErrorCode(1);
-      return;
-    }
-  }
-  if (std::rename(temp.c_str(), file.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    vtkErrorMacro(<< file << ": cannot rename the temporary file into place.");
+    vtkErrorMacro(<< file << ": cannot write the model: " << error);
     this->SetErrorCode(1);
   }
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayVDBWriter.h"
 
+#include "MiniBayAtomicFile.h"
 #include "MiniBayCloudGrid.h"
 
 #include "vtkDataArray.h"
@@ -24,9 +25,7 @@
 #include <openvdb/io/File.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #ifndef MINIBAY_FILTERS_VERSION
@@ -253,7 +252,7 @@ void vtkMiniBayVDBWriter::WriteData()
   }
   const std::string gridName = this->GridName && *this->GridName ? this->GridName : "density";
 
-  std::string tmp;
+  openvdb::FloatGrid::Ptr grid;
   try
   {
     // Values as float, x fastest (VTK's order).
@@ -283,7 +282,7 @@ void vtkMiniBayVDBWriter::WriteData()
         direction[3 * r + c] = image->GetDirectionMatrix()->GetElement(r, c);
       }
     }
-    openvdb::FloatGrid::Ptr grid = minibay::MakeDensityGrid(
+    grid = minibay::MakeDensityGrid(
       n > 0 ? data : nullptr, extent, image->GetOrigin(), image->GetSpacing(), direction, gridName);
 
     // Field data -> metadata.
@@ -315,25 +314,31 @@ void vtkMiniBayVDBWriter::WriteData()
     }
     grid->setCreator(GetCreator());
 
-    tmp = fileName + ".tmp" + std::to_string(getpid());
-    openvdb::io::File file(tmp);
-    openvdb::GridCPtrVec grids{ grid };
-    openvdb::MetaMap fileMeta;
-    fileMeta.insertMeta("creator", openvdb::StringMetadata(GetCreator()));
-    file.write(grids, fileMeta);
-    file.close();
-    if (std::rename(tmp.c_str(), fileName.c_str()) != 0)
-    {
-      throw std::runtime_error("cannot rename the temporary file into place");
-    }
   }
   catch (const std::exception& e)
   {
-    if (!tmp.empty())
-    {
-      std::remove(tmp.c_str());
-    }
     vtkErrorMacro(<< fileName << ": cannot write: " << e.what());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+
+  std::string error;
+  const bool written = minibay::WriteFileAtomically(
+    fileName,
+    [&](const std::string& temp, std::string&)
+    {
+      openvdb::io::File file(temp);
+      openvdb::GridCPtrVec grids{ grid };
+      openvdb::MetaMap fileMeta;
+      fileMeta.insertMeta("creator", openvdb::StringMetadata(GetCreator()));
+      file.write(grids, fileMeta); // throws on failure
+      file.close();
+      return true;
+    },
+    error);
+  if (!written)
+  {
+    vtkErrorMacro(<< fileName << ": cannot write: " << error);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }

@@ -8,55 +8,42 @@
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkWindowToImageFilter.h>
-#include <vtksys/SystemTools.hxx>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <unistd.h>
+#include <MiniBayAtomicFile.h>
 
 namespace minibay
 {
 void CheckWritable(const std::string& fileName, const char* what)
 {
-  std::string dir = vtksys::SystemTools::GetFilenamePath(fileName);
-  if (dir.empty())
+  std::string error;
+  if (!CheckWritableFile(fileName, error))
   {
-    dir = ".";
-  }
-  if (!vtksys::SystemTools::FileIsDirectory(dir))
-  {
-    throw SceneError(fileName + ": " + what + ": folder '" + dir + "' does not exist");
-  }
-  if (vtksys::SystemTools::FileIsDirectory(fileName))
-  {
-    throw SceneError(fileName + ": " + what + ": is a folder, not a file");
-  }
-  if (access(dir.c_str(), W_OK) != 0)
-  {
-    throw SceneError(fileName + ": " + what + ": folder '" + dir + "' is not writable (" +
-      std::strerror(errno) + ")");
+    throw SceneError(fileName + ": " + what + ": " + error);
   }
 }
 
 void WritePNGAtomically(vtkImageData* image, const std::string& fileName)
 {
-  CheckWritable(fileName, "output image");
-  const std::string tmp = fileName + ".tmp-" + std::to_string(getpid());
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(image);
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  std::string error;
+  const bool written = WriteFileAtomically(
+    fileName,
+    [&](const std::string& temp, std::string& why)
+    {
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetFileName(temp.c_str());
+      writer->SetInputData(image);
+      writer->Write();
+      if (writer->GetErrorCode() != 0)
+      {
+        why = "writing failed (disk full?)";
+        return false;
+      }
+      return true;
+    },
+    error);
+  if (!written)
   {
-    std::remove(tmp.c_str());
-    throw SceneError(fileName + ": output image: writing failed (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), fileName.c_str()) != 0)
-  {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw SceneError(fileName + ": output image: cannot rename into place (" + why + ")");
+    throw SceneError(fileName + ": output image: " + error);
   }
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MiniBayImageOutput.h
- * @brief Atomic PNG output: write a temporary file beside the target, then rename.
+ * @brief Atomic PNG output (MiniBayAtomicFile.h), errors as SceneError.
  */
 #ifndef MiniBayImageOutput_h
 #define MiniBayImageOutput_h

@@ -7,6 +7,8 @@
 //   xvfb-run -a build/bin/MiniBayCloudMapperBenchmark
 #include "MiniBayCloudTestGrid.h"
 
+#include <MiniBayAtomicFile.h>
+
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkMiniBayCloudMapper.h>
@@ -167,16 +169,32 @@ std::string WriteVdb()
   vdb->setTransform(openvdb::math::Transform::createLinearTransform(h));
   // Center the grid on the origin like the VTK one.
   vdb->transform().postTranslate(openvdb::Vec3d(-1.0, -1.0, -1.0));
-  path = "/tmp/minibay-cloud-benchmark.vdb";
-  const std::string tmp = path + ".tmp";
-  openvdb::io::File(tmp).write({ vdb });
-  std::rename(tmp.c_str(), path.c_str());
+  const std::string target = "/tmp/minibay-cloud-benchmark.vdb";
+  std::string error;
+  if (!minibay::WriteFileAtomically(
+        target,
+        [&](const std::string& temp, std::string&)
+        {
+          openvdb::io::File(temp).write({ vdb });
+          return true;
+        },
+        error))
+  {
+    std::fprintf(stderr, "%s: cannot write: %s\n", target.c_str(), error.c_str());
+    return std::string();
+  }
+  path = target;
   return path;
 }
 
 void BM_VdbRender(benchmark::State& state)
 {
   const std::string vdb = WriteVdb();
+  if (vdb.empty())
+  {
+    state.SkipWithError("cannot write the OpenVDB grid");
+    return;
+  }
   const double stepVoxels = 0.02 * Radius() * (GridSize - 1) / 2.0;
   char command[1024];
   std::snprintf(command, sizeof(command),

@@ -1,6 +1,7 @@
 # One driver per area; each area's tests are listed in its own .cmake file.
 minibay_add_cxx_tests(MiniBayFiltersTests
   TESTS
+    TestMiniBayAtomicFile
     TestMiniBayFrame
     TestMiniBayGeolocate
     TestMiniBayTerrainAccuracy
