@@ -4,13 +4,15 @@
  * @brief Web Mercator exactly as Mapbox GL's MercatorCoordinate.
  *
  * Plain C++ (no VTK) so the formulas can be tested on their own and shared by
- * every MiniBay class. x grows east, y grows south (Mapbox's convention), both
+ * every MiniBay class and the scene library (a public header of the module). x grows east, y grows south (Mapbox's convention), both
  * in [0, 1] over the world; z is altitude in Mercator units.
  */
 #ifndef MiniBayMercator_h
 #define MiniBayMercator_h
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace minibay
 {
@@ -21,7 +23,16 @@ constexpr double EarthRadius = 6371008.8;
 constexpr double Pi = 3.14159265358979323846;
 constexpr double EarthCircumference = 2.0 * Pi * EarthRadius;
 /// Web Mercator ends where y leaves [0, 1]: atan(sinh(pi)) in degrees.
+/// Every MiniBay check of a latitude uses this one value.
 constexpr double MaxLatitude = 85.051128779806589;
+
+/// MaxLatitude as messages print it: "85.0511".
+inline std::string MaxLatitudeText()
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f", MaxLatitude);
+  return text;
+}
 
 inline bool ValidLatitude(double lat)
 {

@@ -2,6 +2,7 @@
 #include "vtkMiniBayCloudFieldSource.h"
 
 #include "MiniBayCloudModel.h"
+#include "MiniBayMercator.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkObjectFactory.h"
@@ -37,11 +38,13 @@ bool vtkMiniBayCloudFieldSource::BuildClouds(
     e << "LongitudeRange: [" << this->LongitudeRange[0] << ", " << this->LongitudeRange[1]
       << "] must be an ordered range within [-180, 180] degrees";
   }
-  else if (!ValidRange(this->LatitudeRange) || this->LatitudeRange[0] < -85.0 ||
-    this->LatitudeRange[1] > 85.0)
+  else if (!ValidRange(this->LatitudeRange) ||
+    this->LatitudeRange[0] < -minibay::mercator::MaxLatitude ||
+    this->LatitudeRange[1] > minibay::mercator::MaxLatitude)
   {
+    const std::string limit = minibay::mercator::MaxLatitudeText();
     e << "LatitudeRange: [" << this->LatitudeRange[0] << ", " << this->LatitudeRange[1]
-      << "] must be an ordered range within [-85, 85] degrees";
+      << "] must be an ordered range within [-" << limit << ", " << limit << "] degrees";
   }
   else if (!ValidRange(this->AltitudeRange))
   {

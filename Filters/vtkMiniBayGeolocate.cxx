@@ -2,6 +2,7 @@
 #include "vtkMiniBayGeolocate.h"
 
 #include "MiniBayGeodesy.h"
+#include "MiniBayMercator.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkDataArrayRange.h"
@@ -131,8 +132,9 @@ int vtkMiniBayGeolocate::RequestData(
     inArray->GetTuple(firstBad.load(), p);
     vtkErrorMacro("Points: point " << firstBad.load() << " ("
                                    << p[0] << ", " << p[1] << ", " << p[2]
-                                   << ") has a latitude outside Web Mercator's +/-85.0511 degrees"
-                                      " or a non-finite coordinate.");
+                                   << ") has a latitude outside Web Mercator's +/-"
+                                   << minibay::mercator::MaxLatitudeText()
+                                   << " degrees or a non-finite coordinate.");
     output->Initialize();
     return 0;
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayModelPlacement.h"
 
+#include "MiniBayMercator.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -188,9 +189,11 @@ bool vtkMiniBayModelPlacement::CheckPlacement(double lon, double lat, double alt
   {
     return bad("Longitude", lon, "outside [-180, 180] degrees");
   }
-  if (std::abs(lat) > 85.0511287798066)
+  if (std::abs(lat) > minibay::mercator::MaxLatitude)
   {
-    return bad("Latitude", lat, "outside Web Mercator's [-85.0511, 85.0511] degrees");
+    const std::string limit = minibay::mercator::MaxLatitudeText();
+    return bad("Latitude", lat,
+      ("outside Web Mercator's [-" + limit + ", " + limit + "] degrees").c_str());
   }
   if (std::abs(alt) > 1e6)
   {

@@ -6,7 +6,10 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <MiniBayMercator.h>
+
 #include <cmath>
+#include <sstream>
 
 namespace minibay
 {
@@ -24,8 +27,9 @@ void Range(const JsonReader& reader, const nlohmann::json& obj, const char* key,
   const std::string where = JsonReader::Join(path, key);
   if (!(out[0] >= lo && out[1] <= hi))
   {
-    reader.Fail(where, "values must lie within [" + std::to_string(lo) + ", " +
-        std::to_string(hi) + "]");
+    std::ostringstream s;
+    s << "values must lie within [" << lo << ", " << hi << "]";
+    reader.Fail(where, s.str());
   }
   if (!(out[0] <= out[1]))
   {
@@ -113,7 +117,7 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     reader.CheckKeys(f, path, { "count", "lon", "lat", "alt", "radius" });
     this->Count = reader.Integer(f, "count", path, this->Count, 1, 100000);
     Range(reader, f, "lon", path, this->Lon, -180.0, 180.0);
-    Range(reader, f, "lat", path, this->Lat, -85.0, 85.0);
+    Range(reader, f, "lat", path, this->Lat, -mercator::MaxLatitude, mercator::MaxLatitude);
     Range(reader, f, "alt", path, this->Alt, -1000.0, 1e5);
     Range(reader, f, "radius", path, this->Radii, 1.0, 1e6);
   }

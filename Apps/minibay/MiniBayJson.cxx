@@ -2,7 +2,7 @@
 #include "MiniBayJson.h"
 
 #include "MiniBayGLTFCheck.h" // JSONNestingDepth
-#include "MiniBayMercatorLimits.h"
+#include <MiniBayMercator.h>
 
 #include <cmath>
 #include <fstream>
@@ -247,10 +247,10 @@ void JsonReader::LonLatAlt(
   this->CheckKeys(v, p, { "lon", "lat", "alt" });
   lla[0] = this->RequiredNumber(v, "lon", p, -180.0, 180.0);
   lla[1] = this->RequiredNumber(v, "lat", p, -90.0, 90.0);
-  if (std::abs(lla[1]) > MaxMercatorLatitude)
+  if (std::abs(lla[1]) > mercator::MaxLatitude)
   {
     this->Fail(Join(p, "lat"), "latitude " + std::to_string(lla[1]) +
-        " is beyond Web Mercator's +/-85.0511 degrees");
+        " is beyond Web Mercator's +/-" + mercator::MaxLatitudeText() + " degrees");
   }
   lla[2] = this->Number(v, "alt", p, 0.0);
 }

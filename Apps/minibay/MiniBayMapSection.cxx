@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayMapSection.h"
 
+#include <MiniBayMercator.h>
 #include <vtkActor2DCollection.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -95,8 +96,8 @@ void ParseLonLatBox(const nlohmann::json& obj, const char* key, const std::strin
   double b[4];
   reader.Vector(obj, key, path, b, 4);
   const std::string field = JsonReader::Join(path, key);
-  if (!(b[0] < b[2]) || !(b[1] < b[3]) || b[0] < -180 || b[2] > 180 || b[1] < -85.0511 ||
-    b[3] > 85.0511)
+  if (!(b[0] < b[2]) || !(b[1] < b[3]) || b[0] < -180 || b[2] > 180 ||
+    b[1] < -mercator::MaxLatitude || b[3] > mercator::MaxLatitude)
   {
     reader.Fail(field, "expected [west, south, east, north] in degrees with west < east and south < north");
   }

@@ -8,6 +8,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <MiniBayMercator.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
@@ -26,7 +27,7 @@ void ParsePlacement(const nlohmann::json& v, const std::string& path, const Json
   ModelsSection::Instance& in)
 {
   in.Lon = reader.RequiredNumber(v, "lon", path, -180.0, 180.0);
-  in.Lat = reader.RequiredNumber(v, "lat", path, -85.0511, 85.0511);
+  in.Lat = reader.RequiredNumber(v, "lat", path, -mercator::MaxLatitude, mercator::MaxLatitude);
   in.Alt = reader.Number(v, "alt", path, 0.0, -1e6, 1e6);
   in.Heading = reader.Number(v, "heading", path, 0.0, -3600.0, 3600.0);
   in.Pitch = reader.Number(v, "pitch", path, 0.0, -90.0, 90.0);

@@ -9,6 +9,7 @@
 #include <vtkFieldData.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkMatrix4x4.h>
+#include <MiniBayMercator.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkMiniBayModelPlacement.h>
@@ -87,7 +88,7 @@ void TrainsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       reader.RequireObject(route[k], p);
       reader.CheckKeys(route[k], p, { "lon", "lat", "alt" });
       line.Route.push_back({ reader.RequiredNumber(route[k], "lon", p, -180.0, 180.0),
-        reader.RequiredNumber(route[k], "lat", p, -85.0511, 85.0511),
+        reader.RequiredNumber(route[k], "lat", p, -mercator::MaxLatitude, mercator::MaxLatitude),
         reader.Number(route[k], "alt", p, 0.0, -1e6, 1e6) });
     }
     const std::string spath = JsonReader::Join(path, "stations");
@@ -103,7 +104,7 @@ void TrainsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       reader.CheckKeys(stations[k], p, { "name", "code", "lon", "lat" });
       line.Stations.push_back({ reader.String(stations[k], "name", p, ""),
         reader.RequiredNumber(stations[k], "lon", p, -180.0, 180.0),
-        reader.RequiredNumber(stations[k], "lat", p, -85.0511, 85.0511) });
+        reader.RequiredNumber(stations[k], "lat", p, -mercator::MaxLatitude, mercator::MaxLatitude) });
     }
 
     auto direction = [&](const nlohmann::json& obj, const std::string& p) {

@@ -7,6 +7,8 @@
 #ifndef MiniBayTiles_h
 #define MiniBayTiles_h
 
+#include "MiniBayMercator.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,9 +20,6 @@ struct TileRange
   int XMin = 0, XMax = -1, YMin = 0, YMax = -1; ///< inclusive; empty when XMax < XMin
   int Count() const { return (XMax < XMin || YMax < YMin) ? 0 : (XMax - XMin + 1) * (YMax - YMin + 1); }
 };
-
-/// Web Mercator's latitude limit (degrees).
-constexpr double TileMaxLatitude = 85.0511287798066;
 
 /// Tile column of a longitude at a zoom (clamped to the world).
 inline int TileX(double lon, int zoom)
@@ -34,7 +33,7 @@ inline int TileX(double lon, int zoom)
 inline int TileY(double lat, int zoom)
 {
   const int n = 1 << zoom;
-  lat = std::min(std::max(lat, -TileMaxLatitude), TileMaxLatitude);
+  lat = std::min(std::max(lat, -mercator::MaxLatitude), mercator::MaxLatitude);
   const double r = lat * M_PI / 180.0;
   const int y = static_cast<int>(std::floor((1.0 - std::asinh(std::tan(r)) / M_PI) / 2.0 * n));
   return std::min(std::max(y, 0), n - 1);

@@ -28,6 +28,13 @@ minibay_add_cli_test(CloudsBakeSingle
   REGEX "wrote .*clouds_single.vdb: grid 'density', 1 cloud"
   COMMAND $<TARGET_FILE:minibay> bake --lon -122.44 --lat 37.765 --alt 1500 --radius 600
     --voxel-size 25 --seed 3 -o "${_tmp}/clouds_single.vdb")
+# A field at 85.03 degrees north, inside Web Mercator (85.0511): accepted.
+minibay_add_cli_test(CloudsBakeFieldNorth
+  FILE "${_tmp}/clouds_field_north.vdb"
+  REGEX "wrote .*clouds_field_north.vdb: grid 'density', 3 clouds"
+  COMMAND $<TARGET_FILE:minibay> bake "${MINIBAY_TEST_INPUT_DIR}/clouds_field_north.json"
+    -o "${_tmp}/clouds_field_north.vdb")
+set_property(TEST MiniBay::CloudsBakeFieldNorth APPEND PROPERTY LABELS clouds)
 set_tests_properties(MiniBay::CloudsBakeField PROPERTIES FIXTURES_SETUP clouds_field_vdb)
 set_tests_properties(MiniBay::CloudsBakeSingle PROPERTIES FIXTURES_SETUP clouds_single_vdb)
 set_property(TEST MiniBay::CloudsBakeField MiniBay::CloudsBakeSingle APPEND PROPERTY LABELS clouds)
@@ -54,7 +61,8 @@ minibay_add_cli_failure_test(CloudsBakeBad_no_center
   NO_FILE "${_tmp}/clouds_bad_no_center.vdb"
   COMMAND $<TARGET_FILE:minibay> bake --radius 500 -o "${_tmp}/clouds_bad_no_center.vdb")
 set_property(TEST MiniBay::CloudsBakeBad_no_center APPEND PROPERTY LABELS clouds)
-foreach (_name IN ITEMS both octaves falloff radius budget)
+foreach (_name IN ITEMS both octaves falloff radius budget north)
+  set(_regex_north "clouds_bad_north.json: clouds.field.lat: values must lie within \\[-85.0511, 85.0511\\]")
   set(_regex_both "clouds_bad_both.json: clouds: expected exactly one of 'cloud'")
   set(_regex_octaves "clouds_bad_octaves.json: clouds.octaves: ")
   set(_regex_falloff "clouds_bad_falloff.json: clouds.falloffStart: must be below")
