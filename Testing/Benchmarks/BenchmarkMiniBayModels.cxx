@@ -1,65 +1,154 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Models benchmarks. Compare in one run (ratios in docs/models.md):
-// - a frame of 1,000 BART cars drawn by instancing (one vtkGlyph3DMapper per
-//   car part, the trains section's way) vs the same cars as 1,000 actors
-//   (one vtkCompositePolyDataMapper2 actor per car, sharing one model), still
-//   and with every car moving each frame;
+// - a frame of 1,000 BART cars drawn by the shipped `trains` section (a
+//   minibay::Scene loaded from a scene file: vtkMiniBayTrainSource per line,
+//   one vtkGlyph3DMapper per car part) vs the same cars, at the same poses,
+//   as 1,000 actors (one vtkCompositePolyDataMapper2 actor per car, sharing
+//   one model), still and with the scene time advanced every frame;
 // - scene-catalog updates with 10,000 entries: one entry moved and its
 //   output updated, against 100 entries (constant time), against pulling
 //   every entry's output, and against re-executing every placement.
+// Run: xvfb-run -a -s "-screen 0 1280x1024x24" build/bin/BenchmarkMiniBayModels
+#include "MiniBayScene.h"
+#include "MiniBayTrainsSection.h"
+
 #include "vtkActor.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkGlyph3DMapper.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMiniBayFrame.h"
 #include "vtkMiniBayGLTFModelReader.h"
 #include "vtkMiniBayModelPlacement.h"
 #include "vtkMiniBaySceneCatalog.h"
+#include "vtkMiniBayTrainSource.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
-#include "vtkCellArray.h"
-#include "vtkCubeSource.h"
-#include "vtkCamera.h"
 
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
+#include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 namespace
 {
-constexpr int Cars = 1000;
+/// 25 lines (tracks 30 m apart) of 5 eight-car trains: 1,000 cars.
+constexpr int Lines = 25, TrainsPerLine = 5, CarsPerTrain = 8;
+constexpr int Cars = Lines * TrainsPerLine * CarsPerTrain;
+/// Scene time of the first frame: every train is running, none has arrived.
+constexpr double StartTime = 0.0;
 
-std::string CarFile()
+std::string SourceDir()
 {
   const char* src = std::getenv("MINIBAY_SOURCE_DIR");
-  return std::string(src ? src : MINIBAY_SOURCE_DIR_DEFAULT) + "/Data/models/bart_car.glb";
+  return src ? src : MINIBAY_SOURCE_DIR_DEFAULT;
 }
 
-/// The BART car, converted to scene axes (Z up, +Y forward).
-vtkSmartPointer<vtkMultiBlockDataSet> Car()
+std::string TempDir()
+{
+  const char* d = std::getenv("MINIBAY_TEST_TEMP_DIR");
+  return d ? d : "/tmp";
+}
+
+nlohmann::json LonLat(const double origin[3], double x, double y, double z)
+{
+  const double xyz[3] = { x, y, z };
+  double lla[3];
+  vtkMiniBayFrame::SceneToGeographic(origin, xyz, lla);
+  return { { "lon", lla[0] }, { "lat", lla[1] }, { "alt", lla[2] } };
+}
+
+/**
+ * A scene file whose `trains` section runs 1,000 cars over about 1.1 km x
+ * 750 m: each line is a straight 2 km track heading east; its trains left
+ * the west end 20 to 60 s before StartTime, 10 s apart.
+ */
+std::string TrainsScene()
+{
+  const double origin[3] = { -122.4375, 37.75, 0.0 };
+  nlohmann::json scene;
+  scene["description"] = "BenchmarkMiniBayModels: 1,000 instanced BART cars";
+  scene["origin"] = { { "lon", origin[0] }, { "lat", origin[1] }, { "alt", origin[2] } };
+  scene["camera"] = { { "eye", LonLat(origin, 620, -650, 650) },
+    { "lookAt", LonLat(origin, 620, 375, 0) }, { "fov", 50 } };
+  scene["models"] = nlohmann::json::array(
+    { { { "id", "car" }, { "file", SourceDir() + "/Data/models/bart_car.glb" },
+      { "show", false } } });
+  nlohmann::json lines = nlohmann::json::array();
+  for (int l = 0; l < Lines; ++l)
+  {
+    const double y = 30.0 * l;
+    nlohmann::json trains = nlohmann::json::array();
+    for (int t = 0; t < TrainsPerLine; ++t)
+    {
+      trains.push_back({ { "depart", StartTime - 20.0 - 10.0 * t } });
+    }
+    lines.push_back({ { "idPrefix", "L" + std::to_string(l) }, { "altitude", "absolute" },
+      { "cars", CarsPerTrain },
+      { "route", { LonLat(origin, 0, y, 0), LonLat(origin, 2000, y, 0) } },
+      { "stations",
+        { { { "name", "West" }, { "lon", LonLat(origin, 0, y, 0)["lon"] },
+            { "lat", LonLat(origin, 0, y, 0)["lat"] } },
+          { { "name", "East" }, { "lon", LonLat(origin, 2000, y, 0)["lon"] },
+            { "lat", LonLat(origin, 2000, y, 0)["lat"] } } } },
+      { "trains", trains } });
+  }
+  scene["trains"] = { { "model", "car" }, { "lines", lines } };
+  const std::string path = TempDir() + "/benchmark_models_trains.json";
+  std::ofstream(path) << scene.dump(2);
+  return path;
+}
+
+/**
+ * The scene as `minibay render` builds it, at StartTime, 800x600 offscreen.
+ * Its DEM folder holds no DEMs, so the terrain section (on by default) adds
+ * nothing and the frame holds the cars alone.
+ */
+std::unique_ptr<minibay::Scene> BuildScene()
+{
+  const std::string noDems = TempDir() + "/benchmark_models_no_dems";
+  mkdir(noDems.c_str(), 0755);
+  auto scene = std::make_unique<minibay::Scene>();
+  scene->Load(TrainsScene());
+  scene->Build(800, 600, noDems);
+  scene->SetTime(StartTime);
+  return scene;
+}
+
+/// Every car the trains section draws: one vertex per car, in the scene frame.
+vtkIdType CountCars(minibay::Scene& scene)
+{
+  vtkIdType n = 0;
+  for (const auto& source : scene.FindSection<minibay::TrainsSection>()->GetSources())
+  {
+    n += source->GetOutput()->GetNumberOfPoints();
+  }
+  return n;
+}
+
+/// The BART car, converted to scene axes (Z up, +Y forward) at the scene's scale.
+vtkSmartPointer<vtkMultiBlockDataSet> Car(double scale)
 {
   vtkNew<vtkMiniBayGLTFModelReader> reader;
-  reader->SetFileName(CarFile().c_str());
+  reader->SetFileName((SourceDir() + "/Data/models/bart_car.glb").c_str());
   reader->Update();
   vtkNew<vtkTransform> t;
-  vtkMiniBayModelPlacement::SceneAxesTransform(vtkMiniBayModelPlacement::GLTF_Y_UP, 1.0, t);
+  vtkMiniBayModelPlacement::SceneAxesTransform(vtkMiniBayModelPlacement::GLTF_Y_UP, scale, t);
   auto out = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   vtkMultiBlockDataSet* in = reader->GetOutput();
   for (unsigned int b = 0; b < in->GetNumberOfBlocks(); ++b)
@@ -75,152 +164,118 @@ vtkSmartPointer<vtkMultiBlockDataSet> Car()
   return out;
 }
 
-/// Car poses: a 40 x 25 grid of tracks, cars heading along them.
-void Pose(int i, double phase, double p[3], double& heading)
-{
-  const int row = i / 40, col = i % 40;
-  p[0] = col * 30.0 + 5.0 * std::sin(phase + row);
-  p[1] = row * 30.0 + 5.0 * std::cos(phase + col);
-  p[2] = 0.0;
-  heading = std::fmod(17.0 * i + 40.0 * phase, 360.0);
-}
-
-struct Window
-{
-  vtkNew<vtkRenderWindow> Win;
-  vtkNew<vtkRenderer> Ren;
-  Window()
-  {
-    this->Win->SetOffScreenRendering(1);
-    this->Win->SetSize(800, 600);
-    this->Win->AddRenderer(this->Ren);
-    this->Ren->GetActiveCamera()->SetPosition(600, -400, 500);
-    this->Ren->GetActiveCamera()->SetFocalPoint(600, 375, 0);
-    this->Ren->GetActiveCamera()->SetViewUp(0, 0, 1);
-    this->Ren->ResetCameraClippingRange();
-  }
-  void Frame()
-  {
-    this->Win->Render();
-    this->Win->WaitForCompletion();
-  }
-};
-
-struct Instanced
-{
-  vtkNew<vtkPolyData> Points;
-  vtkNew<vtkDoubleArray> Orientation;
-  std::vector<vtkSmartPointer<vtkActor>> Actors;
-  void Set(double phase)
-  {
-    vtkNew<vtkPoints> pts;
-    pts->SetNumberOfPoints(Cars);
-    for (int i = 0; i < Cars; ++i)
-    {
-      double p[3], h, m[3][3], q[4];
-      Pose(i, phase, p, h);
-      pts->SetPoint(i, p);
-      vtkMiniBayModelPlacement::OrientationMatrix(h, 0, 0, vtkMiniBayModelPlacement::Z_UP, m);
-      vtkMath::Matrix3x3ToQuaternion(m, q);
-      this->Orientation->SetTuple(i, q);
-    }
-    this->Points->SetPoints(pts);
-    this->Orientation->Modified();
-    this->Points->Modified();
-  }
-  explicit Instanced(vtkRenderer* ren, vtkMultiBlockDataSet* car)
-  {
-    this->Orientation->SetName("Orientation");
-    this->Orientation->SetNumberOfComponents(4);
-    this->Orientation->SetNumberOfTuples(Cars);
-    this->Points->GetPointData()->AddArray(this->Orientation);
-    this->Set(0.0);
-    for (unsigned int b = 0; b < car->GetNumberOfBlocks(); ++b)
-    {
-      vtkNew<vtkGlyph3DMapper> mapper;
-      mapper->SetInputData(this->Points);
-      mapper->SetSourceData(vtkPolyData::SafeDownCast(car->GetBlock(b)));
-      mapper->OrientOn();
-      mapper->SetOrientationModeToQuaternion();
-      mapper->SetOrientationArray("Orientation");
-      mapper->ScalingOff();
-      mapper->ScalarVisibilityOff();
-      auto actor = vtkSmartPointer<vtkActor>::New();
-      actor->SetMapper(mapper);
-      ren->AddActor(actor);
-      this->Actors.push_back(actor);
-    }
-  }
-};
-
+/**
+ * The peer: the trains section's cars as separate actors, one composite
+ * mapper actor per car (sharing one model), posed from the train sources'
+ * output (position and Orientation quaternion) after every time step. The
+ * section's own instanced actors are hidden.
+ */
 struct Separate
 {
   std::vector<vtkSmartPointer<vtkActor>> Actors;
   vtkNew<vtkCompositePolyDataMapper2> Mapper;
-  void Set(double phase)
+  minibay::TrainsSection* Trains;
+
+  void Pose()
   {
-    for (int i = 0; i < Cars; ++i)
+    size_t a = 0;
+    for (const auto& source : this->Trains->GetSources())
     {
-      double p[3], h;
-      Pose(i, phase, p, h);
-      vtkNew<vtkTransform> t;
-      t->Translate(p);
-      t->RotateZ(-h);
-      this->Actors[i]->SetUserMatrix(t->GetMatrix());
+      vtkPolyData* cars = source->GetOutput();
+      vtkDataArray* orientation = cars->GetPointData()->GetArray("Orientation");
+      for (vtkIdType i = 0; i < cars->GetNumberOfPoints() && a < this->Actors.size(); ++i, ++a)
+      {
+        double p[3], q[4], r[3][3];
+        cars->GetPoint(i, p);
+        orientation->GetTuple(i, q);
+        vtkMath::QuaternionToMatrix3x3(q, r);
+        vtkNew<vtkMatrix4x4> m;
+        for (int row = 0; row < 3; ++row)
+        {
+          for (int col = 0; col < 3; ++col)
+          {
+            m->SetElement(row, col, r[row][col]);
+          }
+          m->SetElement(row, 3, p[row]);
+        }
+        this->Actors[a]->SetUserMatrix(m);
+      }
     }
   }
-  Separate(vtkRenderer* ren, vtkMultiBlockDataSet* car)
+
+  explicit Separate(minibay::Scene& scene)
+    : Trains(scene.FindSection<minibay::TrainsSection>())
   {
-    this->Mapper->SetInputDataObject(car);
+    for (const auto& actor : this->Trains->GetActors())
+    {
+      actor->VisibilityOff();
+    }
+    const minibay::SceneContext& ctx = scene.GetContext();
+    this->Mapper->SetInputDataObject(Car(ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1])));
     this->Mapper->ScalarVisibilityOn();
     this->Mapper->SetScalarModeToUsePointFieldData();
     this->Mapper->SelectColorArray("Colors");
     this->Mapper->SetColorModeToDirectScalars();
-    for (int i = 0; i < Cars; ++i)
+    for (vtkIdType i = 0; i < CountCars(scene); ++i)
     {
       auto actor = vtkSmartPointer<vtkActor>::New();
       actor->SetMapper(this->Mapper);
-      ren->AddActor(actor);
+      scene.GetRenderer()->AddActor(actor);
       this->Actors.push_back(actor);
     }
-    this->Set(0.0);
+    this->Pose();
   }
 };
 
-void BM_Frame_Instanced1000Cars(benchmark::State& state)
+void Frame(minibay::Scene& scene)
 {
-  Window w;
-  Instanced cars(w.Ren, Car());
+  scene.GetRenderWindow()->Render();
+  scene.GetRenderWindow()->WaitForCompletion();
+}
+
+/// Frames of the scene; with state.range(0) != 0 the scene time advances 0.05 s per frame.
+template <class AfterTimeStep>
+void RunFrames(benchmark::State& state, minibay::Scene& scene, AfterTimeStep afterTimeStep)
+{
   const bool moving = state.range(0) != 0;
-  w.Frame();
-  double phase = 0.0;
+  Frame(scene);
+  double t = StartTime;
   for (auto _ : state)
   {
     if (moving)
     {
-      cars.Set(phase += 0.01);
+      scene.SetTime(t += 0.05);
+      afterTimeStep();
     }
-    w.Frame();
+    Frame(scene);
   }
-  state.counters["draws_per_frame"] = static_cast<double>(cars.Actors.size());
+  state.counters["cars"] = static_cast<double>(CountCars(scene));
+}
+
+void BM_Frame_Instanced1000Cars(benchmark::State& state)
+{
+  auto scene = BuildScene();
+  if (CountCars(*scene) != Cars)
+  {
+    state.SkipWithError("the benchmark scene does not show 1,000 cars");
+    return;
+  }
+  RunFrames(state, *scene, [] {});
+  state.counters["draws_per_frame"] =
+    static_cast<double>(scene->FindSection<minibay::TrainsSection>()->GetActors().size());
 }
 BENCHMARK(BM_Frame_Instanced1000Cars)->Arg(0)->Arg(1)->ArgName("moving")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Frame_Separate1000Actors(benchmark::State& state)
 {
-  Window w;
-  Separate cars(w.Ren, Car());
-  const bool moving = state.range(0) != 0;
-  w.Frame();
-  double phase = 0.0;
-  for (auto _ : state)
+  auto scene = BuildScene();
+  Separate cars(*scene);
+  if (static_cast<int>(cars.Actors.size()) != Cars)
   {
-    if (moving)
-    {
-      cars.Set(phase += 0.01);
-    }
-    w.Frame();
+    state.SkipWithError("the benchmark scene does not show 1,000 cars");
+    return;
   }
+  RunFrames(state, *scene, [&] { cars.Pose(); });
   state.counters["actors"] = static_cast<double>(cars.Actors.size());
 }
 BENCHMARK(BM_Frame_Separate1000Actors)->Arg(0)->Arg(1)->ArgName("moving")->Unit(benchmark::kMillisecond)->MinTime(2.0);

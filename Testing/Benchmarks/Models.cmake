@@ -1,10 +1,10 @@
-# Models benchmarks: instanced vs separate-actor frames, scene-catalog updates.
+# Models benchmarks: the trains section's instanced frame vs separate actors, scene-catalog updates.
 add_executable(BenchmarkMiniBayModels
   "${CMAKE_CURRENT_LIST_DIR}/BenchmarkMiniBayModels.cxx")
-target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBay::Filters benchmark::benchmark
+target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBayScene MiniBay::Filters benchmark::benchmark
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
   VTK::CommonTransforms VTK::CommonDataModel)
 target_compile_definitions(BenchmarkMiniBayModels PRIVATE
   "MINIBAY_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_compile_options(BenchmarkMiniBayModels PRIVATE ${MINIBAY_WARNING_FLAGS})
-vtk_module_autoinit(TARGETS BenchmarkMiniBayModels MODULES VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkMiniBayModels MODULES VTK::RenderingOpenGL2 MiniBay::Rendering)
