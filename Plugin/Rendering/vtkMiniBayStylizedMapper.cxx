@@ -16,14 +16,8 @@ vtkMiniBayStylizedMapper::~vtkMiniBayStylizedMapper() = default;
 //------------------------------------------------------------------------------
 void vtkMiniBayStylizedMapper::SetShading(vtkMiniBayStylizedShading* shading)
 {
-  vtkSmartPointer<vtkMiniBayStylizedShading> s = shading;
-  if (!s)
+  if (vtkMiniBayStylizedShading::Assign(this->Shading, shading))
   {
-    s = vtkSmartPointer<vtkMiniBayStylizedShading>::New();
-  }
-  if (s != this->Shading)
-  {
-    this->Shading = s;
     this->Modified(); // a new shading may need another shader
   }
 }

@@ -230,6 +230,23 @@ void vtkMiniBayStylizedShading::SetCustomFragmentCode(const std::string& code)
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayStylizedShading::Assign(
+  vtkSmartPointer<vtkMiniBayStylizedShading>& held, vtkMiniBayStylizedShading* shading)
+{
+  vtkSmartPointer<vtkMiniBayStylizedShading> s = shading;
+  if (!s)
+  {
+    s = vtkSmartPointer<vtkMiniBayStylizedShading>::New();
+  }
+  if (s == held)
+  {
+    return false;
+  }
+  held = s;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkMiniBayStylizedShading::DeepCopy(vtkMiniBayStylizedShading* o)
 {
   if (!o || o == this)

@@ -48,7 +48,8 @@
 #include "MiniBayRenderingModule.h" // for export macro
 
 #include <vtkObject.h>
-#include <vtkShader.h> // for vtkShader::Type
+#include <vtkShader.h>       // for vtkShader::Type
+#include <vtkSmartPointer.h> // for Assign
 
 #include <functional> // for std::function
 #include <map>        // for std::map
@@ -188,6 +189,14 @@ public:
 
   // ---- For mappers -----------------------------------------------------
 #ifndef __VTK_WRAP__
+
+  /**
+   * A mapper's SetShading(): `held` becomes `shading`, or a new default
+   * (Blinn-Phong) shading for nullptr, so that it is never null. Returns
+   * true when `held` changed (the mapper then calls Modified()).
+   */
+  static bool Assign(
+    vtkSmartPointer<vtkMiniBayStylizedShading>& held, vtkMiniBayStylizedShading* shading);
 
   /// Time of the last change that needs a new shader (the style, the custom code).
   vtkMTimeType GetShaderMTime() const;

@@ -23,9 +23,8 @@ public:
 
   void SetShading(vtkMiniBayStylizedShading* shading)
   {
-    if (shading && shading != this->Shading)
+    if (vtkMiniBayStylizedShading::Assign(this->Shading, shading))
     {
-      this->Shading = shading;
       this->Modified();
     }
   }
@@ -53,14 +52,8 @@ vtkMiniBayStylizedCompositeMapper::~vtkMiniBayStylizedCompositeMapper() = defaul
 
 void vtkMiniBayStylizedCompositeMapper::SetShading(vtkMiniBayStylizedShading* shading)
 {
-  vtkSmartPointer<vtkMiniBayStylizedShading> s = shading;
-  if (!s)
+  if (vtkMiniBayStylizedShading::Assign(this->Shading, shading))
   {
-    s = vtkSmartPointer<vtkMiniBayStylizedShading>::New();
-  }
-  if (s != this->Shading)
-  {
-    this->Shading = s;
     this->Modified(); // helpers pick it up in CopyMapperValuesToHelper
   }
 }

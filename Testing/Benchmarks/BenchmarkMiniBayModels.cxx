@@ -10,6 +10,7 @@
 //   every entry's output, and against re-executing every placement.
 // Run: xvfb-run -a -s "-screen 0 1280x1024x24" build/bin/BenchmarkMiniBayModels
 #include "MiniBayScene.h"
+#include "MiniBayTestUtilities.h"
 #include "MiniBayTrainsSection.h"
 
 #include "vtkActor.h"
@@ -55,14 +56,7 @@ constexpr double StartTime = 0.0;
 
 std::string SourceDir()
 {
-  const char* src = std::getenv("MINIBAY_SOURCE_DIR");
-  return src ? src : MINIBAY_SOURCE_DIR_DEFAULT;
-}
-
-std::string TempDir()
-{
-  const char* d = std::getenv("MINIBAY_TEST_TEMP_DIR");
-  return d ? d : "/tmp";
+  return minibay_test::Env("MINIBAY_SOURCE_DIR", MINIBAY_SOURCE_DIR_DEFAULT);
 }
 
 nlohmann::json LonLat(const double origin[3], double x, double y, double z)
@@ -109,7 +103,7 @@ std::string TrainsScene()
       { "trains", trains } });
   }
   scene["trains"] = { { "model", "car" }, { "lines", lines } };
-  const std::string path = TempDir() + "/benchmark_models_trains.json";
+  const std::string path = minibay_test::Temp("benchmark_models_trains.json");
   std::ofstream(path) << scene.dump(2);
   return path;
 }
@@ -121,7 +115,7 @@ std::string TrainsScene()
  */
 std::unique_ptr<minibay::Scene> BuildScene()
 {
-  const std::string noDems = TempDir() + "/benchmark_models_no_dems";
+  const std::string noDems = minibay_test::Temp("benchmark_models_no_dems");
   mkdir(noDems.c_str(), 0755);
   auto scene = std::make_unique<minibay::Scene>();
   scene->Load(TrainsScene());
@@ -298,16 +292,34 @@ vtkSmartPointer<vtkMiniBaySceneCatalog> Catalog(int n)
   return catalog;
 }
 
-void BM_CatalogUpdateOne(benchmark::State& state)
+/// The catalog's ids, in entry order.
+std::vector<std::string> Ids(int n)
 {
-  const int n = static_cast<int>(state.range(0));
-  auto catalog = Catalog(n);
-  std::mt19937 rng(1);
   std::vector<std::string> ids;
   for (int i = 0; i < n; ++i)
   {
     ids.push_back(vtkMiniBaySceneCatalog::ListId("obj", i));
   }
+  return ids;
+}
+
+/// Every entry's placement, in entry order.
+std::vector<vtkMiniBayModelPlacement*> Placements(vtkMiniBaySceneCatalog* catalog, int n)
+{
+  std::vector<vtkMiniBayModelPlacement*> all;
+  for (const std::string& id : Ids(n))
+  {
+    all.push_back(catalog->GetPlacement(id));
+  }
+  return all;
+}
+
+void BM_CatalogUpdateOne(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  auto catalog = Catalog(n);
+  std::mt19937 rng(1);
+  const std::vector<std::string> ids = Ids(n);
   double heading = 0.0;
   for (auto _ : state)
   {
@@ -322,11 +334,7 @@ void BM_CatalogUpdateOnePullAll(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
   auto catalog = Catalog(n);
-  std::vector<vtkMiniBayModelPlacement*> all;
-  for (int i = 0; i < n; ++i)
-  {
-    all.push_back(catalog->GetPlacement(vtkMiniBaySceneCatalog::ListId("obj", i)));
-  }
+  const std::vector<vtkMiniBayModelPlacement*> all = Placements(catalog, n);
   double heading = 0.0;
   for (auto _ : state)
   {
@@ -343,11 +351,7 @@ void BM_CatalogReexecuteAll(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
   auto catalog = Catalog(n);
-  std::vector<vtkMiniBayModelPlacement*> all;
-  for (int i = 0; i < n; ++i)
-  {
-    all.push_back(catalog->GetPlacement(vtkMiniBaySceneCatalog::ListId("obj", i)));
-  }
+  const std::vector<vtkMiniBayModelPlacement*> all = Placements(catalog, n);
   for (auto _ : state)
   {
     for (auto* p : all)
@@ -364,11 +368,7 @@ void BM_CatalogLookup(benchmark::State& state)
   const int n = static_cast<int>(state.range(0));
   auto catalog = Catalog(n);
   std::mt19937 rng(2);
-  std::vector<std::string> ids;
-  for (int i = 0; i < n; ++i)
-  {
-    ids.push_back(vtkMiniBaySceneCatalog::ListId("obj", i));
-  }
+  const std::vector<std::string> ids = Ids(n);
   for (auto _ : state)
   {
     benchmark::DoNotOptimize(catalog->GetPlacement(ids[rng() % n]));

@@ -4,6 +4,7 @@ add_executable(BenchmarkMiniBayModels
 target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBayScene MiniBay::Filters benchmark::benchmark
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
   VTK::CommonTransforms VTK::CommonDataModel)
+target_include_directories(BenchmarkMiniBayModels PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 target_compile_definitions(BenchmarkMiniBayModels PRIVATE
   "MINIBAY_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_compile_options(BenchmarkMiniBayModels PRIVATE ${MINIBAY_WARNING_FLAGS})
