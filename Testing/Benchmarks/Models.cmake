@@ -1,7 +1,7 @@
 # Models benchmarks: the trains section's instanced frame vs separate actors, scene-catalog updates.
 add_executable(BenchmarkMiniBayModels
   "${CMAKE_CURRENT_LIST_DIR}/BenchmarkMiniBayModels.cxx")
-target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBayScene MiniBay::Filters benchmark::benchmark
+target_link_libraries(BenchmarkMiniBayModels PRIVATE MiniBay::Scene MiniBay::Core MiniBay::Models benchmark::benchmark
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral
   VTK::CommonTransforms VTK::CommonDataModel)
 target_include_directories(BenchmarkMiniBayModels PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

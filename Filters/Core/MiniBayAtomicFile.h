@@ -16,7 +16,7 @@
 #ifndef MiniBayAtomicFile_h
 #define MiniBayAtomicFile_h
 
-#include "MiniBayFiltersModule.h" // for the export macro
+#include "MiniBayCoreModule.h" // for the export macro
 
 #include <cstddef>
 #include <functional>
@@ -28,7 +28,7 @@ namespace minibay
  * Whether fileName can be created: its folder exists and is writable, and
  * fileName is not a folder. On false, error says which.
  */
-MINIBAYFILTERS_EXPORT bool CheckWritableFile(const std::string& fileName, std::string& error);
+MINIBAYCORE_EXPORT bool CheckWritableFile(const std::string& fileName, std::string& error);
 
 /**
  * Writes the file through `write`, which must put the whole content at the
@@ -38,12 +38,12 @@ MINIBAYFILTERS_EXPORT bool CheckWritableFile(const std::string& fileName, std::s
  * set when the folder is not writable, `write` fails, or the flush or the
  * rename fails; no temporary and no new fileName are left behind then.
  */
-MINIBAYFILTERS_EXPORT bool WriteFileAtomically(const std::string& fileName,
+MINIBAYCORE_EXPORT bool WriteFileAtomically(const std::string& fileName,
   const std::function<bool(const std::string& tempName, std::string& error)>& write,
   std::string& error);
 
 /// WriteFileAtomically with the given bytes as the content.
-MINIBAYFILTERS_EXPORT bool WriteBytesAtomically(
+MINIBAYCORE_EXPORT bool WriteBytesAtomically(
   const std::string& fileName, const void* data, std::size_t size, std::string& error);
 }
 

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#ifndef MINIBAY_FILTERS_VERSION
-#define MINIBAY_FILTERS_VERSION "unknown"
+#ifndef MINIBAY_CLOUDS_VERSION
+#define MINIBAY_CLOUDS_VERSION "unknown"
 #endif
 
 vtkStandardNewMacro(vtkMiniBayVDBWriter);
@@ -67,7 +67,7 @@ vtkMiniBayVDBWriter::~vtkMiniBayVDBWriter()
 //------------------------------------------------------------------------------
 const char* vtkMiniBayVDBWriter::GetCreator()
 {
-  return "MiniBay " MINIBAY_FILTERS_VERSION;
+  return "MiniBay " MINIBAY_CLOUDS_VERSION;
 }
 
 //------------------------------------------------------------------------------
