@@ -148,15 +148,11 @@ int vtkMiniBayCloudSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  std::string message;
+  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
   {
-    vtkNew<vtkMiniBayFrame> frame;
-    frame->SetOrigin(this->Origin);
-    if (!frame->IsValid())
-    {
-      vtkErrorMacro("Origin: invalid scene origin (" << this->Origin[0] << ", " << this->Origin[1]
-                                                     << ", " << this->Origin[2] << ").");
-      return 0;
-    }
+    vtkErrorMacro(<< message);
+    return 0;
   }
 
   minibay::CloudNoiseParameters& n = this->Internal->Noise;

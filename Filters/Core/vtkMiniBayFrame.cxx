@@ -154,6 +154,25 @@ bool vtkMiniBayFrame::SameOrigin(const double a[3], const double b[3])
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayFrame::CheckValidOrigin(const double origin[3], std::string* message)
+{
+  vtkNew<vtkMiniBayFrame> frame;
+  frame->SetOrigin(origin);
+  if (frame->IsValid())
+  {
+    return true;
+  }
+  if (message)
+  {
+    std::ostringstream m;
+    m << "Origin: invalid scene origin (" << origin[0] << ", " << origin[1] << ", " << origin[2]
+      << ").";
+    *message = m.str();
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMiniBayFrame::CheckOrigin(vtkDataObject* data, const double origin[3], std::string* message)
 {
   double o[3];

@@ -61,6 +61,13 @@ public:
   bool IsValid() const;
 
   /**
+   * Check that `origin` (a filter's Origin property) is usable, as IsValid()
+   * does. Otherwise returns false and fills `message` with
+   * "Origin: invalid scene origin (lon, lat, alt)."
+   */
+  static bool CheckValidOrigin(const double origin[3], std::string* message);
+
+  /**
    * Longitude/latitude/altitude (degrees, degrees, meters) to scene
    * coordinates (meters). Returns false, leaving xyz untouched, when the
    * latitude is out of Web Mercator's range or a value is not finite.

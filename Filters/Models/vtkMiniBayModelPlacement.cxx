@@ -231,14 +231,13 @@ int vtkMiniBayModelPlacement::RequestData(
     vtkErrorMacro(<< message);
     return 0;
   }
-  vtkNew<vtkMiniBayFrame> frame;
-  frame->SetOrigin(this->Origin);
-  if (!frame->IsValid())
+  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
   {
-    vtkErrorMacro("Origin: invalid scene origin (" << this->Origin[0] << ", " << this->Origin[1]
-                                                   << ", " << this->Origin[2] << ").");
+    vtkErrorMacro(<< message);
     return 0;
   }
+  vtkNew<vtkMiniBayFrame> frame;
+  frame->SetOrigin(this->Origin);
   vtkDataObject* both[2] = { input, terrain };
   if (!vtkMiniBayFrame::CheckCompatible(both, terrain ? 2 : 1, &message))
   {
