@@ -116,6 +116,17 @@
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>The pixel style's block size N, in screen pixels. Default 10.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="StyleCoincidentOffset"
+                            label="Coincident Offset"
+                            command="SetCoincidentOffset"
+                            number_of_elements="2"
+                            default_values="0 0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Polygon offset (factor, units) against coincident geometry;
+          negative values draw this surface in front. Default 0 0.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="StyleHaze"
                          label="Haze"
                          command="SetHaze"
@@ -168,17 +179,19 @@
         by default the array named density) as clouds lit by the view's
         first directional light, composited with the opaque geometry.
       </Documentation>
-      <DoubleVectorProperty name="CloudStepFraction"
-                            label="Step Fraction"
-                            command="SetStepFraction"
-                            number_of_elements="1"
-                            default_values="0.02">
-        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+      <IntVectorProperty name="CloudSteps"
+                         label="Steps"
+                         command="SetSteps"
+                         number_of_elements="1"
+                         default_values="100">
+        <IntRangeDomain name="range" min="1" max="65536" />
         <Documentation>
-          The ray step as a fraction of the cloud's reference length (by
-          default its bounding-sphere radius). Default 0.02.
+          Ray steps across twice the cloud's reference length (by default its
+          bounding-sphere radius: steps across its diameter); the step is
+          2 / Steps of the reference length. As a scene file's
+          clouds.rendering.steps. Default 100.
         </Documentation>
-      </DoubleVectorProperty>
+      </IntVectorProperty>
       <IntVectorProperty name="CloudMaximumNumberOfSteps"
                          label="Maximum Steps"
                          command="SetMaximumNumberOfSteps"
@@ -214,7 +227,45 @@
                             number_of_elements="1"
                             default_values="10">
         <DoubleRangeDomain name="range" min="0" max="1000000" />
-        <Documentation>Optical depth per reference length at density 1. Default 10.</Documentation>
+        <Documentation>Optical depth per reference length at density 1 (not used with Opacity Per Voxel). Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CloudUseOpacityPerVoxel"
+                         label="Opacity Per Voxel"
+                         command="SetUseOpacityPerVoxel"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Give the extinction as the opacity of one voxel at density 1
+          (Voxel Opacity) instead of Extinction, as a scene file's
+          clouds.opacity. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CloudOpacityPerVoxel"
+                            label="Voxel Opacity"
+                            command="SetOpacityPerVoxel"
+                            number_of_elements="1"
+                            default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Opacity Per Voxel on: the opacity of one voxel (the grid's
+          shortest spacing) at density 1; the extinction per meter is
+          -ln(1 - opacity) / voxel. Default 0.8.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudReferenceLength"
+                            label="Reference Length"
+                            command="SetReferenceLength"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Length unit of Extinction and Steps, in world units.
+          Default 0: the bounding-sphere radius of the grid. Scene files
+          set it to the cloud radius, so a field of many clouds marches
+          like one.
+        </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CloudColor"
                             label="Cloud Color"
@@ -347,6 +398,7 @@
             <Property name="OutlineRange" />
             <Property name="StyleOutlineColor" />
             <Property name="PixelSize" />
+            <Property name="StyleCoincidentOffset" />
             <Property name="StyleHaze" />
             <Property name="StyleHazeDensity" />
             <Property name="StyleHazeColor" />
@@ -376,11 +428,14 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Cloud Volume">
-            <Property name="CloudStepFraction" />
+            <Property name="CloudSteps" />
             <Property name="CloudMaximumNumberOfSteps" panel_visibility="advanced" />
             <Property name="CloudOpacityThreshold" panel_visibility="advanced" />
             <Property name="CloudBoundsShape" />
             <Property name="CloudExtinction" />
+            <Property name="CloudUseOpacityPerVoxel" />
+            <Property name="CloudOpacityPerVoxel" />
+            <Property name="CloudReferenceLength" panel_visibility="advanced" />
             <Property name="CloudColor" />
             <Property name="CloudSkyColor" />
             <Property name="CloudAmbient" />

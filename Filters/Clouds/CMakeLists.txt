@@ -8,7 +8,8 @@ set(classes
 set(nowrap_headers
   MiniBayCloudGrid.h
   MiniBayCloudModel.h
-  MiniBayCloudNoise.h)
+  MiniBayCloudNoise.h
+  MiniBayCloudParameters.h)
 set(private_headers
   MiniBayVDBCheck.h)
 set(sources

@@ -7,7 +7,8 @@ set(classes
 set(nowrap_headers
   MiniBayAtomicFile.h
   MiniBayGeodesy.h
-  MiniBayMercator.h)
+  MiniBayMercator.h
+  MiniBayParameter.h)
 set(sources
   MiniBayAtomicFile.cxx
   MiniBayGeodesy.cxx)

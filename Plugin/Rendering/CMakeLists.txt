@@ -31,17 +31,22 @@ set(stylized_nowrap_headers
 # Cloud volume rendering.
 set(cloud_classes
   vtkMiniBayCloudMapper)
+# Plain-C++ cores (installed, not wrapped): the march and the parameter table.
+set(cloud_nowrap_headers
+  MiniBayCloudMapperParameters.h
+  MiniBayCloudMarch.h)
 set(cloud_private_headers
   MiniBayBlueNoise.h)
 set(cloud_sources
-  MiniBayBlueNoise.cxx)
+  MiniBayBlueNoise.cxx
+  MiniBayCloudMarch.cxx)
 
 
 
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
-  NOWRAP_HEADERS ${stylized_nowrap_headers}
+  NOWRAP_HEADERS ${stylized_nowrap_headers} ${cloud_nowrap_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.

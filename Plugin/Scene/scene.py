@@ -92,6 +92,9 @@ def _surface(simple, rep, obj, haze):
     rep.PointSize = prop.get("pointSize", 1.0)
     rep.RenderLinesAsTubes = 1 if prop.get("renderLinesAsTubes") else 0
     rep.Interpolation = "Flat" if prop.get("interpolation") == "flat" else "Gouraud"
+    offset = prop.get("coincidentOffset", [0.0, 0.0])
+    if kind == "surface" and (offset[0] or offset[1]):
+        rep.StyleCoincidentOffset = offset
     if prop.get("backfaceCulling"):
         rep.BackfaceRepresentation = "Cull Backface"
     coloring = obj.get("coloring")
@@ -108,11 +111,14 @@ def _cloud(simple, rep, obj):
     rep.SetRepresentationType("Cloud Volume")
     if c.get("densityArray"):
         simple.ColorBy(rep, ("POINTS", c["densityArray"]))
-    rep.CloudStepFraction = c["stepFraction"]
+    rep.CloudSteps = c["steps"]
     rep.CloudMaximumNumberOfSteps = c["maximumNumberOfSteps"]
     rep.CloudOpacityThreshold = c["opacityThreshold"]
     rep.CloudBoundsShape = "Box" if c["boundsShape"] == "box" else "Sphere"
     rep.CloudExtinction = c["extinction"]
+    rep.CloudUseOpacityPerVoxel = 1 if c["useOpacityPerVoxel"] else 0
+    rep.CloudOpacityPerVoxel = c["opacityPerVoxel"]
+    rep.CloudReferenceLength = c.get("referenceLength", 0.0)
     rep.CloudColor = c["color"]
     rep.CloudSkyColor = c["skyColor"]
     rep.CloudAmbient = c["ambient"]
@@ -171,12 +177,14 @@ def _decorations(simple, view, desc, result):
         result.Decorations.append(text)
 
 
-def OpenScene(fileName, view=None, demDirectory=None):
+def OpenScene(fileName, view=None, demDirectory=None, size=None):
     """Open a MiniBay scene file as `minibay render` draws it; returns a SceneObjects.
 
     fileName: the scene (.json). view: the render view (default: the active
     one, created if needed). demDirectory: where DEM names resolve (default
-    $MINIBAY_DEM_DIR, else the build's folder). Errors in the file raise
+    $MINIBAY_DEM_DIR, else the build's folder). size: the picture's size in
+    pixels, as minibay render --size (default the view's size): text sizes
+    and the buildings' screen-size cull follow it. Errors in the file raise
     RuntimeError after the reader's one-line message.
     """
     from paraview import simple, servermanager
@@ -189,20 +197,23 @@ def OpenScene(fileName, view=None, demDirectory=None):
     fileName = os.path.abspath(fileName)
     name = os.path.basename(fileName)
     dem = demDirectory or ""
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
+    size = list(size) if size else [int(v) for v in view.ViewSize]
+    if size[0] < 16 or size[1] < 16:
+        size = [1280, 720]
     scene = simple.MiniBayScene(registrationName=name, FileName=fileName,
-                                      DEMDirectory=dem, ObjectName="")
+                                DEMDirectory=dem, ObjectName="", ViewSize=size)
     try:
         desc = _description(scene)
     except Exception:
         simple.Delete(scene)
         raise
-    if view is None:
-        view = simple.GetActiveViewOrCreate("RenderView")
     result = SceneObjects(view, scene, desc)
     haze = desc.get("haze", {})
     for obj in desc["objects"]:
         src = simple.MiniBayScene(registrationName=obj["id"], FileName=fileName,
-                                        DEMDirectory=dem, ObjectName=obj["id"])
+                                  DEMDirectory=dem, ObjectName=obj["id"], ViewSize=size)
         if obj["kind"] == "cloud":
             rep = simple.Show(src, view, "UniformGridRepresentation")
             _cloud(simple, rep, obj)

@@ -24,6 +24,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMiniBayAtmosphere.h"
+#include "vtkMiniBayBuildingsLOD.h"
 #include "vtkMiniBayCloudMapper.h"
 #include "vtkMiniBayCloudShadowMap.h"
 #include "vtkMiniBayStylizedMapper.h"
@@ -128,9 +129,15 @@ json DescribeSurface(vtkActor* actor, vtkDataObject* data)
   prop["renderLinesAsTubes"] = p->GetRenderLinesAsTubes();
   prop["interpolation"] = p->GetInterpolation() == VTK_FLAT ? "flat" : "gouraud";
   prop["backfaceCulling"] = p->GetBackfaceCulling();
+  vtkMapper* mapper = actor->GetMapper();
+  double offset[2] = { 0.0, 0.0 };
+  if (mapper->GetResolveCoincidentTopology() == VTK_RESOLVE_POLYGON_OFFSET)
+  {
+    mapper->GetRelativeCoincidentTopologyPolygonOffsetParameters(offset[0], offset[1]);
+  }
+  prop["coincidentOffset"] = Vec(offset, 2);
   d["property"] = prop;
 
-  vtkMapper* mapper = actor->GetMapper();
   d["style"] = DescribeStyle(mapper);
   json coloring = nullptr;
   auto* ds = vtkDataSet::SafeDownCast(data);
@@ -172,10 +179,14 @@ json DescribeCloud(vtkMiniBayCloudMapper* m, vtkMiniBayAtmosphere* air)
   json c;
   c["densityArray"] = m->GetDensityArrayName() ? m->GetDensityArrayName() : "";
   c["stepFraction"] = m->GetStepFraction();
+  c["steps"] = m->GetSteps();
   c["maximumNumberOfSteps"] = m->GetMaximumNumberOfSteps();
   c["opacityThreshold"] = m->GetOpacityThreshold();
   c["boundsShape"] = m->GetBoundsShape() == vtkMiniBayCloudMapper::Box ? "box" : "sphere";
   c["extinction"] = m->GetExtinction();
+  c["useOpacityPerVoxel"] = m->GetUseOpacityPerVoxel();
+  c["opacityPerVoxel"] = m->GetOpacityPerVoxel();
+  c["referenceLength"] = m->GetReferenceLength();
   c["color"] = Vec(m->GetCloudColor(), 3);
   c["skyColor"] = Vec(m->GetSkyColor(), 3);
   c["ambient"] = m->GetAmbient();
@@ -344,6 +355,25 @@ vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
   return poly;
 }
 
+/// Screen-size culls (vtkMiniBayBuildingsLOD) see the scene's camera and view height, as in a render.
+void AimCulls(minibay::Scene& scene)
+{
+  vtkCamera* cam = scene.GetRenderer()->GetActiveCamera();
+  for (const minibay::Scene::Object& object : scene.GetObjects())
+  {
+    auto* actor = vtkActor::SafeDownCast(object.Prop);
+    auto* cull = actor && actor->GetMapper()
+      ? vtkMiniBayBuildingsLOD::SafeDownCast(actor->GetMapper()->GetInputAlgorithm())
+      : nullptr;
+    if (cull)
+    {
+      cull->SetCameraPosition(cam->GetPosition());
+      cull->SetViewAngle(cam->GetViewAngle());
+      cull->SetViewHeight(scene.GetContext().WindowSize[1]);
+    }
+  }
+}
+
 /// Everything a view needs to draw the built scene as `minibay render` does.
 json Describe(minibay::Scene& scene)
 {
@@ -414,9 +444,12 @@ json Describe(minibay::Scene& scene)
     }
     else if (auto* label = vtkBillboardTextActor3D::SafeDownCast(object.Prop))
     {
+      vtkTextProperty* tp = label->GetTextProperty();
       decorations.push_back({ { "id", object.Id }, { "type", "label" },
         { "text", label->GetInput() ? label->GetInput() : "" },
-        { "position", Vec(label->GetPosition(), 3) }, { "drawn", false } });
+        { "position", Vec(label->GetPosition(), 3) }, { "fontSize", tp->GetFontSize() },
+        { "color", Vec(tp->GetColor(), 3) }, { "bold", tp->GetBold() != 0 },
+        { "shadow", tp->GetShadow() != 0 }, { "drawn", false } });
     }
     else
     {
@@ -448,6 +481,7 @@ void vtkMiniBaySceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "DEMDirectory: " << this->DEMDirectory << "\n";
   os << indent << "ObjectName: " << this->ObjectName << "\n";
+  os << indent << "ViewSize: " << this->ViewSize[0] << " x " << this->ViewSize[1] << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -497,6 +531,7 @@ bool vtkMiniBaySceneReader::Prepare()
     return false;
   }
   const std::string key = path + "\n" + minibay::ResolveDemDir(this->DEMDirectory) + "\n" +
+    std::to_string(this->ViewSize[0]) + "x" + std::to_string(this->ViewSize[1]) + "\n" +
     std::to_string(vtksys::SystemTools::ModifiedTime(path));
   if (this->Scene && key == this->SceneKey)
   {
@@ -516,7 +551,10 @@ bool vtkMiniBaySceneReader::Prepare()
     try
     {
       shared->Scene.Load(this->FileName);
+      shared->Scene.GetContext().WindowSize[0] = this->ViewSize[0];
+      shared->Scene.GetContext().WindowSize[1] = this->ViewSize[1];
       shared->Scene.BuildObjects(this->DEMDirectory);
+      AimCulls(shared->Scene);
       shared->Description = Describe(shared->Scene).dump();
     }
     catch (const std::exception& e)
@@ -593,6 +631,21 @@ int vtkMiniBaySceneReader::RequestInformation(
     info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   }
   info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  // A cloud field is image data: the pipeline needs its structure up front.
+  for (const minibay::Scene::Object& object : scene.GetObjects())
+  {
+    if (object.Id != this->ObjectName || !vtkVolume::SafeDownCast(object.Prop))
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataObject> data = ObjectData(object.Prop);
+    if (auto* image = vtkImageData::SafeDownCast(data))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
+      info->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
+      info->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+    }
+  }
   return 1;
 }
 
