@@ -2,12 +2,15 @@
 set(classes
   vtkMiniBayFrame
   vtkMiniBayGeolocate)
-# Plain-C++ cores shared with the other modules (installed, not wrapped).
+# Plain-C++ cores shared with the other modules (installed, not wrapped):
+# geodesy, Web Mercator (its latitude limit included), atomic file output.
 set(nowrap_headers
+  MiniBayAtomicFile.h
   MiniBayGeodesy.h
   MiniBayMercator.h
   MiniBayParameter.h)
 set(sources
+  MiniBayAtomicFile.cxx
   MiniBayGeodesy.cxx)
 
 vtk_module_find_package(PACKAGE GeographicLib)

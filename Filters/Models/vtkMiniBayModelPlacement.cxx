@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayModelPlacement.h"
 
+#include "MiniBayMercator.h"
 #include "MiniBayTerrainProbe.h"
 #include "vtkMiniBayFrame.h"
 
@@ -188,9 +189,11 @@ bool vtkMiniBayModelPlacement::CheckPlacement(double lon, double lat, double alt
   {
     return bad("Longitude", lon, "outside [-180, 180] degrees");
   }
-  if (std::abs(lat) > 85.0511287798066)
+  if (std::abs(lat) > minibay::mercator::MaxLatitude)
   {
-    return bad("Latitude", lat, "outside Web Mercator's [-85.0511, 85.0511] degrees");
+    const std::string limit = minibay::mercator::MaxLatitudeText();
+    return bad("Latitude", lat,
+      ("outside Web Mercator's [-" + limit + ", " + limit + "] degrees").c_str());
   }
   if (std::abs(alt) > 1e6)
   {
@@ -228,14 +231,13 @@ int vtkMiniBayModelPlacement::RequestData(
     vtkErrorMacro(<< message);
     return 0;
   }
-  vtkNew<vtkMiniBayFrame> frame;
-  frame->SetOrigin(this->Origin);
-  if (!frame->IsValid())
+  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
   {
-    vtkErrorMacro("Origin: invalid scene origin (" << this->Origin[0] << ", " << this->Origin[1]
-                                                   << ", " << this->Origin[2] << ").");
+    vtkErrorMacro(<< message);
     return 0;
   }
+  vtkNew<vtkMiniBayFrame> frame;
+  frame->SetOrigin(this->Origin);
   vtkDataObject* both[2] = { input, terrain };
   if (!vtkMiniBayFrame::CheckCompatible(both, terrain ? 2 : 1, &message))
   {

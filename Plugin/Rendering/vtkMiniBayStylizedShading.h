@@ -14,9 +14,10 @@
  * the object's depth.
  *
  * A mapper (a vtkOpenGLPolyDataMapper subclass) uses it from six overrides,
- * keeping one ProgramState of its own; vtkMiniBayStylizedMapper and the
- * helper of vtkMiniBayStylizedCompositeMapper (a vtkCompositeMapperHelper2,
- * what ParaView's surface representations draw with) are the two models:
+ * keeping one ProgramState of its own. vtkMiniBayStylizedHooks writes them
+ * once, over any such mapper base; vtkMiniBayStylizedMapper and the helper
+ * of vtkMiniBayStylizedCompositeMapper (a vtkCompositeMapperHelper2, what
+ * ParaView's surface representations draw with) are built on it:
  *  - UpdateShaders(): PrepareProgram(state, ren, needRebuild, build), then the superclass;
  *  - GetNeedToRebuildShaders(): the superclass's, or NeedToRebuild(state, ShaderSourceTime);
  *  - ReplaceShaderValues(): unless state.Fallback, ReplaceShaderValues(shaders,
@@ -47,7 +48,8 @@
 #include "MiniBayRenderingModule.h" // for export macro
 
 #include <vtkObject.h>
-#include <vtkShader.h> // for vtkShader::Type
+#include <vtkShader.h>       // for vtkShader::Type
+#include <vtkSmartPointer.h> // for Assign
 
 #include <functional> // for std::function
 #include <map>        // for std::map
@@ -187,6 +189,14 @@ public:
 
   // ---- For mappers -----------------------------------------------------
 #ifndef __VTK_WRAP__
+
+  /**
+   * A mapper's SetShading(): `held` becomes `shading`, or a new default
+   * (Blinn-Phong) shading for nullptr, so that it is never null. Returns
+   * true when `held` changed (the mapper then calls Modified()).
+   */
+  static bool Assign(
+    vtkSmartPointer<vtkMiniBayStylizedShading>& held, vtkMiniBayStylizedShading* shading);
 
   /// Time of the last change that needs a new shader (the style, the custom code).
   vtkMTimeType GetShaderMTime() const;

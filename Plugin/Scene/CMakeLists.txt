@@ -13,7 +13,6 @@ set(nowrap_headers
   MiniBayImageOutput.h
   MiniBayJson.h
   MiniBayMapSection.h
-  MiniBayMercatorLimits.h
   MiniBayModelsSection.h
   MiniBayScene.h
   MiniBayStyle.h
