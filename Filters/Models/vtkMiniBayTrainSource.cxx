@@ -198,16 +198,16 @@ int vtkMiniBayTrainSource::RequestData(
     vtkErrorMacro("Time: scene time must be finite.");
     return 0;
   }
-  vtkNew<vtkMiniBayFrame> frame;
-  frame->SetOrigin(this->Origin);
-  if (!frame->IsValid())
+  std::string originError;
+  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &originError))
   {
-    vtkErrorMacro("Origin: invalid scene origin.");
+    vtkErrorMacro(<< originError);
     return 0;
   }
+  vtkNew<vtkMiniBayFrame> frame;
+  frame->SetOrigin(this->Origin);
   if (terrain)
   {
-    std::string originError;
     if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
     {
       vtkErrorMacro("terrain: " << originError << ".");

@@ -363,12 +363,10 @@ int vtkMiniBayTerrainSource::BuildMosaic(
     return 0;
   }
   {
-    vtkNew<vtkMiniBayFrame> frame;
-    frame->SetOrigin(this->Origin);
-    if (!frame->IsValid())
+    std::string message;
+    if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
     {
-      vtkErrorMacro("Origin: invalid scene origin (" << this->Origin[0] << ", " << this->Origin[1]
-                                                     << ", " << this->Origin[2] << ").");
+      vtkErrorMacro(<< message);
       return 0;
     }
   }
