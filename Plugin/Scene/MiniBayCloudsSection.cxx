@@ -17,24 +17,6 @@ namespace minibay
 {
 namespace
 {
-/// The number at `path`.`p.Key`, within p's range (and > 0 when p.Positive); `def` without the key.
-double Number(const JsonReader& reader, const nlohmann::json& obj, const std::string& path,
-  const Parameter& p, double def)
-{
-  const double value = reader.Number(obj, p.Key, path, def, p.Min, p.Max);
-  if (p.Positive && !(value > 0.0))
-  {
-    reader.Fail(JsonReader::Join(path, p.Key), "must be > 0");
-  }
-  return value;
-}
-
-int Integer(const JsonReader& reader, const nlohmann::json& obj, const std::string& path,
-  const Parameter& p, int def)
-{
-  return reader.Integer(obj, p.Key, path, def, p.IntMin(), p.IntMax());
-}
-
 /// [min, max] with min <= max, each within [lo, hi].
 void Range(const JsonReader& reader, const nlohmann::json& obj, const char* key,
   const std::string& path, double out[2], double lo, double hi)
@@ -68,28 +50,28 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
                              "wind", "windSpeed", "seed", "memoryBudget", "opacity", "color",
                              "rendering", "cloud", "field", "shadows" });
   namespace P = CloudSourceParameters;
-  this->VoxelSize = Number(reader, v, key, P::VoxelSize, this->VoxelSize);
-  this->Octaves = Integer(reader, v, key, P::Octaves, this->Octaves);
-  this->Persistence = Number(reader, v, key, P::Persistence, this->Persistence);
-  this->Lacunarity = Number(reader, v, key, P::Lacunarity, this->Lacunarity);
-  this->Frequency = Number(reader, v, key, P::Frequency, this->Frequency);
-  this->NoiseStrength = Number(reader, v, key, P::NoiseStrength, this->NoiseStrength);
-  this->FalloffStart = Number(reader, v, key, P::FalloffStart, this->FalloffStart);
-  this->FalloffEnd = Number(reader, v, key, P::FalloffEnd, this->FalloffEnd);
+  this->VoxelSize = reader.Number(v, key, P::VoxelSize, this->VoxelSize);
+  this->Octaves = reader.Integer(v, key, P::Octaves, this->Octaves);
+  this->Persistence = reader.Number(v, key, P::Persistence, this->Persistence);
+  this->Lacunarity = reader.Number(v, key, P::Lacunarity, this->Lacunarity);
+  this->Frequency = reader.Number(v, key, P::Frequency, this->Frequency);
+  this->NoiseStrength = reader.Number(v, key, P::NoiseStrength, this->NoiseStrength);
+  this->FalloffStart = reader.Number(v, key, P::FalloffStart, this->FalloffStart);
+  this->FalloffEnd = reader.Number(v, key, P::FalloffEnd, this->FalloffEnd);
   if (!(this->FalloffStart < this->FalloffEnd))
   {
     reader.Fail("clouds.falloffStart", "must be below clouds.falloffEnd (" +
         std::to_string(this->FalloffEnd) + ")");
   }
-  this->DensityScale = Number(reader, v, key, P::DensityScale, this->DensityScale);
+  this->DensityScale = reader.Number(v, key, P::DensityScale, this->DensityScale);
   if (v.contains("wind"))
   {
     reader.Vector(v, "wind", key, this->Wind, 3);
   }
-  this->WindSpeed = Number(reader, v, key, P::WindSpeed, this->WindSpeed);
-  this->Seed = Integer(reader, v, key, P::Seed, this->Seed);
-  this->MemoryBudget = Number(reader, v, key, P::MemoryBudget, this->MemoryBudget);
-  this->Opacity = Number(reader, v, key, CloudMapperParameters::OpacityPerVoxel, this->Opacity);
+  this->WindSpeed = reader.Number(v, key, P::WindSpeed, this->WindSpeed);
+  this->Seed = reader.Integer(v, key, P::Seed, this->Seed);
+  this->MemoryBudget = reader.Number(v, key, P::MemoryBudget, this->MemoryBudget);
+  this->Opacity = reader.Number(v, key, CloudMapperParameters::OpacityPerVoxel, this->Opacity);
   reader.Color(v, "color", key, this->Color);
   if (v.contains("shadows"))
   {
@@ -104,9 +86,9 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       reader.CheckKeys(sh, path, { "enabled", "strength", "resolution" });
       this->Shadows = reader.Bool(sh, "enabled", path, true);
       this->ShadowStrength =
-        Number(reader, sh, path, CloudShadowParameters::ShadowStrength, this->ShadowStrength);
+        reader.Number(sh, path, CloudShadowParameters::ShadowStrength, this->ShadowStrength);
       this->ShadowResolution =
-        Integer(reader, sh, path, CloudShadowParameters::ShadowResolution, this->ShadowResolution);
+        reader.Integer(sh, path, CloudShadowParameters::ShadowResolution, this->ShadowResolution);
     }
     else
     {
@@ -130,14 +112,14 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     const std::string path = "clouds.cloud";
     reader.CheckKeys(c, path, { "center", "radius" });
     reader.LonLatAlt(c, "center", path, this->Center);
-    this->Radius = Number(reader, c, path, P::Radius, this->Radius);
+    this->Radius = reader.Number(c, path, P::Radius, this->Radius);
   }
   else
   {
     const nlohmann::json& f = v.at("field");
     const std::string path = "clouds.field";
     reader.CheckKeys(f, path, { "count", "lon", "lat", "alt", "radius" });
-    this->Count = Integer(reader, f, path, CloudFieldParameters::NumberOfClouds, this->Count);
+    this->Count = reader.Integer(f, path, CloudFieldParameters::NumberOfClouds, this->Count);
     Range(reader, f, "lon", path, this->Lon, -180.0, 180.0);
     Range(reader, f, "lat", path, this->Lat, -mercator::MaxLatitude, mercator::MaxLatitude);
     Range(reader, f, "alt", path, this->Alt, -1000.0, 1e5);

@@ -165,6 +165,22 @@ int JsonReader::Integer(
   return static_cast<int>(i);
 }
 
+double JsonReader::Number(
+  const json& obj, const std::string& path, const Parameter& p, double def) const
+{
+  const double value = this->Number(obj, p.Key, path, def, p.Min, p.Max);
+  if (p.Positive && !(value > 0.0))
+  {
+    this->Fail(Join(path, p.Key), "must be > 0");
+  }
+  return value;
+}
+
+int JsonReader::Integer(const json& obj, const std::string& path, const Parameter& p, int def) const
+{
+  return this->Integer(obj, p.Key, path, def, p.IntMin(), p.IntMax());
+}
+
 bool JsonReader::Bool(const json& obj, const char* key, const std::string& path, bool def) const
 {
   if (!obj.contains(key))

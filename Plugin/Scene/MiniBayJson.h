@@ -6,6 +6,7 @@
 #ifndef MiniBayJson_h
 #define MiniBayJson_h
 
+#include <MiniBayParameter.h> // For minibay::Parameter
 #include <nlohmann/json.hpp>
 
 #include <initializer_list>
@@ -56,6 +57,14 @@ public:
     double hi = std::numeric_limits<double>::infinity()) const;
   int Integer(const json& obj, const char* key, const std::string& path, int def, int lo,
     int hi) const;
+  /**
+   * A table's parameter (MiniBayParameter.h) at `path`.`p.Key`: within
+   * [p.Min, p.Max] and, when p.Positive, > 0 ("must be > 0"); `def` without
+   * the key. The table is the one fact; the error names the field.
+   */
+  double Number(const json& obj, const std::string& path, const Parameter& p, double def) const;
+  /// As Number, for an Integer parameter: an integer within [p.IntMin(), p.IntMax()].
+  int Integer(const json& obj, const std::string& path, const Parameter& p, int def) const;
   bool Bool(const json& obj, const char* key, const std::string& path, bool def) const;
   std::string String(const json& obj, const char* key, const std::string& path,
     const std::string& def) const;
