@@ -77,14 +77,18 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Latitude" command="SetLatitude"
                             number_of_elements="1" default_values="37.75">
-        <DoubleRangeDomain name="range" min="-85.0511" max="85.0511" />
-        <Documentation>Latitude of the model's origin, degrees north (WGS84). Default 37.75.</Documentation>
+        <DoubleRangeDomain name="range" min="-85.051128779806589" max="85.051128779806589" />
+        <Documentation>
+          Latitude of the model's origin, degrees north (WGS84), within Web
+          Mercator's [-85.0511, 85.0511]. Default 37.75.
+        </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Altitude" command="SetAltitude"
                             number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-1e6" max="1e6" />
         <Documentation>
           Meters above sea level, or above the terrain with Relative To
-          Terrain. Default 0.
+          Terrain, in [-1e6, 1e6]. Default 0.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AltitudeMode" command="SetAltitudeMode"
@@ -113,8 +117,8 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Scale" command="SetScale"
                             number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Meters per model unit, greater than 0. Default 1.</Documentation>
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>Meters per model unit, greater than 0, at most 1e6. Default 1.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ModelAxes" command="SetModelAxes"
                          number_of_elements="1" default_values="0"

@@ -6,8 +6,10 @@ set(classes
   vtkMiniBaySceneCatalog
   vtkMiniBayTrainCars
   vtkMiniBayTrainSource)
-# The train motion core is shared with MiniBay::Transit (installed, not wrapped).
+# The train motion core is shared with MiniBay::Transit; the parameter table
+# (installed, not wrapped).
 set(nowrap_headers
+  MiniBayModelsParameters.h
   MiniBayTrainMotion.h)
 set(private_headers
   MiniBayGLTFCheck.h)

@@ -185,27 +185,35 @@ bool vtkMiniBayModelPlacement::CheckPlacement(double lon, double lat, double alt
       return bad(a.name, a.v, "must be finite");
     }
   }
-  if (lon < -180.0 || lon > 180.0)
+  namespace P = minibay::ModelPlacementParameters;
+  auto outside = [&](const minibay::Parameter& p, double v, const char* unit) {
+    std::ostringstream range;
+    range << "outside [" << p.Min << ", " << p.Max << "] " << unit;
+    return bad(p.Name, v, range.str().c_str());
+  };
+  if (!P::Longitude.Accepts(lon))
   {
-    return bad("Longitude", lon, "outside [-180, 180] degrees");
+    return outside(P::Longitude, lon, "degrees");
   }
-  if (std::abs(lat) > minibay::mercator::MaxLatitude)
+  if (!P::Latitude.Accepts(lat))
   {
     const std::string limit = minibay::mercator::MaxLatitudeText();
     return bad("Latitude", lat,
       ("outside Web Mercator's [-" + limit + ", " + limit + "] degrees").c_str());
   }
-  if (std::abs(alt) > 1e6)
+  if (!P::Altitude.Accepts(alt))
   {
-    return bad("Altitude", alt, "outside [-1e6, 1e6] meters");
+    return outside(P::Altitude, alt, "meters");
   }
-  if (pitch < -90.0 || pitch > 90.0)
+  if (!P::Pitch.Accepts(pitch))
   {
-    return bad("Pitch", pitch, "outside [-90, 90] degrees");
+    return outside(P::Pitch, pitch, "degrees");
   }
-  if (!(scale > 0.0) || scale > 1e6)
+  if (!P::Scale.Accepts(scale))
   {
-    return bad("Scale", scale, "must be > 0 and <= 1e6 meters per model unit");
+    std::ostringstream what;
+    what << "must be > 0 and <= " << P::Scale.Max << " meters per model unit";
+    return bad("Scale", scale, what.str().c_str());
   }
   return true;
 }

@@ -38,6 +38,7 @@
 #define vtkMiniBayModelPlacement_h
 
 #include "MiniBayModelsModule.h" // For export macro
+#include "MiniBayModelsParameters.h" // For the parameters' defaults and ranges
 #include "vtkPassInputTypeAlgorithm.h"
 #include <memory> // For the terrain probe
 
@@ -83,7 +84,8 @@ public:
   /**
    * Position: longitude and latitude in degrees (WGS84), altitude in meters
    * (above sea level, or above the terrain in RELATIVE_TO_TERRAIN mode).
-   * Default (-122.4375, 37.75, 0). Checked at execution, not clamped.
+   * Default (-122.4375, 37.75, 0). Checked at execution, not clamped
+   * (ranges: MiniBayModelsParameters.h, ModelPlacementParameters).
    */
   vtkSetMacro(Longitude, double);
   vtkGetMacro(Longitude, double);
@@ -110,7 +112,7 @@ public:
 
   ///@{
   /**
-   * Meters per model unit, > 0. Default 1.
+   * Meters per model unit, in (0, 1e6]. Default 1. Checked at execution.
    */
   vtkSetMacro(Scale, double);
   vtkGetMacro(Scale, double);
@@ -191,11 +193,11 @@ protected:
   double Origin[3];
   double Longitude;
   double Latitude;
-  double Altitude = 0.0;
+  double Altitude = minibay::ModelPlacementParameters::Altitude.Default;
   double Heading = 0.0;
-  double Pitch = 0.0;
+  double Pitch = minibay::ModelPlacementParameters::Pitch.Default;
   double Roll = 0.0;
-  double Scale = 1.0;
+  double Scale = minibay::ModelPlacementParameters::Scale.Default;
   int AltitudeMode = ABSOLUTE;
   int ModelAxes = GLTF_Y_UP;
   bool UseGroundHeight = false;

@@ -111,7 +111,7 @@ int vtkMiniBayTrainCars::RequestData(
     vtkErrorMacro("Both the cars (input 0) and the car model (input 1) are required.");
     return 0;
   }
-  if (!(this->Scale > 0.0) || !std::isfinite(this->Scale))
+  if (!minibay::TrainCarsParameters::Scale.Accepts(this->Scale))
   {
     vtkErrorMacro("Scale must be > 0 (got " << this->Scale << ").");
     return 0;

@@ -30,6 +30,7 @@
 #define vtkMiniBayTrainCars_h
 
 #include "MiniBayModelsModule.h" // For export macro
+#include "MiniBayModelsParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 class MINIBAYMODELS_EXPORT vtkMiniBayTrainCars : public vtkPolyDataAlgorithm
@@ -50,7 +51,7 @@ public:
   ///@}
 
   ///@{
-  /// Meters per model unit. Default 1; must be > 0.
+  /// Meters per model unit. Default 1; must be > 0 and finite (TrainCarsParameters::Scale).
   vtkSetMacro(Scale, double);
   vtkGetMacro(Scale, double);
   ///@}
@@ -64,7 +65,7 @@ protected:
     vtkInformationVector* outputVector) override;
 
   int ModelAxes = 0;
-  double Scale = 1.0;
+  double Scale = minibay::TrainCarsParameters::Scale.Default;
 
 private:
   vtkMiniBayTrainCars(const vtkMiniBayTrainCars&) = delete;

@@ -34,12 +34,17 @@
  * timetable out of order, non-finite values) fails the request with one
  * error naming the parameter.
  *
+ * The numeric parameters' defaults and ranges are one table,
+ * MiniBayModelsParameters.h (TrainSourceParameters), which the scene file's
+ * `trains` checks and the ParaView XML follow.
+ *
  * @sa vtkMiniBayModelPlacement, vtkGlyph3DMapper
  */
 #ifndef vtkMiniBayTrainSource_h
 #define vtkMiniBayTrainSource_h
 
 #include "MiniBayModelsModule.h" // For export macro
+#include "MiniBayModelsParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For the implementation pointer
@@ -87,7 +92,8 @@ public:
   /**
    * Resampling step of a ground-clamped route, meters. Default 10.
    */
-  vtkSetClampMacro(ClampSpacing, double, 0.5, 1000.0);
+  vtkSetClampMacro(ClampSpacing, double, minibay::TrainSourceParameters::ClampSpacing.Min,
+    minibay::TrainSourceParameters::ClampSpacing.Max);
   vtkGetMacro(ClampSpacing, double);
   ///@}
 
@@ -104,7 +110,8 @@ public:
   /**
    * Largest distance from a station to the route, meters. Default 150.
    */
-  vtkSetClampMacro(StationTolerance, double, 0.0, 1e5);
+  vtkSetClampMacro(StationTolerance, double, minibay::TrainSourceParameters::StationTolerance.Min,
+    minibay::TrainSourceParameters::StationTolerance.Max);
   vtkGetMacro(StationTolerance, double);
   ///@}
 
@@ -127,13 +134,17 @@ public:
    * Cars per train (default 8, 1..20), car length (default 21.3 m, BART's
    * B car), gap between cars (default 1 m), bogie spacing (default 15 m).
    */
-  vtkSetClampMacro(NumberOfCars, int, 1, 20);
+  vtkSetClampMacro(NumberOfCars, int, minibay::TrainSourceParameters::NumberOfCars.IntMin(),
+    minibay::TrainSourceParameters::NumberOfCars.IntMax());
   vtkGetMacro(NumberOfCars, int);
-  vtkSetClampMacro(CarLength, double, 1.0, 100.0);
+  vtkSetClampMacro(CarLength, double, minibay::TrainSourceParameters::CarLength.Min,
+    minibay::TrainSourceParameters::CarLength.Max);
   vtkGetMacro(CarLength, double);
-  vtkSetClampMacro(CarGap, double, 0.0, 10.0);
+  vtkSetClampMacro(CarGap, double, minibay::TrainSourceParameters::CarGap.Min,
+    minibay::TrainSourceParameters::CarGap.Max);
   vtkGetMacro(CarGap, double);
-  vtkSetClampMacro(BogieSpacing, double, 0.1, 100.0);
+  vtkSetClampMacro(BogieSpacing, double, minibay::TrainSourceParameters::BogieSpacing.Min,
+    minibay::TrainSourceParameters::BogieSpacing.Max);
   vtkGetMacro(BogieSpacing, double);
   ///@}
 
@@ -142,11 +153,14 @@ public:
    * Speed profile: top speed (default 22 m/s), acceleration and braking
    * (default 1 m/s^2), dwell at each station (default 30 s).
    */
-  vtkSetClampMacro(MaxSpeed, double, 0.1, 150.0);
+  vtkSetClampMacro(MaxSpeed, double, minibay::TrainSourceParameters::MaxSpeed.Min,
+    minibay::TrainSourceParameters::MaxSpeed.Max);
   vtkGetMacro(MaxSpeed, double);
-  vtkSetClampMacro(Acceleration, double, 0.01, 10.0);
+  vtkSetClampMacro(Acceleration, double, minibay::TrainSourceParameters::Acceleration.Min,
+    minibay::TrainSourceParameters::Acceleration.Max);
   vtkGetMacro(Acceleration, double);
-  vtkSetClampMacro(DwellTime, double, 0.0, 3600.0);
+  vtkSetClampMacro(DwellTime, double, minibay::TrainSourceParameters::DwellTime.Min,
+    minibay::TrainSourceParameters::DwellTime.Max);
   vtkGetMacro(DwellTime, double);
   ///@}
 
@@ -177,15 +191,15 @@ protected:
 
   double Origin[3];
   int AltitudeMode = RELATIVE_TO_TERRAIN;
-  double ClampSpacing = 10.0;
-  double StationTolerance = 150.0;
-  int NumberOfCars = 8;
-  double CarLength = 21.3;
-  double CarGap = 1.0;
-  double BogieSpacing = 15.0;
-  double MaxSpeed = 22.0;
-  double Acceleration = 1.0;
-  double DwellTime = 30.0;
+  double ClampSpacing = minibay::TrainSourceParameters::ClampSpacing.Default;
+  double StationTolerance = minibay::TrainSourceParameters::StationTolerance.Default;
+  int NumberOfCars = minibay::TrainSourceParameters::NumberOfCars.IntDefault();
+  double CarLength = minibay::TrainSourceParameters::CarLength.Default;
+  double CarGap = minibay::TrainSourceParameters::CarGap.Default;
+  double BogieSpacing = minibay::TrainSourceParameters::BogieSpacing.Default;
+  double MaxSpeed = minibay::TrainSourceParameters::MaxSpeed.Default;
+  double Acceleration = minibay::TrainSourceParameters::Acceleration.Default;
+  double DwellTime = minibay::TrainSourceParameters::DwellTime.Default;
   double Time = 0.0;
   int ExecutionCount = 0;
 

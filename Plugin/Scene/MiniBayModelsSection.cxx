@@ -12,6 +12,7 @@
 #include <vtkFieldData.h>
 #include <MiniBayMercator.h>
 #include <vtkMiniBayFrame.h>
+#include <MiniBayModelsParameters.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkProperty.h>
@@ -19,6 +20,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <set>
+#include <sstream>
 
 namespace minibay
 {
@@ -28,17 +30,21 @@ namespace
 void ParsePlacement(const nlohmann::json& v, const std::string& path, const JsonReader& reader,
   ModelsSection::Instance& in)
 {
-  in.Lon = reader.RequiredNumber(v, "lon", path, -180.0, 180.0);
-  in.Lat = reader.RequiredNumber(v, "lat", path, -mercator::MaxLatitude, mercator::MaxLatitude);
-  in.Alt = reader.Number(v, "alt", path, 0.0, -1e6, 1e6);
+  // Ranges and defaults: MiniBayModelsParameters.h (heading and roll are the file's own).
+  namespace P = ModelPlacementParameters;
+  in.Lon = reader.RequiredNumber(v, P::Longitude.Key, path, P::Longitude.Min, P::Longitude.Max);
+  in.Lat = reader.RequiredNumber(v, P::Latitude.Key, path, P::Latitude.Min, P::Latitude.Max);
+  in.Alt = reader.Number(v, path, P::Altitude, P::Altitude.Default);
   in.Heading = reader.Number(v, "heading", path, 0.0, -3600.0, 3600.0);
-  in.Pitch = reader.Number(v, "pitch", path, 0.0, -90.0, 90.0);
+  in.Pitch = reader.Number(v, path, P::Pitch, P::Pitch.Default);
   in.Roll = reader.Number(v, "roll", path, 0.0, -3600.0, 3600.0);
-  in.Scale = reader.Number(v, "scale", path, 1.0);
-  if (!(in.Scale > 0.0) || in.Scale > 1e6)
+  in.Scale = reader.Number(v, P::Scale.Key, path, P::Scale.Default);
+  if (!P::Scale.Accepts(in.Scale))
   {
-    reader.Fail(JsonReader::Join(path, "scale"),
-      "must be > 0 and <= 1e6 (meters per model unit), got " + v.at("scale").dump());
+    std::ostringstream what;
+    what << "must be > 0 and <= " << P::Scale.Max << " (meters per model unit), got "
+         << v.at(P::Scale.Key).dump();
+    reader.Fail(JsonReader::Join(path, P::Scale.Key), what.str());
   }
 }
 }

@@ -13,6 +13,7 @@
 #include <MiniBayMercator.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMultiBlockDataSet.h>
+#include <MiniBayModelsParameters.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkMiniBayTrainCars.h>
@@ -65,13 +66,15 @@ void TrainsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     }
     line.Terrain = altitude == "terrain";
     line.Height = reader.Number(l, "height", path, 0.0, -1000.0, 1000.0);
-    line.Cars = reader.Integer(l, "cars", path, 8, 1, 20);
-    line.CarLength = reader.Number(l, "carLength", path, 21.3, 1.0, 100.0);
-    line.CarGap = reader.Number(l, "carGap", path, 1.0, 0.0, 10.0);
-    line.BogieSpacing = reader.Number(l, "bogieSpacing", path, 15.0, 0.1, 100.0);
-    line.MaxSpeed = reader.Number(l, "maxSpeed", path, 22.0, 0.1, 150.0);
-    line.Acceleration = reader.Number(l, "acceleration", path, 1.0, 0.01, 10.0);
-    line.Dwell = reader.Number(l, "dwell", path, 30.0, 0.0, 3600.0);
+    // The train source's parameters (MiniBayModelsParameters.h): key, default, range.
+    namespace P = TrainSourceParameters;
+    line.Cars = reader.Integer(l, path, P::NumberOfCars, P::NumberOfCars.IntDefault());
+    line.CarLength = reader.Number(l, path, P::CarLength, P::CarLength.Default);
+    line.CarGap = reader.Number(l, path, P::CarGap, P::CarGap.Default);
+    line.BogieSpacing = reader.Number(l, path, P::BogieSpacing, P::BogieSpacing.Default);
+    line.MaxSpeed = reader.Number(l, path, P::MaxSpeed, P::MaxSpeed.Default);
+    line.Acceleration = reader.Number(l, path, P::Acceleration, P::Acceleration.Default);
+    line.Dwell = reader.Number(l, path, P::DwellTime, P::DwellTime.Default);
 
     const std::string rpath = JsonReader::Join(path, "route");
     if (!l.contains("route") || !l.at("route").is_array())

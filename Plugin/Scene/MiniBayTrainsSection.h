@@ -12,6 +12,7 @@
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
+#include <MiniBayModelsParameters.h>
 #include <vtkMiniBayTrainCars.h>
 #include <vtkMiniBayTrainSource.h>
 #include <vtkSmartPointer.h>
@@ -54,9 +55,14 @@ public:
     double Height = 0.0;
     std::vector<Point> Route;
     std::vector<Station> Stations;
-    int Cars = 8;
-    double CarLength = 21.3, CarGap = 1.0, BogieSpacing = 15.0;
-    double MaxSpeed = 22.0, Acceleration = 1.0, Dwell = 30.0;
+    // The train source's defaults (MiniBayModelsParameters.h).
+    int Cars = TrainSourceParameters::NumberOfCars.IntDefault();
+    double CarLength = TrainSourceParameters::CarLength.Default;
+    double CarGap = TrainSourceParameters::CarGap.Default;
+    double BogieSpacing = TrainSourceParameters::BogieSpacing.Default;
+    double MaxSpeed = TrainSourceParameters::MaxSpeed.Default;
+    double Acceleration = TrainSourceParameters::Acceleration.Default;
+    double Dwell = TrainSourceParameters::DwellTime.Default;
     std::vector<Train> Trains;
   };
 

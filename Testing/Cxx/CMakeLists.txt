@@ -17,7 +17,7 @@ target_include_directories(MiniBayFiltersTests PRIVATE ${GeographicLib_INCLUDE_D
 include(SceneCommandTests.cmake)
 
 # Areas that add their own drivers and tests.
-foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin Transit Map FuzzRegressions)
+foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin Transit Map FuzzRegressions Parameters)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_area}.cmake")
     include("${CMAKE_CURRENT_SOURCE_DIR}/${_area}.cmake")
   endif ()

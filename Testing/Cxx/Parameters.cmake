@@ -1,0 +1,11 @@
+# The components' parameter tables (MiniBay*Parameters.h) against the
+# ParaView XML, read from the source tree (MiniBayParameterXMLCheck.h), and
+# the classes' defaults and clamps. The clouds' tables are checked by
+# TestMiniBayCloudParameters (CloudMapper.cmake).
+minibay_add_cxx_tests(MiniBayParameterTableTests
+  TESTS
+    TestMiniBayModelsParameters
+  LIBS MiniBay::Core MiniBay::Models VTK::IOXMLParser VTK::CommonCore
+  LABELS parameters)
+target_compile_definitions(MiniBayParameterTableTests PRIVATE
+  "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
