@@ -2,6 +2,9 @@
 # motion) wrapped by one reader.
 set(classes
   vtkMiniBayGTFSReader)
+# The parameter table (installed, not wrapped).
+set(nowrap_headers
+  MiniBayTransitParameters.h)
 set(private_headers
   MiniBayGTFSFeed.h
   MiniBayGTFSSchedule.h)
@@ -12,6 +15,7 @@ set(sources
 vtk_module_add_module(MiniBay::Transit
   CLASSES ${classes}
   SOURCES ${sources}
+  NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_HEADERS ${private_headers})
 
 vtk_module_compile_options(MiniBay::Transit PRIVATE ${MINIBAY_WARNING_FLAGS})

@@ -36,12 +36,17 @@
  * with one error line naming the file, line and column; problems that leave
  * the feed drawable are warnings (GetWarnings()).
  *
+ * The numeric parameters' defaults and ranges are one table,
+ * MiniBayTransitParameters.h (GTFSReaderParameters), which the scene file's
+ * `transit.trains` checks and the ParaView XML follow.
+ *
  * @sa vtkMiniBayTrainSource, vtkMiniBayTrainCars, vtkMiniBayTerrainSource
  */
 #ifndef vtkMiniBayGTFSReader_h
 #define vtkMiniBayGTFSReader_h
 
 #include "MiniBayTransitModule.h" // For export macro
+#include "MiniBayTransitParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For the implementation pointer
@@ -99,7 +104,8 @@ public:
    * Cars per train: NumberOfCars for every route (default 10, 1..20: BART
    * runs up to 10), SetRouteNumberOfCars for one route.
    */
-  vtkSetClampMacro(NumberOfCars, int, 1, 20);
+  vtkSetClampMacro(NumberOfCars, int, minibay::GTFSReaderParameters::NumberOfCars.IntMin(),
+    minibay::GTFSReaderParameters::NumberOfCars.IntMax());
   vtkGetMacro(NumberOfCars, int);
   void SetRouteNumberOfCars(const char* routeId, int cars);
   void RemoveAllRouteNumberOfCars();
@@ -110,11 +116,14 @@ public:
    * Car length (default 21.3 m, BART's B car), gap between cars (default
    * 1 m), bogie spacing (default 15 m).
    */
-  vtkSetClampMacro(CarLength, double, 1.0, 100.0);
+  vtkSetClampMacro(CarLength, double, minibay::GTFSReaderParameters::CarLength.Min,
+    minibay::GTFSReaderParameters::CarLength.Max);
   vtkGetMacro(CarLength, double);
-  vtkSetClampMacro(CarGap, double, 0.0, 10.0);
+  vtkSetClampMacro(CarGap, double, minibay::GTFSReaderParameters::CarGap.Min,
+    minibay::GTFSReaderParameters::CarGap.Max);
   vtkGetMacro(CarGap, double);
-  vtkSetClampMacro(BogieSpacing, double, 0.1, 100.0);
+  vtkSetClampMacro(BogieSpacing, double, minibay::GTFSReaderParameters::BogieSpacing.Min,
+    minibay::GTFSReaderParameters::BogieSpacing.Max);
   vtkGetMacro(BogieSpacing, double);
   ///@}
 
@@ -125,7 +134,8 @@ public:
    * Default 2 (BART's tracks are about 4 m apart), -10..10. The Trains
    * output stays on the centerline.
    */
-  vtkSetClampMacro(TrackOffset, double, -10.0, 10.0);
+  vtkSetClampMacro(TrackOffset, double, minibay::GTFSReaderParameters::TrackOffset.Min,
+    minibay::GTFSReaderParameters::TrackOffset.Max);
   vtkGetMacro(TrackOffset, double);
   ///@}
 
@@ -134,7 +144,8 @@ public:
    * Acceleration and braking between stops, m/s^2. Default 1 (BART's
    * service rate is about 0.9); legs too short in time for it use more.
    */
-  vtkSetClampMacro(Acceleration, double, 0.01, 10.0);
+  vtkSetClampMacro(Acceleration, double, minibay::GTFSReaderParameters::Acceleration.Min,
+    minibay::GTFSReaderParameters::Acceleration.Max);
   vtkGetMacro(Acceleration, double);
   ///@}
 
@@ -149,7 +160,8 @@ public:
 
   ///@{
   /// Spacing of the advertised time steps, seconds. Default 60, 1..3600.
-  vtkSetClampMacro(TimeStep, double, 1.0, 3600.0);
+  vtkSetClampMacro(TimeStep, double, minibay::GTFSReaderParameters::TimeStep.Min,
+    minibay::GTFSReaderParameters::TimeStep.Max);
   vtkGetMacro(TimeStep, double);
   ///@}
 
@@ -178,14 +190,14 @@ protected:
   char* FileName = nullptr;
   char* ServiceDate = nullptr;
   double Origin[3];
-  int NumberOfCars = 10;
-  double CarLength = 21.3;
-  double CarGap = 1.0;
-  double BogieSpacing = 15.0;
-  double Acceleration = 1.0;
-  double TrackOffset = 2.0;
+  int NumberOfCars = minibay::GTFSReaderParameters::NumberOfCars.IntDefault();
+  double CarLength = minibay::GTFSReaderParameters::CarLength.Default;
+  double CarGap = minibay::GTFSReaderParameters::CarGap.Default;
+  double BogieSpacing = minibay::GTFSReaderParameters::BogieSpacing.Default;
+  double Acceleration = minibay::GTFSReaderParameters::Acceleration.Default;
+  double TrackOffset = minibay::GTFSReaderParameters::TrackOffset.Default;
   double Time = 8 * 3600.0;
-  double TimeStep = 60.0;
+  double TimeStep = minibay::GTFSReaderParameters::TimeStep.Default;
   double TimeRange[2] = { 0, 0 };
   vtkIdType LastExamined = 0;
   int LoadCount = 0;

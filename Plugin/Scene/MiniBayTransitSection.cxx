@@ -177,7 +177,9 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
         "acceleration", "scale", "trackOffset" });
     this->Model = reader.String(t, "model", p, "");
-    this->Cars = reader.Integer(t, "cars", p, this->Cars, 1, 20);
+    // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
+    namespace P = GTFSReaderParameters;
+    this->Cars = reader.Integer(t, p, P::NumberOfCars, this->Cars);
     if (t.contains("carsPerRoute"))
     {
       const auto& c = t.at("carsPerRoute");
@@ -185,16 +187,17 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       reader.RequireObject(c, cp);
       for (auto it = c.begin(); it != c.end(); ++it)
       {
-        this->RouteCars[it.key()] = reader.Integer(c, it.key().c_str(), cp, this->Cars, 1, 20);
+        this->RouteCars[it.key()] = reader.Integer(c, it.key().c_str(), cp, this->Cars,
+          P::NumberOfCars.IntMin(), P::NumberOfCars.IntMax());
       }
     }
     this->Tint = reader.Number(t, "tint", p, this->Tint, 0.0, 1.0);
-    this->CarLength = reader.Number(t, "carLength", p, this->CarLength, 1.0, 100.0);
-    this->CarGap = reader.Number(t, "carGap", p, this->CarGap, 0.0, 10.0);
-    this->BogieSpacing = reader.Number(t, "bogieSpacing", p, this->BogieSpacing, 0.1, 100.0);
-    this->Acceleration = reader.Number(t, "acceleration", p, this->Acceleration, 0.01, 10.0);
+    this->CarLength = reader.Number(t, p, P::CarLength, this->CarLength);
+    this->CarGap = reader.Number(t, p, P::CarGap, this->CarGap);
+    this->BogieSpacing = reader.Number(t, p, P::BogieSpacing, this->BogieSpacing);
+    this->Acceleration = reader.Number(t, p, P::Acceleration, this->Acceleration);
     this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
-    this->TrackOffset = reader.Number(t, "trackOffset", p, this->TrackOffset, -10.0, 10.0);
+    this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
   }
 }
 
@@ -245,11 +248,12 @@ void TransitSection::Build(SceneContext& ctx)
     this->Reader->SetRouteNumberOfCars(rc.first.c_str(), rc.second);
   }
   // trains.scale enlarges every car (and its spacing) to be seen from far away.
-  this->Reader->SetCarLength(std::min(this->CarLength * this->Scale, 100.0));
-  this->Reader->SetCarGap(std::min(this->CarGap * this->Scale, 10.0));
-  this->Reader->SetBogieSpacing(std::min(this->BogieSpacing * this->Scale, 100.0));
+  // Scaled lengths stay within the reader's ranges (its set-clamps).
+  this->Reader->SetCarLength(this->CarLength * this->Scale);
+  this->Reader->SetCarGap(this->CarGap * this->Scale);
+  this->Reader->SetBogieSpacing(this->BogieSpacing * this->Scale);
   this->Reader->SetAcceleration(this->Acceleration);
-  this->Reader->SetTrackOffset(std::clamp(this->TrackOffset * this->Scale, -10.0, 10.0));
+  this->Reader->SetTrackOffset(this->TrackOffset * this->Scale);
   if (this->Terrain)
   {
     if (ctx.Catalog->HasEntry("terrain"))

@@ -16,6 +16,7 @@
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkGlyph3DMapper.h>
+#include <MiniBayTransitParameters.h>
 #include <vtkMiniBayGTFSReader.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -63,9 +64,15 @@ private:
   int LabelSize = 14;
   double LabelColor[3] = { 1.0, 1.0, 1.0 };
   std::string Model;
-  int Cars = 10;
+  int Cars = GTFSReaderParameters::NumberOfCars.IntDefault();
   std::map<std::string, int> RouteCars;
-  double Tint = 0.7, Scale = 1.0, TrackOffset = 2.0, CarLength = 21.3, CarGap = 1.0, BogieSpacing = 15.0, Acceleration = 1.0;
+  double Tint = 0.7, Scale = 1.0;
+  // The reader's defaults (MiniBayTransitParameters.h).
+  double TrackOffset = GTFSReaderParameters::TrackOffset.Default;
+  double CarLength = GTFSReaderParameters::CarLength.Default;
+  double CarGap = GTFSReaderParameters::CarGap.Default;
+  double BogieSpacing = GTFSReaderParameters::BogieSpacing.Default;
+  double Acceleration = GTFSReaderParameters::Acceleration.Default;
 
   vtkSmartPointer<vtkMiniBayGTFSReader> Reader;
   vtkSmartPointer<vtkActor> LinesActor, StationsActor;

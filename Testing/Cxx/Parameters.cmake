@@ -5,7 +5,8 @@
 minibay_add_cxx_tests(MiniBayParameterTableTests
   TESTS
     TestMiniBayModelsParameters
-  LIBS MiniBay::Core MiniBay::Models VTK::IOXMLParser VTK::CommonCore
+    TestMiniBayTransitParameters
+  LIBS MiniBay::Core MiniBay::Models MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
   LABELS parameters)
 target_compile_definitions(MiniBayParameterTableTests PRIVATE
   "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
