@@ -6,6 +6,9 @@ set(map_classes
   vtkMiniBayBuildingsLOD
   vtkMiniBayDrape
   vtkMiniBayGroundMap)
+# The parameter table (installed, not wrapped).
+set(map_nowrap_headers
+  MiniBayMapParameters.h)
 set(map_private_headers
   MiniBayPolygonMask.h
   MiniBayTiles.h)
@@ -17,6 +20,7 @@ vtk_module_find_package(PACKAGE GDAL)
 vtk_module_add_module(MiniBay::Map
   CLASSES ${map_classes}
   SOURCES ${map_sources}
+  NOWRAP_HEADERS ${map_nowrap_headers}
   PRIVATE_HEADERS ${map_private_headers})
 
 vtk_module_link(MiniBay::Map PRIVATE GDAL::GDAL)

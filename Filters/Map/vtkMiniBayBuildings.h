@@ -40,6 +40,7 @@
 #define vtkMiniBayBuildings_h
 
 #include "MiniBayMapModule.h" // For export macro
+#include "MiniBayMapParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -71,7 +72,8 @@ public:
 
   ///@{
   /// Height (m) of footprints with none, and the value that means "unknown". Default 3.66.
-  vtkSetClampMacro(DefaultHeight, double, 0.0, 1000.0);
+  vtkSetClampMacro(DefaultHeight, double, minibay::BuildingsParameters::DefaultHeight.Min,
+    minibay::BuildingsParameters::DefaultHeight.Max);
   vtkGetMacro(DefaultHeight, double);
   ///@}
 
@@ -83,7 +85,8 @@ public:
 
   ///@{
   /// Spacing (m) of the terrain samples along the footprint. Default 2.
-  vtkSetClampMacro(SampleSpacing, double, 0.1, 1000.0);
+  vtkSetClampMacro(SampleSpacing, double, minibay::BuildingsParameters::SampleSpacing.Min,
+    minibay::BuildingsParameters::SampleSpacing.Max);
   vtkGetMacro(SampleSpacing, double);
   ///@}
 
@@ -104,9 +107,9 @@ protected:
 
   std::string HeightArrayName = "render_height";
   std::string MinHeightArrayName = "render_min_height";
-  double DefaultHeight = 3.66;
+  double DefaultHeight = minibay::BuildingsParameters::DefaultHeight.Default;
   double GroundHeight = 0.0;
-  double SampleSpacing = 2.0;
+  double SampleSpacing = minibay::BuildingsParameters::SampleSpacing.Default;
   vtkIdType NumberOfBuildings = 0;
   vtkIdType NumberOfSkippedBuildings = 0;
   vtkIdType NumberOfBuildingsOffTerrain = 0;

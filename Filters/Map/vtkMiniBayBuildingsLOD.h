@@ -22,6 +22,7 @@
 #define vtkMiniBayBuildingsLOD_h
 
 #include "MiniBayMapModule.h" // For export macro
+#include "MiniBayMapParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 class MINIBAYMAP_EXPORT vtkMiniBayBuildingsLOD : public vtkPolyDataAlgorithm
@@ -39,19 +40,22 @@ public:
 
   ///@{
   /// Vertical view angle (degrees). Default 30.
-  vtkSetClampMacro(ViewAngle, double, 0.1, 179.0);
+  vtkSetClampMacro(ViewAngle, double, minibay::BuildingsLODParameters::ViewAngle.Min,
+    minibay::BuildingsLODParameters::ViewAngle.Max);
   vtkGetMacro(ViewAngle, double);
   ///@}
 
   ///@{
   /// View height (pixels). Default 720.
-  vtkSetClampMacro(ViewHeight, int, 1, 100000);
+  vtkSetClampMacro(ViewHeight, int, minibay::BuildingsLODParameters::ViewHeight.IntMin(),
+    minibay::BuildingsLODParameters::ViewHeight.IntMax());
   vtkGetMacro(ViewHeight, int);
   ///@}
 
   ///@{
   /// Smallest on-screen height (pixels) of a building kept. Default 1.5; 0 keeps all.
-  vtkSetClampMacro(MinPixels, double, 0.0, 10000.0);
+  vtkSetClampMacro(MinPixels, double, minibay::BuildingsLODParameters::MinPixels.Min,
+    minibay::BuildingsLODParameters::MinPixels.Max);
   vtkGetMacro(MinPixels, double);
   ///@}
 
@@ -65,9 +69,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double CameraPosition[3] = { 0, 0, 0 };
-  double ViewAngle = 30.0;
-  int ViewHeight = 720;
-  double MinPixels = 1.5;
+  double ViewAngle = minibay::BuildingsLODParameters::ViewAngle.Default;
+  int ViewHeight = minibay::BuildingsLODParameters::ViewHeight.IntDefault();
+  double MinPixels = minibay::BuildingsLODParameters::MinPixels.Default;
   vtkIdType NumberOfKeptBuildings = 0;
 
 private:

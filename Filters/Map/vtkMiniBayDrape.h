@@ -27,6 +27,7 @@
 #define vtkMiniBayDrape_h
 
 #include "MiniBayMapModule.h" // For export macro
+#include "MiniBayMapParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -45,19 +46,22 @@ public:
 
   ///@{
   /// Height (m) of the ribbon above the terrain. Default 0.5.
-  vtkSetClampMacro(Lift, double, 0.0, 100.0);
+  vtkSetClampMacro(Lift, double, minibay::DrapeParameters::Lift.Min,
+    minibay::DrapeParameters::Lift.Max);
   vtkGetMacro(Lift, double);
   ///@}
 
   ///@{
   /// Resampling step (m) along the lines. Default 3.
-  vtkSetClampMacro(SampleSpacing, double, 0.1, 1000.0);
+  vtkSetClampMacro(SampleSpacing, double, minibay::DrapeParameters::SampleSpacing.Min,
+    minibay::DrapeParameters::SampleSpacing.Max);
   vtkGetMacro(SampleSpacing, double);
   ///@}
 
   ///@{
   /// Factor on every class width. Default 1.
-  vtkSetClampMacro(WidthScale, double, 0.01, 100.0);
+  vtkSetClampMacro(WidthScale, double, minibay::DrapeParameters::WidthScale.Min,
+    minibay::DrapeParameters::WidthScale.Max);
   vtkGetMacro(WidthScale, double);
   ///@}
 
@@ -85,9 +89,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Lift = 0.5;
-  double SampleSpacing = 3.0;
-  double WidthScale = 1.0;
+  double Lift = minibay::DrapeParameters::Lift.Default;
+  double SampleSpacing = minibay::DrapeParameters::SampleSpacing.Default;
+  double WidthScale = minibay::DrapeParameters::WidthScale.Default;
   std::string SkipClasses = "ferry,subway";
   vtkIdType NumberOfRibbons = 0;
   vtkIdType NumberOfTunnels = 0;

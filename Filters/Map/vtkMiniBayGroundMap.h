@@ -28,6 +28,7 @@
 #define vtkMiniBayGroundMap_h
 
 #include "MiniBayMapModule.h" // For export macro
+#include "MiniBayMapParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -68,7 +69,8 @@ public:
 
   ///@{
   /// Height (m) above SeaLevel of map land the DEM has under water. Default 0.3.
-  vtkSetClampMacro(LandLift, double, 0.0, 100.0);
+  vtkSetClampMacro(LandLift, double, minibay::GroundMapParameters::LandLift.Min,
+    minibay::GroundMapParameters::LandLift.Max);
   vtkGetMacro(LandLift, double);
   ///@}
 
@@ -97,7 +99,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SeaLevel = 0.0;
-  double LandLift = 0.3;
+  double LandLift = minibay::GroundMapParameters::LandLift.Default;
   double LandColor[3] = { 0.78, 0.76, 0.72 };
   double WaterColor[3] = { 0.17, 0.39, 0.58 };
   std::string ClassArrayName = "class";

@@ -44,6 +44,7 @@
 #define vtkMiniBayMapLayerReader_h
 
 #include "MiniBayMapModule.h" // For export macro
+#include "MiniBayMapParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
@@ -81,7 +82,8 @@ public:
 
   ///@{
   /// Zoom level of a tile folder. Default 14.
-  vtkSetClampMacro(Zoom, int, 0, 24);
+  vtkSetClampMacro(Zoom, int, minibay::MapLayerParameters::Zoom.IntMin(),
+    minibay::MapLayerParameters::Zoom.IntMax());
   vtkGetMacro(Zoom, int);
   ///@}
 
@@ -109,7 +111,7 @@ protected:
   std::string LayerName;
   std::string AttributeFilter;
   double LonLatBox[4] = { 0, 0, 0, 0 };
-  int Zoom = 14;
+  int Zoom = minibay::MapLayerParameters::Zoom.IntDefault();
   double Origin[3];
   vtkIdType NumberOfFeatures = 0;
   vtkIdType NumberOfSkippedFeatures = 0;

@@ -25,7 +25,7 @@ void BuildingsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   this->Present = true;
   reader.RequireObject(v, key);
   reader.CheckKeys(v, key, { "dir", "file", "box", "color", "style", "minPixels" });
-  this->MinPixels = reader.Number(v, "minPixels", key, this->MinPixels, 0.0, 10000.0);
+  this->MinPixels = reader.Number(v, key, BuildingsLODParameters::MinPixels, this->MinPixels);
   this->Dir = reader.String(v, "dir", key, "");
   this->Source = reader.String(v, "file", key, this->Source);
   ParseLonLatBox(v, "box", key, reader, this->Box);

@@ -10,6 +10,7 @@
 #include "MiniBayScene.h"
 #include "MiniBayStyle.h"
 
+#include <MiniBayMapParameters.h>
 #include <vtkActor.h>
 #include <vtkMiniBayBuildings.h>
 #include <vtkMiniBayBuildingsLOD.h>
@@ -49,7 +50,7 @@ private:
   std::string Source = "sf/building.geojson.gz";
   double Box[4] = { -122.52, 37.70, -122.35, 37.84 };
   double Color[3] = { 0.84, 0.81, 0.76 };
-  double MinPixels = 1.5;
+  double MinPixels = BuildingsLODParameters::MinPixels.Default;
   double InteractiveMinPixels = 4.0;
   bool Interacting = false;
   std::optional<StyleSettings> Style;

@@ -138,7 +138,8 @@ void MapSection::Parse(const nlohmann::json& v, const JsonReader& reader)
         this->RoadClasses.push_back(name);
       }
     }
-    this->WidthScale = reader.Number(r, "widthScale", path, 1.0, 0.01, 100.0);
+    this->WidthScale =
+      reader.Number(r, path, DrapeParameters::WidthScale, DrapeParameters::WidthScale.Default);
   }
   else
   {

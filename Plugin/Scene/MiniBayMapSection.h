@@ -17,6 +17,7 @@
 #include "MiniBayStyle.h"
 
 #include <vtkActor.h>
+#include <MiniBayMapParameters.h>
 #include <vtkActor2D.h>
 #include <vtkSmartPointer.h>
 
@@ -63,7 +64,7 @@ private:
   bool Ground = true;
   bool Roads = true;
   std::vector<std::string> RoadClasses; ///< empty: every class
-  double WidthScale = 1.0;
+  double WidthScale = DrapeParameters::WidthScale.Default;
   bool Labels = true;
   std::vector<std::string> LabelLayers{ "place", "mountain_peak" };
   int LabelSize = 16;

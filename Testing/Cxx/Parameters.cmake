@@ -4,9 +4,10 @@
 # TestMiniBayCloudParameters (CloudMapper.cmake).
 minibay_add_cxx_tests(MiniBayParameterTableTests
   TESTS
+    TestMiniBayMapParameters
     TestMiniBayModelsParameters
     TestMiniBayTransitParameters
-  LIBS MiniBay::Core MiniBay::Models MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
+  LIBS MiniBay::Core MiniBay::Map MiniBay::Models MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
   LABELS parameters)
 target_compile_definitions(MiniBayParameterTableTests PRIVATE
   "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
