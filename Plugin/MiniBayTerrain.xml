@@ -43,8 +43,9 @@
                             command="SetSeaLevel"
                             number_of_elements="1"
                             default_values="0">
+        <DoubleRangeDomain name="range" min="-500" max="500" />
         <Documentation>
-          Posts at or below this elevation (meters, default 0) are water:
+          Posts at or below this elevation (meters, default 0, in [-500, 500]) are water:
           they are flagged in the Water array and flattened to it.
         </Documentation>
       </DoubleVectorProperty>
@@ -67,10 +68,10 @@
                             number_of_elements="1"
                             default_values="0"
                             panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" />
+        <IntRangeDomain name="range" min="0" max="1000000000" />
         <Documentation>
           Decimate the terrain to about this many triangles (topology not
-          preserved); 0 (default) keeps every post.
+          preserved), at most 1e9; 0 (default) keeps every post.
         </Documentation>
       </IdTypeVectorProperty>
       <IdTypeVectorProperty name="SharedPosts"
@@ -140,8 +141,9 @@
                             command="SetSeaLevel"
                             number_of_elements="1"
                             default_values="0">
+        <DoubleRangeDomain name="range" min="-500" max="500" />
         <Documentation>
-          Posts at or below this elevation (meters, default 0) are water.
+          Posts at or below this elevation (meters, default 0, in [-500, 500]) are water.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GenerateTerrainColors"
@@ -162,9 +164,10 @@
                             command="SetTargetTriangleCount"
                             number_of_elements="1"
                             default_values="0">
-        <IntRangeDomain name="range" min="0" />
+        <IntRangeDomain name="range" min="0" max="1000000000" />
         <Documentation>
-          Decimate to about this many triangles; 0 (default) keeps every post.
+          Decimate to about this many triangles, at most 1e9; 0 (default)
+          keeps every post.
         </Documentation>
       </IdTypeVectorProperty>
       <PropertyGroup label="Input">

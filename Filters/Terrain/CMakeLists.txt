@@ -2,10 +2,11 @@
 set(classes
   vtkMiniBayTerrainSource)
 # Plain-C++ cores (installed, not wrapped): the DEM parser, the DEM mosaic,
-# and the probe every ground clamp uses (model placement, trains, transit,
+# the parameter table and the probe every ground clamp uses (model placement, trains, transit,
 # buildings, roads, the command line).
 set(nowrap_headers
   MiniBayDEMMosaic.h
+  MiniBayTerrainParameters.h
   MiniBayTerrainProbe.h
   MiniBayUSGSDEM.h)
 set(sources

@@ -56,6 +56,7 @@
 #define vtkMiniBayTerrainSource_h
 
 #include "MiniBayTerrainModule.h" // For export macro
+#include "MiniBayTerrainParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
@@ -90,15 +91,18 @@ public:
   ///@}
 
   ///@{
-  /// Decimate to about this many triangles; 0 (default) keeps every post.
-  vtkSetClampMacro(TargetTriangleCount, vtkIdType, 0, VTK_ID_MAX);
+  /// Decimate to about this many triangles, at most 1e9; 0 (default) keeps every post.
+  vtkSetClampMacro(TargetTriangleCount, vtkIdType,
+    static_cast<vtkIdType>(minibay::TerrainSourceParameters::TargetTriangleCount.Min),
+    static_cast<vtkIdType>(minibay::TerrainSourceParameters::TargetTriangleCount.Max));
   vtkGetMacro(TargetTriangleCount, vtkIdType);
   ///@}
 
   ///@{
-  /// Posts at or below this elevation (meters, default 0) are water and are
-  /// flattened to it.
-  vtkSetMacro(SeaLevel, double);
+  /// Posts at or below this elevation (meters, default 0, clamped to
+  /// [-500, 500]) are water and are flattened to it.
+  vtkSetClampMacro(SeaLevel, double, minibay::TerrainSourceParameters::SeaLevel.Min,
+    minibay::TerrainSourceParameters::SeaLevel.Max);
   vtkGetMacro(SeaLevel, double);
   ///@}
 
@@ -137,8 +141,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Origin[3];
-  vtkIdType TargetTriangleCount = 0;
-  double SeaLevel = 0.0;
+  vtkIdType TargetTriangleCount =
+    minibay::TerrainSourceParameters::TargetTriangleCount.IntDefault();
+  double SeaLevel = minibay::TerrainSourceParameters::SeaLevel.Default;
   bool GenerateTerrainColors = true;
   vtkIdType SharedPosts = 0;
   double SharedPostMaxDifference = 0.0;

@@ -125,8 +125,11 @@ void TerrainSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       this->Dems.push_back(dems[i].get<std::string>());
     }
   }
-  this->Triangles = static_cast<long long>(reader.Number(v, "triangles", key, 0.0, 0.0, 1e9));
-  this->SeaLevel = reader.Number(v, "seaLevel", key, 0.0, -500.0, 500.0);
+  // The terrain source's parameters (MiniBayTerrainParameters.h): key, default, range.
+  namespace P = TerrainSourceParameters;
+  this->Triangles = static_cast<long long>(
+    reader.Number(v, key, P::TargetTriangleCount, P::TargetTriangleCount.Default));
+  this->SeaLevel = reader.Number(v, key, P::SeaLevel, P::SeaLevel.Default);
   this->WaterPlane = reader.Bool(v, "waterPlane", key, true);
   this->WaterExtent = reader.Number(v, "waterExtent", key, this->WaterExtent, 1.0, 1e7);
   this->Specular = reader.Number(v, "specular", key, 0.0, 0.0, 1.0);

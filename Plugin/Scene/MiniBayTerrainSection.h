@@ -13,6 +13,7 @@
 
 #include "MiniBayScene.h"
 #include "MiniBayStyle.h"
+#include "MiniBayTerrainParameters.h"
 #include "MiniBayTerrainProbe.h"
 
 #include <vtkActor.h>
@@ -48,8 +49,9 @@ public:
 
 private:
   std::vector<std::string> Dems{ "sf_north.dem", "sf_south.dem" };
-  long long Triangles = 0;
-  double SeaLevel = 0.0;
+  // The terrain source's defaults (MiniBayTerrainParameters.h).
+  long long Triangles = TerrainSourceParameters::TargetTriangleCount.IntDefault();
+  double SeaLevel = TerrainSourceParameters::SeaLevel.Default;
   bool WaterPlane = true;
   double WaterExtent = 400000.0;
   double Specular = 0.0;

@@ -6,8 +6,9 @@ minibay_add_cxx_tests(MiniBayParameterTableTests
   TESTS
     TestMiniBayMapParameters
     TestMiniBayModelsParameters
+    TestMiniBayTerrainParameters
     TestMiniBayTransitParameters
-  LIBS MiniBay::Core MiniBay::Map MiniBay::Models MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
+  LIBS MiniBay::Core MiniBay::Map MiniBay::Models MiniBay::Terrain MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
   LABELS parameters)
 target_compile_definitions(MiniBayParameterTableTests PRIVATE
   "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
