@@ -13,6 +13,9 @@ set(common_sources
 set(atmosphere_classes
   vtkMiniBayAtmosphere
   vtkMiniBayCloudShadowMap)
+# The haze's parameter table (installed, not wrapped).
+set(atmosphere_nowrap_headers
+  MiniBayAtmosphereParameters.h)
 
 
 
@@ -22,8 +25,10 @@ set(stylized_classes
   vtkMiniBayStylizedShading)
 set(stylized_private_headers)
 set(stylized_sources)
-# The mappers' hooks into VTK, a template over the mapper base (not wrapped).
+# The mappers' hooks into VTK, a template over the mapper base, and the
+# parameter table (not wrapped).
 set(stylized_nowrap_headers
+  MiniBayStylizedParameters.h
   vtkMiniBayStylizedHooks.h)
 
 
@@ -46,7 +51,7 @@ set(cloud_sources
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
-  NOWRAP_HEADERS ${stylized_nowrap_headers} ${cloud_nowrap_headers}
+  NOWRAP_HEADERS ${atmosphere_nowrap_headers} ${stylized_nowrap_headers} ${cloud_nowrap_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.

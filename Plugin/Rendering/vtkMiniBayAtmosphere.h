@@ -33,6 +33,7 @@
 #ifndef vtkMiniBayAtmosphere_h
 #define vtkMiniBayAtmosphere_h
 
+#include "MiniBayAtmosphereParameters.h" // For the haze's defaults and ranges
 #include "MiniBayRenderingModule.h" // For export macro
 #include "vtkObject.h"
 #include "vtkMiniBayCloudShadowMap.h" // For the shadow map
@@ -81,7 +82,8 @@ public:
 
   ///@{
   /// Haze optical depth per meter at sea level, in [0, 0.1]. Default 2e-5 (f = 0.18 over 10 km at sea level).
-  vtkSetClampMacro(HazeDensity, double, 0.0, 0.1);
+  vtkSetClampMacro(HazeDensity, double, minibay::HazeParameters::HazeDensity.Min,
+    minibay::HazeParameters::HazeDensity.Max);
   vtkGetMacro(HazeDensity, double);
   ///@}
 
@@ -93,7 +95,8 @@ public:
 
   ///@{
   /// Decay of the haze with height, per meter, in [0, 0.1]; 0 is uniform haze. Default 5e-4 (a 2 km scale height).
-  vtkSetClampMacro(HazeHeightFalloff, double, 0.0, 0.1);
+  vtkSetClampMacro(HazeHeightFalloff, double, minibay::HazeParameters::HazeHeightFalloff.Min,
+    minibay::HazeParameters::HazeHeightFalloff.Max);
   vtkGetMacro(HazeHeightFalloff, double);
   ///@}
 
@@ -165,9 +168,9 @@ protected:
   bool CloudShadows = true;
   double ShadowStrength = minibay::CloudShadowParameters::ShadowStrength.Default;
   bool Haze = false;
-  double HazeDensity = 2.0e-5;
+  double HazeDensity = minibay::HazeParameters::HazeDensity.Default;
   double HazeColor[3] = { 0.78, 0.84, 0.91 };
-  double HazeHeightFalloff = 5.0e-4;
+  double HazeHeightFalloff = minibay::HazeParameters::HazeHeightFalloff.Default;
   vtkSmartPointer<vtkMiniBayCloudShadowMap> ShadowMap;
 
 private:

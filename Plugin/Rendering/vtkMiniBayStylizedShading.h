@@ -46,6 +46,7 @@
 #define vtkMiniBayStylizedShading_h
 
 #include "MiniBayRenderingModule.h" // for export macro
+#include "MiniBayStylizedParameters.h" // for the parameters' defaults and ranges
 
 #include <vtkObject.h>
 #include <vtkShader.h>       // for vtkShader::Type
@@ -126,7 +127,8 @@ public:
    * pixel is fully edge-colored; edges fade in from half of it. Clamped to
    * [0.001, 2]. Default 0.2.
    */
-  vtkSetClampMacro(EdgeThreshold, double, 0.001, 2.0);
+  vtkSetClampMacro(EdgeThreshold, double, minibay::StylizedShadingParameters::EdgeThreshold.Min,
+    minibay::StylizedShadingParameters::EdgeThreshold.Max);
   vtkGetMacro(EdgeThreshold, double);
   ///@}
 
@@ -135,7 +137,8 @@ public:
    * Edge: the distance, in pixels, of the diagonal neighbours the gradient
    * compares; wider lines for larger values. Clamped to [1, 16]. Default 1.
    */
-  vtkSetClampMacro(EdgeWidth, int, 1, 16);
+  vtkSetClampMacro(EdgeWidth, int, minibay::StylizedShadingParameters::EdgeWidth.IntMin(),
+    minibay::StylizedShadingParameters::EdgeWidth.IntMax());
   vtkGetMacro(EdgeWidth, int);
   ///@}
 
@@ -169,7 +172,8 @@ public:
   /**
    * Pixel: the block size N, in pixels. Clamped to [1, 256]. Default 10.
    */
-  vtkSetClampMacro(PixelSize, int, 1, 256);
+  vtkSetClampMacro(PixelSize, int, minibay::StylizedShadingParameters::PixelSize.IntMin(),
+    minibay::StylizedShadingParameters::PixelSize.IntMax());
   vtkGetMacro(PixelSize, int);
   ///@}
 
@@ -281,12 +285,12 @@ protected:
   int Style = BLINN_PHONG;
   double CelThresholds[3] = { 0.8, 0.5, 0.2 };
   double CelFactors[4] = { 1.0, 0.75, 0.5, 0.3 };
-  double EdgeThreshold = 0.2;
-  int EdgeWidth = 1;
+  double EdgeThreshold = minibay::StylizedShadingParameters::EdgeThreshold.Default;
+  int EdgeWidth = minibay::StylizedShadingParameters::EdgeWidth.IntDefault();
   double EdgeColor[3] = { 0.0, 0.0, 0.0 };
   double OutlineRange[2] = { 0.2, 0.4 };
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
-  int PixelSize = 10;
+  int PixelSize = minibay::StylizedShadingParameters::PixelSize.IntDefault();
   std::string CustomFragmentCode;
   vtkTimeStamp ShaderTime;
 

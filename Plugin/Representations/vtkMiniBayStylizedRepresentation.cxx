@@ -76,7 +76,8 @@ void vtkMiniBayStylizedRepresentation::SetHaze(bool on)
 
 void vtkMiniBayStylizedRepresentation::SetHazeDensity(double density)
 {
-  this->HazeDensity = std::clamp(density, 0.0, 0.1);
+  const minibay::Parameter& p = minibay::HazeParameters::HazeDensity;
+  this->HazeDensity = std::clamp(density, p.Min, p.Max);
   this->UpdateHazeRequest();
 }
 
@@ -90,7 +91,8 @@ void vtkMiniBayStylizedRepresentation::SetHazeColor(double r, double g, double b
 
 void vtkMiniBayStylizedRepresentation::SetHazeHeightFalloff(double falloff)
 {
-  this->HazeHeightFalloff = std::clamp(falloff, 0.0, 0.1);
+  const minibay::Parameter& p = minibay::HazeParameters::HazeHeightFalloff;
+  this->HazeHeightFalloff = std::clamp(falloff, p.Min, p.Max);
   this->UpdateHazeRequest();
 }
 

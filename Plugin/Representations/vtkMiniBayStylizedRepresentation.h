@@ -34,6 +34,7 @@
 #ifndef vtkMiniBayStylizedRepresentation_h
 #define vtkMiniBayStylizedRepresentation_h
 
+#include "MiniBayAtmosphereParameters.h"   // For the haze's defaults and ranges
 #include "MiniBayRepresentationsModule.h" // For export macro
 #include "vtkGeometryRepresentationWithFaces.h"
 #include "vtkMiniBayStylizedShading.h" // For the shading member
@@ -133,9 +134,9 @@ protected:
   bool UseTerrainColors = true;
   int MapScalars = 1;
   bool Haze = false;
-  double HazeDensity = 2.0e-5;
+  double HazeDensity = minibay::HazeParameters::HazeDensity.Default;
   double HazeColor[3] = { 0.78, 0.84, 0.91 };
-  double HazeHeightFalloff = 5.0e-4;
+  double HazeHeightFalloff = minibay::HazeParameters::HazeHeightFalloff.Default;
   vtkWeakPointer<vtkRenderer> ViewRenderer;
   double CoincidentOffset[2] = { 0.0, 0.0 };
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayHazeSection.h"
 
+#include <MiniBayAtmosphereParameters.h>
 #include <vtkMiniBayAtmosphere.h>
 
 namespace minibay
@@ -19,8 +20,9 @@ void HazeSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   }
   reader.CheckKeys(v, key, { "enabled", "density", "color", "heightFalloff" });
   this->Enabled = reader.Bool(v, "enabled", key, true);
-  this->Density = reader.Number(v, "density", key, this->Density, 0.0, 0.1);
-  this->HeightFalloff = reader.Number(v, "heightFalloff", key, this->HeightFalloff, 0.0, 0.1);
+  // Ranges: the atmosphere's (MiniBayAtmosphereParameters.h); without a key, its default.
+  this->Density = reader.Number(v, key, HazeParameters::HazeDensity, this->Density);
+  this->HeightFalloff = reader.Number(v, key, HazeParameters::HazeHeightFalloff, this->HeightFalloff);
   if (v.contains("color"))
   {
     reader.Color(v, "color", key, this->Color);

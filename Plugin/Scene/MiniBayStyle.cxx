@@ -3,6 +3,7 @@
 
 #include "MiniBayScene.h"
 
+#include <MiniBayStylizedParameters.h>
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkMiniBayStylizedShading.h>
 #include <vtkPolyDataMapper.h>
@@ -100,8 +101,10 @@ StyleSettings ParseStyle(const nlohmann::json& value, const std::string& path,
     case vtkMiniBayStylizedShading::EDGE:
     {
       reader.CheckKeys(value, path, { "name", "threshold", "width", "color" });
-      s->SetEdgeThreshold(reader.Number(value, "threshold", path, s->GetEdgeThreshold(), 0.001, 2.0));
-      s->SetEdgeWidth(reader.Integer(value, "width", path, s->GetEdgeWidth(), 1, 16));
+      s->SetEdgeThreshold(
+        reader.Number(value, path, StylizedShadingParameters::EdgeThreshold, s->GetEdgeThreshold()));
+      s->SetEdgeWidth(
+        reader.Integer(value, path, StylizedShadingParameters::EdgeWidth, s->GetEdgeWidth()));
       double c[3] = { 0.0, 0.0, 0.0 };
       reader.Color(value, "color", path, c);
       s->SetEdgeColor(c);
@@ -132,7 +135,8 @@ StyleSettings ParseStyle(const nlohmann::json& value, const std::string& path,
     }
     case vtkMiniBayStylizedShading::PIXEL:
       reader.CheckKeys(value, path, { "name", "size" });
-      s->SetPixelSize(reader.Integer(value, "size", path, s->GetPixelSize(), 1, 256));
+      s->SetPixelSize(
+        reader.Integer(value, path, StylizedShadingParameters::PixelSize, s->GetPixelSize()));
       break;
     default:
       break;

@@ -6,9 +6,10 @@ minibay_add_cxx_tests(MiniBayParameterTableTests
   TESTS
     TestMiniBayMapParameters
     TestMiniBayModelsParameters
+    TestMiniBayStylizedParameters
     TestMiniBayTerrainParameters
     TestMiniBayTransitParameters
-  LIBS MiniBay::Core MiniBay::Map MiniBay::Models MiniBay::Terrain MiniBay::Transit VTK::IOXMLParser VTK::CommonCore
+  LIBS MiniBay::Core MiniBay::Map MiniBay::Models MiniBay::Terrain MiniBay::Transit MiniBay::Rendering VTK::IOXMLParser VTK::CommonCore
   LABELS parameters)
 target_compile_definitions(MiniBayParameterTableTests PRIVATE
   "MINIBAY_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
