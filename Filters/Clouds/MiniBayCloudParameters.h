@@ -3,8 +3,8 @@
  * @file MiniBayCloudParameters.h
  * @brief One table of the cloud sources' numeric parameters: name, unit, default, range.
  *
- * Each parameter of vtkMiniBayCloudSource and vtkMiniBayCloudFieldSource is
- * one fact here, read by every place that needs it: the sources' defaults and
+ * Each parameter of vtkMiniBayCloudSource, vtkMiniBayCloudFieldSource and
+ * vtkMiniBayVDBReader is one fact here, read by every place that needs it: the sources' defaults and
  * set-clamps (vtkSetClampMacro with the table's Min and Max), the scene
  * file's `clouds` checks (`key`, default, range), `minibay bake`'s defaults
  * and the documentation. The ParaView XML (Plugin/MiniBayClouds.xml) is
@@ -60,6 +60,15 @@ namespace CloudFieldParameters
 constexpr Parameter NumberOfClouds{ "NumberOfClouds", "count", "", 20, 1, 100000, true, false };
 
 constexpr const Parameter* All[] = { &NumberOfClouds };
+}
+
+/// vtkMiniBayVDBReader's parameters.
+namespace VDBReaderParameters
+{
+constexpr Parameter MemoryBudget{ "MemoryBudget", nullptr, "MiB", 4096.0, 0.001, 1.0e7, false,
+  false };
+
+constexpr const Parameter* All[] = { &MemoryBudget };
 }
 }
 

@@ -36,6 +36,7 @@
 #ifndef vtkMiniBayVDBReader_h
 #define vtkMiniBayVDBReader_h
 
+#include "MiniBayCloudParameters.h" // For the parameters' defaults and ranges
 #include "MiniBayCloudsModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
@@ -66,7 +67,8 @@ public:
 
   ///@{
   /// Largest dense image allowed, in MiB (checked before allocating), 0.001-1e7. Default 4096.
-  vtkSetClampMacro(MemoryBudget, double, 0.001, 1.0e7);
+  vtkSetClampMacro(MemoryBudget, double, minibay::VDBReaderParameters::MemoryBudget.Min,
+    minibay::VDBReaderParameters::MemoryBudget.Max);
   vtkGetMacro(MemoryBudget, double);
   ///@}
 
@@ -87,7 +89,7 @@ protected:
 
   char* FileName = nullptr;
   char* GridName = nullptr;
-  double MemoryBudget = 4096.0;
+  double MemoryBudget = minibay::VDBReaderParameters::MemoryBudget.Default;
 
 private:
   vtkMiniBayVDBReader(const vtkMiniBayVDBReader&) = delete;

@@ -4,9 +4,14 @@
  * @brief One numeric parameter of a class as a fact: name, scene-file key, unit, default, range.
  *
  * The components keep their parameters in tables of these
- * (MiniBayCloudParameters.h, MiniBayCloudMapperParameters.h), so that the
+ * (MiniBayCloudParameters.h, MiniBayCloudMapperParameters.h,
+ * MiniBayTerrainParameters.h, MiniBayModelsParameters.h,
+ * MiniBayMapParameters.h, MiniBayTransitParameters.h,
+ * MiniBayStylizedParameters.h, MiniBayAtmosphereParameters.h), so that the
  * defaults, the set-clamps (vtkSetClampMacro with Min and Max), the scene
- * file's checks and the tests of the ParaView XML read one set of numbers.
+ * file's checks (JsonReader::Number and Integer with a parameter) and the
+ * tests of the ParaView XML (Testing/Cxx/MiniBayParameterXMLCheck.h) read
+ * one set of numbers.
  */
 #ifndef MiniBayParameter_h
 #define MiniBayParameter_h

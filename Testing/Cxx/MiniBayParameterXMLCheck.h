@@ -193,6 +193,38 @@ inline int CheckProxy(vtkXMLDataElement* root, const std::string& proxyName,
   return errors;
 }
 
+/// The proxies of `root` with a one-value property that has a range domain.
+inline void ProxiesWithRanges(vtkXMLDataElement* root, std::set<std::string>& out)
+{
+  if (!root)
+  {
+    return;
+  }
+  const std::string tag = root->GetName();
+  const char* name = root->GetAttribute("name");
+  if (name && tag.find("Proxy") != std::string::npos)
+  {
+    for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+    {
+      vtkXMLDataElement* prop = root->GetNestedElement(i);
+      const std::string ptag = prop->GetName();
+      const char* elements = prop->GetAttribute("number_of_elements");
+      const bool integer = ptag == "IntVectorProperty" || ptag == "IdTypeVectorProperty";
+      if (ptag.find("VectorProperty") != std::string::npos && elements &&
+        std::string(elements) == "1" &&
+        prop->FindNestedElementWithName(integer ? "IntRangeDomain" : "DoubleRangeDomain"))
+      {
+        out.insert(name);
+        break;
+      }
+    }
+  }
+  for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+  {
+    ProxiesWithRanges(root->GetNestedElement(i), out);
+  }
+}
+
 /// The table's own sanity: Min <= Default <= Max, integers whole, Positive defaults > 0.
 template <typename Table>
 int CheckTable(const char* tableName, const Table& all)

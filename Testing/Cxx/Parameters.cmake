@@ -1,11 +1,13 @@
 # The components' parameter tables (MiniBay*Parameters.h) against the
 # ParaView XML, read from the source tree (MiniBayParameterXMLCheck.h), and
 # the classes' defaults and clamps. The clouds' tables are checked by
-# TestMiniBayCloudParameters (CloudMapper.cmake).
+# TestMiniBayCloudParameters (CloudMapper.cmake); TestMiniBayParameterCoverage
+# checks that no proxy with range domains is left out.
 minibay_add_cxx_tests(MiniBayParameterTableTests
   TESTS
     TestMiniBayMapParameters
     TestMiniBayModelsParameters
+    TestMiniBayParameterCoverage
     TestMiniBayStylizedParameters
     TestMiniBayTerrainParameters
     TestMiniBayTransitParameters

@@ -14,6 +14,7 @@
 #include <vtkMiniBayCloudFieldSource.h>
 #include <vtkMiniBayCloudMapper.h>
 #include <vtkMiniBayCloudSource.h>
+#include <vtkMiniBayVDBReader.h>
 #include <vtkNew.h>
 
 #include <cstdlib>
@@ -49,6 +50,8 @@ int TestMiniBayCloudParameters(int, char*[])
     field.push_back(p);
   }
   errors += CheckProxy(clouds, "MiniBayCloudFieldSource", field);
+  errors += CheckTable("VDBReaderParameters", minibay::VDBReaderParameters::All) +
+    CheckProxy(clouds, "MiniBayVDBReader", Properties(minibay::VDBReaderParameters::All));
 
   // The Cloud Volume representation: properties named "Cloud" + the mapper's (or shadows') name;
   // the mapper's parameters that the representation does not show are not required.
@@ -75,6 +78,10 @@ int TestMiniBayCloudParameters(int, char*[])
   MINIBAY_CHECK(s->GetOctaves() == S::Octaves.IntMax());
   s->SetMemoryBudget(0.0);
   MINIBAY_CHECK(s->GetMemoryBudget() == S::MemoryBudget.Min);
+  vtkNew<vtkMiniBayVDBReader> vdb;
+  MINIBAY_CHECK(vdb->GetMemoryBudget() == minibay::VDBReaderParameters::MemoryBudget.Default);
+  vdb->SetMemoryBudget(0.0);
+  MINIBAY_CHECK(vdb->GetMemoryBudget() == minibay::VDBReaderParameters::MemoryBudget.Min);
   vtkNew<vtkMiniBayCloudFieldSource> f;
   MINIBAY_CHECK(f->GetNumberOfClouds() == 20);
   vtkNew<vtkMiniBayCloudMapper> m;
