@@ -388,6 +388,144 @@
       </IntVectorProperty>
     </RepresentationProxy>
 
+    <!-- MiniBay Labels: text at the points of a polydata, as minibay render draws a scene's labels. -->
+    <RepresentationProxy name="MiniBayLabelsRepresentation"
+                         class="vtkMiniBayLabelsRepresentation"
+                         processes="client|renderserver|dataserver">
+      <Documentation>
+        Draws each point of a polydata as a text label (vtkMiniBayLabels,
+        the class minibay render draws a scene's labels with): Billboard
+        text faces the viewer at the point and is hidden by what stands in
+        front of it; Placed labels are an overlay, decluttered by the
+        Priority Array (a label overlapping a higher one is left out).
+        minibay.scene.OpenScene shows a scene's labels with it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" optional="1" />
+      </InputProperty>
+      <IntVectorProperty name="Visibility"
+                         command="SetVisibility"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty name="LabelMode"
+                         label="Label Mode"
+                         command="SetMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Billboard" />
+          <Entry value="1" text="Placed" />
+        </EnumerationDomain>
+        <Documentation>
+          Billboard (default): one text per point, facing the viewer, at the
+          point's depth. Placed: an overlay drawn over everything,
+          decluttered by priority.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LabelArrayName"
+                            label="Label Array"
+                            command="SetLabelArrayName"
+                            number_of_elements="1"
+                            default_values="Label">
+        <Documentation>The string point array with each point's text. Default Label.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PriorityArrayName"
+                            label="Priority Array"
+                            command="SetPriorityArrayName"
+                            number_of_elements="1"
+                            default_values="Priority">
+        <Documentation>Placed: the numeric point array ordering overlapping labels (higher wins). Default Priority.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="LabelFontSize"
+                         label="Font Size"
+                         command="SetFontSize"
+                         number_of_elements="1"
+                         default_values="12">
+        <IntRangeDomain name="range" min="1" max="512" />
+        <Documentation>Text height in pixels. Default 12.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LabelColor"
+                            label="Color"
+                            command="SetColor"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Documentation>The text color. Default white.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelOpacity"
+                            label="Opacity"
+                            command="SetOpacity"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The text opacity. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LabelBold"
+                         label="Bold"
+                         command="SetBold"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty name="LabelItalic"
+                         label="Italic"
+                         command="SetItalic"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty name="LabelShadow"
+                         label="Shadow"
+                         command="SetShadow"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LabelBackgroundColor"
+                            label="Background Color"
+                            command="SetBackgroundColor"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelBackgroundOpacity"
+                            label="Background Opacity"
+                            command="SetBackgroundOpacity"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The opacity of the box behind each text. Default 0 (none).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LabelJustification"
+                         label="Justification"
+                         command="SetJustification"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Left" />
+          <Entry value="1" text="Center" />
+          <Entry value="2" text="Right" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="LabelVerticalJustification"
+                         label="Vertical Justification"
+                         command="SetVerticalJustification"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Bottom" />
+          <Entry value="1" text="Center" />
+          <Entry value="2" text="Top" />
+        </EnumerationDomain>
+        <Documentation>Where the anchor point is on the text. Default Bottom: the text stands on its point.</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
     <Extension name="GeometryRepresentation">
       <Documentation>Adds the MiniBay "Stylized Surface" representation.</Documentation>
       <RepresentationType subproxy="MiniBayStylizedRepresentation"

@@ -28,6 +28,12 @@ set(stylized_nowrap_headers
 
 
 
+# Labels: billboard and placed text, one class for the command line and ParaView.
+set(labels_classes
+  vtkMiniBayLabels)
+
+
+
 # Cloud volume rendering.
 set(cloud_classes
   vtkMiniBayCloudMapper)
@@ -44,7 +50,7 @@ set(cloud_sources
 
 
 vtk_module_add_module(MiniBay::Rendering
-  CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${cloud_classes}
+  CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${labels_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
   NOWRAP_HEADERS ${stylized_nowrap_headers} ${cloud_nowrap_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})

@@ -1,6 +1,7 @@
 # MiniBay::Representations: ParaView representations (built with the plugin only).
 set(classes
   vtkMiniBayCloudVolumeRepresentation
+  vtkMiniBayLabelsRepresentation
   vtkMiniBayStylizedCompositeMapper
   vtkMiniBayStylizedRepresentation
   vtkMiniBayTimedTrainSource)

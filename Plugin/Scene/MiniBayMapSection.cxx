@@ -8,14 +8,13 @@
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
-#include <vtkLabelPlacementMapper.h>
 #include <vtkMiniBayDrape.h>
 #include <vtkMiniBayGroundMap.h>
+#include <vtkMiniBayLabels.h>
 #include <vtkMiniBayMapLayerReader.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPointSetToLabelHierarchy.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -330,11 +329,12 @@ void MapSection::Build(SceneContext& ctx)
     points->SetPoints(xyz);
     points->GetPointData()->AddArray(names);
     points->GetPointData()->AddArray(priorities);
-    vtkNew<vtkPointSetToLabelHierarchy> hierarchy;
-    hierarchy->SetInputData(points);
-    hierarchy->SetLabelArrayName("Name");
-    hierarchy->SetPriorityArrayName("Priority");
-    vtkTextProperty* tp = hierarchy->GetTextProperty();
+    this->LabelActor = vtkSmartPointer<vtkMiniBayLabels>::New();
+    this->LabelActor->SetModeToPlaced();
+    this->LabelActor->SetInputData(points);
+    this->LabelActor->SetLabelArrayName("Name");
+    this->LabelActor->SetPriorityArrayName("Priority");
+    vtkTextProperty* tp = this->LabelActor->GetTextProperty();
     tp->SetFontSize(std::max(8, this->LabelSize * ctx.WindowSize[1] / 900));
     tp->SetColor(0.12, 0.12, 0.16);
     tp->SetBold(true);
@@ -342,14 +342,7 @@ void MapSection::Build(SceneContext& ctx)
     tp->SetBackgroundOpacity(0.55);
     tp->SetJustificationToCentered();
     tp->SetVerticalJustificationToCentered();
-    vtkNew<vtkLabelPlacementMapper> placement;
-    placement->SetInputConnection(hierarchy->GetOutputPort());
-    placement->SetPlaceAllLabels(false); // declutter: a label that overlaps a higher-priority one is dropped
-    placement->SetMaximumLabelFraction(1.0);
-    placement->UseDepthBufferOff();
-    this->LabelActor = vtkSmartPointer<vtkActor2D>::New();
-    this->LabelActor->SetMapper(placement);
-    ctx.Renderer->AddActor2D(this->LabelActor);
+    ctx.Renderer->AddViewProp(this->LabelActor);
   }
   AddMapAttribution(ctx);
 }

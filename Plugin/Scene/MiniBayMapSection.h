@@ -18,6 +18,7 @@
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
+#include <vtkMiniBayLabels.h>
 #include <vtkSmartPointer.h>
 
 #include <optional>
@@ -72,7 +73,7 @@ private:
   vtkSmartPointer<vtkActor> RoadActor;
   vtkSmartPointer<vtkActor> MajorRoadActor;
   double InteractiveRoadWidth = 9.0;
-  vtkSmartPointer<vtkActor2D> LabelActor;
+  vtkSmartPointer<vtkMiniBayLabels> LabelActor;
 };
 }
 

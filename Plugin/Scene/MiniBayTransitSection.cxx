@@ -19,7 +19,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkRibbonFilter.h>
@@ -357,6 +356,9 @@ void TransitSection::Build(SceneContext& ctx)
   if (this->LabelsOn)
   {
     auto* names = vtkStringArray::SafeDownCast(stations->GetPointData()->GetAbstractArray("StopName"));
+    vtkNew<vtkPoints> anchors;
+    vtkNew<vtkStringArray> text;
+    text->SetName("Label");
     std::vector<std::array<double, 3>> labeled;
     for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
     {
@@ -373,30 +375,23 @@ void TransitSection::Build(SceneContext& ctx)
         continue;
       }
       labeled.push_back({ { p[0], p[1], p[2] } });
-      auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-      label->SetInput(names->GetValue(i).c_str());
-      label->SetPosition(p[0], p[1], p[2] + this->LabelHeight * k);
-      vtkTextProperty* tp = label->GetTextProperty();
-      tp->SetFontSize(this->LabelSize);
-      tp->SetColor(this->LabelColor);
-      tp->BoldOn();
-      tp->ShadowOn();
-      tp->SetJustificationToCentered();
-      tp->SetVerticalJustificationToBottom();
-      // The label's quad is an actor of its own: unlit, so the sun does not darken the text.
-      vtkNew<vtkPropCollection> quads;
-      label->GetActors(quads);
-      quads->InitTraversal();
-      while (vtkProp* prop = quads->GetNextProp())
-      {
-        if (auto* quad = vtkActor::SafeDownCast(prop))
-        {
-          quad->GetProperty()->LightingOff();
-        }
-      }
-      ctx.Renderer->AddActor(label);
-      this->Labels.push_back(label);
+      anchors->InsertNextPoint(p[0], p[1], p[2] + this->LabelHeight * k);
+      text->InsertNextValue(names->GetValue(i));
     }
+    vtkNew<vtkPolyData> points;
+    points->SetPoints(anchors);
+    points->GetPointData()->AddArray(text);
+    this->Labels = vtkSmartPointer<vtkMiniBayLabels>::New();
+    this->Labels->SetModeToBillboard();
+    this->Labels->SetInputData(points);
+    vtkTextProperty* tp = this->Labels->GetTextProperty();
+    tp->SetFontSize(this->LabelSize);
+    tp->SetColor(this->LabelColor);
+    tp->BoldOn();
+    tp->ShadowOn();
+    tp->SetJustificationToCentered();
+    tp->SetVerticalJustificationToBottom();
+    ctx.Renderer->AddViewProp(this->Labels);
   }
 
   // The cars: one glyph mapper per model part (one draw per part for every car).

@@ -14,9 +14,9 @@
 #include "MiniBayStyle.h"
 
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkMiniBayGTFSReader.h>
+#include <vtkMiniBayLabels.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -44,10 +44,8 @@ public:
   vtkActor* GetLinesActor() const { return this->LinesActor; }
   vtkActor* GetStationsActor() const { return this->StationsActor; }
   const std::vector<vtkSmartPointer<vtkActor>>& GetCarActors() const { return this->CarActors; }
-  const std::vector<vtkSmartPointer<vtkBillboardTextActor3D>>& GetLabels() const
-  {
-    return this->Labels;
-  }
+  /// The station names (billboards at the label anchors; null with stations.labels off).
+  vtkMiniBayLabels* GetLabels() const { return this->Labels; }
   /// Catalog ids of the trains running at the last SetTime.
   const std::set<std::string>& GetTrainIds() const { return this->TrainIds; }
 
@@ -72,7 +70,7 @@ private:
   std::vector<vtkSmartPointer<vtkActor>> CarActors;
   std::vector<vtkSmartPointer<vtkGlyph3DMapper>> CarMappers;
   std::vector<std::array<double, 3>> PartColors;
-  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> Labels;
+  vtkSmartPointer<vtkMiniBayLabels> Labels;
   vtkSmartPointer<vtkPolyData> CarPoints; ///< the reader's cars plus one tint array per part
   std::set<std::string> TrainIds;
 };

@@ -10,9 +10,10 @@ OpenScene builds the pipeline `minibay render` draws, from the scene's own
 description (vtkMiniBaySceneReader.GetSceneDescription): one MiniBay Scene
 source per object (named by its catalog id), shown as Stylized Surface with
 the object's style and material, or as Cloud Volume with the cloud mapper's
-settings; the sun as the view's one light; the camera, the gradient
-background and the haze; and the animation's time range from the file's
-"time". Only the mapping onto ParaView's proxies lives here: what each value
+settings, or as MiniBay Labels (station names, map labels: the class the
+command line draws them with); the sun as the view's one light; the camera,
+the gradient background and the haze; and the animation's time range from
+the file's "time". Only the mapping onto ParaView's proxies lives here: what each value
 means is decided by the reader and the representations.
 """
 
@@ -132,8 +133,32 @@ def _cloud(simple, rep, obj):
         rep.CloudShadowResolution = c["shadowResolution"]
 
 
+_JUSTIFICATION = {"left": "Left", "center": "Center", "right": "Right"}
+_VERTICAL = {"bottom": "Bottom", "center": "Center", "top": "Top"}
+
+
+def _labels(rep, obj):
+    lab = obj["labels"]
+    rep.LabelMode = "Placed" if lab["mode"] == "placed" else "Billboard"
+    rep.LabelArray = lab["labelArray"]
+    rep.PriorityArray = lab["priorityArray"]
+    rep.FontSize = lab["fontSize"]
+    rep.Color = lab["color"]
+    rep.Opacity = lab["opacity"]
+    rep.Bold = 1 if lab["bold"] else 0
+    rep.Italic = 1 if lab["italic"] else 0
+    rep.Shadow = 1 if lab["shadow"] else 0
+    rep.BackgroundColor = lab["backgroundColor"]
+    rep.BackgroundOpacity = lab["backgroundOpacity"]
+    rep.Justification = _JUSTIFICATION.get(lab["justification"], "Center")
+    rep.VerticalJustification = _VERTICAL.get(lab["verticalJustification"], "Bottom")
+
+
 def _view(simple, view, desc, result):
     view.OrientationAxesVisibility = 0
+    # The command line blends translucent geometry (the labels' text) in draw
+    # order, without depth peeling: so does the view.
+    view.DepthPeeling = 0
     bg = desc["background"]
     view.UseColorPaletteForBackground = 0
     view.BackgroundColorMode = "Gradient"
@@ -217,6 +242,9 @@ def OpenScene(fileName, view=None, demDirectory=None, size=None):
         if obj["kind"] == "cloud":
             rep = simple.Show(src, view, "UniformGridRepresentation")
             _cloud(simple, rep, obj)
+        elif obj["kind"] == "labels":
+            rep = simple.Show(src, view, "MiniBayLabelsRepresentation")
+            _labels(rep, obj)
         else:
             rep = simple.Show(src, view, "GeometryRepresentation")
             _surface(simple, rep, obj, haze)

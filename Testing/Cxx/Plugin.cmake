@@ -74,26 +74,38 @@ if (MINIBAY_PVPYTHON)
 endif ()
 
 # One scene, two doors: for every scene in Data/scenes, `minibay render` and
-# pvpython through minibay.scene.OpenScene draw the same picture (VTK's
-# regression metric plus a per-pixel statistic; TestSceneSameness.py).
-# Limits per scene (VTK threshold, percent of pixels off by more than 8/255,
-# mean difference in 1/255): 1.5 x the figures measured when they were set,
-# docs/paraview.md says what makes up the difference in each scene.
+# pvpython through minibay.scene.OpenScene draw the same picture, labels
+# included (VTK's regression metric plus a per-pixel statistic;
+# TestSceneSameness.py). Limits per scene (VTK threshold, percent of pixels
+# off by more than 8/255, mean difference in 1/255): 1.5 x the figures
+# measured when they were set, docs/paraview.md says what makes up the
+# difference in each scene. bart-gtfs is compared twice: without its station
+# labels at the limits of the rest of its picture, and with them
+# (bart-gtfs-labels), whose text over the lines is decided by depth precision.
 set(MINIBAY_SAMENESS_LIMITS_bart --threshold 0.15 --max-differing 1.0 --max-mean 1.0)
 set(MINIBAY_SAMENESS_LIMITS_sf-stylized --threshold 0.15 --max-differing 3.5 --max-mean 0.5)
-set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0)
+set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0 --no-labels)
+set(MINIBAY_SAMENESS_LIMITS_bart-gtfs-labels --threshold 200 --max-differing 18.0 --max-mean 8.1)
 set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 20.0 --max-mean 6.0)
 set(MINIBAY_SAMENESS_LIMITS_sf --threshold 0.4 --max-differing 11.0 --max-mean 3.2)
 if (MINIBAY_PVPYTHON AND TARGET minibay)
   file(GLOB _sameness_scenes "${PROJECT_SOURCE_DIR}/Data/scenes/*.json")
+  set(_sameness_tests)
   foreach (_scene IN LISTS _sameness_scenes)
     get_filename_component(_name "${_scene}" NAME_WE)
+    list(APPEND _sameness_tests "${_name}|${_scene}")
+  endforeach ()
+  list(APPEND _sameness_tests "bart-gtfs-labels|${PROJECT_SOURCE_DIR}/Data/scenes/bart-gtfs.json")
+  foreach (_test IN LISTS _sameness_tests)
+    string(REPLACE "|" ";" _test "${_test}")
+    list(GET _test 0 _name)
+    list(GET _test 1 _scene)
     set(_limits "--max-differing" "1.0" "--max-mean" "1.0")
     if (DEFINED MINIBAY_SAMENESS_LIMITS_${_name})
       set(_limits ${MINIBAY_SAMENESS_LIMITS_${_name}})
     endif ()
     minibay_add_plugin_test("SceneSameness.${_name}" SCRIPT TestSceneSameness.py TIMEOUT 600
-      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 --no-labels ${_limits})
+      ARGS --scene "${_scene}" --minibay "$<TARGET_FILE:minibay>" --size 480x270 ${_limits})
     set_property(TEST "MiniBay::SceneSameness.${_name}" APPEND PROPERTY LABELS sameness)
   endforeach ()
 endif ()

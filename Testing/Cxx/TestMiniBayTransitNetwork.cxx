@@ -8,6 +8,7 @@
 #include "MiniBayScene.h"
 #include "MiniBayTransitSection.h"
 
+#include "vtkBillboardTextActor3D.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -64,15 +65,17 @@ int TestMiniBayTransitNetwork(int argc, char* argv[])
   // Every line, every station with its label, the morning peak's trains.
   MINIBAY_CHECK(reader->GetOutput(vtkMiniBayGTFSReader::NETWORK)->GetNumberOfLines() == 12);
   // Labels decluttered (stations.labelSpacing 1800 m): fewer than the 48 stations, none crowded.
-  const auto& labels = transit->GetLabels();
-  std::cout << labels.size() << " of 48 stations labeled\n";
-  MINIBAY_CHECK(labels.size() > 20 && labels.size() < 48);
-  for (size_t a = 0; a < labels.size(); ++a)
+  MINIBAY_CHECK(transit->GetLabels() && transit->GetLabels()->GetMode() == vtkMiniBayLabels::Billboard);
+  vtkMiniBayLabels* labels = transit->GetLabels();
+  const int count = labels->GetNumberOfBillboards();
+  std::cout << count << " of 48 stations labeled\n";
+  MINIBAY_CHECK(count > 20 && count < 48 && labels->GetNumberOfLabels() == count);
+  for (int a = 0; a < count; ++a)
   {
-    for (size_t b = a + 1; b < labels.size(); ++b)
+    for (int b = a + 1; b < count; ++b)
     {
-      const double* pa = labels[a]->GetPosition();
-      const double* pb = labels[b]->GetPosition();
+      const double* pa = labels->GetBillboard(a)->GetPosition();
+      const double* pb = labels->GetBillboard(b)->GetPosition();
       MINIBAY_CHECK(std::hypot(pa[0] - pb[0], pa[1] - pb[1]) >= 1800.0);
     }
   }

@@ -7,8 +7,9 @@ and time, then compares the two images with VTK's regression metric
 fraction of pixels whose largest channel difference exceeds 8/255 must stay
 below --max-differing (percent), and the mean absolute difference over all
 channels below --max-mean (in 1/255). Prints one SAMENESS line with the
-figures. With --no-labels both doors draw a copy of the scene with its
-labels off (ParaView does not draw them; the scene description lists them).
+figures. Labels are drawn by both (the same vtkMiniBayLabels); with
+--no-labels both doors draw a copy of the scene with its labels off, to
+compare the rest of the picture alone.
 """
 import os
 import sys
@@ -34,8 +35,8 @@ name = os.path.splitext(os.path.basename(scene_file))[0]
 t.dems(args)
 os.makedirs(args.temp, exist_ok=True)
 if "--no-labels" in extra:
-    # Labels are decorations ParaView does not draw: compare without them.
     scene_file = t.scene_without_labels(scene_file, os.path.join(args.temp, "scenes-no-labels"))
+    name += "-no-labels"
 cli_png = os.path.join(args.temp, "sameness_%s_cli.png" % name)
 pv_png = os.path.join(args.temp, "sameness_%s_pvpython.png" % name)
 
@@ -55,8 +56,9 @@ simple.Render(view)
 simple.SaveScreenshot(pv_png, view, ImageResolution=[width, height], TransparentBackground=0)
 
 passed, differing, mean = t.compare_doors(cli_png, pv_png, args.threshold, args.temp)
-print("SAMENESS scene=%s size=%dx%d objects=%d vtk=%s differing=%.3f%% mean=%.3f/255"
-      % (os.path.basename(scene_file), width, height, len(opened.Sources),
+labels = " (no labels)" if "--no-labels" in extra else ""
+print("SAMENESS scene=%s%s size=%dx%d objects=%d vtk=%s differing=%.3f%% mean=%.3f/255"
+      % (os.path.basename(scene_file), labels, width, height, len(opened.Sources),
          "pass" if passed else "FAIL", differing, mean))
 t.check(passed, "%s: pvpython's image differs from minibay render's beyond VTK's threshold %g"
         % (scene_file, args.threshold))

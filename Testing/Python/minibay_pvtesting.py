@@ -224,8 +224,8 @@ def compare_doors(reference_png, png, threshold, temp):
 
 def scene_without_labels(scene_file, out_dir):
     """A copy of a scene file with its labels off (map.labels, transit
-    stations' labels), which ParaView does not draw; relative file names are
-    made absolute so the copy reads the same data. Returns the copy's path."""
+    stations' labels); relative file names are made absolute so the copy
+    reads the same data. Returns the copy's path."""
     import json
     with open(scene_file) as f:
         doc = json.load(f)
