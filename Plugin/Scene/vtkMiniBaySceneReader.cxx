@@ -8,7 +8,6 @@
 #include "vtkActor2D.h"
 #include "vtkAlgorithm.h"
 #include "vtkAppendPolyData.h"
-#include "vtkBillboardTextActor3D.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCoordinate.h"
@@ -27,6 +26,7 @@
 #include "vtkMiniBayBuildingsLOD.h"
 #include "vtkMiniBayCloudMapper.h"
 #include "vtkMiniBayCloudShadowMap.h"
+#include "vtkMiniBayLabels.h"
 #include "vtkMiniBayStylizedMapper.h"
 #include "vtkMiniBayStylizedShading.h"
 #include "vtkMiniBaySun.h"
@@ -61,6 +61,22 @@ struct vtkMiniBaySceneReader::Shared
   minibay::Scene Scene;
   std::string Description;
   double Time = std::numeric_limits<double>::quiet_NaN();
+  /// Each object's data at Time, by object id (computed once per time; see Data()).
+  std::map<std::string, vtkSmartPointer<vtkDataObject>> Built;
+  int Builds = 0;
+
+  /// Move the scene to time t (a new time forgets the built data).
+  void SetTime(double t)
+  {
+    if (!(t == this->Time))
+    {
+      this->Scene.SetTime(t);
+      this->Time = t;
+      this->Built.clear();
+    }
+  }
+  /// The data of an object at the current time (null: it has none), computed on first use.
+  vtkDataObject* Data(const minibay::Scene::Object& object);
 };
 
 namespace
@@ -200,6 +216,24 @@ json DescribeCloud(vtkMiniBayCloudMapper* m, vtkMiniBayAtmosphere* air)
   return c;
 }
 
+/// How a vtkMiniBayLabels draws its text (the representation's settings).
+json DescribeLabels(vtkMiniBayLabels* labels)
+{
+  vtkTextProperty* tp = labels->GetTextProperty();
+  auto justification = [](int j) { return j == VTK_TEXT_LEFT ? "left" : j == VTK_TEXT_RIGHT ? "right" : "center"; };
+  auto vertical = [](int j) { return j == VTK_TEXT_BOTTOM ? "bottom" : j == VTK_TEXT_TOP ? "top" : "center"; };
+  return { { "mode", labels->GetMode() == vtkMiniBayLabels::Placed ? "placed" : "billboard" },
+    { "labelArray", labels->GetLabelArrayName() },
+    { "priorityArray", labels->GetPriorityArrayName() }, { "count", labels->GetNumberOfLabels() },
+    { "fontSize", tp->GetFontSize() }, { "color", Vec(tp->GetColor(), 3) },
+    { "opacity", tp->GetOpacity() }, { "bold", tp->GetBold() != 0 },
+    { "italic", tp->GetItalic() != 0 }, { "shadow", tp->GetShadow() != 0 },
+    { "backgroundColor", Vec(tp->GetBackgroundColor(), 3) },
+    { "backgroundOpacity", tp->GetBackgroundOpacity() },
+    { "justification", justification(tp->GetJustification()) },
+    { "verticalJustification", vertical(tp->GetVerticalJustification()) } };
+}
+
 /// A vtkGlyph3DMapper's instances as one polydata (quaternion or no orientation, no scaling).
 vtkSmartPointer<vtkPolyData> ExpandGlyphs(vtkGlyph3DMapper* mapper)
 {
@@ -274,6 +308,16 @@ vtkSmartPointer<vtkPolyData> ExpandGlyphs(vtkGlyph3DMapper* mapper)
 /// The data an object draws, in the scene frame (its actor's matrix applied).
 vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
 {
+  if (auto* labels = vtkMiniBayLabels::SafeDownCast(prop))
+  {
+    if (!labels->GetInput())
+    {
+      return nullptr;
+    }
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(labels->GetInput());
+    return copy;
+  }
   if (auto* volume = vtkVolume::SafeDownCast(prop))
   {
     vtkAbstractMapper* mapper = volume->GetMapper();
@@ -355,6 +399,21 @@ vtkSmartPointer<vtkDataObject> ObjectData(vtkProp* prop)
   return poly;
 }
 
+}
+
+vtkDataObject* vtkMiniBaySceneReader::Shared::Data(const minibay::Scene::Object& object)
+{
+  auto found = this->Built.find(object.Id);
+  if (found == this->Built.end())
+  {
+    ++this->Builds;
+    found = this->Built.emplace(object.Id, ObjectData(object.Prop)).first;
+  }
+  return found->second;
+}
+
+namespace
+{
 /// Screen-size culls (vtkMiniBayBuildingsLOD) see the scene's camera and view height, as in a render.
 void AimCulls(minibay::Scene& scene)
 {
@@ -375,8 +434,9 @@ void AimCulls(minibay::Scene& scene)
 }
 
 /// Everything a view needs to draw the built scene as `minibay render` does.
-json Describe(minibay::Scene& scene)
+json Describe(vtkMiniBaySceneReader::Shared& shared)
 {
+  minibay::Scene& scene = shared.Scene;
   json doc;
   minibay::SceneContext& ctx = scene.GetContext();
   doc["file"] = ctx.SceneFile;
@@ -421,7 +481,7 @@ json Describe(minibay::Scene& scene)
     }
     else if (auto* actor = vtkActor::SafeDownCast(object.Prop))
     {
-      vtkSmartPointer<vtkDataObject> data = ObjectData(actor);
+      vtkDataObject* data = shared.Data(object);
       if (!data)
       {
         decorations.push_back({ { "id", object.Id }, { "type", "actor" }, { "drawn", false } });
@@ -429,6 +489,12 @@ json Describe(minibay::Scene& scene)
       }
       o["kind"] = "surface";
       o.update(DescribeSurface(actor, data));
+      objects.push_back(o);
+    }
+    else if (auto* labels = vtkMiniBayLabels::SafeDownCast(object.Prop))
+    {
+      o["kind"] = "labels";
+      o["labels"] = DescribeLabels(labels);
       objects.push_back(o);
     }
     else if (auto* text = vtkTextActor::SafeDownCast(object.Prop))
@@ -441,15 +507,6 @@ json Describe(minibay::Scene& scene)
         { "position", Vec(pos, 2) },
         { "justification", tp->GetJustification() == VTK_TEXT_RIGHT ? "right" : "left" },
         { "drawn", true } });
-    }
-    else if (auto* label = vtkBillboardTextActor3D::SafeDownCast(object.Prop))
-    {
-      vtkTextProperty* tp = label->GetTextProperty();
-      decorations.push_back({ { "id", object.Id }, { "type", "label" },
-        { "text", label->GetInput() ? label->GetInput() : "" },
-        { "position", Vec(label->GetPosition(), 3) }, { "fontSize", tp->GetFontSize() },
-        { "color", Vec(tp->GetColor(), 3) }, { "bold", tp->GetBold() != 0 },
-        { "shadow", tp->GetShadow() != 0 }, { "drawn", false } });
     }
     else
     {
@@ -510,6 +567,12 @@ bool vtkMiniBaySceneReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+int vtkMiniBaySceneReader::GetNumberOfObjectBuilds() const
+{
+  return this->Scene ? this->Scene->Builds : 0;
+}
+
+//------------------------------------------------------------------------------
 int vtkMiniBaySceneReader::FillOutputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
@@ -555,7 +618,8 @@ bool vtkMiniBaySceneReader::Prepare()
       shared->Scene.GetContext().WindowSize[1] = this->ViewSize[1];
       shared->Scene.BuildObjects(this->DEMDirectory);
       AimCulls(shared->Scene);
-      shared->Description = Describe(shared->Scene).dump();
+      shared->Time = shared->Scene.TimeStart; // where BuildObjects leaves the scene
+      shared->Description = Describe(*shared).dump();
     }
     catch (const std::exception& e)
     {
@@ -638,8 +702,7 @@ int vtkMiniBaySceneReader::RequestInformation(
     {
       continue;
     }
-    vtkSmartPointer<vtkDataObject> data = ObjectData(object.Prop);
-    if (auto* image = vtkImageData::SafeDownCast(data))
+    if (auto* image = vtkImageData::SafeDownCast(this->Scene->Data(object)))
     {
       info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
       info->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
@@ -666,11 +729,7 @@ int vtkMiniBaySceneReader::RequestData(
   }
   try
   {
-    if (!(t == this->Scene->Time))
-    {
-      scene.SetTime(t);
-      this->Scene->Time = t;
-    }
+    this->Scene->SetTime(t);
   }
   catch (const std::exception& e)
   {
@@ -684,7 +743,7 @@ int vtkMiniBaySceneReader::RequestData(
     unsigned int index = 0;
     for (const minibay::Scene::Object& object : scene.GetObjects())
     {
-      vtkSmartPointer<vtkDataObject> data = ObjectData(object.Prop);
+      vtkDataObject* data = this->Scene->Data(object);
       if (!data)
       {
         continue;
@@ -702,7 +761,7 @@ int vtkMiniBaySceneReader::RequestData(
       {
         continue;
       }
-      vtkSmartPointer<vtkDataObject> data = ObjectData(object.Prop);
+      vtkDataObject* data = this->Scene->Data(object);
       if (!data || data->GetDataObjectType() != output->GetDataObjectType())
       {
         vtkErrorMacro(<< this->FileName << ": object '" << this->ObjectName << "' has no data");

@@ -27,8 +27,10 @@
  * as TIME_RANGE; each update moves trains, the sun and the clouds to the
  * requested time, as `minibay render --time`.
  *
- * Readers of the same file (and DEM folder) share one built scene, so a
- * pipeline of one reader per object loads the file once. Bad input is the
+ * Readers of the same file (DEM folder and view size) share one built
+ * scene, so a pipeline of one reader per object loads the file once; each
+ * object's data is computed once per scene time (kept until the time
+ * changes), however many requests and readers ask for it. Bad input is the
  * CLI's one-line error (file, section and field) through vtkErrorMacro and a
  * failed request; a scene whose DEMs are missing opens without the terrain
  * and warns naming the missing quads.
@@ -88,6 +90,13 @@ public:
 
   /// The scene description (JSON, see the class documentation); empty before UpdateInformation or after an error.
   const char* GetSceneDescription() const { return this->SceneDescription.c_str(); }
+
+  /**
+   * How many times the scene this reader shares computed an object's data
+   * (0 before UpdateInformation): once per object and scene time, whatever
+   * the number of requests (description, information, updates) and readers.
+   */
+  int GetNumberOfObjectBuilds() const;
 
   /// Whether a file name looks like a MiniBay scene (a JSON object with a known top-level key).
   static bool CanReadFile(const char* fileName);

@@ -17,6 +17,14 @@ minibay_add_cxx_tests(MiniBayCloudSceneTests
   LIBS MiniBayApp
   LABELS clouds)
 
+# The scene reader computes each object once per scene time (a cloud scene:
+# the cloud moves with the time).
+minibay_add_cxx_tests(MiniBaySceneReaderTests
+  TESTS
+    TestMiniBaySceneReaderCache
+  LIBS MiniBayApp
+  LABELS scene)
+
 # `minibay bake`: a scene's cloud field, and one cloud from options.
 set(_tmp "${MINIBAY_TEST_TEMP_DIR}")
 minibay_add_cli_test(CloudsBakeField
