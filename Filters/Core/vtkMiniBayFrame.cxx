@@ -192,6 +192,27 @@ bool vtkMiniBayFrame::CheckOrigin(vtkDataObject* data, const double origin[3], s
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayFrame::SetCheckedOrigin(
+  const double origin[3], vtkDataObject* terrain, std::string* message)
+{
+  if (!vtkMiniBayFrame::CheckValidOrigin(origin, message))
+  {
+    return false;
+  }
+  this->SetOrigin(origin);
+  std::string terrainError;
+  if (!vtkMiniBayFrame::CheckOrigin(terrain, origin, &terrainError))
+  {
+    if (message)
+    {
+      *message = "terrain: " + terrainError + ".";
+    }
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMiniBayFrame::CheckCompatible(vtkDataObject* const* data, int count, std::string* message)
 {
   bool have = false;

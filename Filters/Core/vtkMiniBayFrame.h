@@ -119,6 +119,15 @@ public:
    */
   static bool CheckOrigin(vtkDataObject* data, const double origin[3], std::string* message);
 
+  /**
+   * A source's frame set-up in one call: CheckValidOrigin(origin), then
+   * SetOrigin(origin), then CheckOrigin(terrain, origin) when a terrain is
+   * given. On failure returns false and fills `message` with
+   * CheckValidOrigin's message, or "terrain: " and CheckOrigin's message and
+   * a period.
+   */
+  bool SetCheckedOrigin(const double origin[3], vtkDataObject* terrain, std::string* message);
+
 protected:
   vtkMiniBayFrame();
   ~vtkMiniBayFrame() override = default;

@@ -199,20 +199,11 @@ int vtkMiniBayTrainSource::RequestData(
     return 0;
   }
   std::string originError;
-  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &originError))
+  vtkNew<vtkMiniBayFrame> frame;
+  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
   {
     vtkErrorMacro(<< originError);
     return 0;
-  }
-  vtkNew<vtkMiniBayFrame> frame;
-  frame->SetOrigin(this->Origin);
-  if (terrain)
-  {
-    if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
-    {
-      vtkErrorMacro("terrain: " << originError << ".");
-      return 0;
-    }
   }
 
   // The track (route in scene coordinates), cached across time steps.

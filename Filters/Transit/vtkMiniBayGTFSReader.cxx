@@ -291,20 +291,14 @@ int vtkMiniBayGTFSReader::RequestData(
   const gtfs::Feed& feed = impl.Feed;
   vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
   std::string originError;
-  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &originError))
+  vtkNew<vtkMiniBayFrame> frame;
+  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
   {
     vtkErrorMacro(<< originError);
     return 0;
   }
-  vtkNew<vtkMiniBayFrame> frame;
-  frame->SetOrigin(this->Origin);
   if (terrain)
   {
-    if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
-    {
-      vtkErrorMacro("terrain: " << originError << ".");
-      return 0;
-    }
     if (terrain->GetNumberOfCells() == 0)
     {
       terrain = nullptr;
