@@ -100,18 +100,7 @@ std::string Bake(const BakeOptions& o)
     source->SetOrigin(frame->GetOrigin());
     source->SetCenter(o.Lon, o.Lat, o.Alt);
     source->SetRadius(o.Radius);
-    source->SetVoxelSize(o.VoxelSize);
-    source->SetOctaves(o.Octaves);
-    source->SetPersistence(o.Persistence);
-    source->SetLacunarity(o.Lacunarity);
-    source->SetFrequency(o.Frequency);
-    source->SetNoiseStrength(o.NoiseStrength);
-    source->SetFalloffStart(o.FalloffStart);
-    source->SetFalloffEnd(o.FalloffEnd);
-    source->SetDensityScale(o.DensityScale);
-    source->SetWind(o.Wind[0], o.Wind[1], o.Wind[2]);
-    source->SetWindSpeed(o.WindSpeed);
-    source->SetSeed(o.Seed);
+    o.ApplyTo(source.Get());
     what = "bake";
   }
   source->SetMemoryBudget(o.MemoryBudget);

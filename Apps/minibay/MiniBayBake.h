@@ -6,7 +6,7 @@
 #ifndef MiniBayBake_h
 #define MiniBayBake_h
 
-#include <MiniBayCloudParameters.h>
+#include <MiniBayCloudNoiseSettings.h>
 
 #include <limits>
 #include <string>
@@ -14,32 +14,20 @@
 
 namespace minibay
 {
-struct BakeOptions
+/// `minibay bake`'s options; the noise and shape ones are the scene file's (CloudNoiseSettings).
+struct BakeOptions : CloudNoiseSettings
 {
   std::string Scene;                ///< scene file with a `clouds` section, or empty
   std::string Output = "clouds.vdb";
   double Time = 0.0;                ///< seconds; the scene's time.start when not given
   bool TimeGiven = false;
   // One cloud from parameters (without a scene): vtkMiniBayCloudSource's
-  // defaults (MiniBayCloudParameters.h).
+  // defaults (MiniBayCloudParameters.h), the noise in CloudNoiseSettings.
   double Lon = std::numeric_limits<double>::quiet_NaN();
   double Lat = std::numeric_limits<double>::quiet_NaN();
   double Alt = 1500.0;
   double Radius = CloudSourceParameters::Radius.Default;
-  double VoxelSize = CloudSourceParameters::VoxelSize.Default;
-  int Octaves = CloudSourceParameters::Octaves.IntDefault();
-  double Persistence = CloudSourceParameters::Persistence.Default;
-  double Lacunarity = CloudSourceParameters::Lacunarity.Default;
-  double Frequency = CloudSourceParameters::Frequency.Default;
-  double NoiseStrength = CloudSourceParameters::NoiseStrength.Default;
-  double FalloffStart = CloudSourceParameters::FalloffStart.Default;
-  double FalloffEnd = CloudSourceParameters::FalloffEnd.Default;
-  double DensityScale = CloudSourceParameters::DensityScale.Default;
-  double WindSpeed = CloudSourceParameters::WindSpeed.Default;
-  double Wind[3] = { 1.0, 0.0, 0.0 };
-  int Seed = CloudSourceParameters::Seed.IntDefault();
   std::vector<double> Origin; ///< lon, lat, alt; empty for vtkMiniBayFrame's default
-  double MemoryBudget = CloudSourceParameters::MemoryBudget.Default;
   int Threads = CloudSourceParameters::NumberOfThreads.IntDefault();
 };
 

@@ -9,6 +9,7 @@ set(nowrap_headers
   MiniBayCloudGrid.h
   MiniBayCloudModel.h
   MiniBayCloudNoise.h
+  MiniBayCloudNoiseSettings.h
   MiniBayCloudParameters.h)
 set(private_headers
   MiniBayVDBCheck.h)

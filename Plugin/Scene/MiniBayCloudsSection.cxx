@@ -68,27 +68,27 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
                              "wind", "windSpeed", "seed", "memoryBudget", "opacity", "color",
                              "rendering", "cloud", "field", "shadows" });
   namespace P = CloudSourceParameters;
-  this->VoxelSize = Number(reader, v, key, P::VoxelSize, this->VoxelSize);
-  this->Octaves = Integer(reader, v, key, P::Octaves, this->Octaves);
-  this->Persistence = Number(reader, v, key, P::Persistence, this->Persistence);
-  this->Lacunarity = Number(reader, v, key, P::Lacunarity, this->Lacunarity);
-  this->Frequency = Number(reader, v, key, P::Frequency, this->Frequency);
-  this->NoiseStrength = Number(reader, v, key, P::NoiseStrength, this->NoiseStrength);
-  this->FalloffStart = Number(reader, v, key, P::FalloffStart, this->FalloffStart);
-  this->FalloffEnd = Number(reader, v, key, P::FalloffEnd, this->FalloffEnd);
-  if (!(this->FalloffStart < this->FalloffEnd))
+  this->Noise.VoxelSize = Number(reader, v, key, P::VoxelSize, this->Noise.VoxelSize);
+  this->Noise.Octaves = Integer(reader, v, key, P::Octaves, this->Noise.Octaves);
+  this->Noise.Persistence = Number(reader, v, key, P::Persistence, this->Noise.Persistence);
+  this->Noise.Lacunarity = Number(reader, v, key, P::Lacunarity, this->Noise.Lacunarity);
+  this->Noise.Frequency = Number(reader, v, key, P::Frequency, this->Noise.Frequency);
+  this->Noise.NoiseStrength = Number(reader, v, key, P::NoiseStrength, this->Noise.NoiseStrength);
+  this->Noise.FalloffStart = Number(reader, v, key, P::FalloffStart, this->Noise.FalloffStart);
+  this->Noise.FalloffEnd = Number(reader, v, key, P::FalloffEnd, this->Noise.FalloffEnd);
+  if (!(this->Noise.FalloffStart < this->Noise.FalloffEnd))
   {
     reader.Fail("clouds.falloffStart", "must be below clouds.falloffEnd (" +
-        std::to_string(this->FalloffEnd) + ")");
+        std::to_string(this->Noise.FalloffEnd) + ")");
   }
-  this->DensityScale = Number(reader, v, key, P::DensityScale, this->DensityScale);
+  this->Noise.DensityScale = Number(reader, v, key, P::DensityScale, this->Noise.DensityScale);
   if (v.contains("wind"))
   {
-    reader.Vector(v, "wind", key, this->Wind, 3);
+    reader.Vector(v, "wind", key, this->Noise.Wind, 3);
   }
-  this->WindSpeed = Number(reader, v, key, P::WindSpeed, this->WindSpeed);
-  this->Seed = Integer(reader, v, key, P::Seed, this->Seed);
-  this->MemoryBudget = Number(reader, v, key, P::MemoryBudget, this->MemoryBudget);
+  this->Noise.WindSpeed = Number(reader, v, key, P::WindSpeed, this->Noise.WindSpeed);
+  this->Noise.Seed = Integer(reader, v, key, P::Seed, this->Noise.Seed);
+  this->Noise.MemoryBudget = Number(reader, v, key, P::MemoryBudget, this->Noise.MemoryBudget);
   this->Opacity = Number(reader, v, key, CloudMapperParameters::OpacityPerVoxel, this->Opacity);
   reader.Color(v, "color", key, this->Color);
   if (v.contains("shadows"))
@@ -167,19 +167,7 @@ vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeSource(vtkMiniBayFrame
   double origin[3];
   frame->GetOrigin(origin);
   s->SetOrigin(origin);
-  s->SetVoxelSize(this->VoxelSize);
-  s->SetOctaves(this->Octaves);
-  s->SetPersistence(this->Persistence);
-  s->SetLacunarity(this->Lacunarity);
-  s->SetFrequency(this->Frequency);
-  s->SetNoiseStrength(this->NoiseStrength);
-  s->SetFalloffStart(this->FalloffStart);
-  s->SetFalloffEnd(this->FalloffEnd);
-  s->SetDensityScale(this->DensityScale);
-  s->SetWind(this->Wind[0], this->Wind[1], this->Wind[2]);
-  s->SetWindSpeed(this->WindSpeed);
-  s->SetSeed(this->Seed);
-  s->SetMemoryBudget(this->MemoryBudget);
+  this->Noise.ApplyTo(s.Get());
   return s;
 }
 
@@ -217,11 +205,11 @@ void CloudsSection::Build(SceneContext& ctx)
 void CloudsSection::GetDriftVelocity(double v[3]) const
 {
   const double len = std::sqrt(
-    this->Wind[0] * this->Wind[0] + this->Wind[1] * this->Wind[1] + this->Wind[2] * this->Wind[2]);
+    this->Noise.Wind[0] * this->Noise.Wind[0] + this->Noise.Wind[1] * this->Noise.Wind[1] + this->Noise.Wind[2] * this->Noise.Wind[2]);
   for (int i = 0; i < 3; ++i)
   {
-    v[i] = len > 0.0 && this->Frequency > 0.0
-      ? -this->Wind[i] / len * this->WindSpeed / this->Frequency
+    v[i] = len > 0.0 && this->Noise.Frequency > 0.0
+      ? -this->Noise.Wind[i] / len * this->Noise.WindSpeed / this->Noise.Frequency
       : 0.0;
   }
 }

@@ -18,6 +18,7 @@
 #include "MiniBayScene.h"
 
 #include <MiniBayCloudMapperParameters.h>
+#include <MiniBayCloudNoiseSettings.h>
 #include <MiniBayCloudParameters.h>
 
 #include <vtkMiniBayCloudSource.h>
@@ -62,21 +63,8 @@ private:
   bool Present = false;
   bool IsField = false;
   std::string File;
-  // Shared noise and shape parameters (vtkMiniBayCloudSource's defaults,
-  // MiniBayCloudParameters.h).
-  double VoxelSize = CloudSourceParameters::VoxelSize.Default;
-  int Octaves = CloudSourceParameters::Octaves.IntDefault();
-  double Persistence = CloudSourceParameters::Persistence.Default;
-  double Lacunarity = CloudSourceParameters::Lacunarity.Default;
-  double Frequency = CloudSourceParameters::Frequency.Default;
-  double NoiseStrength = CloudSourceParameters::NoiseStrength.Default;
-  double FalloffStart = CloudSourceParameters::FalloffStart.Default;
-  double FalloffEnd = CloudSourceParameters::FalloffEnd.Default;
-  double DensityScale = CloudSourceParameters::DensityScale.Default;
-  double Wind[3] = { 1.0, 0.0, 0.0 };
-  double WindSpeed = CloudSourceParameters::WindSpeed.Default;
-  int Seed = CloudSourceParameters::Seed.IntDefault();
-  double MemoryBudget = CloudSourceParameters::MemoryBudget.Default;
+  // Shared noise and shape parameters (vtkMiniBayCloudSource's defaults).
+  CloudNoiseSettings Noise;
   // Single cloud.
   double Center[3] = { -122.45, 37.77, 1500.0 };
   double Radius = CloudSourceParameters::Radius.Default;
