@@ -11,11 +11,13 @@
 #include <vtkCamera.h>
 #include <vtkLight.h>
 #include <vtkMath.h>
+#include <vtkMiniBayStylizedMapper.h>
 #include <vtkNew.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
@@ -69,6 +71,22 @@ struct Scene
     this->Window->GetPixelData(0, 0, Size - 1, Size - 1, 0, rgb);
     const unsigned char* p = rgb->GetPointer(0);
     return std::vector<unsigned char>(p, p + 3 * Size * Size);
+  }
+};
+
+/// The tests' unit sphere (`resolution` in theta and phi) and a stylized mapper of `style` drawing it.
+struct StylizedSphere
+{
+  vtkNew<vtkSphereSource> Source;
+  vtkNew<vtkMiniBayStylizedMapper> Mapper;
+
+  explicit StylizedSphere(int style, int resolution = 128)
+  {
+    this->Source->SetRadius(1.0);
+    this->Source->SetThetaResolution(resolution);
+    this->Source->SetPhiResolution(resolution);
+    this->Mapper->SetInputConnection(this->Source->GetOutputPort());
+    this->Mapper->SetStyle(style);
   }
 };
 

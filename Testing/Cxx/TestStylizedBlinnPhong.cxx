@@ -7,7 +7,6 @@
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkRegressionTestImage.h>
-#include <vtkSphereSource.h>
 
 #include <algorithm>
 
@@ -17,13 +16,8 @@ int TestStylizedBlinnPhong(int argc, char* argv[])
   const double toLight[3] = { 1.0, 1.0, 1.2 };
   Scene scene(toLight);
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(256);
-  sphere->SetPhiResolution(256);
-  vtkNew<vtkMiniBayStylizedMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  mapper->SetStyle(vtkMiniBayStylizedShading::BLINN_PHONG);
+  StylizedSphere sphere(vtkMiniBayStylizedShading::BLINN_PHONG, 256);
+  vtkMiniBayStylizedMapper* mapper = sphere.Mapper;
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   const double color[3] = { 0.8, 0.35, 0.2 };
@@ -93,7 +87,7 @@ int TestStylizedBlinnPhong(int argc, char* argv[])
   // The comparison can fail: VTK's stock shading (Phong's reflection vector)
   // misses the same formula in the highlight.
   vtkNew<vtkOpenGLPolyDataMapper> stock;
-  stock->SetInputConnection(sphere->GetOutputPort());
+  stock->SetInputConnection(sphere.Source->GetOutputPort());
   actor->SetMapper(stock);
   double stockWorst, stockHighlight;
   compare(scene.Grab(), stockWorst, stockHighlight);

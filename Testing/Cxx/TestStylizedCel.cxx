@@ -7,7 +7,6 @@
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkRegressionTestImage.h>
-#include <vtkSphereSource.h>
 
 #include <set>
 
@@ -38,13 +37,8 @@ int TestStylizedCel(int argc, char* argv[])
   const double toLight[3] = { -1.0, 1.0, 1.0 };
   Scene scene(toLight);
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(128);
-  sphere->SetPhiResolution(128);
-  vtkNew<vtkMiniBayStylizedMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  mapper->SetStyle(vtkMiniBayStylizedShading::CEL);
+  StylizedSphere sphere(vtkMiniBayStylizedShading::CEL);
+  vtkMiniBayStylizedMapper* mapper = sphere.Mapper;
   const double factors[4] = { 1.0, 0.7, 0.45, 0.25 };
   mapper->GetShading()->SetCelThresholds(0.85, 0.5, 0.15);
   mapper->GetShading()->SetCelFactors(factors);
@@ -110,7 +104,7 @@ int TestStylizedCel(int argc, char* argv[])
 
   // The count can fail: stock shading has many shades.
   vtkNew<vtkOpenGLPolyDataMapper> stock;
-  stock->SetInputConnection(sphere->GetOutputPort());
+  stock->SetInputConnection(sphere.Source->GetOutputPort());
   actor->SetMapper(stock);
   const auto stockShades = Shades(scene.Grab());
   std::cout << "stock: " << stockShades.size() << " shades\n";

@@ -6,7 +6,6 @@
 
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkRegressionTestImage.h>
-#include <vtkSphereSource.h>
 
 int TestStylizedOutline(int argc, char* argv[])
 {
@@ -14,13 +13,8 @@ int TestStylizedOutline(int argc, char* argv[])
   const double toLight[3] = { 0.0, 0.0, 1.0 }; // from the viewer: the rim is lit too
   Scene scene(toLight);
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(128);
-  sphere->SetPhiResolution(128);
-  vtkNew<vtkMiniBayStylizedMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  mapper->SetStyle(vtkMiniBayStylizedShading::OUTLINE);
+  StylizedSphere sphere(vtkMiniBayStylizedShading::OUTLINE);
+  vtkMiniBayStylizedMapper* mapper = sphere.Mapper;
   mapper->GetShading()->SetOutlineRange(0.25, 0.35);
   mapper->GetShading()->SetOutlineColor(0.0, 0.0, 0.5);
   vtkNew<vtkActor> actor;

@@ -6,7 +6,6 @@
 
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkRegressionTestImage.h>
-#include <vtkSphereSource.h>
 
 namespace
 {
@@ -42,13 +41,8 @@ int TestStylizedPixel(int argc, char* argv[])
   const double toLight[3] = { 1.0, 0.5, 1.0 };
   Scene scene(toLight);
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(128);
-  sphere->SetPhiResolution(128);
-  vtkNew<vtkMiniBayStylizedMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  mapper->SetStyle(vtkMiniBayStylizedShading::PIXEL);
+  StylizedSphere sphere(vtkMiniBayStylizedShading::PIXEL);
+  vtkMiniBayStylizedMapper* mapper = sphere.Mapper;
   MINIBAY_CHECK(mapper->GetShading()->GetPixelSize() == 10); // the documented default
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
