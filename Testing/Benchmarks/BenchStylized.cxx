@@ -3,11 +3,12 @@
 // (the peer), on the full San Francisco terrain (both USGS DEMs, every post)
 // and on a 1M-triangle sphere, 1280 x 720, one directional scene light.
 // Each frame is rendered and waited for (glFinish) before the clock stops.
+#include "MiniBayBenchmarkWindow.h"
+
 #include <benchmark/benchmark.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkLight.h>
 #include <vtkMiniBayStylizedMapper.h>
 #include <vtkMiniBayTerrainSource.h>
 #include <vtkNew.h>
@@ -99,18 +100,7 @@ void BM_Style(benchmark::State& state, const std::string& meshName, int style)
   static vtkNew<vtkRenderer> renderer;
   if (!window->HasRenderer(renderer))
   {
-    window->SetOffScreenRendering(1);
-    window->SetSize(Width, Height);
-    window->SetMultiSamples(0);
-    window->AddRenderer(renderer);
-    renderer->SetBackground(0.5, 0.6, 0.8);
-    renderer->AutomaticLightCreationOff();
-    vtkNew<vtkLight> sun;
-    sun->SetLightTypeToSceneLight();
-    sun->PositionalOff();
-    sun->SetPosition(-0.67, -0.47, 0.53);
-    sun->SetFocalPoint(0, 0, 0);
-    renderer->AddLight(sun);
+    minibay_bench::SetUpWindow(window, renderer, Width, Height);
   }
 
   vtkNew<vtkOpenGLPolyDataMapper> stock;

@@ -7,6 +7,7 @@
 //   alone vs terrain + buildings + draped roads (one actor each), and with
 //   buildings under 1.5 pixels culled (vtkMiniBayBuildingsLOD, "-lod").
 // Set MINIBAY_DEM_DIR / MINIBAY_OSM_DIR to override the build's data folders.
+#include "MiniBayBenchmarkWindow.h"
 #include "vtkMiniBayBuildings.h"
 #include "vtkMiniBayBuildingsLOD.h"
 #include "vtkMiniBayDrape.h"
@@ -17,7 +18,6 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
-#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPolyData.h>
@@ -158,18 +158,7 @@ void BM_Frame(benchmark::State& state, bool cel, bool withCity, bool lod = false
   }
   static vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
-  window->SetOffScreenRendering(1);
-  window->SetSize(1280, 720);
-  window->SetMultiSamples(0);
-  window->AddRenderer(renderer);
-  renderer->SetBackground(0.5, 0.6, 0.8);
-  renderer->AutomaticLightCreationOff();
-  vtkNew<vtkLight> sun;
-  sun->SetLightTypeToSceneLight();
-  sun->PositionalOff();
-  sun->SetPosition(-0.67, -0.47, 0.53);
-  sun->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(sun);
+  minibay_bench::SetUpWindow(window, renderer, 1280, 720);
   auto add = [&](vtkPolyData* data, double r, double g, double b) {
     vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper;
     if (cel)
