@@ -86,7 +86,7 @@ set(MINIBAY_SAMENESS_LIMITS_bart --threshold 0.15 --max-differing 1.0 --max-mean
 set(MINIBAY_SAMENESS_LIMITS_sf-stylized --threshold 0.15 --max-differing 3.5 --max-mean 0.5)
 set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0 --no-labels)
 set(MINIBAY_SAMENESS_LIMITS_bart-gtfs-labels --threshold 200 --max-differing 18.0 --max-mean 8.1)
-set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 20.0 --max-mean 6.0)
+set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 19.5 --max-mean 6.0)
 set(MINIBAY_SAMENESS_LIMITS_sf --threshold 0.4 --max-differing 11.0 --max-mean 3.2)
 if (MINIBAY_PVPYTHON AND TARGET minibay)
   file(GLOB _sameness_scenes "${PROJECT_SOURCE_DIR}/Data/scenes/*.json")

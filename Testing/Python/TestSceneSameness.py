@@ -52,6 +52,9 @@ view = simple.CreateRenderView()
 view.ViewSize = [width, height]
 opened = OpenScene(scene_file, view=view, demDirectory=args.dem_dir)
 t.check(len(opened.Sources) > 0, "%s: OpenScene made no objects" % scene_file)
+label_ids = [o["id"] for o in opened.Description["objects"] if o["kind"] == "labels"]
+t.check(all(opened.Representations[i].GetXMLName() == "MiniBayLabelsRepresentation" for i in label_ids),
+        "%s: labels not shown as MiniBay Labels" % scene_file)
 simple.Render(view)
 simple.SaveScreenshot(pv_png, view, ImageResolution=[width, height], TransparentBackground=0)
 
