@@ -19,6 +19,7 @@
 #include <vtkActor.h>
 #include <MiniBayMapParameters.h>
 #include <vtkActor2D.h>
+#include <vtkMiniBayLabels.h>
 #include <vtkSmartPointer.h>
 
 #include <optional>
@@ -73,7 +74,7 @@ private:
   vtkSmartPointer<vtkActor> RoadActor;
   vtkSmartPointer<vtkActor> MajorRoadActor;
   double InteractiveRoadWidth = 9.0;
-  vtkSmartPointer<vtkActor2D> LabelActor;
+  vtkSmartPointer<vtkMiniBayLabels> LabelActor;
 };
 }
 
