@@ -36,6 +36,9 @@ set(stylized_nowrap_headers
 # Labels: billboard and placed text, one class for the command line and ParaView.
 set(labels_classes
   vtkMiniBayLabels)
+# Its text settings' parameter table (not wrapped).
+set(labels_nowrap_headers
+  MiniBayLabelsParameters.h)
 
 
 
@@ -57,7 +60,7 @@ set(cloud_sources
 vtk_module_add_module(MiniBay::Rendering
   CLASSES ${common_classes} ${atmosphere_classes} ${stylized_classes} ${labels_classes} ${cloud_classes}
   SOURCES ${common_sources} ${stylized_sources} ${cloud_sources}
-  NOWRAP_HEADERS ${atmosphere_nowrap_headers} ${stylized_nowrap_headers} ${cloud_nowrap_headers}
+  NOWRAP_HEADERS ${atmosphere_nowrap_headers} ${stylized_nowrap_headers} ${labels_nowrap_headers} ${cloud_nowrap_headers}
   PRIVATE_HEADERS ${common_private_headers} ${stylized_private_headers} ${cloud_private_headers})
 vtk_module_compile_options(MiniBay::Rendering PRIVATE ${MINIBAY_WARNING_FLAGS})
 # Embedded GLSL (see Shaders/CMakeLists.txt): generated headers live here.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayLabelsRepresentation.h"
 
+#include "MiniBayLabelsParameters.h"
+
 #include "vtkAlgorithmOutput.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -11,6 +13,8 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkTextProperty.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkMiniBayLabelsRepresentation);
 
@@ -134,7 +138,8 @@ void vtkMiniBayLabelsRepresentation::SetPriorityArrayName(const char* name)
 
 void vtkMiniBayLabelsRepresentation::SetFontSize(int size)
 {
-  this->Labels->GetTextProperty()->SetFontSize(size);
+  const minibay::Parameter& p = minibay::LabelsParameters::FontSize;
+  this->Labels->GetTextProperty()->SetFontSize(std::max(p.IntMin(), std::min(size, p.IntMax())));
 }
 
 void vtkMiniBayLabelsRepresentation::SetColor(double r, double g, double b)
@@ -144,7 +149,8 @@ void vtkMiniBayLabelsRepresentation::SetColor(double r, double g, double b)
 
 void vtkMiniBayLabelsRepresentation::SetOpacity(double opacity)
 {
-  this->Labels->GetTextProperty()->SetOpacity(opacity);
+  const minibay::Parameter& p = minibay::LabelsParameters::Opacity;
+  this->Labels->GetTextProperty()->SetOpacity(std::max(p.Min, std::min(opacity, p.Max)));
 }
 
 void vtkMiniBayLabelsRepresentation::SetBold(bool bold)
@@ -169,7 +175,8 @@ void vtkMiniBayLabelsRepresentation::SetBackgroundColor(double r, double g, doub
 
 void vtkMiniBayLabelsRepresentation::SetBackgroundOpacity(double opacity)
 {
-  this->Labels->GetTextProperty()->SetBackgroundOpacity(opacity);
+  const minibay::Parameter& p = minibay::LabelsParameters::BackgroundOpacity;
+  this->Labels->GetTextProperty()->SetBackgroundOpacity(std::max(p.Min, std::min(opacity, p.Max)));
 }
 
 void vtkMiniBayLabelsRepresentation::SetJustification(int justification)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The stylized shading's and the haze's parameter tables
-// (MiniBayStylizedParameters.h, MiniBayAtmosphereParameters.h) against the
+// The stylized shading's, the haze's and the labels' parameter tables
+// (MiniBayStylizedParameters.h, MiniBayAtmosphereParameters.h,
+// MiniBayLabelsParameters.h; the MiniBay Labels representation: "Label" + the name) against the
 // ParaView XML (the Stylized Surface representation of
 // Plugin/MiniBayRepresentations.xml: "Style" + the name, PixelSize as is)
 // and the classes: each property has the table's default and range domain,
@@ -10,10 +11,13 @@
 #include "MiniBayTestUtilities.h"
 
 #include <MiniBayAtmosphereParameters.h>
+#include <MiniBayLabelsParameters.h>
 #include <MiniBayStylizedParameters.h>
 #include <vtkMiniBayAtmosphere.h>
+#include <vtkMiniBayLabels.h>
 #include <vtkMiniBayStylizedShading.h>
 #include <vtkNew.h>
+#include <vtkTextProperty.h>
 
 #include <cstdlib>
 #include <vector>
@@ -33,6 +37,9 @@ int TestMiniBayStylizedParameters(int, char*[])
     properties.push_back(p);
   }
   errors += CheckProxy(xml, "MiniBayStylizedRepresentation", properties);
+  namespace L = minibay::LabelsParameters;
+  errors += CheckTable("LabelsParameters", L::All);
+  errors += CheckProxy(xml, "MiniBayLabelsRepresentation", Properties(L::All, "Label"));
   MINIBAY_CHECK(errors == 0);
 
   vtkNew<vtkMiniBayStylizedShading> s;
@@ -51,5 +58,11 @@ int TestMiniBayStylizedParameters(int, char*[])
   MINIBAY_CHECK(air->GetHazeDensity() == H::HazeDensity.Max);
   air->SetHazeHeightFalloff(-1.0);
   MINIBAY_CHECK(air->GetHazeHeightFalloff() == H::HazeHeightFalloff.Min);
+  // The labels' text starts at the table's defaults (the representation's
+  // setters clamp to its ranges).
+  vtkNew<vtkMiniBayLabels> labels;
+  vtkTextProperty* tp = labels->GetTextProperty();
+  MINIBAY_CHECK(tp->GetFontSize() == L::FontSize.IntDefault() && tp->GetOpacity() == L::Opacity.Default &&
+    tp->GetBackgroundOpacity() == L::BackgroundOpacity.Default);
   return EXIT_SUCCESS;
 }
