@@ -51,8 +51,14 @@ public:
   /// The roads' actor (null without roads) and its stand-in while interacting (null until then).
   vtkActor* GetRoadActor() const { return this->RoadActor; }
   vtkActor* GetInteractiveRoadActor() const { return this->MajorRoadActor; }
-  /// Narrowest road (ribbon width, m) drawn while interacting. Default 9 (no minor streets).
+  ///@{
+  /// Narrowest road (ribbon width, m) drawn while interacting. Default 12:
+  /// motorway, trunk and primary (vtkMiniBayDrape's class widths); the
+  /// secondary, tertiary and minor streets are most of the triangles, and
+  /// the software renderer's vertex work grows with them.
   void SetInteractiveRoadWidth(double w) { this->InteractiveRoadWidth = w; }
+  double GetInteractiveRoadWidth() const { return this->InteractiveRoadWidth; }
+  ///@}
 
   /// The default box: San Francisco (lon/lat, degrees).
   static constexpr double DefaultBox[4] = { -122.52, 37.70, -122.35, 37.84 };
@@ -73,7 +79,7 @@ private:
   std::optional<StyleSettings> Style;
   vtkSmartPointer<vtkActor> RoadActor;
   vtkSmartPointer<vtkActor> MajorRoadActor;
-  double InteractiveRoadWidth = 9.0;
+  double InteractiveRoadWidth = 12.0;
   vtkSmartPointer<vtkMiniBayLabels> LabelActor;
 };
 }

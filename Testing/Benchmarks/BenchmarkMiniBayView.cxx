@@ -2,14 +2,16 @@
 // `minibay view`'s frame budget: frames per second of Data/scenes/sf.json at
 // 1280x720 through the scene library, in one run, against today's path.
 //  - Still/Today:        a still frame at full resolution (what render draws);
-//  - Interact/Today:     the camera orbits 0.5 degree per frame, clouds at full resolution;
+//  - Interact/Today:     the camera orbits 0.5 degree per frame (20 frames one way, 20 back),
+//                        clouds at full resolution;
 //  - Interact/Half, /Quarter: the same, clouds marched at 1/2 or 1/4 resolution
 //                        and upsampled with the depth (what view draws while moving);
 //  - Interact/NoClouds:  the same without clouds (terrain, roads, buildings, haze, status);
 //  - Interact/QuarterLOD, /EighthLOD, /NoCloudsLOD: clouds at 1/4, 1/8 or none with the
 //                        opaque scene's interaction level of detail (Scene::SetInteracting:
 //                        coarse terrain, major roads, buildings' culling frozen at 4 px;
-//                        what view draws while the camera moves);
+//                        what view draws while the camera moves; roads at least 12 m wide);
+//  - Interact/QuarterLODRoads9m: QuarterLOD with the roads at least 9 m wide while moving;
 //  - Time/Today:         the clock advances 1 s per frame, the field re-baked (render's path);
 //  - Time/MoveGrid:      the same with the baked grid moved, full resolution;
 //  - Time/MoveGridHalf, /MoveGridQuarter: moved grid at 1/2, 1/4 resolution (view while playing);
@@ -18,11 +20,14 @@
 //                        frames vs today's frame, 1/2, 1/4 and 1/8 resolution vs today's frame,
 //                        a grid moved for 60 s vs the field re-baked at +60 s, and one
 //                        interaction-LOD frame (full-resolution clouds) vs today's frame.
+// Counters: fps (wall clock) and cpu_ms (the process's CPU time per frame, every
+// thread, the software renderer's too: less sensitive to other work on the machine).
 // Read fps off the counters; ratios against Interact/Today and Time/Today
 // are in docs/interactive.md.
 // Run: xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/BenchmarkMiniBayView
 #include "MiniBayCloudsSection.h"
 #include "MiniBayImageOutput.h"
+#include "MiniBayMapSection.h"
 #include "MiniBayScene.h"
 
 #include <vtkMiniBayAtmosphere.h>
@@ -41,6 +46,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 namespace
 {
@@ -69,26 +76,44 @@ vtkMiniBayCloudMapper* Clouds(minibay::Scene& scene)
     scene.FindSection<minibay::CloudsSection>()->GetVolume()->GetMapper());
 }
 
-void Fps(benchmark::State& state)
+/// The process's CPU time (every thread: the software renderer's too), in ms.
+double ProcessCpuMs()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1e3 * (u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+    1e-3 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// fps (wall clock) and cpu_ms: the process's CPU time per frame, all threads,
+/// which other work on the machine changes far less than the wall clock.
+void Fps(benchmark::State& state, double cpuStart)
 {
   state.counters["fps"] = benchmark::Counter(
     static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] =
+    (ProcessCpuMs() - cpuStart) / std::max<double>(1.0, static_cast<double>(state.iterations()));
 }
 
 void Still(benchmark::State& state)
 {
   auto scene = MakeScene(false);
+  const double cpu = ProcessCpuMs();
   for (auto _ : state)
   {
     scene->GetRenderWindow()->Render();
   }
-  Fps(state);
+  Fps(state, cpu);
 }
 
-void Interact(benchmark::State& state, int reduction, bool lod = false)
+void Interact(benchmark::State& state, int reduction, bool lod = false, double roadWidth = 0.0)
 {
   auto scene = MakeScene(true);
   Clouds(*scene)->SetReductionFactor(std::max(reduction, 1));
+  if (roadWidth > 0.0)
+  {
+    scene->FindSection<minibay::MapSection>()->SetInteractiveRoadWidth(roadWidth);
+  }
   if (lod)
   {
     // The stand-ins are built at the first interaction, outside the timing.
@@ -101,14 +126,18 @@ void Interact(benchmark::State& state, int reduction, bool lod = false)
     scene->FindSection<minibay::CloudsSection>()->GetVolume()->VisibilityOff();
   }
   vtkCamera* cam = scene->GetRenderer()->GetActiveCamera();
+  const double cpu = ProcessCpuMs();
+  int frame = 0;
   for (auto _ : state)
   {
-    cam->Azimuth(0.5);
+    // Back and forth over 10 degrees, so that a longer run sees the same views.
+    cam->Azimuth((frame++ / 20) % 2 == 0 ? 0.5 : -0.5);
     scene->GetRenderWindow()->Render();
   }
-  Fps(state);
+  Fps(state, cpu);
   state.SetLabel((reduction ? "clouds at 1/" + std::to_string(reduction) : std::string("no clouds")) +
-    (lod ? ", interaction LOD" : ""));
+    (lod ? ", interaction LOD" : "") +
+    (roadWidth > 0.0 ? ", roads >= " + std::to_string(static_cast<int>(roadWidth)) + " m" : ""));
 }
 
 void Time(benchmark::State& state, bool moveGrid, int reduction, bool shadows = true)
@@ -120,13 +149,14 @@ void Time(benchmark::State& state, bool moveGrid, int reduction, bool shadows = 
     scene->GetContext().Atmosphere->SetCloudShadows(false);
   }
   double t = scene->TimeStart;
+  const double cpu = ProcessCpuMs();
   for (auto _ : state)
   {
     t += 1.0;
     scene->SetTime(t);
     scene->GetRenderWindow()->Render();
   }
-  Fps(state);
+  Fps(state, cpu);
   state.SetLabel(std::string(moveGrid ? "grid moved" : "re-baked") + ", clouds at 1/" +
     std::to_string(reduction));
 }
@@ -210,6 +240,7 @@ BENCHMARK_CAPTURE(Interact, Half, 2)->Unit(benchmark::kMillisecond)->MinTime(3.0
 BENCHMARK_CAPTURE(Interact, Quarter, 4)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, NoClouds, 0)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, QuarterLOD, 4, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(Interact, QuarterLODRoads9m, 4, true, 9.0)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, EighthLOD, 8, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Interact, NoCloudsLOD, 0, true)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK_CAPTURE(Time, Today, false, 1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();

@@ -98,7 +98,8 @@ int TestMiniBayViewCity(int argc, char* argv[])
   MINIBAY_CHECK(majorRoads->GetNumberOfPolys() > 0 &&
     majorRoads->GetNumberOfPolys() < Drawn(map->GetRoadActor())->GetNumberOfPolys());
   vtkDataArray* width = majorRoads->GetCellData()->GetArray("Width");
-  MINIBAY_CHECK(width && width->GetRange()[0] >= 9.0);
+  MINIBAY_CHECK_NEAR(map->GetInteractiveRoadWidth(), 12.0, 0.0);
+  MINIBAY_CHECK(width && width->GetRange()[0] >= map->GetInteractiveRoadWidth());
   // The buildings' culling keeps the start camera (the camera itself moved) at 4 px.
   double moved[3];
   cam->GetPosition(moved);
