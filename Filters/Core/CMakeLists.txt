@@ -3,15 +3,18 @@ set(classes
   vtkMiniBayFrame
   vtkMiniBayGeolocate)
 # Plain-C++ cores shared with the other modules (installed, not wrapped):
-# geodesy, Web Mercator (its latitude limit included), atomic file output.
+# geodesy, Web Mercator (its latitude limit included), atomic file output,
+# checked input files.
 set(nowrap_headers
   MiniBayAtomicFile.h
   MiniBayGeodesy.h
+  MiniBayInputFile.h
   MiniBayMercator.h
   MiniBayParameter.h)
 set(sources
   MiniBayAtomicFile.cxx
-  MiniBayGeodesy.cxx)
+  MiniBayGeodesy.cxx
+  MiniBayInputFile.cxx)
 
 vtk_module_find_package(PACKAGE GeographicLib)
 

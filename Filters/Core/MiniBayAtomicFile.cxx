@@ -62,9 +62,21 @@ bool CheckWritableFile(const std::string& fileName, std::string& error)
     error = "folder '" + dir + "' does not exist";
     return false;
   }
+  if (fileName.find('\0') != std::string::npos)
+  {
+    error = "the file name holds a NUL character";
+    return false;
+  }
   if (stat(fileName.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
   {
     error = "is a folder, not a file";
+    return false;
+  }
+  // The rename would replace a FIFO or a device node with a regular file.
+  if (lstat(fileName.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+  {
+    error = S_ISFIFO(st.st_mode) ? "is a FIFO, not a regular file"
+                                 : "is a device or socket, not a regular file";
     return false;
   }
   if (access(dir.c_str(), W_OK) != 0)

@@ -26,7 +26,8 @@ namespace minibay
 {
 /**
  * Whether fileName can be created: its folder exists and is writable, and
- * fileName is not a folder. On false, error says which.
+ * fileName is not a folder, a FIFO, a device or a socket (the rename would
+ * replace it with a regular file) and holds no NUL. On false, error says which.
  */
 MINIBAYCORE_EXPORT bool CheckWritableFile(const std::string& fileName, std::string& error);
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayUSGSDEM.h"
 
+#include <MiniBayInputFile.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -150,15 +152,13 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
 {
   dem = USGSDEM();
   dem.FileName = fileName;
-  std::ifstream in(fileName, std::ios::binary);
-  if (!in)
+  // A regular file of at most MaxDEMFileSize, read whole (never a FIFO or a device).
+  std::string data, why;
+  if (!ReadInputFile(fileName, MaxDEMFileSize, data, why))
   {
-    error = fileName + ": cannot open DEM file (" + std::strerror(errno) + ")";
+    error = fileName + ": cannot open DEM file (" + why + ")";
     return false;
   }
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string data = buf.str();
   if (data.size() < BlockSize)
   {
     error = fileName + ": not a USGS DEM: " + std::to_string(data.size()) +

@@ -13,6 +13,7 @@
 #ifndef MiniBayUSGSDEM_h
 #define MiniBayUSGSDEM_h
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,16 @@ struct USGSDEM
 };
 
 /**
+ * The largest DEM file read, in bytes: 256 MiB. A 7.5-minute quad is about
+ * 1 MiB and a 1-degree DEM about 10 MiB; the limit is checked from the
+ * file's size before anything is read.
+ */
+constexpr std::uint64_t MaxDEMFileSize = std::uint64_t(256) << 20;
+
+/**
  * Read a DEM. On failure returns false and sets `error` to one line naming
- * the file and the field or byte offset at fault.
+ * the file and the field or byte offset at fault. Only a regular file of at
+ * most MaxDEMFileSize is read (MiniBayInputFile.h: never a FIFO or a device).
  */
 bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error);
 }

@@ -2,6 +2,7 @@
 minibay_add_cxx_tests(MiniBayFiltersTests
   TESTS
     TestMiniBayAtomicFile
+    TestMiniBayInputFile
     TestMiniBayFrame
     TestMiniBayGeolocate
     TestMiniBayTerrainAccuracy
@@ -15,6 +16,7 @@ target_include_directories(MiniBayFiltersTests PRIVATE ${GeographicLib_INCLUDE_D
 
 
 include(SceneCommandTests.cmake)
+include(HostileInput.cmake)
 
 # Areas that add their own drivers and tests.
 foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin Transit Map FuzzRegressions Parameters)
