@@ -7,13 +7,18 @@
 #include <zip.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <cstring>
+#include <iterator>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <stdexcept>
+
+#include <sys/stat.h>
 
 namespace minibay
 {
@@ -32,14 +37,115 @@ bool IsFeedFile(const std::string& name)
   return name.size() > 4 && name.compare(name.size() - 4, 4, ".txt") == 0;
 }
 
+/// The files Parse() reads; ReadFeedFiles reads no others.
+const char* const UsedFiles[] = { "agency.txt", "routes.txt", "stops.txt", "trips.txt",
+  "stop_times.txt", "calendar.txt", "calendar_dates.txt", "shapes.txt", "frequencies.txt",
+  "feed_info.txt", "transfers.txt" };
+
+bool IsUsedFile(const std::string& name)
+{
+  return std::find_if(std::begin(UsedFiles), std::end(UsedFiles),
+           [&](const char* n) { return name == n; }) != std::end(UsedFiles);
+}
+
 std::string BaseName(const std::string& name)
 {
   const auto slash = name.find_last_of('/');
   return slash == std::string::npos ? name : name.substr(slash + 1);
 }
 
-bool ReadZip(const std::string& path, FeedFiles& files, std::string* message)
+std::uint64_t MemoryOf(const Limits& limits)
 {
+  return limits.Memory ? limits.Memory : MemoryLimit();
+}
+
+/**
+ * The lower of a fixed limit and a share of the memory, and its words for
+ * messages: "the 2.0 GiB a feed may be", "the 1.0 GiB (a quarter of the
+ * 4.0 GiB this process may use)".
+ */
+std::uint64_t Cap(std::uint64_t fixed, const char* what, std::uint64_t memory, unsigned share,
+  const char* shareName, std::string& words)
+{
+  const std::uint64_t part = memory / share;
+  if (memory > 0 && part < fixed)
+  {
+    words = "the " + FormatBytes(part) + " (" + shareName + " of the " + FormatBytes(memory) +
+      " this process may use)";
+    return part;
+  }
+  words = "the " + FormatBytes(fixed) + " " + what;
+  return fixed;
+}
+
+std::uint64_t FeedCap(const Limits& limits, std::string& words)
+{
+  return Cap(limits.FeedBytes, "a feed may be", MemoryOf(limits), 4, "a quarter", words);
+}
+
+std::uint64_t SaturatingAdd(std::uint64_t a, std::uint64_t b)
+{
+  return a > UINT64_MAX - b ? UINT64_MAX : a + b;
+}
+
+/// A zip member's data, inflated in chunks: the bytes counted as they come, never the declared size trusted.
+bool ReadMember(zip_t* za, zip_uint64_t index, zip_uint64_t declared, std::uint64_t& total,
+  std::uint64_t totalCap, const std::string& totalWords, const Limits& limits, std::string& data,
+  std::string& error)
+{
+  zip_file_t* zf = zip_fopen_index(za, index, 0);
+  if (!zf)
+  {
+    error = std::string("cannot open the zip entry (") + zip_strerror(za) + ")";
+    return false;
+  }
+  std::unique_ptr<zip_file_t, int (*)(zip_file_t*)> guard(zf, zip_fclose);
+  data.clear();
+  data.reserve(static_cast<size_t>(std::min<zip_uint64_t>(declared, 64 * MiB)));
+  std::vector<char> chunk(MiB);
+  for (;;)
+  {
+    const zip_int64_t got = zip_fread(zf, chunk.data(), chunk.size());
+    if (got < 0)
+    {
+      error = std::string("corrupt zip entry (") + zip_file_strerror(zf) + ")";
+      return false;
+    }
+    if (got == 0)
+    {
+      break;
+    }
+    const auto n = static_cast<std::uint64_t>(got);
+    if (data.size() + n > limits.FileBytes)
+    {
+      error = "inflates to more than the " + FormatBytes(limits.FileBytes) + " a feed file may be";
+      return false;
+    }
+    if (total + n > totalCap)
+    {
+      error = "the feed's files inflate to more than " + totalWords;
+      return false;
+    }
+    data.append(chunk.data(), static_cast<size_t>(n));
+    total += n;
+  }
+  if (data.size() != declared)
+  {
+    error = "corrupt zip entry (" + FormatBytes(data.size()) + " inflated, " +
+      FormatBytes(declared) + " declared)";
+    return false;
+  }
+  return true;
+}
+
+bool ReadZip(const std::string& path, FeedFiles& files, std::string* message, const Limits& limits)
+{
+  std::string error;
+  if (!CheckInputFile(path, limits.FeedBytes, error))
+  {
+    *message = path + ": " + error;
+    return false;
+  }
   int err = 0;
   zip_t* za = zip_open(path.c_str(), ZIP_RDONLY, &err);
   if (!za)
@@ -52,70 +158,117 @@ bool ReadZip(const std::string& path, FeedFiles& files, std::string* message)
   }
   std::unique_ptr<zip_t, int (*)(zip_t*)> guard(za, zip_close);
   const zip_int64_t n = zip_get_num_entries(za, 0);
+  if (n < 0 || static_cast<std::uint64_t>(n) > limits.ZipEntries)
+  {
+    *message = path + ": " + std::to_string(n) + " entries, more than the " +
+      std::to_string(limits.ZipEntries) + " a feed's zip may hold";
+    return false;
+  }
+  // The feed's files and their declared sizes, summed before anything is inflated.
+  struct Member
+  {
+    zip_uint64_t Index;
+    std::string Name;
+    zip_uint64_t Size;
+  };
+  std::vector<Member> members;
+  std::uint64_t declared = 0;
   for (zip_int64_t i = 0; i < n; ++i)
   {
     zip_stat_t st;
     zip_stat_init(&st);
-    if (zip_stat_index(za, i, 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME))
+    if (zip_stat_index(za, static_cast<zip_uint64_t>(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME))
     {
       continue;
     }
     const std::string name = BaseName(st.name);
-    if (!IsFeedFile(name) || name[0] == '.')
+    if (!IsUsedFile(name))
     {
       continue;
     }
-    if ((st.valid & ZIP_STAT_SIZE) && st.size > (zip_uint64_t(1) << 31))
+    const zip_uint64_t size = (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
+    members.push_back({ static_cast<zip_uint64_t>(i), name, size });
+    declared = SaturatingAdd(declared, size);
+  }
+  std::string words;
+  const std::uint64_t cap = FeedCap(limits, words);
+  if (declared > cap)
+  {
+    *message = path + ": the feed's files are " + FormatBytes(declared) +
+      " uncompressed, more than " + words;
+    return false;
+  }
+  for (const auto& m : members)
+  {
+    if (m.Size > limits.FileBytes)
     {
-      *message = path + ": " + name + ": larger than 2 GiB uncompressed";
+      *message = path + ": " + m.Name + ": " + FormatBytes(m.Size) + " uncompressed, more than the " +
+        FormatBytes(limits.FileBytes) + " a feed file may be";
       return false;
     }
-    zip_file_t* zf = zip_fopen_index(za, i, 0);
-    if (!zf)
-    {
-      *message = path + ": " + name + ": " + zip_strerror(za);
-      return false;
-    }
+  }
+  std::uint64_t total = 0;
+  for (const auto& m : members)
+  {
     std::string data;
-    data.resize(static_cast<size_t>(st.size));
-    const zip_int64_t got = zip_fread(zf, data.data(), data.size());
-    const bool ok = got == static_cast<zip_int64_t>(data.size());
-    std::string why = ok ? "" : zip_file_strerror(zf);
-    zip_fclose(zf);
-    if (!ok)
+    if (!ReadMember(za, m.Index, m.Size, total, cap, words, limits, data, error))
     {
-      *message = path + ": " + name + ": corrupt zip entry (" + why + ")";
+      *message = path + ": " + m.Name + ": " + error;
       return false;
     }
-    files[name] = std::move(data);
+    files[m.Name] = std::move(data);
   }
   return true;
 }
 
-bool ReadFolder(const std::string& path, FeedFiles& files, std::string* message)
+bool ReadFolder(const std::string& path, FeedFiles& files, std::string* message, const Limits& limits)
 {
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+  // The feed's files by name (links followed), each checked and all sizes
+  // summed before any is read.
+  std::vector<std::pair<std::string, std::uint64_t>> found;
+  std::uint64_t total = 0;
+  for (const char* name : UsedFiles)
   {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || !IsFeedFile(name))
+    const std::string file = path + "/" + name;
+    struct stat ls;
+    if (lstat(file.c_str(), &ls) != 0 && errno == ENOENT)
     {
-      continue;
+      continue; // absent: Parse says whether it is required
     }
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (!in.good() && !in.eof())
+    std::string error;
+    std::uint64_t size = 0;
+    if (!CheckInputFile(file, limits.FileBytes, error, &size))
     {
-      *message = path + "/" + name + ": cannot read";
+      *message = file + ": " + error;
       return false;
     }
-    files[name] = ss.str();
+    found.emplace_back(name, size);
+    total = SaturatingAdd(total, size);
   }
-  if (ec)
+  std::string words;
+  const std::uint64_t cap = FeedCap(limits, words);
+  if (total > cap)
   {
-    *message = path + ": cannot list the folder: " + ec.message();
+    *message = path + ": the feed's files are " + FormatBytes(total) + ", more than " + words;
     return false;
+  }
+  std::uint64_t read = 0;
+  for (const auto& f : found)
+  {
+    const std::string file = path + "/" + f.first;
+    std::string content, error;
+    if (!ReadInputFile(file, limits.FileBytes, content, error))
+    {
+      *message = file + ": " + error;
+      return false;
+    }
+    read += content.size();
+    if (read > cap)
+    {
+      *message = path + ": the feed's files grew past " + words + " while they were read";
+      return false;
+    }
+    files[f.first] = std::move(content);
   }
   return true;
 }
@@ -171,22 +324,49 @@ struct Table
   }
 };
 
+/// libcsv's callbacks' state: the table, the row being read, the memory its records take.
 struct CsvState
 {
   Table* T;
   std::vector<std::string> Row;
   bool First = true;
+  std::uint64_t Bytes = 0; ///< fields' and rows' memory so far
+  std::uint64_t Cap = 0;   ///< stop storing (and fail) past this
+  bool Over = false;
 };
+
+/// Heap bytes of a field beyond its std::string (short strings live inside it).
+std::uint64_t FieldHeap(size_t len)
+{
+  return len < sizeof(std::string) / 2 ? 0 : len + 1;
+}
 
 void OnField(void* s, size_t len, void* data)
 {
   auto* st = static_cast<CsvState*>(data);
+  if (st->Over)
+  {
+    return;
+  }
+  st->Bytes += FieldHeap(s ? len : 0);
   st->Row.emplace_back(s ? static_cast<const char*>(s) : "", s ? len : 0);
 }
 
 void OnRow(int, void* data)
 {
   auto* st = static_cast<CsvState*>(data);
+  if (st->Over)
+  {
+    return;
+  }
+  // The row's fields, and its places in Rows and Lines (twice: vectors grow by doubling).
+  st->Bytes += st->Row.capacity() * sizeof(std::string) + 2 * (sizeof(st->Row) + sizeof(int));
+  if (st->Bytes > st->Cap)
+  {
+    st->Over = true;
+    st->Row.clear();
+    return;
+  }
   if (st->First)
   {
     st->T->Header = std::move(st->Row);
@@ -197,10 +377,16 @@ void OnRow(int, void* data)
     st->T->Lines.push_back(static_cast<int>(st->T->Rows.size()) + 2);
     st->T->Rows.push_back(std::move(st->Row));
   }
-  st->Row.clear();
+  st->Row = {};
+  st->Row.reserve(st->T->Header.size());
 }
 
-Table ParseCsv(const std::string& file, const std::string& text)
+/**
+ * Parse a CSV file's text into a table whose records may take at most
+ * limits.TableBytes (and half the memory); the text is fed to libcsv in
+ * chunks so that a table over its budget stops at once.
+ */
+Table ParseCsv(const std::string& file, const std::string& text, const Limits& limits)
 {
   Table t;
   t.File = file;
@@ -214,12 +400,26 @@ Table ParseCsv(const std::string& file, const std::string& text)
   {
     throw Failure(file + ": cannot start the CSV parser");
   }
+  std::string words;
   CsvState st{ &t, {}, true };
-  const size_t n = text.size() - start;
-  const size_t used = csv_parse(&p, text.data() + start, n, OnField, OnRow, &st);
-  const bool ok = used == n && csv_fini(&p, OnField, OnRow, &st) == 0;
+  st.Cap = Cap(limits.TableBytes, "a file's records may take", MemoryOf(limits), 2, "half", words);
+  bool ok = true;
+  for (size_t at = start; ok && at < text.size() && !st.Over;)
+  {
+    const size_t n = std::min<size_t>(text.size() - at, MiB);
+    ok = csv_parse(&p, text.data() + at, n, OnField, OnRow, &st) == n;
+    at += n;
+  }
+  ok = ok && (st.Over || csv_fini(&p, OnField, OnRow, &st) == 0);
   const int err = csv_error(&p);
   csv_free(&p);
+  if (st.Over)
+  {
+    std::ostringstream os;
+    os << file << ":" << t.Rows.size() + 2 << ": the file's records need more memory than "
+       << words;
+    throw Failure(os.str());
+  }
   if (!ok)
   {
     std::ostringstream os;
@@ -278,6 +478,17 @@ double Coordinate(const Table& t, size_t r, int c, double lo, double hi)
   return v;
 }
 
+/// shape_dist_traveled: a number in [0, MaxDistance].
+double Distance(const Table& t, size_t r, int c)
+{
+  double v;
+  if (!ToDouble(t.Get(r, c), v) || v < 0 || v > MaxDistance)
+  {
+    t.Fail(r, c, "'" + t.Get(r, c) + "' is not a number in [0, 1e12]");
+  }
+  return v;
+}
+
 int Lookup(const std::map<std::string, int>& index, const Table& t, size_t r, int c,
   const char* what)
 {
@@ -297,7 +508,8 @@ std::string FormatTime(double s)
   return buf;
 }
 
-void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& warnings)
+void ParseFeed(
+  const FeedFiles& files, Feed& feed, std::vector<std::string>& warnings, const Limits& limits)
 {
   bool any = false;
   for (const auto& f : files)
@@ -318,7 +530,7 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
       }
       return nullptr;
     }
-    auto t = std::make_unique<Table>(ParseCsv(name, it->second));
+    auto t = std::make_unique<Table>(ParseCsv(name, it->second, limits));
     if (required && t->Rows.empty())
     {
       throw Failure(std::string(name) + ":2: no records (empty file)");
@@ -539,9 +751,9 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
         t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
       }
       ShapePoint p{ Coordinate(*t, r, clat, -90, 90), Coordinate(*t, r, clon, -180, 180), -1 };
-      if (!t->Get(r, cdist).empty() && !ToDouble(t->Get(r, cdist), p.Dist))
+      if (!t->Get(r, cdist).empty())
       {
-        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a number");
+        p.Dist = Distance(*t, r, cdist);
       }
       pts[it->second].push_back({ seq, p });
     }
@@ -640,9 +852,9 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
       {
         (a.empty() ? st.Arrive : st.Depart) = a.empty() ? st.Depart : st.Arrive;
       }
-      if (!t->Get(r, cdist).empty() && (!ToDouble(t->Get(r, cdist), st.Dist) || st.Dist < 0))
+      if (!t->Get(r, cdist).empty())
       {
-        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a non-negative number");
+        st.Dist = Distance(*t, r, cdist);
       }
       st.Line = t->Lines[r];
       feed.Trips[trip].StopTimes.push_back(st);
@@ -751,6 +963,7 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
     const int ctrip = t->Require("trip_id"), cs = t->Require("start_time"),
               ce = t->Require("end_time"), ch = t->Require("headway_secs"),
               cx = t->Column("exact_times");
+    std::uint64_t trips = 0;
     for (size_t r = 0; r < t->Rows.size(); ++r)
     {
       Frequency f;
@@ -763,13 +976,21 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
       {
         t->Fail(r, ce, "malformed time '" + t->Get(r, ce) + "' (expected HH:MM:SS)");
       }
-      if (!ToDouble(t->Get(r, ch), f.Headway) || f.Headway <= 0)
+      if (!ToDouble(t->Get(r, ch), f.Headway) || f.Headway < 1)
       {
-        t->Fail(r, ch, "'" + t->Get(r, ch) + "' is not a positive number of seconds");
+        t->Fail(r, ch, "'" + t->Get(r, ch) + "' is not a positive number of seconds (1 or more)");
       }
       if (f.End < f.Start)
       {
         t->Fail(r, ce, "end_time is before start_time");
+      }
+      // The trips it makes, counted before any is expanded.
+      trips += f.Count();
+      if (trips > limits.FrequencyTrips)
+      {
+        t->Fail(r, ch, "the feed's frequencies make more than " +
+            std::to_string(limits.FrequencyTrips) + " trips (" + std::to_string(trips) +
+            " with this row's " + std::to_string(f.Count()) + ")");
       }
       f.ExactTimes = t->Get(r, cx) == "1";
       feed.Frequencies.push_back(f);
@@ -807,29 +1028,44 @@ void ParseFeed(const FeedFiles& files, Feed& feed, std::vector<std::string>& war
 }
 
 //------------------------------------------------------------------------------
-bool ReadFeedFiles(const std::string& path, FeedFiles& files, std::string* message)
+bool ReadFeedFiles(
+  const std::string& path, FeedFiles& files, std::string* message, const Limits& limits)
 {
   std::string m;
-  std::error_code ec;
   files.clear();
-  if (path.empty())
+  struct stat st;
+  if (path.find('\0') != std::string::npos)
+  {
+    m = path.substr(0, path.find('\0')) + ": the file name holds a NUL character";
+  }
+  else if (path.empty())
   {
     m = "no feed file name given";
   }
-  else if (!std::filesystem::exists(path, ec))
+  else if (stat(path.c_str(), &st) != 0)
   {
-    m = path + ": no such file or folder";
+    m = path + (errno == ENOENT ? std::string(": no such file or folder")
+                                : std::string(": cannot open (") + std::strerror(errno) + ")");
   }
-  else if (std::filesystem::is_directory(path, ec) ? ReadFolder(path, files, &m)
-                                                   : ReadZip(path, files, &m))
+  else if (S_ISDIR(st.st_mode) ? ReadFolder(path, files, &m, limits)
+                               : ReadZip(path, files, &m, limits))
   {
     return true;
   }
+  files.clear();
   if (message)
   {
     *message = m;
   }
   return false;
+}
+
+std::uint64_t Frequency::Count() const
+{
+  // Start, End and Headway are checked (times below 1000 h, Headway >= 1 s): the count fits.
+  return this->End > this->Start && this->Headway > 0
+    ? static_cast<std::uint64_t>(std::ceil((this->End - this->Start) / this->Headway))
+    : 0;
 }
 
 bool ParseDate(const std::string& text, Day& day)
@@ -940,8 +1176,8 @@ void Feed::ServiceSpan(Day& first, Day& last) const
   }
 }
 
-bool Parse(
-  const FeedFiles& files, Feed& feed, std::vector<std::string>* warnings, std::string* message)
+bool Parse(const FeedFiles& files, Feed& feed, std::vector<std::string>* warnings,
+  std::string* message, const Limits& limits)
 {
   std::vector<std::string> w;
   const std::string source = feed.Source;
@@ -949,7 +1185,7 @@ bool Parse(
   feed.Source = source;
   try
   {
-    ParseFeed(files, feed, w);
+    ParseFeed(files, feed, w, limits);
   }
   catch (const Failure& f)
   {
@@ -966,11 +1202,21 @@ bool Parse(
     feed.Source = source;
     return false;
   }
-  catch (const std::exception& e)
+  catch (const std::bad_alloc&)
   {
     if (message)
     {
-      *message = std::string("cannot parse the feed: ") + e.what();
+      *message = "cannot parse the feed: out of memory";
+    }
+    feed = Feed{};
+    feed.Source = source;
+    return false;
+  }
+  catch (const std::exception&)
+  {
+    if (message)
+    {
+      *message = "cannot parse the feed: an unexpected library error";
     }
     feed = Feed{};
     feed.Source = source;
@@ -991,17 +1237,31 @@ bool Parse(
   return true;
 }
 
-bool Load(
-  const std::string& path, Feed& feed, std::vector<std::string>* warnings, std::string* message)
+bool Load(const std::string& path, Feed& feed, std::vector<std::string>* warnings,
+  std::string* message, const Limits& limits)
 {
   FeedFiles files;
-  if (!ReadFeedFiles(path, files, message))
+  bool read;
+  try
+  {
+    read = ReadFeedFiles(path, files, message, limits);
+  }
+  catch (const std::bad_alloc&)
+  {
+    files.clear();
+    read = false;
+    if (message)
+    {
+      *message = path + ": out of memory while reading the feed";
+    }
+  }
+  if (!read)
   {
     return false;
   }
   feed.Source = path;
   std::vector<std::string> w;
-  if (!Parse(files, feed, &w, message))
+  if (!Parse(files, feed, &w, message, limits))
   {
     if (message)
     {

@@ -19,9 +19,20 @@
  * one stop (dropped), a stop without coordinates used by no trip.
  *
  * Parse() works on file contents in memory, so it can be fuzzed directly.
+ *
+ * Only the files above are read. Each must be a regular file (a link to
+ * one is followed; a FIFO, a device or a folder with a feed file's name is
+ * an error, never read or skipped), and a feed is refused before the memory
+ * is spent when it is over one of its Limits: sizes are known before
+ * reading (a folder's files from the file system, a zip's from its central
+ * directory, and the bytes a zip member actually inflates are counted, for
+ * declared sizes can lie), parsed records are counted as they are stored,
+ * and the trips frequencies.txt makes are counted before they are expanded.
  */
 #ifndef MiniBayGTFSFeed_h
 #define MiniBayGTFSFeed_h
+
+#include "MiniBayInputFile.h" // for minibay::GiB
 
 #include <array>
 #include <cstdint>
@@ -36,8 +47,50 @@ namespace gtfs
 /// File name (e.g. "stops.txt") -> contents.
 using FeedFiles = std::map<std::string, std::string>;
 
-/// Read the .txt files of a feed from a .zip (libzip) or a folder. False with a one-line message.
-bool ReadFeedFiles(const std::string& path, FeedFiles& files, std::string* message);
+/**
+ * What a feed may make the reader read, hold and expand. Each limit is a
+ * requirement on the feed: a feed over one is refused with one line naming
+ * the file and the limit, before the memory or the time is spent. The
+ * defaults hold the largest national feeds (some 10 million stop times:
+ * stop_times.txt under 1 GiB) on a machine with 8 GiB or more.
+ */
+struct Limits
+{
+  /// Bytes of one feed file, uncompressed: 1 GiB.
+  std::uint64_t FileBytes = GiB;
+  /**
+   * Bytes of the feed's files together, uncompressed: 2 GiB, and at most a
+   * quarter of Memory (the files are held while their records are parsed).
+   * A .zip itself may be at most this large too.
+   */
+  std::uint64_t FeedBytes = 2 * GiB;
+  /// Entries of a .zip: 10,000 (a feed has about 20 files).
+  std::uint64_t ZipEntries = 10000;
+  /**
+   * Memory of one file's parsed records (fields and row tables, counted as
+   * they are stored): 4 GiB, and at most half of Memory. About 200 bytes a
+   * stop time: some 20 million stop times.
+   */
+  std::uint64_t TableBytes = 4 * GiB;
+  /**
+   * Trips frequencies.txt makes, summed over its rows (each row makes
+   * (end_time - start_time) / headway_secs): 1,000,000, 30 times a large
+   * city's day. headway_secs must be at least 1 s.
+   */
+  std::uint64_t FrequencyTrips = 1000000;
+  /// The memory this process may use; 0 (default): minibay::MemoryLimit().
+  std::uint64_t Memory = 0;
+};
+
+/// The largest shape_dist_traveled accepted (any unit): 1e12, so differences stay exact enough and finite.
+constexpr double MaxDistance = 1e12;
+
+/**
+ * Read the feed's files (the ones Parse() uses) from a .zip (libzip) or a
+ * folder, within limits. False with a one-line message.
+ */
+bool ReadFeedFiles(const std::string& path, FeedFiles& files, std::string* message,
+  const Limits& limits = Limits());
 
 /// A civil date as days since 1970-01-01.
 using Day = int;
@@ -119,6 +172,8 @@ struct Frequency
   int Trip = -1;
   double Start = 0, End = 0, Headway = 0;
   bool ExactTimes = false;
+  /// The trips it makes: one every Headway from Start while before End.
+  std::uint64_t Count() const;
 };
 
 struct Feed
@@ -145,11 +200,11 @@ struct Feed
  * (one line each) are appended to `warnings` when given.
  */
 bool Parse(const FeedFiles& files, Feed& feed, std::vector<std::string>* warnings,
-  std::string* message);
+  std::string* message, const Limits& limits = Limits());
 
 /// ReadFeedFiles then Parse; messages start with the path.
 bool Load(const std::string& path, Feed& feed, std::vector<std::string>* warnings,
-  std::string* message);
+  std::string* message, const Limits& limits = Limits());
 }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -78,6 +79,7 @@ bool Schedule::Build(
   std::vector<std::vector<std::array<double, 3>>> shapePts(feed.Shapes.size());
   std::vector<std::vector<double>> shapeS(feed.Shapes.size());
   std::map<std::string, int> patternIndex;
+  double pairs = 0; // stop-to-shape point pairs matched so far (MaxMatchPairs)
 
   for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
   {
@@ -142,6 +144,23 @@ bool Schedule::Build(
     {
       this->TripPattern[ti] = found->second;
       continue;
+    }
+    if (shape >= 0)
+    {
+      // Matching a pattern's stops to its shape costs stops x shape points.
+      const size_t points = feed.Shapes[shape].Points.size();
+      pairs += static_cast<double>(trip.StopTimes.size()) * static_cast<double>(points);
+      if (pairs > MaxMatchPairs)
+      {
+        if (message)
+        {
+          *message = "stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
+            trip.Id + "': " + std::to_string(trip.StopTimes.size()) + " stops on shape '" +
+            feed.Shapes[shape].Id + "' of " + std::to_string(points) +
+            " points take the feed's stop-to-shape matching past its limit of 1e9 point pairs";
+        }
+        return false;
+      }
     }
     Pattern pattern;
     if (shape < 0)
@@ -298,9 +317,11 @@ bool Schedule::SetServiceDate(Day day, const std::vector<bool>& routes, std::str
       }
       for (const Frequency* f : freq[ti])
       {
-        for (double t = f->Start; t < f->End; t += f->Headway)
+        // Counted, not stepped: the count is bounded by the feed's check (Limits::FrequencyTrips).
+        const std::uint64_t n = f->Count();
+        for (std::uint64_t k = 0; k < n; ++k)
         {
-          add(dayOffset + t - d0);
+          add(dayOffset + f->Start + static_cast<double>(k) * f->Headway - d0);
         }
       }
     }

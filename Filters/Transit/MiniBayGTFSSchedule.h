@@ -27,6 +27,12 @@
  * (binary search over the trips that start within the longest trip's
  * duration before t), so its cost follows the trains running, not the
  * feed's stop times.
+ *
+ * Limits (requirements on the feed, so that Build() ends in seconds):
+ * matching stops to shapes costs stops x shape points for each distinct
+ * pattern, and Build() refuses a feed whose patterns need more than
+ * MaxMatchPairs (1e9, about ten seconds) such pairs. The runs of a date are
+ * bounded by the feed's trips and Limits::FrequencyTrips.
  */
 #ifndef MiniBayGTFSSchedule_h
 #define MiniBayGTFSSchedule_h
@@ -46,6 +52,9 @@ namespace gtfs
 class Schedule
 {
 public:
+  /// Stop-to-shape point pairs Build() matches at most, summed over patterns.
+  static constexpr double MaxMatchPairs = 1e9;
+
   /// Longitude, latitude (degrees) to the caller's frame (meters, z up).
   using Projection = std::function<std::array<double, 3>(double lon, double lat)>;
 

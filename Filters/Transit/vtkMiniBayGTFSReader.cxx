@@ -27,6 +27,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -266,6 +268,16 @@ void InsertColor(vtkUnsignedCharArray* a, const std::array<double, 3>& c)
   a->InsertNextTuple3(std::lround(c[0] * 255), std::lround(c[1] * 255), std::lround(c[2] * 255));
 }
 
+/// H:MM:SS of a time of the service date (finite, within the feed's times).
+std::string ClockTime(double t)
+{
+  const long long v = std::llround(std::clamp(t, -1e7, 1e7));
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%s%02lld:%02lld:%02lld", v < 0 ? "-" : "", std::llabs(v) / 3600,
+    (std::llabs(v) / 60) % 60, std::llabs(v) % 60);
+  return buf;
+}
+
 void Verts(vtkPolyData* pd)
 {
   vtkNew<vtkCellArray> verts;
@@ -463,12 +475,22 @@ int vtkMiniBayGTFSReader::RequestData(
   }
   if (!std::isfinite(t))
   {
-    vtkErrorMacro("Time: must be finite.");
+    vtkErrorMacro("Time: " << t
+                           << " is not a time (seconds since the start of the service date; must be "
+                              "finite).");
     return 0;
   }
   impl.Schedule.SetProfile({ 22.0, this->Acceleration });
   impl.Schedule.Running(t, impl.Running);
   this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
+  if (impl.Running.size() > MaxRunningTrains)
+  {
+    vtkErrorMacro(<< feed.Source << ": " << impl.Running.size() << " trains running at "
+                  << ClockTime(t) << ", more than the " << MaxRunningTrains
+                  << " this reader draws at once.");
+    impl.Running.clear();
+    return 0;
+  }
 
   // Trains and their cars.
   vtkPolyData* trainsOut = vtkPolyData::GetData(outputVector, TRAINS);

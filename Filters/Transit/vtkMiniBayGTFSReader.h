@@ -36,6 +36,14 @@
  * with one error line naming the file, line and column; problems that leave
  * the feed drawable are warnings (GetWarnings()).
  *
+ * Bad input: the feed must be a regular file or a folder of regular files
+ * within minibay::gtfs::Limits (1 GiB a file, 2 GiB a feed and a quarter of
+ * the memory, 10,000 zip entries, 1,000,000 trips from frequencies.txt),
+ * and at most MaxRunningTrains trains may run at one time (their cars are
+ * drawn each time step). Over a limit, the request fails with one line naming
+ * the file and the limit. A non-finite time fails the request; any finite
+ * time is valid (before or after the service nothing runs).
+ *
  * The numeric parameters' defaults and ranges are one table,
  * MiniBayTransitParameters.h (GTFSReaderParameters), which the scene file's
  * `transit.trains` checks and the ParaView XML follow.
@@ -49,6 +57,7 @@
 #include "MiniBayTransitParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cstddef> // For std::size_t
 #include <memory> // For the implementation pointer
 #include <string> // For route ids
 
@@ -60,6 +69,13 @@ public:
   static vtkMiniBayGTFSReader* New();
   vtkTypeMacro(vtkMiniBayGTFSReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Trains a time step may draw: 100,000 (Tokyo's whole network runs some
+   * 3,000 at its peak), so one step's outputs stay within about 250 MB with
+   * 20 cars a train. More fail the request.
+   */
+  static constexpr std::size_t MaxRunningTrains = 100000;
 
   enum OutputPorts
   {

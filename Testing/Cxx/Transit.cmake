@@ -10,6 +10,7 @@ minibay_add_cxx_tests(MiniBayTransitTests
   TESTS
     TestMiniBayGTFSFeed
     TestMiniBayGTFSBadInput
+    TestMiniBayGTFSHostileInput
     TestMiniBayGTFSReaderBART
   LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
