@@ -20,14 +20,20 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkStringArray.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <vector>
+
+#include <vtksys/SystemTools.hxx>
 
 vtkStandardNewMacro(vtkMiniBayBuildings);
 
@@ -35,8 +41,194 @@ namespace
 {
 /// Meters: the widest footprint taken as a building (the largest real ones are about 2 km).
 constexpr double MaximumFootprintSize = 10000.0;
+/// Meters: the tallest height taken (the tallest building, the Burj Khalifa, is 828 m).
+constexpr double MaximumHeight = 1000.0;
+/// Vertices of a footprint (all its rings) triangulated as they are (the largest real one has 460).
+constexpr size_t MaximumFootprintVertices = 2048;
+/// Terrain samples along one footprint's rings (the spacing grows beyond).
+constexpr double MaximumGroundSamples = 1.0e5;
+/// Building ids named in a warning.
+constexpr size_t NamedIds = 5;
 
 using XY = std::array<double, 2>;
+
+/**
+ * A height column: numbers, or text parsed per value ("12", "12.5 m";
+ * OGR types a whole GeoJSON column as text when one value is not a number).
+ */
+class HeightColumn
+{
+public:
+  HeightColumn(vtkCellData* cd, const std::string& name)
+    : Numbers(cd->GetArray(name.c_str()))
+    , Text(vtkStringArray::SafeDownCast(cd->GetAbstractArray(name.c_str())))
+  {
+  }
+
+  enum Status
+  {
+    MISSING,
+    NUMBER,
+    UNPARSABLE
+  };
+
+  /// The value of a cell: MISSING (no column, NaN, empty text), NUMBER, or UNPARSABLE text.
+  Status Get(vtkIdType cell, double& value) const
+  {
+    if (this->Numbers && cell < this->Numbers->GetNumberOfTuples())
+    {
+      value = this->Numbers->GetTuple1(cell);
+      return std::isnan(value) ? MISSING : NUMBER;
+    }
+    if (!this->Text || cell >= this->Text->GetNumberOfValues())
+    {
+      return MISSING;
+    }
+    return Parse(this->Text->GetValue(cell), value);
+  }
+
+  /// A number with an optional unit m (metre, meter, s): "12", " 12.5 m".
+  static Status Parse(const std::string& text, double& value)
+  {
+    const char* p = text.c_str();
+    const char* end = p + text.size();
+    auto blank = [&]() {
+      while (p < end && (*p == ' ' || *p == '\t'))
+      {
+        ++p;
+      }
+    };
+    blank();
+    while (end > p && (end[-1] == ' ' || end[-1] == '\t'))
+    {
+      --end;
+    }
+    if (p == end)
+    {
+      return MISSING;
+    }
+    p += (*p == '+') ? 1 : 0;
+    const auto parsed = std::from_chars(p, end, value);
+    if (parsed.ec != std::errc())
+    {
+      return UNPARSABLE;
+    }
+    p = parsed.ptr;
+    blank();
+    const std::string unit = vtksys::SystemTools::LowerCase(std::string(p, end));
+    for (const char* u : { "", "m", "meter", "meters", "metre", "metres" })
+    {
+      if (unit == u)
+      {
+        return NUMBER;
+      }
+    }
+    return UNPARSABLE;
+  }
+
+private:
+  vtkDataArray* Numbers;
+  vtkStringArray* Text;
+};
+
+/// Counts of one kind of problem with the first building ids.
+struct Problem
+{
+  vtkIdType Count = 0;
+  std::vector<vtkIdType> Ids;
+  void Add(vtkIdType id)
+  {
+    if (this->Ids.size() < NamedIds)
+    {
+      this->Ids.push_back(id);
+    }
+    ++this->Count;
+  }
+  std::string Which() const
+  {
+    std::string text = this->Ids.size() == 1 ? "feature " : "features ";
+    for (size_t i = 0; i < this->Ids.size(); ++i)
+    {
+      text += (i ? ", " : "") + std::to_string(this->Ids[i]);
+    }
+    return text + (this->Count > static_cast<vtkIdType>(this->Ids.size()) ? ", ..." : "");
+  }
+};
+
+/// Drops each vertex closer than tolerance to the last one kept, and the last ones too close to the first.
+void MergeClose(const std::vector<XY>& in, double tolerance, std::vector<XY>& out)
+{
+  const double t2 = tolerance * tolerance;
+  auto far = [t2](const XY& a, const XY& b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) >= t2;
+  };
+  out.clear();
+  for (const XY& p : in)
+  {
+    if (out.empty() || far(p, out.back()))
+    {
+      out.push_back(p);
+    }
+  }
+  while (out.size() > 1 && !far(out.back(), out.front()))
+  {
+    out.pop_back();
+  }
+}
+
+/**
+ * Simplifies rings (one footprint: outer first) to at most
+ * MaximumFootprintVertices in all by merging vertices closer than a
+ * tolerance (1 cm, doubled until they fit); a hole left with fewer than
+ * three vertices is dropped (emptied). Returns the tolerance, 0 when the
+ * rings already fit.
+ */
+double Simplify(std::vector<XY>* rings, size_t count)
+{
+  size_t total = 0;
+  for (size_t r = 0; r < count; ++r)
+  {
+    total += rings[r].size();
+  }
+  if (total <= MaximumFootprintVertices)
+  {
+    return 0.0;
+  }
+  std::vector<std::vector<XY>> out(count);
+  double tolerance = 0.01;
+  for (int pass = 0; pass < 64; ++pass, tolerance *= 2.0)
+  {
+    total = 0;
+    for (size_t r = 0; r < count; ++r)
+    {
+      MergeClose(rings[r], tolerance, out[r]);
+      total += out[r].size() >= 3 ? out[r].size() : 0;
+    }
+    if (total <= MaximumFootprintVertices)
+    {
+      break;
+    }
+  }
+  for (size_t r = 0; r < count; ++r)
+  {
+    rings[r] = out[r].size() >= 3 ? std::move(out[r]) : std::vector<XY>();
+  }
+  return tolerance;
+}
+
+/// The non-empty rings of a footprint (a simplified footprint may have emptied holes).
+void FootprintRings(const std::vector<std::vector<XY>>& rings, size_t first, size_t count,
+  std::vector<std::vector<XY>>& out)
+{
+  out.clear();
+  for (size_t r = first; r < first + count; ++r)
+  {
+    if (!rings[r].empty())
+    {
+      out.push_back(rings[r]);
+    }
+  }
+}
 
 /// One footprint: consecutive rings of the input (outer first).
 struct Footprint
@@ -168,19 +360,24 @@ int vtkMiniBayBuildings::RequestData(
   vtkDataArray* featureIds = cd->GetArray("FeatureId");
   vtkDataArray* partIds = cd->GetArray("PartId");
   vtkDataArray* ringIds = cd->GetArray("RingId");
-  vtkDataArray* heights = cd->GetArray(this->HeightArrayName.c_str());
-  vtkDataArray* minHeights = cd->GetArray(this->MinHeightArrayName.c_str());
+  const HeightColumn heights(cd, this->HeightArrayName);
+  const HeightColumn minHeights(cd, this->MinHeightArrayName);
   const bool grouped = featureIds && partIds && ringIds;
 
   std::vector<std::vector<XY>> rings;
   std::vector<Footprint> footprints;
   vtkIdType skipped = 0, offTerrain = 0;
+  // Problems, reported in one warning (and GetWarnings()).
+  Problem badHeight, badMinHeight, textHeight, textMinHeight, simplified;
+  std::map<std::string, Problem> skips;
+  double largestTolerance = 0.0;
   {
     vtkCellArray* polys = input->GetPolys();
     vtkNew<vtkIdList> ids;
     const vtkIdType n = polys->GetNumberOfCells();
     rings.reserve(static_cast<size_t>(n));
     vtkIdType prevFeature = -1, prevPart = -1;
+    std::vector<bool> finite;
     for (vtkIdType i = 0; i < n; ++i)
     {
       const vtkIdType cell = firstPolyCell + i;
@@ -189,13 +386,16 @@ int vtkMiniBayBuildings::RequestData(
       const bool hole = grouped && ringIds->GetTuple1(cell) > 0;
       polys->GetCellAtId(i, ids);
       std::vector<XY> ring(static_cast<size_t>(ids->GetNumberOfIds()));
+      bool ringFinite = true;
       for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
         double p[3];
         input->GetPoint(ids->GetId(k), p);
         ring[static_cast<size_t>(k)] = { p[0], p[1] };
+        ringFinite = ringFinite && std::isfinite(p[0]) && std::isfinite(p[1]);
       }
       rings.push_back(std::move(ring));
+      finite.push_back(ringFinite);
       if (hole && !footprints.empty() && feature == prevFeature && part == prevPart)
       {
         ++footprints.back().NumberOfRings;
@@ -204,18 +404,72 @@ int vtkMiniBayBuildings::RequestData(
       prevFeature = feature;
       prevPart = part;
       Footprint f{ rings.size() - 1, 1, feature, this->DefaultHeight, 0.0, false };
-      const double h = heights ? heights->GetTuple1(cell) : std::numeric_limits<double>::quiet_NaN();
-      const double m = minHeights ? minHeights->GetTuple1(cell) : 0.0;
-      if (!std::isnan(h))
+      // Heights: a value that is no height (not a number, not finite, not
+      // in (0, MaximumHeight] m) is ignored, as a missing one.
+      double h = 0.0, m = 0.0;
+      switch (heights.Get(cell, h))
       {
-        f.Height = h;
-        f.Known = std::abs(h - this->DefaultHeight) > 0.005;
+        case HeightColumn::NUMBER:
+          if (std::isfinite(h) && h > 0.0 && h <= MaximumHeight)
+          {
+            f.Height = h;
+            f.Known = std::abs(h - this->DefaultHeight) > 0.005;
+          }
+          else
+          {
+            badHeight.Add(feature);
+          }
+          break;
+        case HeightColumn::UNPARSABLE:
+          textHeight.Add(feature);
+          break;
+        case HeightColumn::MISSING:
+          break;
       }
-      f.MinHeight = std::isnan(m) ? 0.0 : m;
+      switch (minHeights.Get(cell, m))
+      {
+        case HeightColumn::NUMBER:
+          if (std::isfinite(m) && m >= 0.0 && m <= MaximumHeight)
+          {
+            f.MinHeight = m;
+          }
+          else
+          {
+            badMinHeight.Add(feature);
+          }
+          break;
+        case HeightColumn::UNPARSABLE:
+          textMinHeight.Add(feature);
+          break;
+        case HeightColumn::MISSING:
+          break;
+      }
+      footprints.push_back(f);
+    }
+
+    // Geometry checks, once a footprint has all its rings.
+    for (Footprint& f : footprints)
+    {
+      const char* why = nullptr;
+      for (size_t r = f.FirstRing; !why && r < f.FirstRing + f.NumberOfRings; ++r)
+      {
+        why = finite[r] ? nullptr : "a non-finite coordinate";
+      }
+      if (!why)
+      {
+        // Bounded work per footprint: triangulation is quadratic in its vertices.
+        const double tolerance = Simplify(&rings[f.FirstRing], f.NumberOfRings);
+        if (tolerance > 0.0)
+        {
+          simplified.Add(f.Feature);
+          largestTolerance = std::max(largestTolerance, tolerance);
+        }
+      }
+      const std::vector<XY>& outer = rings[f.FirstRing];
       // No building is wider than MaximumFootprintSize: a larger ring is bad
       // input (it would also cost the ground search one sample per 2 m of it).
       double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-      for (const XY& q : rings.back())
+      for (const XY& q : outer)
       {
         for (int k = 0; k < 2; ++k)
         {
@@ -223,14 +477,24 @@ int vtkMiniBayBuildings::RequestData(
           hi[k] = std::max(hi[k], q[k]);
         }
       }
-      const bool tooLarge = !(hi[0] - lo[0] <= MaximumFootprintSize && hi[1] - lo[1] <= MaximumFootprintSize);
-      if (!std::isfinite(f.Height) || f.Height <= 0.0 || !std::isfinite(f.MinHeight) ||
-        f.MinHeight < 0.0 || f.MinHeight >= f.Height || rings.back().size() < 3 || tooLarge)
+      if (!why && outer.size() < 3)
+      {
+        why = "fewer than 3 points";
+      }
+      if (!why && !(hi[0] - lo[0] <= MaximumFootprintSize && hi[1] - lo[1] <= MaximumFootprintSize))
+      {
+        why = "wider than 10 km";
+      }
+      if (!why && f.MinHeight >= f.Height)
+      {
+        why = "a min height not below the height";
+      }
+      if (why)
       {
         f.Bad = true;
+        skips[why].Add(f.Feature);
         ++skipped;
       }
-      footprints.push_back(f);
     }
   }
 
@@ -251,8 +515,7 @@ int vtkMiniBayBuildings::RequestData(
         {
           continue;
         }
-        fr.assign(rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing),
-          rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing + f.NumberOfRings));
+        FootprintRings(rings, f.FirstRing, f.NumberOfRings, fr);
         double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
         for (const XY& p : fr[0])
         {
@@ -263,7 +526,18 @@ int vtkMiniBayBuildings::RequestData(
           }
         }
         double zmin = VTK_DOUBLE_MAX;
-        // Along the rings.
+        // Along the rings, at most MaximumGroundSamples samples in all.
+        double perimeter = 0.0;
+        for (const auto& ring : fr)
+        {
+          for (size_t i = 0; i < ring.size(); ++i)
+          {
+            const XY& p = ring[i];
+            const XY& q = ring[(i + 1) % ring.size()];
+            perimeter += std::hypot(q[0] - p[0], q[1] - p[1]);
+          }
+        }
+        const double step = std::max(spacing, perimeter / MaximumGroundSamples);
         for (const auto& ring : fr)
         {
           for (size_t i = 0; i < ring.size(); ++i)
@@ -272,7 +546,7 @@ int vtkMiniBayBuildings::RequestData(
             const XY& q = ring[(i + 1) % ring.size()];
             const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
             // Holes are not size-checked: bound their samples too.
-            const int steps = std::max(1, static_cast<int>(std::min(std::ceil(len / spacing), 1.0e4)));
+            const int steps = std::max(1, static_cast<int>(std::min(std::ceil(len / step), 1.0e4)));
             for (int s = 0; s < steps; ++s)
             {
               const double t = static_cast<double>(s) / steps;
@@ -341,8 +615,7 @@ int vtkMiniBayBuildings::RequestData(
       ++offTerrain;
       continue;
     }
-    fr.assign(rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing),
-      rings.begin() + static_cast<std::ptrdiff_t>(f.FirstRing + f.NumberOfRings));
+    FootprintRings(rings, f.FirstRing, f.NumberOfRings, fr);
     for (size_t r = 0; r < fr.size(); ++r)
     {
       const double area = SignedArea(fr[r]);
@@ -482,16 +755,63 @@ int vtkMiniBayBuildings::RequestData(
   output->GetFieldData()->PassData(input->GetFieldData());
   this->NumberOfSkippedBuildings = skipped;
   this->NumberOfBuildingsOffTerrain = offTerrain;
+
+  // One warning for the run; GetWarnings() has its lines.
+  this->Warnings.clear();
   if (skipped > 0)
   {
-    vtkWarningMacro(<< "skipped " << skipped << " footprint(s) with a negative, zero or non-finite "
-                    << this->HeightArrayName << " / " << this->MinHeightArrayName);
+    std::ostringstream w;
+    w << "skipped " << skipped << " footprint(s):";
+    const char* sep = " ";
+    for (const auto& why : skips)
+    {
+      w << sep << why.second.Count << " with " << why.first << " (" << why.second.Which() << ")";
+      sep = ", ";
+    }
+    this->Warnings.push_back(w.str());
+  }
+  std::ostringstream dflt;
+  dflt << "drawn at " << this->DefaultHeight << " m";
+  auto report = [&](const Problem& p, const std::string& what) {
+    if (p.Count > 0)
+    {
+      this->Warnings.push_back(std::to_string(p.Count) + " " + what + " (" + p.Which() + ")");
+    }
+  };
+  std::ostringstream range;
+  range << "not a height in (0, " << MaximumHeight << "] m";
+  report(badHeight, this->HeightArrayName + " value(s) " + range.str() + " ignored, " + dflt.str());
+  report(textHeight, this->HeightArrayName + " value(s) not a number ignored, " + dflt.str());
+  report(badMinHeight, this->MinHeightArrayName + " value(s) " + range.str() + " ignored, taken as 0");
+  report(textMinHeight, this->MinHeightArrayName + " value(s) not a number ignored, taken as 0");
+  std::ostringstream simple;
+  simple << "footprint(s) of more than " << MaximumFootprintVertices
+         << " vertices simplified (vertices closer than " << largestTolerance << " m merged)";
+  report(simplified, simple.str());
+  if (!this->Warnings.empty())
+  {
+    std::string all;
+    for (const std::string& w : this->Warnings)
+    {
+      all += (all.empty() ? "" : "; ") + w;
+    }
+    vtkWarningMacro(<< all);
   }
   if (triangulationFailures > 0)
   {
     vtkDebugMacro(<< triangulationFailures << " roof(s) triangulated only in part");
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayBuildings::GetWarnings(vtkStringArray* warnings) const
+{
+  warnings->Initialize();
+  for (const std::string& w : this->Warnings)
+  {
+    warnings->InsertNextValue(w);
+  }
 }
 
 //------------------------------------------------------------------------------

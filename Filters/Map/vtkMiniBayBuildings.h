@@ -28,11 +28,30 @@
  * DefaultHeight, 3.66 m, the tile builder's value for "no height tagged";
  * such buildings are drawn at DefaultHeight).
  *
- * Bad footprints (negative or non-finite heights, a min height not below the
- * height, fewer than three points, wider than 10 km on an axis, a footprint
- * off the terrain) are skipped, counted in
- * NumberOfSkippedBuildings and reported in one warning. An input without
- * FeatureId treats every polygon as its own footprint.
+ * The height columns may be numbers or text: OGR types a whole GeoJSON
+ * column as text when one value is not a number, so text is parsed per
+ * value ("12", "12.5 m"; metres only).
+ *
+ * Requirements on the input, with what happens otherwise (all reported in
+ * one warning per run naming the features by FeatureId, and in
+ * GetWarnings()):
+ * - a height is a number in (0, 1000] m (the tallest building is 828 m): any
+ *   other value (text that is no number, infinite, negative, zero, 1e30) is
+ *   ignored and the footprint drawn at DefaultHeight, as one with no height
+ *   (one absurd value would otherwise blow up the city's bounds); a min
+ *   height outside [0, 1000] m is taken as 0;
+ * - a footprint has at most 2048 vertices over all its rings (the largest in
+ *   the San Francisco data has 460): a larger one is simplified, vertices
+ *   closer than a tolerance (1 cm, doubled until it fits) merged, so that the
+ *   roof's triangulation, quadratic in the vertices (vtkContourTriangulator:
+ *   14 s for 50,000), stays bounded (about 25 ms per roof);
+ * - the ground search takes at most 100,000 terrain samples along one
+ *   footprint's rings (the spacing grows beyond SampleSpacing);
+ * - footprints with a non-finite coordinate, fewer than three points, wider
+ *   than 10 km on an axis, or a min height not below the height are
+ *   skipped and counted in NumberOfSkippedBuildings.
+ * Footprints off the terrain are left out and counted apart (not an error).
+ * An input without FeatureId treats every polygon as its own footprint.
  *
  * @sa vtkMiniBayMapLayerReader, vtkMiniBayTerrainSource
  */
@@ -44,8 +63,10 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkAlgorithmOutput;
+class vtkStringArray;
 
 class MINIBAYMAP_EXPORT vtkMiniBayBuildings : public vtkPolyDataAlgorithm
 {
@@ -98,6 +119,9 @@ public:
   vtkGetMacro(NumberOfBuildingsOffTerrain, vtkIdType);
   ///@}
 
+  /// Warnings of the last run (one line each, without the file name).
+  void GetWarnings(vtkStringArray* warnings) const;
+
 protected:
   vtkMiniBayBuildings();
   ~vtkMiniBayBuildings() override;
@@ -113,6 +137,7 @@ protected:
   vtkIdType NumberOfBuildings = 0;
   vtkIdType NumberOfSkippedBuildings = 0;
   vtkIdType NumberOfBuildingsOffTerrain = 0;
+  std::vector<std::string> Warnings;
 
 private:
   vtkMiniBayBuildings(const vtkMiniBayBuildings&) = delete;

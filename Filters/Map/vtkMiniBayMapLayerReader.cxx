@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayMapLayerReader.h"
 
+#include "MiniBayInputFile.h"
 #include "MiniBayTiles.h"
 #include "vtkMiniBayFrame.h"
 
@@ -16,8 +17,10 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_json.h>
+#include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogr_geometry.h>
 #include <ogr_spatialref.h>
@@ -26,9 +29,11 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <vector>
 
@@ -36,6 +41,15 @@ vtkStandardNewMacro(vtkMiniBayMapLayerReader);
 
 namespace
 {
+/// Requirements on the input (the class documentation gives the reasons).
+constexpr std::uint64_t VectorFileLimit = 2 * minibay::GiB;
+constexpr std::uint64_t TileFileLimit = 16 * minibay::MiB;
+constexpr std::uint64_t TileDataLimit = 64 * minibay::MiB;
+constexpr std::int64_t MaximumTiles = 4096;
+
+/// The drivers of a vector file: formats whose data is the one file (no sidecar or referenced files).
+const char* const VectorDrivers[] = { "GeoJSON", "GeoJSONSeq", nullptr };
+
 /// GDAL's errors go to our messages, not to stderr, while a read runs.
 struct QuietGDAL
 {
@@ -44,14 +58,117 @@ struct QuietGDAL
     GDALAllRegister();
     CPLPushErrorHandler(CPLQuietErrorHandler);
     CPLErrorReset();
+    // Reading never writes: no /vsigzip/ index file next to the input.
+    const char* old = CPLGetThreadLocalConfigOption("CPL_VSIL_GZIP_WRITE_PROPERTIES", nullptr);
+    this->HadOption = old != nullptr;
+    this->OldOption = old ? old : "";
+    CPLSetThreadLocalConfigOption("CPL_VSIL_GZIP_WRITE_PROPERTIES", "NO");
   }
-  ~QuietGDAL() { CPLPopErrorHandler(); }
+  ~QuietGDAL()
+  {
+    CPLSetThreadLocalConfigOption(
+      "CPL_VSIL_GZIP_WRITE_PROPERTIES", this->HadOption ? this->OldOption.c_str() : nullptr);
+    CPLPopErrorHandler();
+  }
+  QuietGDAL(const QuietGDAL&) = delete;
+  QuietGDAL& operator=(const QuietGDAL&) = delete;
+
+  /// GDAL's last message as one printable line of at most 200 characters.
   static std::string Last()
   {
     const char* m = CPLGetLastErrorMsg();
-    return (m && *m) ? std::string(m) : std::string("unknown GDAL error");
+    std::string text = (m && *m) ? std::string(m) : std::string("unknown GDAL error");
+    for (char& c : text)
+    {
+      c = (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
+    }
+    if (text.size() > 200)
+    {
+      text = text.substr(0, 197) + "...";
+    }
+    return text;
   }
+
+private:
+  bool HadOption = false;
+  std::string OldOption;
 };
+
+/// The bytes of one file as a GDAL /vsimem/ file, unlinked on destruction.
+class MemoryFile
+{
+public:
+  MemoryFile(const std::string& name, std::string bytes)
+    : Name("/vsimem/minibay_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + "_" + name)
+    , Bytes(std::move(bytes))
+  {
+    VSIFCloseL(VSIFileFromMemBuffer(this->Name.c_str(), reinterpret_cast<GByte*>(&this->Bytes[0]),
+      static_cast<vsi_l_offset>(this->Bytes.size()), FALSE));
+  }
+  ~MemoryFile() { VSIUnlink(this->Name.c_str()); }
+  MemoryFile(const MemoryFile&) = delete;
+  MemoryFile& operator=(const MemoryFile&) = delete;
+  const std::string Name;
+
+private:
+  std::string Bytes;
+};
+
+/**
+ * A vector tile's bytes (at most TileFileLimit on disk), inflated when
+ * gzip-compressed (at most TileDataLimit): false with a reason otherwise.
+ */
+bool ReadTile(const std::string& path, std::string& bytes, std::string& error)
+{
+  if (!minibay::ReadInputFile(path, TileFileLimit, bytes, error))
+  {
+    return false;
+  }
+  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f ||
+    static_cast<unsigned char>(bytes[1]) != 0x8b)
+  {
+    return true;
+  }
+  // Not a std::string: its pages are touched only as far as the data goes.
+  std::unique_ptr<char[]> out(new char[TileDataLimit]);
+  size_t size = 0;
+  if (!CPLZLibInflate(bytes.data(), bytes.size(), out.get(), TileDataLimit, &size))
+  {
+    error = "not a gzip stream that inflates to at most " + minibay::FormatBytes(TileDataLimit);
+    return false;
+  }
+  bytes.assign(out.get(), size);
+  return true;
+}
+
+/**
+ * Whether a .gz file inflates to at most limit bytes (one pass through
+ * /vsigzip/, nothing kept): GDAL's GeoJSON driver would otherwise read a
+ * small file that inflates to terabytes until the end.
+ */
+bool CheckInflatedSize(const std::string& vsiPath, std::uint64_t limit, std::string& error)
+{
+  VSILFILE* f = VSIFOpenL(vsiPath.c_str(), "rb");
+  if (!f)
+  {
+    error = "cannot open as gzip (GDAL: " + QuietGDAL::Last() + ")";
+    return false;
+  }
+  std::vector<char> buffer(1 << 20);
+  std::uint64_t total = 0;
+  size_t n = 0;
+  while ((n = VSIFReadL(buffer.data(), 1, buffer.size(), f)) > 0 && total <= limit)
+  {
+    total += n;
+  }
+  VSIFCloseL(f);
+  if (total > limit)
+  {
+    error = "inflates to more than " + minibay::FormatBytes(limit) + ", the limit of a map layer";
+    return false;
+  }
+  return true;
+}
 
 struct DatasetCloser
 {
@@ -567,8 +684,19 @@ int vtkMiniBayMapLayerReader::RequestData(
       }
       // The folder's TileJSON (metadata.json) names its layers: an unknown one is an error.
       const std::string metadata = file + "/metadata.json";
+      std::unique_ptr<MemoryFile> metadataCopy;
+      if (vtksys::SystemTools::FileExists(metadata))
+      {
+        std::string text, error;
+        if (!minibay::ReadInputFile(metadata, minibay::TextFileLimit, text, error))
+        {
+          vtkErrorMacro(<< metadata << ": " << error);
+          return 0;
+        }
+        metadataCopy.reset(new MemoryFile("metadata.json", std::move(text)));
+      }
       CPLJSONDocument tileJson;
-      if (vtksys::SystemTools::FileExists(metadata, true) && tileJson.Load(metadata))
+      if (metadataCopy && tileJson.Load(metadataCopy->Name))
       {
         CPLJSONArray layers = tileJson.GetRoot().GetArray("vector_layers");
         std::string names;
@@ -586,24 +714,43 @@ int vtkMiniBayMapLayerReader::RequestData(
         }
       }
       const minibay::TileRange range = minibay::TilesForBox(box, this->Zoom);
+      const std::int64_t tiles = range.XMax < range.XMin || range.YMax < range.YMin
+        ? 0
+        : (std::int64_t(range.XMax) - range.XMin + 1) * (std::int64_t(range.YMax) - range.YMin + 1);
+      if (tiles > MaximumTiles)
+      {
+        vtkErrorMacro(<< file << ":" << layerText << ": LonLatBox covers " << tiles << " tiles at zoom "
+                      << this->Zoom << ", more than " << MaximumTiles << " (a smaller box or zoom)");
+        return 0;
+      }
+      const std::string metadataOption = "METADATA_FILE=" + (metadataCopy ? metadataCopy->Name : std::string());
       for (int x = range.XMin; x <= range.XMax; ++x)
       {
         for (int y = range.YMin; y <= range.YMax; ++y)
         {
           const std::string tile = zoomDir + "/" + std::to_string(x) + "/" + std::to_string(y) + ".pbf";
-          if (!vtksys::SystemTools::FileExists(tile, true))
+          if (!vtksys::SystemTools::FileExists(tile))
           {
             continue; // open water
           }
+          // GDAL reads a copy in memory: the tile is checked and bounded first.
+          std::string bytes, error;
+          if (!ReadTile(tile, bytes, error))
+          {
+            vtkErrorMacro(<< tile << ": " << error);
+            return 0;
+          }
+          const MemoryFile copy(std::to_string(x) + "_" + std::to_string(y) + ".pbf", std::move(bytes));
           const std::string xs = "X=" + std::to_string(x), ys = "Y=" + std::to_string(y),
                             zs = "Z=" + std::to_string(this->Zoom);
-          const char* const options[] = { xs.c_str(), ys.c_str(), zs.c_str(), "CLIP=YES", nullptr };
+          const char* const options[] = { xs.c_str(), ys.c_str(), zs.c_str(), "CLIP=YES",
+            metadataOption.c_str(), nullptr };
           const char* const drivers[] = { "MVT", nullptr };
           DatasetPtr ds(static_cast<GDALDataset*>(
-            GDALOpenEx(tile.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, options, nullptr)));
+            GDALOpenEx(copy.Name.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, drivers, options, nullptr)));
           if (!ds)
           {
-            vtkErrorMacro(<< tile << ": GDAL cannot read this vector tile: " << QuietGDAL::Last());
+            vtkErrorMacro(<< tile << ": cannot open as a vector tile (GDAL: " << QuietGDAL::Last() << ")");
             return 0;
           }
           ++this->NumberOfTiles;
@@ -626,16 +773,26 @@ int vtkMiniBayMapLayerReader::RequestData(
     }
     else
     {
-      std::string path = file;
+      std::string path = file, error;
+      if (!minibay::CheckInputFile(file, VectorFileLimit, error))
+      {
+        vtkErrorMacro(<< file << ": " << error);
+        return 0;
+      }
       if (vtksys::SystemTools::GetFilenameLastExtension(file) == ".gz")
       {
         path = "/vsigzip/" + file;
+        if (!CheckInflatedSize(path, VectorFileLimit, error))
+        {
+          vtkErrorMacro(<< file << ": " << error);
+          return 0;
+        }
       }
       DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, VectorDrivers, nullptr, nullptr)));
       if (!ds)
       {
-        vtkErrorMacro(<< file << ": GDAL cannot read it as a vector file: " << QuietGDAL::Last());
+        vtkErrorMacro(<< file << ": cannot open as a map layer (GDAL: " << QuietGDAL::Last() << ")");
         return 0;
       }
       OGRLayer* layer = nullptr;
@@ -681,9 +838,14 @@ int vtkMiniBayMapLayerReader::RequestData(
       }
     }
   }
-  catch (const std::exception& e)
+  catch (const std::bad_alloc&)
   {
-    vtkErrorMacro(<< file << ":" << layerText << ": " << e.what());
+    vtkErrorMacro(<< file << ":" << layerText << ": out of memory reading the layer");
+    return 0;
+  }
+  catch (const std::exception&)
+  {
+    vtkErrorMacro(<< file << ":" << layerText << ": cannot read the layer (a library error)");
     return 0;
   }
 

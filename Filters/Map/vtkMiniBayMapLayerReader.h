@@ -29,9 +29,29 @@
  * array: numbers as double (NaN where a feature has no value), text as a
  * vtkStringArray. The frame travels as field data (vtkMiniBayFrame).
  *
+ * Requirements on the input, each checked before GDAL reads anything (an
+ * input that fails one fails the request with one error line naming the
+ * file):
+ * - the file, every tile and `metadata.json` are regular files (a FIFO would
+ *   block GDAL forever, a device such as /dev/zero never ends);
+ * - a vector file is at most 2 GiB, and a `.gz` inflates to at most 2 GiB
+ *   (checked by one streaming pass): OGR and the output hold every feature
+ *   in memory, about three times the text's size, and the largest layer of
+ *   the San Francisco data is about 100 MB;
+ * - a vector file is read by OGR's GeoJSON or GeoJSONSeq driver only: their
+ *   data is the one file, where other formats (Shapefile sidecars, OGR VRT)
+ *   would open files that were never checked;
+ * - a tile is at most 16 MiB and, when gzip-compressed, inflates to at most
+ *   64 MiB (MVT tiles are usually under 500 KiB; the largest here is
+ *   0.7 MiB); GDAL reads a checked copy in memory, never the file itself;
+ * - `metadata.json` is at most 64 MiB (minibay::TextFileLimit);
+ * - LonLatBox covers at most 4096 tiles at Zoom (64 × 64, about 150 km at
+ *   zoom 14), so a world-wide box cannot become 2^28 file lookups.
+ *
  * Bad input: a missing file, a file GDAL cannot read, an unknown layer or a
  * bad AttributeFilter fails the request with one error naming the file and
- * layer. Bad features (no geometry; non-finite coordinates; a line of fewer
+ * layer, with GDAL's reason in words ("x.geojson: cannot open as a map layer
+ * (GDAL: ...)"); GDAL itself prints nothing. Bad features (no geometry; non-finite coordinates; a line of fewer
  * than 2 points; a ring that is not closed, has fewer than 3 distinct points
  * or intersects itself) are skipped, counted in NumberOfSkippedFeatures and
  * reported in one warning.

@@ -6,11 +6,13 @@ minibay_add_cxx_tests(MiniBayMapTests
   TESTS
     TestMiniBayMapLayerReader
     TestMiniBayMapLayerReaderBadInput
+    TestMiniBayMapHostileInput
     TestMiniBayBuildings
+    TestMiniBayBuildingsHostileInput
     TestMiniBayBuildingsOnTerrain
     TestMiniBayGroundMap
   LIBS MiniBay::Map MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
-    VTK::CommonDataModel
+    VTK::CommonDataModel VTK::zlib
   LABELS map)
 
 # City images through the scene library (test scenes in Testing/Data/Input/map/).

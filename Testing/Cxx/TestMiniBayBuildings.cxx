@@ -3,7 +3,8 @@
 // courtyard stands at the lowest terrain point under it with its top at
 // base + height; the roof keeps its hole with no needless triangle; walls
 // face outward, roofs up; a raised part starts at its min height and has a
-// floor; the default height is flagged; bad heights are skipped and counted.
+// floor; the default height is flagged; absurd heights are ignored (drawn
+// at the default, with a warning), a min height above the top is skipped.
 #include "MiniBayMapTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -104,8 +105,8 @@ int TestMiniBayBuildings(int, char*[])
   b.Ring4(1, 0, 0, -40, -40, -30, -30, 8.0, 5.0); // raised part
   b.Ring4(2, 0, 0, 50, 50, 60, 60, 3.66, 0.0);     // default height
   b.Ring4(3, 0, 0, 70, 70, 75, 75, nan, nan);      // no height: default
-  b.Ring4(4, 0, 0, 0, 50, 5, 55, -2.0, 0.0);       // bad
-  b.Ring4(5, 0, 0, 0, 60, 5, 65, std::numeric_limits<double>::infinity(), 0.0); // bad
+  b.Ring4(4, 0, 0, 0, 50, 5, 55, -2.0, 0.0);       // absurd: default
+  b.Ring4(5, 0, 0, 0, 60, 5, 65, std::numeric_limits<double>::infinity(), 0.0); // absurd: default
   b.Ring4(6, 0, 0, 0, 70, 5, 75, 10.0, 12.0);      // bad: min above top
   b.Ring4(7, 0, 0, 500, 500, 505, 505, 10.0, 0.0); // off the terrain
   b.Ring4(8, 0, 0, 41, 41, 49, 49, 6.0, 0.0);      // over a pit: a terrain post inside is lowest
@@ -118,11 +119,16 @@ int TestMiniBayBuildings(int, char*[])
   buildings->SetSampleSpacing(1.0);
   buildings->Update();
   vtkPolyData* out = buildings->GetOutput();
-  MINIBAY_CHECK(buildings->GetNumberOfBuildings() == 5);
-  MINIBAY_CHECK(buildings->GetNumberOfSkippedBuildings() == 3);
+  MINIBAY_CHECK(buildings->GetNumberOfBuildings() == 7);
+  MINIBAY_CHECK(buildings->GetNumberOfSkippedBuildings() == 1);
   MINIBAY_CHECK(buildings->GetNumberOfBuildingsOffTerrain() == 1);
   MINIBAY_CHECK(minibay_test::Count(warnings->GetWarningMessage(), "Warning: In") == 1);
-  MINIBAY_CHECK(warnings->GetWarningMessage().find("skipped 3 footprint(s)") != std::string::npos);
+  std::cout << warnings->GetWarningMessage() << "\n";
+  MINIBAY_CHECK(warnings->GetWarningMessage().find(
+                  "skipped 1 footprint(s): 1 with a min height not below the height (feature 6)") !=
+    std::string::npos);
+  MINIBAY_CHECK(warnings->GetWarningMessage().find("2 render_height value(s) not a height in (0, 1000] m "
+                                                   "ignored, drawn at 3.66 m (features 4, 5)") != std::string::npos);
 
   vtkDataArray* id = out->GetCellData()->GetArray("BuildingId");
   vtkDataArray* height = out->GetCellData()->GetArray("Height");
@@ -213,7 +219,7 @@ int TestMiniBayBuildings(int, char*[])
   lod->SetInputConnection(buildings->GetOutputPort());
   lod->SetCameraPosition(0, 0, 100);
   lod->Update();
-  MINIBAY_CHECK(lod->GetNumberOfKeptBuildings() == 5);
+  MINIBAY_CHECK(lod->GetNumberOfKeptBuildings() == 7);
   MINIBAY_CHECK(lod->GetOutput()->GetNumberOfCells() == out->GetNumberOfCells());
   lod->SetCameraPosition(0, -5000, 100);
   lod->Update();
@@ -228,7 +234,7 @@ int TestMiniBayBuildings(int, char*[])
   flat->SetInputData(b.Get());
   flat->SetGroundHeight(7.0);
   flat->Update();
-  MINIBAY_CHECK(flat->GetNumberOfBuildings() == 6);
+  MINIBAY_CHECK(flat->GetNumberOfBuildings() == 8);
   double bounds[6];
   flat->GetOutput()->GetBounds(bounds);
   MINIBAY_CHECK_NEAR(bounds[4], 7.0, 1e-6);

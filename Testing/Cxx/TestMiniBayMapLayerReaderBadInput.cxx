@@ -50,7 +50,7 @@ int TestMiniBayMapLayerReaderBadInput(int, char*[])
     missing + ": file not found"));
   const std::string garbage = minibay_test::WriteTemp("map_garbage.geojson", "{\"type\": \"FeatureColl");
   MINIBAY_CHECK(Fails([&](vtkMiniBayMapLayerReader* r) { r->SetFileName(garbage.c_str()); },
-    garbage + ": GDAL cannot read it"));
+    garbage + ": cannot open as a map layer (GDAL: "));
   const std::string good = minibay_test::WriteTemp("map_good.geojson",
     std::string(R"({"type":"FeatureCollection","name":"good","features":[)") + Good + "]}");
   MINIBAY_CHECK(Fails(
