@@ -4,6 +4,8 @@
 #include "MiniBayCloudsSection.h"
 #include "MiniBayScene.h"
 
+#include <MiniBayAtomicFile.h>
+#include <MiniBayInputFile.h>
 #include <vtkImageData.h>
 #include <vtkMiniBayCloudSource.h>
 #include <vtkMiniBayFrame.h>
@@ -12,6 +14,8 @@
 
 #include <cmath>
 #include <sstream>
+
+#include <sys/stat.h>
 
 namespace minibay
 {
@@ -26,10 +30,25 @@ void Positive(double v, const char* option)
     throw SceneError(s.str());
   }
 }
+
+/// Whether a and b name the same existing file.
+bool SameFile(const std::string& a, const std::string& b)
+{
+  struct stat sa, sb;
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+    sa.st_ino == sb.st_ino;
+}
 }
 
 std::string Bake(const BakeOptions& o)
 {
+  // The output is checked before the work: a folder, a FIFO, a device, a
+  // missing or read-only folder is refused now, not after the bake.
+  std::string error;
+  if (!CheckWritableFile(o.Output, error))
+  {
+    throw SceneError(o.Output + ": cannot write: " + error);
+  }
   vtkSmartPointer<vtkMiniBayCloudSource> source;
   double t = o.TimeGiven ? o.Time : 0.0;
   std::string what;
@@ -41,6 +60,11 @@ std::string Bake(const BakeOptions& o)
     }
     Scene scene;
     scene.Load(o.Scene);
+    if (IsInputFile(o.Output) || SameFile(o.Output, o.Scene))
+    {
+      throw SceneError(o.Output + ": cannot write: it is an input of the bake (" + o.Scene +
+        "), which the output would replace");
+    }
     const CloudsSection* clouds = nullptr;
     for (const auto& section : scene.GetSections())
     {

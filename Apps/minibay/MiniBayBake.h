@@ -32,8 +32,12 @@ struct BakeOptions : CloudNoiseSettings
 };
 
 /**
- * Bake and write the .vdb atomically. Returns a one-line summary; throws
- * SceneError with a one-line reason naming the file or option.
+ * Bake and write the .vdb atomically (vtkMiniBayVDBWriter: every write
+ * checked, the previous file kept on any failure). The output is checked
+ * before the bake: it must be creatable (minibay::CheckWritableFile: not a
+ * folder, FIFO or device, in a writable folder) and not one of the bake's
+ * inputs (the scene file). Returns a one-line summary; throws SceneError
+ * with a one-line reason naming the file or option.
  */
 std::string Bake(const BakeOptions& options);
 }

@@ -122,6 +122,21 @@ public:
   bool WholeExtent(double voxelSize, int extent[6]) const;
 
   /**
+   * An upper bound of the bake's work over `extent`: the number of
+   * (cloud, voxel) density evaluations, each cloud counted over its falloff
+   * sphere's box clipped to the extent (clouds outside it cost nothing).
+   */
+  double Work(double voxelSize, const int extent[6]) const;
+
+  /**
+   * The most (cloud, voxel) evaluations one bake may do: 2^31, about a
+   * minute on one core at 4 octaves (a dense grid of 2^31 voxels already
+   * needs 8 GiB). More fails the request before baking instead of running
+   * for hours, e.g. 100,000 large clouds.
+   */
+  static constexpr double MaxWork = 2147483648.0;
+
+  /**
    * Bake the density at time t over `extent` (global point indices, x
    * fastest) into `out`. Voxels outside every falloff sphere are skipped
    * (written 0); rows run in parallel on `threads` TBB threads (0: all). The

@@ -3,6 +3,7 @@
 
 #include "MiniBayCloudGrid.h"
 #include "MiniBayCloudModel.h"
+#include "MiniBayInputFile.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkDataObject.h"
@@ -20,7 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <new>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -79,7 +82,9 @@ void StampParameters(vtkFieldData* fd, const minibay::CloudNoiseParameters& n,
   AddValue(fd, "MiniBayCloudVoxelSize", voxelSize);
   AddValue(fd, "MiniBayCloudTime", t);
   AddValue(fd, "MiniBayCloudCount", static_cast<double>(clouds.size()));
-  for (size_t i = 0; i < clouds.size(); ++i)
+  const size_t stamped =
+    std::min(clouds.size(), static_cast<size_t>(vtkMiniBayCloudSource::MaxStampedClouds));
+  for (size_t i = 0; i < stamped; ++i)
   {
     const std::string p = "MiniBayCloud" + std::to_string(i);
     AddVector(fd, p + "Center", clouds[i].LonLatAlt);
@@ -227,6 +232,47 @@ int vtkMiniBayCloudSource::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayCloudSource::CheckRequest(const int extent[6], std::string& error) const
+{
+  const double n[3] = { std::max(0.0, double(extent[1]) - extent[0] + 1),
+    std::max(0.0, double(extent[3]) - extent[2] + 1),
+    std::max(0.0, double(extent[5]) - extent[4] + 1) };
+  const double bytes = n[0] * n[1] * n[2] * sizeof(float);
+  const double budget = this->MemoryBudget * double(minibay::MiB);
+  // The bake holds the dense image and the sparse grid made from it (at
+  // most about as large again) at once.
+  const double memory = static_cast<double>(minibay::MemoryLimit());
+  std::ostringstream e;
+  e << "MemoryBudget: " << n[0] << " x " << n[1] << " x " << n[2] << " voxels at "
+    << this->VoxelSize << " m need " << bytes / double(minibay::MiB) << " MiB";
+  if (bytes > budget)
+  {
+    e << ", over the budget of " << this->MemoryBudget << " MiB (raise VoxelSize or MemoryBudget)";
+    error = e.str() + ".";
+    return false;
+  }
+  if (memory > 0.0 && 2.0 * bytes > memory)
+  {
+    e << ", which with their sparse grid exceeds this process's memory of "
+      << minibay::FormatBytes(static_cast<std::uint64_t>(memory)) << " (raise VoxelSize)";
+    error = e.str() + ".";
+    return false;
+  }
+  const minibay::CloudModel model(this->Internal->Noise, this->Internal->Clouds);
+  const double work = model.Work(this->VoxelSize, extent);
+  if (work > minibay::CloudModel::MaxWork)
+  {
+    std::ostringstream w;
+    w << "VoxelSize: " << this->Internal->Clouds.size() << " clouds at " << this->VoxelSize
+      << " m need " << work << " density evaluations, over the limit of "
+      << minibay::CloudModel::MaxWork << " (fewer or smaller clouds, or a larger VoxelSize).";
+    error = w.str();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkMiniBayCloudSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -247,18 +293,17 @@ int vtkMiniBayCloudSource::RequestData(
     return 0;
   }
 
+  // Every count in double until checked: extents of 1e9 voxels overflow 64 bits.
   const long long nx = std::max(0, extent[1] - extent[0] + 1);
   const long long ny = std::max(0, extent[3] - extent[2] + 1);
   const long long nz = std::max(0, extent[5] - extent[4] + 1);
-  const double mib = static_cast<double>(nx) * ny * nz * sizeof(float) / (1024.0 * 1024.0);
-  if (mib > this->MemoryBudget)
+  std::string error;
+  if (!this->CheckRequest(extent, error))
   {
-    vtkErrorMacro("MemoryBudget: " << nx << " x " << ny << " x " << nz << " voxels at "
-                                   << this->VoxelSize << " m need " << mib
-                                   << " MiB, over the budget of " << this->MemoryBudget
-                                   << " MiB (raise VoxelSize or MemoryBudget).");
+    vtkErrorMacro(<< error);
     return 0;
   }
+  const double mib = static_cast<double>(nx) * ny * nz * sizeof(float) / (1024.0 * 1024.0);
 
   const bool hit = I.CacheValid && I.CachedNoise == I.Noise && I.CachedClouds == I.Clouds &&
     I.CachedVoxelSize == this->VoxelSize && I.CachedTime == t &&
@@ -270,24 +315,14 @@ int vtkMiniBayCloudSource::RequestData(
     I.Grid = nullptr;
     auto density = vtkSmartPointer<vtkFloatArray>::New();
     density->SetName(DensityArrayName());
-    try
-    {
-      density->SetNumberOfValues(static_cast<vtkIdType>(nx * ny * nz));
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("MemoryBudget: cannot allocate " << mib << " MiB for the density.");
-      return 0;
-    }
-    if (nx * ny * nz > 0 && !density->GetPointer(0))
-    {
-      vtkErrorMacro("MemoryBudget: cannot allocate " << mib << " MiB for the density.");
-      return 0;
-    }
     const minibay::CloudModel model(I.Noise, I.Clouds);
-    std::string error;
     try
     {
+      if (!density->SetNumberOfValues(static_cast<vtkIdType>(nx * ny * nz)) ||
+        (nx * ny * nz > 0 && !density->GetPointer(0)))
+      {
+        throw std::bad_alloc();
+      }
       if (nx * ny * nz > 0)
       {
         model.Bake(t, this->VoxelSize, extent, density->GetPointer(0), this->NumberOfThreads);
@@ -295,9 +330,16 @@ int vtkMiniBayCloudSource::RequestData(
       I.Grid = minibay::MakeDensityGrid(nx * ny * nz > 0 ? density->GetPointer(0) : nullptr,
         extent, this->VoxelSize, DensityArrayName(), this->NumberOfThreads);
     }
-    catch (const std::exception& e)
+    catch (const std::bad_alloc&)
     {
-      vtkErrorMacro("cannot bake the clouds: " << e.what());
+      I.Grid = nullptr;
+      vtkErrorMacro("MemoryBudget: out of memory baking " << mib << " MiB of density.");
+      return 0;
+    }
+    catch (const std::exception&)
+    {
+      I.Grid = nullptr;
+      vtkErrorMacro("cannot bake the clouds: the sparse grid could not be built.");
       return 0;
     }
     I.Density = density;

@@ -23,8 +23,23 @@
  * bakes only the UPDATE_EXTENT, indexed globally, so the union of pieces is
  * bit-identical to the whole. The bake runs on NumberOfThreads TBB threads,
  * skips every voxel outside the falloff sphere, and gives the same bits for
- * any thread count. The dense output is checked against MemoryBudget before
- * anything is allocated.
+ * any thread count.
+ *
+ * Requirements, checked before anything is allocated (the request fails
+ * with an error naming the parameter): the dense output fits MemoryBudget,
+ * and twice its size (the dense image and the sparse grid made from it,
+ * held at once) fits this process's memory (minibay::MemoryLimit():
+ * physical memory or ulimit -v), so a documented budget never meets a
+ * failed or overcommitted allocation; the bake's work, at most
+ * minibay::CloudModel::MaxWork (cloud, voxel) evaluations counted over each
+ * cloud's box within the extent, so any field finishes in bounded time. An
+ * allocation that fails anyway fails the request. Only clouds that meet the
+ * requested extent are baked.
+ *
+ * Field data carries every cloud's center, radius and phase for the first
+ * MaxStampedClouds (1000) clouds, and MiniBayCloudCount for all: more
+ * one-value arrays (and .vdb metadata entries) than that would cost more
+ * than the bake.
  *
  * Every numeric parameter's unit, default and range is one entry of
  * MiniBayCloudParameters.h (CloudSourceParameters), which the scene file's
@@ -210,6 +225,11 @@ public:
   /// Number of clouds of the last RequestInformation.
   int GetCloudCount() const;
 
+#ifndef __VTK_WRAP__
+  /// Clouds whose parameters are stamped one by one as field data (see above).
+  static constexpr int MaxStampedClouds = 1000;
+#endif
+
   /// Name of the density array (and of the grid): `density`.
   static const char* DensityArrayName() { return "density"; }
 
@@ -241,6 +261,9 @@ protected:
    */
   virtual bool BuildClouds(
     const double origin[3], std::vector<minibay::CloudSphere>& clouds, std::string& error);
+
+  /// The requirements on a request of `extent` (see above); false with a one-line reason.
+  bool CheckRequest(const int extent[6], std::string& error) const;
 #endif
 
   double Origin[3];

@@ -2,6 +2,7 @@
 #include "vtkMiniBayVDBReader.h"
 
 #include "MiniBayCloudGrid.h"
+#include "MiniBayInputFile.h"
 #include "MiniBayVDBCheck.h"
 #include "vtkMiniBayFrame.h"
 
@@ -22,12 +23,17 @@
 #include <openvdb/io/Stream.h>
 #include <openvdb/tools/Dense.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
+#include <cstdint>
+#include <istream>
 #include <sstream>
+#include <streambuf>
 #include <string>
-#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 vtkStandardNewMacro(vtkMiniBayVDBReader);
 
@@ -44,12 +50,54 @@ struct vtkMiniBayVDBReader::Internals
   double Spacing[3] = { 1, 1, 1 };
   double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; ///< row-major, VTK's direction matrix
   openvdb::MetaMap Meta;
+  double TreeBytes = 0.0; ///< the file's trees in memory (MiniBayVDBCheck's estimate)
   // The grid, read with the header (OpenVDB streams cannot skip voxel data safely).
   openvdb::FloatGrid::Ptr Data;
 };
 
 namespace
 {
+/// Index coordinates allowed in a grid's active box: |i| <= 2^30 (see the class docs).
+constexpr int MaxIndex = 1 << 30;
+
+/// A read-only stream buffer over bytes in memory (OpenVDB parses the bytes already checked).
+class MemoryBuffer : public std::streambuf
+{
+public:
+  MemoryBuffer(const char* data, std::size_t size)
+  {
+    char* p = const_cast<char*>(data); // only read
+    this->setg(p, p, p + size);
+  }
+
+protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override
+  {
+    const off_type base = dir == std::ios_base::beg ? 0
+      : dir == std::ios_base::cur                  ? this->gptr() - this->eback()
+                                                   : this->egptr() - this->eback();
+    return this->seekpos(pos_type(base + off), std::ios_base::in);
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode) override
+  {
+    if (pos < 0 || pos > this->egptr() - this->eback())
+    {
+      return pos_type(off_type(-1));
+    }
+    this->setg(this->eback(), this->eback() + pos, this->egptr());
+    return pos;
+  }
+};
+
+/// The largest .vdb file read (whole, into memory): MemoryBudget, and half this process's memory.
+std::uint64_t FileLimit(double budgetMiB)
+{
+  const double budget = budgetMiB * static_cast<double>(minibay::MiB);
+  const double half = 0.5 * static_cast<double>(minibay::MemoryLimit());
+  const double limit = half > 0.0 ? std::min(budget, half) : budget;
+  return static_cast<std::uint64_t>(limit);
+}
+
 std::string Describe(const openvdb::GridPtrVec& grids)
 {
   std::ostringstream s;
@@ -181,12 +229,24 @@ openvdb::FloatGrid::Ptr vtkMiniBayVDBReader::GetGrid() const
 //------------------------------------------------------------------------------
 bool vtkMiniBayVDBReader::CanReadFile(const char* fileName)
 {
-  std::ifstream in(fileName ? fileName : "", std::ios::binary);
+  // Regular files only (a FIFO would block, a device never end), checked
+  // before opening; O_NONBLOCK should the name change in between.
+  std::string error;
+  if (!fileName || !minibay::CheckInputFile(fileName, UINT64_MAX, error))
+  {
+    return false;
+  }
+  const int fd = open(fileName, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0)
+  {
+    return false;
+  }
+  struct stat st;
   unsigned char magic[8] = { 0 };
-  in.read(reinterpret_cast<char*>(magic), 8);
+  const bool read8 = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && read(fd, magic, 8) == 8;
+  close(fd);
   // OpenVDB's magic number 0x56444220 ("VDB "), little endian, as an int64.
-  return in.gcount() == 8 && magic[0] == 0x20 && magic[1] == 0x42 && magic[2] == 0x44 &&
-    magic[3] == 0x56;
+  return read8 && magic[0] == 0x20 && magic[1] == 0x42 && magic[2] == 0x44 && magic[3] == 0x56;
 }
 
 //------------------------------------------------------------------------------
@@ -201,10 +261,13 @@ int vtkMiniBayVDBReader::RequestInformation(
     vtkErrorMacro("FileName: no .vdb file given.");
     return 0;
   }
+  std::string error;
+  std::uint64_t size = 0;
   vtksys::SystemTools::Stat_t st;
-  if (vtksys::SystemTools::Stat(file, &st) != 0 || !vtksys::SystemTools::FileExists(file, true))
+  if (!minibay::CheckInputFile(file, UINT64_MAX, error, &size) ||
+    vtksys::SystemTools::Stat(file, &st) != 0)
   {
-    vtkErrorMacro(<< file << ": file not found.");
+    vtkErrorMacro(<< file << ": " << (error.empty() ? "cannot read" : error) << ".");
     return 0;
   }
   const long long key = (static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL +
@@ -223,29 +286,41 @@ int vtkMiniBayVDBReader::RequestInformation(
     {
       // OpenVDB trusts the sizes a file declares: walk its structure first
       // (MiniBayVDBCheck.h), and refuse a tree larger than the budget.
+      // The file is read once, whole, within a size known before reading.
+      const std::uint64_t limit = FileLimit(this->MemoryBudget);
+      if (size > limit)
       {
-        std::ifstream whole(file, std::ios::binary);
-        const std::vector<char> bytes(
-          (std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
-        minibay::VDBFileSummary summary;
-        std::string error;
-        if (!minibay::CheckVDBFile(bytes.data(), bytes.size(), summary, error))
-        {
-          vtkErrorMacro(<< file << ": corrupt OpenVDB file: " << error << ".");
-          return 0;
-        }
-        const double treeMiB = summary.TreeBytes / (1024.0 * 1024.0);
-        if (treeMiB > this->MemoryBudget)
-        {
-          vtkErrorMacro(<< file << ": its grids need " << treeMiB
-                        << " MiB as sparse trees, over the MemoryBudget of " << this->MemoryBudget
-                        << " MiB.");
-          return 0;
-        }
+        vtkErrorMacro(<< file << ": " << minibay::FormatBytes(size) << " file, over the "
+                      << minibay::FormatBytes(limit) << " this reader may hold (the MemoryBudget of "
+                      << this->MemoryBudget << " MiB, and half this process's memory).");
+        return 0;
       }
-      // A stream that throws at the first short read: OpenVDB's readers do not
-      // check for the end of input, so a truncated file could otherwise loop.
-      std::ifstream in(file, std::ios::binary);
+      std::string bytes;
+      if (!minibay::ReadInputFile(file, limit, bytes, error))
+      {
+        vtkErrorMacro(<< file << ": " << error << ".");
+        return 0;
+      }
+      minibay::VDBFileSummary summary;
+      if (!minibay::CheckVDBFile(bytes.data(), bytes.size(), summary, error))
+      {
+        vtkErrorMacro(<< file << ": corrupt OpenVDB file: " << error << ".");
+        return 0;
+      }
+      const double treeMiB = summary.TreeBytes / (1024.0 * 1024.0);
+      if (treeMiB > this->MemoryBudget ||
+        summary.TreeBytes + bytes.size() > static_cast<double>(minibay::MemoryLimit()))
+      {
+        vtkErrorMacro(<< file << ": its grids need " << treeMiB
+                      << " MiB as sparse trees, over the MemoryBudget of " << this->MemoryBudget
+                      << " MiB or this process's memory.");
+        return 0;
+      }
+      I.TreeBytes = summary.TreeBytes;
+      // A stream over the bytes checked that throws at the first short read:
+      // OpenVDB's readers do not check for the end of input.
+      MemoryBuffer buffer(bytes.data(), bytes.size());
+      std::istream in(&buffer);
       in.exceptions(std::ios::failbit | std::ios::badbit);
       openvdb::io::Stream stream(in, /*delayLoad=*/false);
       openvdb::GridPtrVecPtr grids = stream.getGrids();
@@ -337,6 +412,17 @@ int vtkMiniBayVDBReader::RequestInformation(
       const openvdb::CoordBBox box = I.Data->evalActiveVoxelBoundingBox();
       for (int a = 0; a < 3; ++a)
       {
+        if (!box.empty() && (box.min()[a] < -MaxIndex || box.max()[a] > MaxIndex))
+        {
+          vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' has active voxels at index "
+                        << box.min() << " to " << box.max() << ", outside +-2^30 (image extents "
+                        << "and voxel counts must fit 32-bit integers).");
+          I.Data = nullptr;
+          return 0;
+        }
+      }
+      for (int a = 0; a < 3; ++a)
+      {
         I.Extent[2 * a] = box.empty() ? 0 : box.min()[a];
         I.Extent[2 * a + 1] = box.empty() ? -1 : box.max()[a];
       }
@@ -355,10 +441,10 @@ int vtkMiniBayVDBReader::RequestInformation(
       vtkErrorMacro(<< file << ": cannot read the OpenVDB file: out of memory.");
       return 0;
     }
-    catch (const std::exception& e)
+    catch (const std::exception&)
     {
       I.Data = nullptr;
-      vtkErrorMacro(<< file << ": cannot read the OpenVDB file (corrupt?): " << e.what());
+      vtkErrorMacro(<< file << ": cannot read the OpenVDB file: OpenVDB found it corrupt.");
       return 0;
     }
     I.File = file;
@@ -391,15 +477,18 @@ int vtkMiniBayVDBReader::RequestData(
   }
   int extent[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  const long long nx = std::max(0, extent[1] - extent[0] + 1);
-  const long long ny = std::max(0, extent[3] - extent[2] + 1);
-  const long long nz = std::max(0, extent[5] - extent[4] + 1);
-  const double mib = static_cast<double>(nx) * ny * nz * sizeof(float) / (1024.0 * 1024.0);
-  if (mib > this->MemoryBudget)
+  const long long nx = std::max(0LL, static_cast<long long>(extent[1]) - extent[0] + 1);
+  const long long ny = std::max(0LL, static_cast<long long>(extent[3]) - extent[2] + 1);
+  const long long nz = std::max(0LL, static_cast<long long>(extent[5]) - extent[4] + 1);
+  const double bytes = static_cast<double>(nx) * ny * nz * sizeof(float);
+  const double mib = bytes / static_cast<double>(minibay::MiB);
+  const double memory = static_cast<double>(minibay::MemoryLimit());
+  if (mib > this->MemoryBudget || (memory > 0.0 && bytes + I.TreeBytes > memory))
   {
     vtkErrorMacro(<< I.File << ": grid '" << I.Grid << "' needs " << nx << " x " << ny << " x "
                   << nz << " voxels (" << mib << " MiB) as an image, over the MemoryBudget of "
-                  << this->MemoryBudget << " MiB.");
+                  << this->MemoryBudget << " MiB or, beside its tree, this process's memory ("
+                  << minibay::FormatBytes(static_cast<std::uint64_t>(memory)) << ").");
     return 0;
   }
   try
@@ -411,7 +500,11 @@ int vtkMiniBayVDBReader::RequestData(
     }
     vtkNew<vtkFloatArray> values;
     values->SetName(I.Grid.c_str());
-    values->SetNumberOfValues(static_cast<vtkIdType>(nx * ny * nz));
+    if (!values->SetNumberOfValues(static_cast<vtkIdType>(nx * ny * nz)) ||
+      (nx * ny * nz > 0 && !values->GetPointer(0)))
+    {
+      throw std::bad_alloc();
+    }
     if (nx * ny * nz > 0)
     {
       const openvdb::CoordBBox bbox(openvdb::Coord(extent[0], extent[2], extent[4]),
@@ -433,10 +526,10 @@ int vtkMiniBayVDBReader::RequestData(
     vtkErrorMacro(<< I.File << ": cannot read grid '" << I.Grid << "': out of memory.");
     return 0;
   }
-  catch (const std::exception& e)
+  catch (const std::exception&)
   {
     I.Data = nullptr;
-    vtkErrorMacro(<< I.File << ": cannot read grid '" << I.Grid << "': " << e.what());
+    vtkErrorMacro(<< I.File << ": cannot read grid '" << I.Grid << "': OpenVDB failed to copy it.");
     return 0;
   }
   return 1;

@@ -14,11 +14,26 @@
  * components, strings: string arrays), so a vtkMiniBayVDBWriter file gives
  * back its scene frame (`MiniBayFrameOrigin`) and cloud parameters.
  *
- * The file is read once in RequestInformation, through a stream that fails
- * at the first short read (so a truncated file is an error, not a hang), and
- * cached by file name, modification time and grid name. The dense image is checked
- * against MemoryBudget before anything is allocated; the sparse grid itself
- * is kept (GetGrid(), C++). The reader supports CAN_PRODUCE_SUB_EXTENT.
+ * The file is read once in RequestInformation, whole into memory, then
+ * parsed from there through a stream that fails at the first short read (so
+ * a truncated file is an error, not a hang), and cached by file name,
+ * modification time and grid name. The sparse grid itself is kept
+ * (GetGrid(), C++). The reader supports CAN_PRODUCE_SUB_EXTENT.
+ *
+ * Requirements, checked before the memory is allocated (each failure is a
+ * one-line error naming the file):
+ * - FileName is a regular file (minibay::CheckInputFile: a FIFO, a device,
+ *   a socket or a folder is refused before it is opened, so nothing blocks
+ *   or reads forever), of at most MemoryBudget and half this process's
+ *   memory (minibay::MemoryLimit()): the file is held whole while OpenVDB
+ *   builds trees at least as large as its voxel data;
+ * - the trees (estimated by MiniBayVDBCheck) fit MemoryBudget, and with the
+ *   file's bytes this process's memory;
+ * - the grid's active voxels lie within index +-2^30 on every axis, so the
+ *   image extent, its voxel counts and VTK's extent arithmetic fit 32-bit
+ *   integers with a margin (OpenVDB allows +-2^31);
+ * - the dense image fits MemoryBudget and, beside the tree, this process's
+ *   memory. An allocation that fails anyway fails the request.
  *
  * Before OpenVDB reads the file, its whole structure is walked
  * (MiniBayVDBCheck.h): every declared size (strings, metadata, grid and node

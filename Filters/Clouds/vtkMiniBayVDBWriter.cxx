@@ -22,9 +22,12 @@
 #include "vtkStringArray.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <openvdb/io/File.h>
+#include <openvdb/io/Archive.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -93,6 +96,51 @@ int vtkMiniBayVDBWriter::RequestData(
 
 namespace
 {
+/**
+ * openvdb::io::File's layout (a seekable archive) written to a stream the
+ * caller checks: io::File::write neither reports a failed write nor a
+ * failed close, so a full disk would leave a truncated file.
+ */
+class CheckedArchive : public openvdb::io::Archive
+{
+public:
+  void WriteTo(
+    std::ostream& os, const openvdb::GridCPtrVec& grids, const openvdb::MetaMap& meta) const
+  {
+    this->Archive::write(os, grids, /*seekable=*/true, meta);
+  }
+};
+
+/// Writes the grids to path; false with why (errno's words) when any byte did not reach the file.
+bool WriteGrids(const std::string& path, const openvdb::GridCPtrVec& grids,
+  const openvdb::MetaMap& meta, std::string& why)
+{
+  errno = 0;
+  std::ofstream os(path, std::ios::binary | std::ios::trunc);
+  try
+  {
+    if (os)
+    {
+      CheckedArchive().WriteTo(os, grids, meta);
+      os.flush();
+    }
+  }
+  catch (const std::exception&)
+  {
+    why = "OpenVDB could not write the grid";
+    return false;
+  }
+  const int flushError = errno;
+  os.close();
+  if (!os)
+  {
+    const int e = flushError ? flushError : errno;
+    why = e ? std::string(std::strerror(e)) : std::string("the write failed");
+    return false;
+  }
+  return true;
+}
+
 constexpr int PieceTag = 94710;
 
 /**
@@ -315,9 +363,15 @@ void vtkMiniBayVDBWriter::WriteData()
     grid->setCreator(GetCreator());
 
   }
-  catch (const std::exception& e)
+  catch (const std::bad_alloc&)
   {
-    vtkErrorMacro(<< fileName << ": cannot write: " << e.what());
+    vtkErrorMacro(<< fileName << ": cannot write: out of memory building the grid.");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+  catch (const std::exception&)
+  {
+    vtkErrorMacro(<< fileName << ": cannot write: OpenVDB could not build the grid.");
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
     return;
   }
@@ -325,15 +379,11 @@ void vtkMiniBayVDBWriter::WriteData()
   std::string error;
   const bool written = minibay::WriteFileAtomically(
     fileName,
-    [&](const std::string& temp, std::string&)
+    [&](const std::string& temp, std::string& why)
     {
-      openvdb::io::File file(temp);
-      openvdb::GridCPtrVec grids{ grid };
       openvdb::MetaMap fileMeta;
       fileMeta.insertMeta("creator", openvdb::StringMetadata(GetCreator()));
-      file.write(grids, fileMeta); // throws on failure
-      file.close();
-      return true;
+      return WriteGrids(temp, openvdb::GridCPtrVec{ grid }, fileMeta, why);
     },
     error);
   if (!written)

@@ -18,9 +18,13 @@
  * frame origin (`MiniBayFrameOrigin`) and vtkMiniBayCloudSource's cloud
  * parameters. vtkMiniBayVDBReader maps them back.
  *
- * The file is written to a temporary name beside FileName and renamed over
- * it when complete, so a failure leaves neither a partial file nor a damaged
- * old one; a failure sets the error code and fails the request.
+ * The file is written through minibay::WriteFileAtomically: to a temporary
+ * name beside FileName, through a stream whose every write, flush and close
+ * is checked (OpenVDB's io::File reports none of them, so a full disk would
+ * pass), flushed to disk and renamed over FileName when complete. A failure
+ * (a full disk, a file size limit, a FIFO or device as FileName) leaves
+ * neither a partial file nor a damaged old one, sets the error code and
+ * fails the request with a one-line error naming the file.
  *
  * In parallel (GatherPieces on, and a global vtkMultiProcessController with
  * more than one process, as in pvbatch or pvserver), each process asks

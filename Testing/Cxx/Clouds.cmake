@@ -4,6 +4,7 @@ minibay_add_cxx_tests(MiniBayCloudTests
     TestMiniBayCloudNoise
     TestMiniBayCloudSource
     TestMiniBayCloudField
+    TestMiniBayCloudLimits
     TestMiniBayVDBRoundTrip
     TestMiniBayVDBReaderBadInput
   LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds
@@ -95,6 +96,42 @@ minibay_add_cli_failure_test(CloudsBakeBad_keeps_old
   COMMAND ${_bake} --radius=-3 -o "${_tmp}/clouds_single.vdb")
 set_property(TEST MiniBay::CloudsBakeBad_unwritable MiniBay::CloudsBakeBad_keeps_old
   APPEND PROPERTY LABELS clouds)
+
+# Hostile outputs and budgets (each a clean one-line error, exit 1):
+# the largest budget over real memory (4.6 TiB dense), refused before allocating;
+_minibay_clouds_bad(memory "MemoryBudget: .* exceeds this process's memory"
+  --radius 4500 --voxel-size 1 --memory-budget 1e7)
+# a write that fails half way (a file size limit of 16 KiB, SIGXFSZ ignored,
+# as a full disk): an error, and the previous file byte for byte;
+minibay_add_cli_failure_test(CloudsBakeBad_write_fails
+  REGEX "clouds_single.vdb: cannot write: File too large"
+  KEEP_FILE "${_tmp}/clouds_single.vdb"
+  FIXTURES clouds_single_vdb
+  COMMAND /bin/bash -c "trap '' XFSZ && ulimit -f 16 && exec \"$0\" \"$@\""
+    ${_bake} --radius 600 --voxel-size 25 -o "${_tmp}/clouds_single.vdb")
+# a FIFO or a device as the output, refused before the bake (and never opened);
+minibay_add_cli_failure_test(CloudsBakeBad_fifo
+  REGEX "clouds_bad_fifo.vdb: cannot write: is a FIFO"
+  COMMAND /bin/bash -c "trap 'rm -f \"$1\"' EXIT && rm -f \"$1\" && mkfifo \"$1\" && \"$0\" bake --lon -122.44 --lat 37.765 -o \"$1\""
+    $<TARGET_FILE:minibay> "${_tmp}/clouds_bad_fifo.vdb")
+minibay_add_cli_failure_test(CloudsBakeBad_device
+  REGEX "/dev/null: cannot write: is a device"
+  COMMAND ${_bake} -o /dev/null)
+# the scene file itself as the output: refused, the scene kept.
+minibay_add_cli_failure_test(CloudsBakeBad_output_is_scene
+  REGEX "clouds_self.json: cannot write: it is an input of the bake"
+  COMMAND /bin/bash -c "cp \"$1\" \"$2\" && trap 'cmp -s \"$1\" \"$2\" || exit 99' EXIT && \"$0\" bake \"$2\" -o \"$2\""
+    $<TARGET_FILE:minibay> "${MINIBAY_TEST_INPUT_DIR}/clouds_field.json" "${_tmp}/clouds_self.json")
+# 100,000 clouds over the globe at 100 km voxels, every value in range: baked in bounded time.
+minibay_add_cli_test(CloudsBakeGlobe
+  FILE "${_tmp}/clouds_globe.vdb"
+  REGEX "wrote .*clouds_globe.vdb: grid 'density', 100000 clouds"
+  COMMAND $<TARGET_FILE:minibay> bake "${MINIBAY_TEST_INPUT_DIR}/clouds_globe.json"
+    -o "${_tmp}/clouds_globe.vdb")
+set_property(TEST MiniBay::CloudsBakeBad_write_fails MiniBay::CloudsBakeBad_fifo
+  MiniBay::CloudsBakeBad_device MiniBay::CloudsBakeBad_output_is_scene MiniBay::CloudsBakeGlobe
+  APPEND PROPERTY LABELS clouds)
+set_tests_properties(MiniBay::CloudsBakeGlobe PROPERTIES TIMEOUT 120)
 
 # Interoperability of the baked files: vdb_print, python3-openvdb, Blender.
 find_program(MINIBAY_VDB_PRINT vdb_print)

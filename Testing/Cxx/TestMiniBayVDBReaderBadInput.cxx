@@ -14,6 +14,10 @@
 
 #include <cstdio>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace
 {
 int ExpectFailure(const std::string& file, const char* grid, double budget, const char* word)
@@ -56,7 +60,62 @@ int TestMiniBayVDBReaderBadInput(int, char*[])
   auto check = [&rc](int r) { rc = r == EXIT_SUCCESS ? rc : r; };
 
   // Missing.
-  check(ExpectFailure(minibay_test::Temp("TestMiniBayVDBBad_missing.vdb"), "density", 4096, "not found"));
+  check(ExpectFailure(minibay_test::Temp("TestMiniBayVDBBad_missing.vdb"), "density", 4096, "no such file"));
+
+  // Not regular files, refused before they are opened: a FIFO (without a
+  // writer: opening it would block; the alarm ends a regression), a device
+  // that never ends, a folder. CanReadFile says no without blocking either.
+  {
+    const std::string fifo = minibay_test::Temp("TestMiniBayVDBBad_fifo.vdb");
+    std::remove(fifo.c_str());
+    MINIBAY_CHECK(mkfifo(fifo.c_str(), 0600) == 0);
+    alarm(60);
+    MINIBAY_CHECK(!vtkMiniBayVDBReader::CanReadFile(fifo.c_str()));
+    check(ExpectFailure(fifo, "density", 4096, "is a FIFO, not a regular file"));
+    alarm(0);
+    std::remove(fifo.c_str());
+    check(ExpectFailure("/dev/zero", "density", 4096, "is a device"));
+    check(ExpectFailure(minibay_test::Temp(""), "density", 4096, "is a folder"));
+  }
+
+  // A 3 GiB sparse file with a valid header: refused from its size against
+  // the budget, before a byte is read (no disk used).
+  {
+    const std::string p = minibay_test::Temp("TestMiniBayVDBBad_huge.vdb");
+    minibay_test::WriteAll(p, bytes.substr(0, 400));
+    MINIBAY_CHECK(truncate(p.c_str(), 3LL << 30) == 0);
+    check(ExpectFailure(p, "density", 1024, "the MemoryBudget of 1024 MiB"));
+    std::remove(p.c_str());
+  }
+
+  // Active voxels at the ends of OpenVDB's index range (+-2^31): the extent
+  // arithmetic would overflow 32 bits; refused by name.
+  {
+    const std::string p = minibay_test::Temp("TestMiniBayVDBBad_farindex.vdb");
+    openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.0f);
+    g->setName("density");
+    g->tree().setValue(openvdb::Coord(-2147483647 - 1, 0, 0), 1.0f);
+    g->tree().setValue(openvdb::Coord(2147483647, 5, 0), 1.0f);
+    openvdb::io::File(p).write({ g });
+    check(ExpectFailure(p, "density", 4096, "outside +-2^30"));
+    openvdb::FloatGrid::Ptr h = openvdb::FloatGrid::create(0.0f);
+    h->setName("density");
+    h->tree().setValue(openvdb::Coord(0, 0, 2147483000), 1.0f);
+    openvdb::io::File(p).write({ h });
+    check(ExpectFailure(p, "density", 4096, "outside +-2^30"));
+  }
+
+  // A dense image within the largest budget (1e7 MiB) but past any
+  // machine's memory: two voxels 10,000 apart on each axis are 3.6 TiB dense.
+  {
+    const std::string p = minibay_test::Temp("TestMiniBayVDBBad_wide.vdb");
+    openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.0f);
+    g->setName("density");
+    g->tree().setValue(openvdb::Coord(0, 0, 0), 1.0f);
+    g->tree().setValue(openvdb::Coord(10000, 10000, 10000), 1.0f);
+    openvdb::io::File(p).write({ g });
+    check(ExpectFailure(p, "density", 1e7, "this process's memory"));
+  }
 
   // Truncated at several places: header, metadata, voxel data.
   for (const size_t cut : { size_t(6), size_t(100), size_t(400), bytes.size() / 2, bytes.size() - 10 })
