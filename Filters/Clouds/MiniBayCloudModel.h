@@ -129,10 +129,12 @@ public:
   double Work(double voxelSize, const int extent[6]) const;
 
   /**
-   * The most (cloud, voxel) evaluations one bake may do: 2^31, about a
-   * minute on one core at 4 octaves (a dense grid of 2^31 voxels already
-   * needs 8 GiB). More fails the request before baking instead of running
-   * for hours, e.g. 100,000 large clouds.
+   * The most (cloud, voxel) evaluations one bake may do: 2^31, as many as
+   * the voxels of an 8 GiB dense grid, so one cloud at any budget a
+   * machine holds passes. At about 200 ns each (4 octaves, measured with
+   * `minibay bake --threads 1`) that is 7 minutes on one core, under one
+   * on 8. More fails the request before baking instead of running for
+   * hours, e.g. 100,000 large clouds.
    */
   static constexpr double MaxWork = 2147483648.0;
 
