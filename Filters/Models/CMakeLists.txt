@@ -12,9 +12,11 @@ set(nowrap_headers
   MiniBayModelsParameters.h
   MiniBayTrainMotion.h)
 set(private_headers
-  MiniBayGLTFCheck.h)
+  MiniBayGLTFCheck.h
+  MiniBayImageCheck.h)
 set(sources
   MiniBayGLTFCheck.cxx
+  MiniBayImageCheck.cxx
   MiniBayTrainMotion.cxx)
 
 vtk_module_add_module(MiniBay::Models

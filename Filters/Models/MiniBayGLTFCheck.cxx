@@ -48,6 +48,48 @@ int JSONNestingDepth(const char* text, std::size_t size, int limit)
   return deepest;
 }
 
+std::string QuoteURI(const std::string& uri)
+{
+  std::string out = "'";
+  for (std::size_t i = 0; i < uri.size() && i < 200; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(uri[i]);
+    out += (c < 32 || c == 127) ? '?' : uri[i];
+  }
+  return out + (uri.size() > 200 ? "...'" : "'");
+}
+
+std::size_t JSONValueCount(const char* text, std::size_t size, std::size_t limit)
+{
+  // Every value but the first follows a comma or opens a container.
+  std::size_t values = 1;
+  bool inString = false;
+  for (std::size_t i = 0; i < size && values <= limit; ++i)
+  {
+    const char c = text[i];
+    if (inString)
+    {
+      if (c == '\\')
+      {
+        ++i;
+      }
+      else if (c == '"')
+      {
+        inString = false;
+      }
+    }
+    else if (c == '"')
+    {
+      inString = true;
+    }
+    else if (c == ',' || c == '[' || c == '{')
+    {
+      ++values;
+    }
+  }
+  return values;
+}
+
 namespace
 {
 using json = nlohmann::json;
@@ -136,16 +178,43 @@ struct Accessor
   long long Count = 0;
   long long ComponentType = 0;
   std::string Type;
+
+  /// Bytes VTK's loader allocates for it (it decodes to float or int arrays).
+  double Decoded() const { return static_cast<double>(this->Count) * ComponentsOf(this->Type) * 4.0; }
 };
+
+/// Per mesh: what drawing it once costs.
+struct MeshCost
+{
+  long long Primitives = 0;
+  double Vertices = 0; ///< over its primitives
+};
+
+/// Bytes of the drawn copy of one vertex: float points and normals, RGB colors.
+constexpr double DrawnVertexBytes = 12 + 12 + 3;
+/// Bytes VTK's cell array takes per vertex index (64-bit connectivity and offsets).
+constexpr double CellIndexBytes = 16;
+
+std::string Bytes(double b)
+{
+  const double mib = b / (1024.0 * 1024.0);
+  return mib >= 1024 ? std::to_string(static_cast<long long>(mib / 102.4) / 10) + "." +
+      std::to_string(static_cast<long long>(mib / 102.4) % 10) + " GiB"
+                     : std::to_string(static_cast<long long>(mib + 0.5)) + " MiB";
+}
 
 class Checker
 {
 public:
-  Checker(const json& doc, std::string& error)
+  Checker(const json& doc, std::uint64_t budget, std::string& error)
     : Doc(doc)
+    , Budget(static_cast<double>(budget))
     , Error(error)
   {
   }
+
+  /// The estimated bytes of loading and drawing the document.
+  double LoadBytes() const { return this->Load; }
 
   bool Fail(const std::string& path, const std::string& what)
   {
@@ -165,6 +234,11 @@ public:
     if (!it->is_array())
     {
       return this->Fail(name, "expected an array");
+    }
+    if (static_cast<long long>(it->size()) > MaxGLTFEntries)
+    {
+      return this->Fail(name, std::to_string(it->size()) + " entries, more than the " +
+          std::to_string(MaxGLTFEntries) + " a model may have");
     }
     for (std::size_t i = 0; i < it->size(); ++i)
     {
@@ -351,7 +425,7 @@ public:
     return true;
   }
 
-  bool Run(long long binLength, const std::function<long long(const std::string&)>& externalSize)
+  bool Run(long long binLength, const GLTFResourceSize& externalSize)
   {
     for (const char* c : { "accessors", "animations", "buffers", "bufferViews", "cameras",
            "images", "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures" })
@@ -364,7 +438,19 @@ public:
     return this->Lights() && this->Buffers(binLength, externalSize) && this->BufferViews() &&
       this->Accessors() && this->Images() && this->Textures() && this->Materials() &&
       this->Meshes() && this->Cameras() && this->Skins() && this->Nodes() && this->Scenes() &&
-      this->Animations();
+      this->Animations() && this->Memory();
+  }
+
+  /// The estimate against the budget.
+  bool Memory()
+  {
+    if (this->Load > this->Budget)
+    {
+      return this->Fail("buffers, accessors, meshes", "loading needs about " + Bytes(this->Load) +
+          " (buffers, decoded accessors, cells, drawn copies), more than the " +
+          Bytes(this->Budget) + " budget for one model");
+    }
+    return true;
   }
 
   bool Lights()
@@ -383,6 +469,11 @@ public:
     {
       return this->Fail(At(path, "lights"), "expected an array");
     }
+    if (static_cast<long long>(it->size()) > MaxGLTFEntries)
+    {
+      return this->Fail(At(path, "lights"), std::to_string(it->size()) +
+          " entries, more than the " + std::to_string(MaxGLTFEntries) + " a model may have");
+    }
     for (std::size_t i = 0; i < it->size(); ++i)
     {
       const json& l = (*it)[i];
@@ -399,7 +490,7 @@ public:
       }
       if (type != "directional" && type != "point" && type != "spot")
       {
-        return this->Fail(At(p, "type"), "'" + type + "' is not directional, point or spot");
+        return this->Fail(At(p, "type"), QuoteURI(type) + " is not directional, point or spot");
       }
       if (!this->Numbers(l, "color", p, 3) || !this->Number(l, "intensity", p, false) ||
         !this->Number(l, "range", p, false, 0.0) ||
@@ -418,7 +509,7 @@ public:
     return true;
   }
 
-  bool Buffers(long long binLength, const std::function<long long(const std::string&)>& externalSize)
+  bool Buffers(long long binLength, const GLTFResourceSize& externalSize)
   {
     const json& buffers = this->Items("buffers");
     for (std::size_t i = 0; i < buffers.size(); ++i)
@@ -428,7 +519,7 @@ public:
       long long declared = 0;
       std::string uri;
       bool hasUri = false;
-      if (!this->Int(b, "byteLength", p, true, 0, INT_MAX, declared) ||
+      if (!this->Int(b, "byteLength", p, true, 0, MaxBufferBytes, declared) ||
         !this->String(b, "uri", p, false, uri))
       {
         return false;
@@ -462,12 +553,13 @@ public:
       }
       else
       {
-        available = externalSize(uri);
+        std::string why;
+        available = externalSize(uri, why);
         if (available < 0)
         {
-          return this->Fail(At(p, "uri"), "external buffer '" + uri + "' not found");
+          return this->Fail(At(p, "uri"), "external buffer " + QuoteURI(uri) + " " + why);
         }
-        where = "'" + uri + "' holds ";
+        where = QuoteURI(uri) + " holds ";
       }
       if (available < declared)
       {
@@ -475,6 +567,7 @@ public:
             where + std::to_string(available));
       }
       this->BufferLengths.push_back(declared);
+      this->Load += static_cast<double>(declared);
     }
     return true;
   }
@@ -562,7 +655,7 @@ public:
       }
       if (ncomp == 0)
       {
-        return this->Fail(At(p, "type"), "'" + acc.Type + "' is not a glTF accessor type");
+        return this->Fail(At(p, "type"), QuoteURI(acc.Type) + " is not a glTF accessor type");
       }
       if (!this->Numbers(a, "min", p, ncomp) || !this->Numbers(a, "max", p, ncomp))
       {
@@ -608,7 +701,7 @@ public:
       }
       if (images[i].contains("mimeType") && mime != "image/png" && mime != "image/jpeg")
       {
-        return this->Fail(At(p, "mimeType"), "'" + mime + "' is neither image/png nor image/jpeg");
+        return this->Fail(At(p, "mimeType"), QuoteURI(mime) + " is neither image/png nor image/jpeg");
       }
     }
     return true;
@@ -747,6 +840,7 @@ public:
         return false;
       }
       const long long n = this->AccessorInfo[a].Count;
+      this->Load += this->AccessorInfo[a].Decoded();
       if (count >= 0 && n != count)
       {
         return this->Fail(At(At(p, key), it.key()), "accessor count " + std::to_string(n) +
@@ -773,6 +867,14 @@ public:
         return false;
       }
       long long targets = 0;
+      MeshCost cost;
+      cost.Primitives = static_cast<long long>(prims->size());
+      this->Primitives += cost.Primitives;
+      if (this->Primitives > MaxGLTFPrimitives)
+      {
+        return this->Fail(At(p, "primitives"), "more than " + std::to_string(MaxGLTFPrimitives) +
+            " primitives in all meshes, the most a model may have");
+      }
       for (std::size_t k = 0; k < prims->size(); ++k)
       {
         const json& prim = (*prims)[k];
@@ -798,12 +900,23 @@ public:
             return this->Fail(At(pp, "indices"), "expected a SCALAR accessor of unsigned integers");
           }
         }
+        // The cells: one index per vertex without indices (VTK generates them).
+        const double vertices = static_cast<double>(std::max<long long>(count, 0));
+        this->Load += CellIndexBytes *
+          (idx >= 0 ? static_cast<double>(this->AccessorInfo[idx].Count) : vertices);
+        cost.Vertices += vertices;
         const auto t = prim.find("targets");
         if (t != prim.end())
         {
           if (!t->is_array())
           {
             return this->Fail(At(pp, "targets"), "expected an array");
+          }
+          if (static_cast<long long>(t->size()) > MaxMorphTargets)
+          {
+            return this->Fail(At(pp, "targets"), std::to_string(t->size()) +
+                " morph targets, more than the " + std::to_string(MaxMorphTargets) +
+                " a primitive may have");
           }
           for (std::size_t j = 0; j < t->size(); ++j)
           {
@@ -823,6 +936,7 @@ public:
         }
       }
       this->MorphTargets.push_back(targets);
+      this->MeshCosts.push_back(cost);
     }
     return true;
   }
@@ -841,7 +955,7 @@ public:
       }
       if (type != "perspective" && type != "orthographic")
       {
-        return this->Fail(At(p, "type"), "'" + type + "' is not perspective or orthographic");
+        return this->Fail(At(p, "type"), QuoteURI(type) + " is not perspective or orthographic");
       }
       if (!this->Object(cameras[i], type.c_str(), p, true, proj))
       {
@@ -886,6 +1000,69 @@ public:
             "expected a MAT4 float accessor with one matrix per joint (" +
               std::to_string(joints.size()) + ")");
         }
+        this->Load += a.Decoded() * 2; // the values, then one vtkMatrix4x4 per joint
+      }
+    }
+    return true;
+  }
+
+  /// Numbers at `key`, each at most `limit` in magnitude (`what` names them).
+  bool Bounded(const json& n, const char* key, const std::string& p, std::size_t count,
+    double limit, const char* what)
+  {
+    if (!this->Numbers(n, key, p, count))
+    {
+      return false;
+    }
+    const auto it = n.find(key);
+    for (std::size_t i = 0; it != n.end() && i < count; ++i)
+    {
+      if (std::abs((*it)[i].get<double>()) > limit)
+      {
+        return this->Fail(At(At(p, key), i), (*it)[i].dump() + " is beyond the " +
+            json(limit).dump() + " a node " + what + " may be");
+      }
+    }
+    return true;
+  }
+
+  /// A node's matrix or TRS: finite, bounded, affine, a unit rotation.
+  bool NodeTransform(const json& n, const std::string& p)
+  {
+    if (!this->Bounded(n, "translation", p, 3, MaxNodeTranslation, "translation") ||
+      !this->Bounded(n, "scale", p, 3, MaxNodeScale, "scale") ||
+      !this->Bounded(n, "rotation", p, 4, 2.0, "rotation component") ||
+      !this->Numbers(n, "matrix", p, 16))
+    {
+      return false;
+    }
+    const auto r = n.find("rotation");
+    if (r != n.end())
+    {
+      double norm = 0;
+      for (const json& q : *r)
+      {
+        norm += q.get<double>() * q.get<double>();
+      }
+      if (std::abs(std::sqrt(norm) - 1.0) > 0.01)
+      {
+        return this->Fail(At(p, "rotation"), "not a unit quaternion (length " +
+            json(std::sqrt(norm)).dump() + ")");
+      }
+    }
+    const auto m = n.find("matrix");
+    for (std::size_t i = 0; m != n.end() && i < 16; ++i)
+    {
+      // Column-major: 3, 7, 11, 15 are the bottom row, 12-14 the translation.
+      const double v = (*m)[i].get<double>();
+      const bool bottom = i % 4 == 3;
+      const double limit = i >= 12 ? MaxNodeTranslation : MaxNodeScale;
+      if (bottom ? std::abs(v - (i == 15 ? 1.0 : 0.0)) > 1e-6 : std::abs(v) > limit)
+      {
+        return this->Fail(At(At(p, "matrix"), i), (*m)[i].dump() +
+            (bottom ? std::string(": the bottom row must be 0 0 0 1 (an affine transform)")
+                    : " is beyond the " + json(limit).dump() + " a node " +
+                  (i >= 12 ? "translation" : "matrix entry") + " may be"));
       }
     }
     return true;
@@ -894,7 +1071,8 @@ public:
   bool Nodes()
   {
     const json& nodes = this->Items("nodes");
-    std::vector<long long> parent(nodes.size(), -1);
+    std::vector<long long>& parent = this->Parent;
+    parent.assign(nodes.size(), -1);
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
       const json& n = nodes[i];
@@ -904,9 +1082,8 @@ public:
       if (!this->IndexArray(n, "children", p, false, "nodes", children) ||
         !this->Index(n, "mesh", p, false, "meshes", k) ||
         !this->Index(n, "skin", p, false, "skins", k) ||
-        !this->Index(n, "camera", p, false, "cameras", k) || !this->Numbers(n, "matrix", p, 16) ||
-        !this->Numbers(n, "translation", p, 3) || !this->Numbers(n, "rotation", p, 4) ||
-        !this->Numbers(n, "scale", p, 3) || !this->Numbers(n, "weights", p, 0))
+        !this->Index(n, "camera", p, false, "cameras", k) || !this->NodeTransform(n, p) ||
+        !this->Numbers(n, "weights", p, 0))
       {
         return false;
       }
@@ -934,39 +1111,133 @@ public:
         return false;
       }
     }
-    // One parent each: a cycle is a loop of parents.
+    // One parent each: a cycle is a loop of parents. The depth of each node
+    // is that of the first ancestor already known, plus the steps to it.
+    std::vector<int>& depth = this->Depth;
+    depth.assign(nodes.size(), -1);
+    std::vector<long long> path;
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
+      path.clear();
       long long n = static_cast<long long>(i);
-      for (std::size_t steps = 0; n >= 0; ++steps)
+      for (; n >= 0 && depth[n] < 0; n = parent[n])
       {
-        if (steps > nodes.size())
+        if (path.size() > nodes.size())
         {
           return this->Fail(At("nodes", i), "lies on a cycle of children (nodes must form a tree)");
         }
-        n = parent[n];
+        path.push_back(n);
+      }
+      int d = n >= 0 ? depth[n] : -1;
+      for (auto it = path.rbegin(); it != path.rend(); ++it)
+      {
+        depth[*it] = ++d;
+      }
+      if (depth[i] >= MaxNodeDepth)
+      {
+        return this->Fail(At("nodes", i), "lies " + std::to_string(depth[i] + 1) +
+            " levels deep, more than the " + std::to_string(MaxNodeDepth) +
+            " a node hierarchy may have");
       }
     }
+    return true;
+  }
+
+  /// What drawing the scene (the reader's: the default, else the first, else
+  /// every root node) costs, from each node's subtree.
+  bool Drawn(const std::vector<long long>& roots)
+  {
+    const json& nodes = this->Items("nodes");
+    std::vector<double> blocks(nodes.size(), 0), vertices(nodes.size(), 0);
+    std::vector<long long> order(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      order[i] = static_cast<long long>(i);
+      const auto mesh = nodes[i].find("mesh");
+      if (mesh != nodes[i].end())
+      {
+        blocks[i] = static_cast<double>(this->MeshCosts[mesh->get<long long>()].Primitives);
+        vertices[i] = this->MeshCosts[mesh->get<long long>()].Vertices;
+      }
+    }
+    // Deepest first, so each subtree is summed before its parent.
+    std::sort(order.begin(), order.end(),
+      [this](long long a, long long b) { return this->Depth[a] > this->Depth[b]; });
+    for (long long n : order)
+    {
+      if (this->Parent[n] >= 0)
+      {
+        blocks[this->Parent[n]] += blocks[n];
+        vertices[this->Parent[n]] += vertices[n];
+      }
+    }
+    double b = 0, v = 0;
+    for (long long r : roots)
+    {
+      b += blocks[r];
+      v += vertices[r];
+    }
+    if (b > MaxGLTFPrimitives)
+    {
+      return this->Fail("scenes", "the drawn scene has " +
+          std::to_string(static_cast<long long>(std::min(b, 9e18))) +
+          " primitives (nodes times their meshes' primitives), more than the " +
+          std::to_string(MaxGLTFPrimitives) + " a model may draw");
+    }
+    this->Load += v * DrawnVertexBytes;
     return true;
   }
 
   bool Scenes()
   {
     const json& scenes = this->Items("scenes");
-    std::vector<long long> roots;
+    std::vector<long long> roots, drawn;
+    std::vector<char> listed(this->Parent.size(), 0);
+    long long s = -1;
+    if (!this->Index(this->Doc, "scene", "", false, "scenes", s))
+    {
+      return false;
+    }
+    s = s >= 0 ? s : 0;
     for (std::size_t i = 0; i < scenes.size(); ++i)
     {
+      const std::string p = At("scenes", i);
       if (scenes[i].empty())
       {
-        return this->Fail(At("scenes", i), "an empty scene (VTK's loader drops it, shifting later indices)");
+        return this->Fail(p, "an empty scene (VTK's loader drops it, shifting later indices)");
       }
-      if (!this->IndexArray(scenes[i], "nodes", At("scenes", i), false, "nodes", roots))
+      if (!this->IndexArray(scenes[i], "nodes", p, false, "nodes", roots))
       {
         return false;
       }
+      std::fill(listed.begin(), listed.end(), 0);
+      for (std::size_t k = 0; k < roots.size(); ++k)
+      {
+        const long long n = roots[k];
+        if (this->Parent[n] >= 0 || listed[n])
+        {
+          return this->Fail(At(At(p, "nodes"), k), "node " + std::to_string(n) +
+              (listed[n] ? " is listed twice" : " is a child of node " + std::to_string(this->Parent[n])) +
+              " (a scene lists root nodes, each once)");
+        }
+        listed[n] = 1;
+      }
+      if (static_cast<long long>(i) == s)
+      {
+        drawn = roots;
+      }
     }
-    long long s = -1;
-    return this->Index(this->Doc, "scene", "", false, "scenes", s);
+    if (scenes.empty())
+    {
+      for (std::size_t n = 0; n < this->Parent.size(); ++n)
+      {
+        if (this->Parent[n] < 0)
+        {
+          drawn.push_back(static_cast<long long>(n));
+        }
+      }
+    }
+    return this->Drawn(drawn);
   }
 
   bool Animations()
@@ -985,6 +1256,13 @@ public:
       if (channels == anim.end() || !channels->is_array())
       {
         return this->Fail(At(p, "channels"), "expected an array");
+      }
+      this->Samplers += static_cast<long long>(samplers->size());
+      this->Channels += static_cast<long long>(channels->size());
+      if (this->Samplers > MaxGLTFEntries || this->Channels > MaxGLTFEntries)
+      {
+        return this->Fail(p, "more than " + std::to_string(MaxGLTFEntries) +
+            " animation samplers or channels in all, the most a model may have");
       }
       std::vector<std::pair<long long, long long>> io;
       std::vector<std::string> interp;
@@ -1006,7 +1284,7 @@ public:
         }
         if (mode != "LINEAR" && mode != "STEP" && mode != "CUBICSPLINE")
         {
-          return this->Fail(At(sp, "interpolation"), "'" + mode + "' is not LINEAR, STEP or CUBICSPLINE");
+          return this->Fail(At(sp, "interpolation"), QuoteURI(mode) + " is not LINEAR, STEP or CUBICSPLINE");
         }
         const Accessor& a = this->AccessorInfo[in];
         if (a.Type != "SCALAR" || a.ComponentType != 5126 ||
@@ -1020,6 +1298,7 @@ public:
         }
         io.emplace_back(in, out);
         interp.push_back(mode);
+        this->Load += this->AccessorInfo[in].Decoded() + this->AccessorInfo[out].Decoded();
       }
       for (std::size_t k = 0; k < channels->size(); ++k)
       {
@@ -1070,7 +1349,7 @@ public:
         }
         else
         {
-          return this->Fail(At(cp, "target.path"), "'" + path + "' is not translation, rotation, scale or weights");
+          return this->Fail(At(cp, "target.path"), QuoteURI(path) + " is not translation, rotation, scale or weights");
         }
         const Accessor& in = this->AccessorInfo[io[sampler].first];
         const Accessor& out = this->AccessorInfo[io[sampler].second];
@@ -1088,7 +1367,15 @@ public:
 
 private:
   const json& Doc;
+  const double Budget;
   std::string& Error;
+  double Load = 0;             ///< estimated bytes of loading and drawing
+  long long Primitives = 0;    ///< over all meshes
+  long long Samplers = 0;      ///< over all animations
+  long long Channels = 0;      ///< over all animations
+  std::vector<MeshCost> MeshCosts;
+  std::vector<long long> Parent; ///< per node, -1 for a root
+  std::vector<int> Depth;        ///< per node, 0 for a root
   std::map<std::string, long long> Sizes;
   std::vector<long long> BufferLengths;
   std::vector<std::pair<long long, long long>> Views; ///< byteLength, byteStride (0: packed)
@@ -1098,7 +1385,8 @@ private:
 }
 
 bool CheckGLTFDocument(const nlohmann::json& doc, long long binLength,
-  const std::function<long long(const std::string& uri)>& externalSize, std::string& error)
+  const GLTFResourceSize& externalSize, std::uint64_t memoryBudget, std::string& error,
+  std::uint64_t* loadBytes)
 {
   error.clear();
   if (!doc.is_object())
@@ -1106,7 +1394,12 @@ bool CheckGLTFDocument(const nlohmann::json& doc, long long binLength,
     error = "(top level): expected an object";
     return false;
   }
-  Checker checker(doc, error);
-  return checker.Run(binLength, externalSize);
+  Checker checker(doc, memoryBudget, error);
+  const bool ok = checker.Run(binLength, externalSize);
+  if (loadBytes)
+  {
+    *loadBytes = static_cast<std::uint64_t>(checker.LoadBytes());
+  }
+  return ok;
 }
 }

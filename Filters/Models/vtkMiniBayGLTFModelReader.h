@@ -40,6 +40,8 @@
 
 #include <string> // For CheckFile
 
+class vtkPolyData;
+
 class MINIBAYMODELS_EXPORT vtkMiniBayGLTFModelReader : public vtkMultiBlockDataSetAlgorithm
 {
 public:
@@ -74,6 +76,8 @@ private:
   // RequestData's and CheckFile's work; they turn exceptions into errors.
   int ReadModel(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   static bool CheckFileContents(const std::string& fileName, std::string* message);
+  // Every float attribute finite, positions within MaxModelCoordinate.
+  bool CheckValues(const std::string& fileName, int mesh, vtkPolyData* geometry);
 
   vtkMiniBayGLTFModelReader(const vtkMiniBayGLTFModelReader&) = delete;
   void operator=(const vtkMiniBayGLTFModelReader&) = delete;

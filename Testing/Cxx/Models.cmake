@@ -12,6 +12,15 @@ minibay_add_cxx_tests(MiniBayModelsTests
     VTK::CommonDataModel
   LABELS models)
 
+# Hostile files and content around a glTF model (FIFOs, devices, sparse
+# files, deep or huge hierarchies, textures, non-finite values).
+minibay_add_cxx_tests(MiniBayModelsHostileTests
+  TESTS
+    TestMiniBayGLTFHostileContent
+    TestMiniBayGLTFHostileFiles
+  LIBS MiniBay::Core MiniBay::Models VTK::CommonDataModel VTK::IOCore VTK::IOImage
+  LABELS models)
+
 # Scene-level tests: the BART scene on the DEMs (skipped without them).
 minibay_add_cxx_tests(MiniBayModelsSceneTests
   RENDER_TESTS
