@@ -45,6 +45,8 @@ endfunction ()
 minibay_map_bad_input(roads_key "bad_roads_key\\.json: map\\.roads\\.clases: unknown key")
 minibay_map_bad_input(box "bad_box\\.json: buildings\\.box: expected \\[west, south, east, north\\]")
 minibay_map_bad_input(label_layer "bad_label_layer\\.json: map\\.labels\\.layers\\[1\\]: expected place, mountain_peak or poi")
+# A NUL in a file name would open a different file (the name cut at the NUL).
+minibay_map_bad_input(file_nul "bad_file_nul\\.json: buildings\\.file: holds a NUL character")
 minibay_add_cli_test(MapMissingData
   REGEX "map: OpenStreetMap data not found in .*no_such_osm_folder.*buildings: .*no_such_osm_folder/sf/building\\.geojson\\.gz not found"
   FILE "${MINIBAY_TEST_TEMP_DIR}/MapMissingData.png"
