@@ -314,6 +314,25 @@ int TestMiniBayGTFSHostileInput(int, char*[])
       { { "stops.txt", 700 * MiBytes }, { "shapes.txt", 700 * MiBytes } });
     return LoadMessage(Temp("gtfs_hostile_memory.zip"));
   }, "gtfs_hostile_memory.zip: the feed's files are 1.4 GiB uncompressed, more than the 1.0 GiB (a quarter of the 4.0 GiB" });
+  cases.push_back({ "zip", "a member declaring 10 bytes, holding more", [&] {
+    ZipDeclaring(Temp("gtfs_hostile_short.zip"), TinyFeed(), { { "stops.txt", 10 } });
+    return LoadMessage(Temp("gtfs_hostile_short.zip"));
+  }, "gtfs_hostile_short.zip: stops.txt: " });
+  // A member declaring 10 bytes and inflating 200: the bytes inflated are
+  // counted against the file's and the feed's limits (small limits here).
+  auto lyingMember = [&](std::uint64_t fileBytes, std::uint64_t memory) {
+    ZipDeclaring(Temp("gtfs_hostile_inflate.zip"), { { "stops.txt", std::string(200, 'x') } }, { { "stops.txt", 10 } });
+    gtfs::Limits limits;
+    limits.FileBytes = fileBytes;
+    limits.Memory = memory;
+    gtfs::FeedFiles files;
+    std::string message;
+    return gtfs::ReadFeedFiles(Temp("gtfs_hostile_inflate.zip"), files, &message, limits) ? std::string("OK") : message;
+  };
+  cases.push_back({ "zip", "a member inflating past its file limit (limits)", [&] { return lyingMember(50, 0); },
+    "gtfs_hostile_inflate.zip: stops.txt: inflates to more than the 50 bytes a feed file may be" });
+  cases.push_back({ "zip", "a member inflating past the feed's limit (limits)", [&] { return lyingMember(GiBytes, 256); },
+    "stops.txt: the feed's files inflate to more than the 64 bytes (a quarter of the 256 bytes this process may use)" });
   cases.push_back({ "zip", "10001 entries", [&] {
     Files f = TinyFeed();
     for (int i = 0; i < 10001 - static_cast<int>(TinyFeed().size()); ++i)
@@ -370,6 +389,20 @@ int TestMiniBayGTFSHostileInput(int, char*[])
     return ReaderMessage(Temp("gtfs_hostile_pairs"), nullptr, 8 * 3600);
   }, "trip 'T1': 20000 stops on shape 'S1' of 200000 points", 20 });
 
+  cases.push_back({ "expansion", "stop_times.txt over a 64 KiB records budget (limits)", [&] {
+    Files f = TinyFeed();
+    std::string& times = f["stop_times.txt"];
+    for (int i = 0; i < 2000; ++i)
+    {
+      times += "T1,08:10:00,08:10:00,C," + std::to_string(10 + i) + "\n";
+    }
+    gtfs::Limits limits;
+    limits.TableBytes = 64 * 1024;
+    gtfs::Feed feed;
+    std::string message;
+    return gtfs::Parse(f, feed, nullptr, &message, limits) ? std::string("OK") : message;
+  }, "the file's records need more memory than the 65536 bytes a file's records may take" });
+
   // 4. Absurd times: the reader's time and the feed's distances.
   for (double t : { 1e308, -1e308 })
   {
@@ -386,8 +419,9 @@ int TestMiniBayGTFSHostileInput(int, char*[])
     [&ok] { return ReaderMessage(ok, nullptr, -1e308, true); }, "OK 0 trains" });
   cases.push_back({ "times", "shape_dist_traveled 1e308", [&] {
     Files f = TinyFeed();
+    // Before the limit: inf - inf between the first two points, NaN positions.
     f["shapes.txt"] = "shape_id,shape_pt_lat,shape_pt_lon,shape_pt_sequence,shape_dist_traveled\n"
-                      "S1,37.75,-122.451,0,-1e308\nS1,37.75,-122.44,1,0\nS1,37.75,-122.426,2,1e308\n";
+                      "S1,37.75,-122.451,0,-1e308\nS1,37.75,-122.44,1,1e308\nS1,37.75,-122.426,2,1e308\n";
     f["stop_times.txt"] = "trip_id,arrival_time,departure_time,stop_id,stop_sequence,shape_dist_traveled\n"
                           "T1,08:00:00,08:00:00,A,1,0\nT1,08:04:00,08:04:30,B,2,1e308\nT1,08:08:00,08:08:00,C,3,1e308\n";
     WriteFolder(Temp("gtfs_hostile_dist"), f);
