@@ -18,7 +18,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace minibay
 {
@@ -138,13 +140,76 @@ bool ReadMember(zip_t* za, zip_uint64_t index, zip_uint64_t declared, std::uint6
   return true;
 }
 
+/// Little-endian integers of a zip record.
+std::uint64_t LittleEndian(const std::string& b, size_t at, int bytes)
+{
+  std::uint64_t v = 0;
+  for (int k = bytes - 1; k >= 0; --k)
+  {
+    v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<size_t>(k)]);
+  }
+  return v;
+}
+
+/**
+ * The entry count a zip's end-of-central-directory record declares (its
+ * zip64 record's where there is one), read before libzip allocates its
+ * directory. False where there is no such record: libzip then says why.
+ */
+bool DeclaredEntries(const std::string& path, std::uint64_t size, std::uint64_t& entries)
+{
+  const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+  {
+    return false;
+  }
+  auto readAt = [&](std::uint64_t at, size_t n, std::string& out) {
+    out.assign(n, '\0');
+    return at + n <= size && pread(fd, &out[0], n, static_cast<off_t>(at)) == static_cast<ssize_t>(n);
+  };
+  // The record (22 bytes) ends the file, after a comment of at most 65,535 bytes.
+  const size_t tail = static_cast<size_t>(std::min<std::uint64_t>(size, 22 + 65535));
+  std::string b, z;
+  bool found = false;
+  if (tail >= 22 && readAt(size - tail, tail, b))
+  {
+    for (size_t at = tail - 22 + 1; at-- > 0;)
+    {
+      if (b.compare(at, 4, "PK\x05\x06") == 0)
+      {
+        entries = LittleEndian(b, at + 10, 2);
+        found = true;
+        // zip64: the locator just before points at the zip64 record.
+        if (entries == 0xFFFF && at >= 20 && b.compare(at - 20, 4, "PK\x06\x07") == 0 &&
+          readAt(LittleEndian(b, at - 20 + 8, 8), 56, z) && z.compare(0, 4, "PK\x06\x06") == 0)
+        {
+          entries = LittleEndian(z, 32, 8);
+        }
+        break;
+      }
+    }
+  }
+  close(fd);
+  return found;
+}
+
 bool ReadZip(const std::string& path, FeedFiles& files, std::string* message, const Limits& limits)
 {
   std::string error;
-  if (!CheckInputFile(path, limits.FeedBytes, error))
+  std::uint64_t size = 0, entries = 0;
+  if (!CheckInputFile(path, limits.FeedBytes, error, &size))
   {
     *message = path + ": " + error;
     return false;
+  }
+  auto tooMany = [&](std::uint64_t count) {
+    *message = path + ": " + std::to_string(count) + " entries, more than the " +
+      std::to_string(limits.ZipEntries) + " a feed's zip may hold";
+    return false;
+  };
+  if (DeclaredEntries(path, size, entries) && entries > limits.ZipEntries)
+  {
+    return tooMany(entries);
   }
   int err = 0;
   zip_t* za = zip_open(path.c_str(), ZIP_RDONLY, &err);
@@ -160,9 +225,7 @@ bool ReadZip(const std::string& path, FeedFiles& files, std::string* message, co
   const zip_int64_t n = zip_get_num_entries(za, 0);
   if (n < 0 || static_cast<std::uint64_t>(n) > limits.ZipEntries)
   {
-    *message = path + ": " + std::to_string(n) + " entries, more than the " +
-      std::to_string(limits.ZipEntries) + " a feed's zip may hold";
-    return false;
+    return tooMany(static_cast<std::uint64_t>(std::max<zip_int64_t>(n, 0)));
   }
   // The feed's files and their declared sizes, summed before anything is inflated.
   struct Member
@@ -1062,10 +1125,9 @@ bool ReadFeedFiles(
 
 std::uint64_t Frequency::Count() const
 {
-  // Start, End and Headway are checked (times below 1000 h, Headway >= 1 s): the count fits.
-  return this->End > this->Start && this->Headway > 0
-    ? static_cast<std::uint64_t>(std::ceil((this->End - this->Start) / this->Headway))
-    : 0;
+  // Parse() checks the times (below 1000 h) and Headway (>= 1 s); NaN or huge counts are clamped all the same.
+  const double n = std::ceil((this->End - this->Start) / this->Headway);
+  return !(n > 0) ? 0 : n >= 1e18 ? std::uint64_t(1e18) : static_cast<std::uint64_t>(n);
 }
 
 bool ParseDate(const std::string& text, Day& day)

@@ -343,6 +343,23 @@ int TestMiniBayGTFSHostileInput(int, char*[])
     return LoadMessage(Temp("gtfs_hostile_entries.zip"));
   }, "gtfs_hostile_entries.zip: 10001 entries, more than the 10000" });
 
+  cases.push_back({ "zip", "an end record declaring 60000 entries (read before libzip's directory)", [&] {
+    const std::string path = Temp("gtfs_hostile_eocd.zip");
+    minibay_test::WriteZip(path, TinyFeed());
+    std::fstream z(path, std::ios::in | std::ios::out | std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(z)), std::istreambuf_iterator<char>());
+    const size_t at = bytes.rfind(std::string("PK\x05\x06", 4));
+    for (size_t o : { at + 8, at + 10 })
+    {
+      bytes[o] = static_cast<char>(60000 & 0xff);
+      bytes[o + 1] = static_cast<char>(60000 >> 8);
+    }
+    z.seekp(0);
+    z.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    z.close();
+    return LoadMessage(path);
+  }, "gtfs_hostile_eocd.zip: 60000 entries, more than the 10000" });
+
   // 3. Expansion bombs: frequencies, stop times on long shapes, trains at once.
   cases.push_back({ "expansion", "frequencies: 200 trips a second for 48 h", [&] {
     std::string rows;
