@@ -72,23 +72,6 @@ std::string Clock(double t)
   return buf;
 }
 
-std::string NumberedName(const std::string& pattern, int i)
-{
-  if (pattern.find('%') != std::string::npos)
-  {
-    char buf[4096];
-    std::snprintf(buf, sizeof(buf), pattern.c_str(), i);
-    return buf;
-  }
-  char num[16];
-  std::snprintf(num, sizeof(num), "_%04d", i);
-  const auto dot = pattern.rfind('.');
-  if (dot == std::string::npos || pattern.find('/', dot) != std::string::npos)
-  {
-    return pattern + num + ".png";
-  }
-  return pattern.substr(0, dot) + num + pattern.substr(dot);
-}
 
 /// Clock entry: "8", "0830", "8:30", "08:30:15" -> seconds of the day; false if malformed.
 bool ParseClock(const std::string& text, double& seconds)
@@ -638,7 +621,7 @@ void Viewer::ShowCloudsVisible(bool visible)
 void Viewer::Screenshot()
 {
   const std::string name =
-    NumberedName(this->ScreenshotPattern, static_cast<int>(this->Screenshots.size()));
+    NumberedFileName(this->ScreenshotPattern, static_cast<int>(this->Screenshots.size()));
   try
   {
     // A still, full-quality frame (today's).

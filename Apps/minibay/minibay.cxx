@@ -3,15 +3,19 @@
 #include "MiniBayBake.h"
 #include "MiniBayClock.h"
 #include "MiniBayCloudsSection.h"
+#include "MiniBayImageOutput.h"
 #include "MiniBayScene.h"
 #include "MiniBayViewer.h"
 
 #include <CLI/CLI.hpp>
 
+#include <vtkLogger.h>
 #include <vtkObject.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkStringOutputWindow.h>
+
+#include <MiniBayInputFile.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -55,23 +59,49 @@ void Progress(int done, int total, bool quiet)
   std::fflush(stderr);
 }
 
-std::string FrameName(const std::string& pattern, int i)
+
+/// Keep VTK's own reports off stderr: its output window (ERR| blocks and
+/// executive dumps) and its logger (coloured WARN| lines). Errors still
+/// reach the user, as one SceneError line each.
+void Quiet(vtkOutputWindow* window)
 {
-  // out.png -> out_0000.png; a printf pattern (out_%04d.png) is used as given.
-  if (pattern.find('%') != std::string::npos)
+  vtkOutputWindow::SetInstance(window);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+/// --size against what a frame needs (Scene::CheckImageSize), as a usage error.
+void CheckSize(int w, int h)
+{
+  try
   {
-    char buf[4096];
-    std::snprintf(buf, sizeof(buf), pattern.c_str(), i);
-    return buf;
+    minibay::Scene::CheckImageSize(w, h);
   }
-  const auto dot = pattern.rfind('.');
-  char num[16];
-  std::snprintf(num, sizeof(num), "_%04d", i);
-  if (dot == std::string::npos || pattern.find('/', dot) != std::string::npos)
+  catch (const minibay::SceneError& e)
   {
-    return pattern + num + ".png";
+    throw minibay::SceneError(std::string("--size: ") + e.what());
   }
-  return pattern.substr(0, dot) + num + pattern.substr(dot);
+}
+
+/// The scene time --time gives: seconds or HH:MM:SS, within the scene-time range.
+double ParseTime(const std::string& text)
+{
+  double time = 0.0;
+  if (!minibay::ParseClock(text, time))
+  {
+    char* end = nullptr;
+    time = std::strtod(text.c_str(), &end);
+    if (text.empty() || !end || *end != '\0')
+    {
+      throw minibay::SceneError("--time: expected seconds or HH:MM:SS, got '" +
+        minibay::JsonReader::Printable(text, minibay::JsonReader::MaxKeyEcho) + "'");
+    }
+  }
+  std::string error;
+  if (!minibay::CheckSceneTime(time, error))
+  {
+    throw minibay::SceneError("--time: " + error);
+  }
+  return time;
 }
 
 /// An exception that is not a SceneError (a library's, escaped from a
@@ -168,7 +198,7 @@ int RunView(const ViewOptions& o)
   vtkNew<vtkStringOutputWindow> quietWindow;
   if (!o.Verbose)
   {
-    vtkOutputWindow::SetInstance(quietWindow);
+    Quiet(quietWindow);
   }
   try
   {
@@ -177,17 +207,15 @@ int RunView(const ViewOptions& o)
     {
       throw minibay::SceneError("--size: expected WxH (for example 1280x720), got '" + o.Size + "'");
     }
-    std::string events;
-    if (!o.Events.empty())
+    CheckSize(w, h);
+    std::string events, error;
+    if (!o.Events.empty() && !minibay::ReadInputFile(o.Events, minibay::TextFileLimit, events, error))
     {
-      std::ifstream in(o.Events);
-      if (!in)
-      {
-        throw minibay::SceneError(o.Events + ": --events: cannot open event file");
-      }
-      std::stringstream ss;
-      ss << in.rdbuf();
-      events = ss.str();
+      throw minibay::SceneError(o.Events + ": --events: cannot open event file (" + error + ")");
+    }
+    if (o.TimeGiven && !minibay::CheckSceneTime(o.Time, error))
+    {
+      throw minibay::SceneError("--time: " + error);
     }
     // Load and build before any window exists: a bad scene opens none.
     minibay::Scene scene;
@@ -229,7 +257,7 @@ int RunView(const ViewOptions& o)
 int RunBake(const minibay::BakeOptions& o, bool quiet)
 {
   vtkNew<vtkStringOutputWindow> quietWindow;
-  vtkOutputWindow::SetInstance(quietWindow); // errors come back as one SceneError line
+  Quiet(quietWindow); // errors come back as one SceneError line
   try
   {
     const std::string summary = minibay::Bake(o);
@@ -307,7 +335,7 @@ int main(int argc, char* argv[])
   {
     // Errors reach the user as one line each through SceneError (observers
     // still see every VTK error); VTK's own multi-line reports are kept out.
-    vtkOutputWindow::SetInstance(quietWindow);
+    Quiet(quietWindow);
   }
   try
   {
@@ -316,21 +344,19 @@ int main(int argc, char* argv[])
     {
       throw minibay::SceneError("--size: expected WxH (for example 1280x720), got '" + size + "'");
     }
+    CheckSize(w, h);
+    if (timeGiven)
+    {
+      time = ParseTime(timeText);
+    }
     minibay::Scene scene;
     scene.Load(sceneFile);
+    // Before the (long) build: the output is no FIFO, device, folder or input.
+    minibay::CheckWritable(frames > 0 ? minibay::NumberedFileName(output, 0) : output, "output image");
     scene.Build(w, h, demDir);
     for (const std::string& warning : scene.GetContext().Warnings)
     {
       std::cerr << "minibay: warning: " << warning << "\n";
-    }
-    if (timeGiven && !minibay::ParseClock(timeText, time))
-    {
-      char* end = nullptr;
-      time = std::strtod(timeText.c_str(), &end);
-      if (timeText.empty() || !end || *end != '\0')
-      {
-        throw minibay::SceneError("--time: expected seconds or HH:MM:SS, got '" + timeText + "'");
-      }
     }
     const double t0 = timeGiven ? time : scene.TimeStart;
     if (frames <= 0)
@@ -347,7 +373,7 @@ int main(int argc, char* argv[])
     for (int i = 0; i < frames; ++i)
     {
       scene.SetTime(t0 + i / fps);
-      scene.RenderToPNG(FrameName(output, i));
+      scene.RenderToPNG(minibay::NumberedFileName(output, i));
       if (bar)
       {
         Progress(i + 1, frames, quiet);
@@ -355,8 +381,8 @@ int main(int argc, char* argv[])
     }
     if (!quiet)
     {
-      std::cerr << "minibay: wrote " << frames << " frames, " << FrameName(output, 0) << " to "
-                << FrameName(output, frames - 1) << "\n";
+      std::cerr << "minibay: wrote " << frames << " frames, " << minibay::NumberedFileName(output, 0) << " to "
+                << minibay::NumberedFileName(output, frames - 1) << "\n";
     }
     return 0;
   }

@@ -14,6 +14,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtksys/SystemTools.hxx>
 
 namespace minibay
@@ -62,6 +63,13 @@ void BuildingsSection::Build(SceneContext& ctx)
     this->Filter->SetTerrainConnection(ctx.Catalog->GetOutputPort("terrain"));
   }
   UpdateOrThrow(this->Filter, this->File + ": buildings: " + file);
+  // Heights ignored, footprints simplified or skipped: the user hears of it.
+  vtkNew<vtkStringArray> warnings;
+  this->Filter->GetWarnings(warnings);
+  for (vtkIdType i = 0; i < warnings->GetNumberOfValues(); ++i)
+  {
+    ctx.Warnings.push_back("buildings: " + file + ": " + warnings->GetValue(i));
+  }
   // One polydata, one actor for the whole city; buildings smaller than
   // minPixels on screen are culled for the camera of each render.
   vtkNew<vtkPolyData> city;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace minibay
 {
@@ -47,6 +48,19 @@ bool ParseClock(const std::string& text, double& seconds)
   return true;
 }
 
+bool CheckSceneTime(double t, std::string& error)
+{
+  if (std::isfinite(t) && std::abs(t) <= MaxSceneTime)
+  {
+    return true;
+  }
+  std::ostringstream os;
+  os << t << " is outside [" << -MaxSceneTime << ", " << MaxSceneTime
+     << "] seconds (a year either side of time.date)";
+  error = os.str();
+  return false;
+}
+
 double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const char* key,
   const std::string& path, double def)
 {
@@ -61,7 +75,13 @@ double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const 
     }
     return s;
   }
-  return reader.Number(obj, key, path, def);
+  const double t = reader.Number(obj, key, path, def);
+  std::string error;
+  if (!CheckSceneTime(t, error))
+  {
+    reader.Fail(JsonReader::Join(path, key), error);
+  }
+  return t;
 }
 
 void CheckDateAndZone(const JsonReader& reader, const std::string& date, const std::string& zone)

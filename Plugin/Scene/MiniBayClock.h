@@ -14,6 +14,19 @@
 
 namespace minibay
 {
+/**
+ * The range of scene times, in seconds from midnight of time.date: a year
+ * either side (366 days). Times beyond it are refused, not wrapped: every
+ * clock, sun and schedule computation stays in exact integer range.
+ */
+constexpr double MaxSceneTime = 366.0 * 86400.0;
+
+/**
+ * Whether t is a finite scene time within +/-MaxSceneTime; otherwise what
+ * is wrong, in words ("1e+308 is outside [-31622400, 31622400] seconds").
+ */
+bool CheckSceneTime(double t, std::string& error);
+
 /// "H:MM", "HH:MM:SS" (hours may pass 24) to seconds; false if malformed.
 bool ParseClock(const std::string& text, double& seconds);
 

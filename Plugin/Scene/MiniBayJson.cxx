@@ -2,7 +2,10 @@
 #include "MiniBayJson.h"
 
 #include "MiniBayGLTFCheck.h" // JSONNestingDepth
+#include <MiniBayInputFile.h>
 #include <MiniBayMercator.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <fstream>
@@ -20,14 +23,13 @@ std::string TypeName(const nlohmann::json& v)
 
 nlohmann::json JsonReader::ParseFile() const
 {
-  std::ifstream in(this->File);
-  if (!in)
+  // A regular file of at most TextFileLimit: never a FIFO, a device, or a
+  // file read until memory runs out.
+  std::string text, error;
+  if (!ReadInputFile(this->File, TextFileLimit, text, error))
   {
-    throw SceneError(this->File + ": cannot open scene file");
+    throw SceneError(Printable(this->File) + ": cannot open scene file (" + error + ")");
   }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
   // Bounded nesting: nothing in a scene is deeper than a few levels, and
   // deep values would make printing them (in error messages) recurse.
   if (JSONNestingDepth(text.data(), text.size(), MaxJSONDepth) > MaxJSONDepth)
@@ -55,11 +57,19 @@ nlohmann::json JsonReader::ParseFile() const
         ++col;
       }
     }
+    // nlohmann's text: "[json.exception...] parse error at line 1, column 2:
+    // syntax error while parsing value - invalid literal; last read: '<bytes>'".
+    // Kept: the reason in words; dropped: the id and the raw bytes.
     std::string msg = e.what();
     const auto pos = msg.find("syntax error");
     if (pos != std::string::npos)
     {
       msg = msg.substr(pos);
+    }
+    const auto last = msg.find("; last read");
+    if (last != std::string::npos)
+    {
+      msg = msg.substr(0, last);
     }
     throw SceneError(this->File + ":" + std::to_string(line) + ":" + std::to_string(col) +
       ": JSON " + msg);
@@ -75,8 +85,28 @@ nlohmann::json JsonReader::ParseFile() const
 
 void JsonReader::Fail(const std::string& path, const std::string& what) const
 {
-  throw SceneError(this->File + ": " + (path.empty() ? std::string("(top level)") : path) +
-    ": " + what);
+  throw SceneError(Printable(this->File) + ": " +
+    (path.empty() ? std::string("(top level)") : Printable(path, MaxKeyEcho)) + ": " +
+    Printable(what, MaxMessage));
+}
+
+std::string JsonReader::Printable(const std::string& text, std::size_t maxLength)
+{
+  // One line of printable text: control bytes (a NUL, a newline) become '?',
+  // and a long key or value is cut (a 10 MB unknown key is not echoed whole).
+  std::string out;
+  const std::size_t n = std::min(text.size(), maxLength);
+  out.reserve(n + 16);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
+  }
+  if (text.size() > maxLength)
+  {
+    out += "... (" + std::to_string(text.size()) + " bytes)";
+  }
+  return out;
 }
 
 void JsonReader::RequireObject(const json& v, const std::string& path) const
@@ -207,7 +237,13 @@ std::string JsonReader::String(
   {
     this->Fail(Join(path, key), "expected a string, got " + TypeName(v));
   }
-  return v.get<std::string>();
+  std::string s = v.get<std::string>();
+  if (s.find('\0') != std::string::npos)
+  {
+    // "a\u0000b" would name file "a" to every C API.
+    this->Fail(Join(path, key), "holds a NUL character (\\u0000)");
+  }
+  return s;
 }
 
 void JsonReader::Vector(

@@ -45,6 +45,12 @@ public:
 
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const;
 
+  /// Longest key path and message echoed in an error, in bytes.
+  static constexpr std::size_t MaxKeyEcho = 200;
+  static constexpr std::size_t MaxMessage = 2000;
+  /// text as one printable line (control bytes as '?'), cut after maxLength bytes.
+  static std::string Printable(const std::string& text, std::size_t maxLength = 4096);
+
   void RequireObject(const json& v, const std::string& path) const;
   void CheckKeys(const json& obj, const std::string& path,
     std::initializer_list<const char*> allowed) const;

@@ -4,6 +4,8 @@
 #include "MiniBayClock.h"
 #include "MiniBayImageOutput.h"
 
+#include <MiniBayInputFile.h>
+
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCamera.h>
@@ -118,7 +120,8 @@ void Scene::Load(const std::string& fileName)
   }
   catch (const std::exception& e)
   {
-    throw SceneError(fileName + ": " + key + ": " + e.what());
+    throw SceneError(JsonReader::Printable(fileName) + ": " + key + ": " +
+      JsonReader::Printable(e.what(), JsonReader::MaxMessage));
   }
 }
 
@@ -234,17 +237,31 @@ void Scene::LoadSections(const std::string& fileName, std::string& current)
   this->Loaded = true;
 }
 
+void Scene::CheckImageSize(int width, int height)
+{
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width < 1 || height < 1 || width > MaxImageSide || height > MaxImageSide)
+  {
+    throw SceneError("image size " + size + " is outside 1x1 to " + std::to_string(MaxImageSide) +
+      "x" + std::to_string(MaxImageSide));
+  }
+  const std::uint64_t need = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
+    ImageBytesPerPixel;
+  const std::uint64_t limit = MemoryLimit();
+  if (limit > 0 && need > limit / 2)
+  {
+    throw SceneError("image size " + size + " needs about " + FormatBytes(need) +
+      " for its frame buffers, more than half of the " + FormatBytes(limit) + " this process may use");
+  }
+}
+
 void Scene::Build(int width, int height, const std::string& demDir)
 {
   if (!this->Loaded)
   {
     throw SceneError("Scene::Build: no scene loaded");
   }
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
-  {
-    throw SceneError("--size: " + std::to_string(width) + "x" + std::to_string(height) +
-      " is outside 1x1 to 16384x16384");
-  }
+  CheckImageSize(width, height);
   CheckDisplay();
 
   this->Window->SetOffScreenRendering(this->Interactive ? 0 : 1);
@@ -333,10 +350,27 @@ void Scene::BuildObjects(const std::string& demDir)
   {
     throw SceneError(this->Context.SceneFile + ": camera: position outside Web Mercator");
   }
+  double dir[3] = { at[0] - eye[0], at[1] - eye[1], at[2] - eye[2] };
+  const double distance = vtkMath::Norm(dir);
+  if (!(distance > 1e-3))
+  {
+    throw SceneError(this->Context.SceneFile +
+      ": camera.lookAt: the same point as camera.eye (the camera needs a direction)");
+  }
   vtkCamera* cam = this->Renderer->GetActiveCamera();
   cam->SetPosition(eye);
   cam->SetFocalPoint(at);
-  cam->SetViewUp(0, 0, 1);
+  // Up is +Z, except for a camera looking (nearly) straight up or down,
+  // whose up is north: +Z there would be parallel to the view direction.
+  const double horizontal = std::hypot(dir[0], dir[1]);
+  if (horizontal < 1e-6 * distance)
+  {
+    cam->SetViewUp(0, dir[2] < 0 ? 1 : -1, 0);
+  }
+  else
+  {
+    cam->SetViewUp(0, 0, 1);
+  }
   cam->SetViewAngle(this->ViewAngle);
   cam->SetParallelProjection(this->Parallel);
   cam->SetParallelScale(this->ParallelScale);
@@ -393,9 +427,10 @@ void Scene::UpdateSun()
 
 void Scene::SetTime(double t)
 {
-  if (!std::isfinite(t))
+  std::string error;
+  if (!CheckSceneTime(t, error))
   {
-    throw SceneError("--time: scene time must be finite");
+    throw SceneError(this->Context.SceneFile + ": scene time: " + error);
   }
   if (this->Built && this->UpdateSunFromTime(t))
   {

@@ -25,6 +25,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -115,6 +116,22 @@ public:
   bool GetInteractive() const { return this->Interactive; }
   /// Build the VTK scene in an offscreen (or, interactive, on-screen) window of the given size (throws SceneError).
   void Build(int width, int height, const std::string& demDir = std::string());
+
+  /// The largest image side, in pixels (OpenGL's texture limit on llvmpipe).
+  static constexpr int MaxImageSide = 16384;
+  /**
+   * Memory one pixel of a frame takes, in bytes, for the check below: the
+   * window's color and depth buffers, the cloud and shadow passes' float
+   * targets, the grabbed image and the PNG encoder's copy (measured: see
+   * docs/fuzzing.md).
+   */
+  static constexpr std::uint64_t ImageBytesPerPixel = 64;
+  /**
+   * Throws SceneError unless a width x height frame fits: each side in
+   * 1..MaxImageSide, and width * height * ImageBytesPerPixel at most half of
+   * MemoryLimit() (physical memory, or ulimit -v when lower).
+   */
+  static void CheckImageSize(int width, int height);
   /**
    * Build the scene's objects, sun and camera into the renderer without a
    * window or a display (vtkMiniBaySceneReader's path; Build() calls it).

@@ -47,6 +47,7 @@
 #include "vtkVolume.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <MiniBayInputFile.h>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -544,7 +545,9 @@ void vtkMiniBaySceneReader::PrintSelf(ostream& os, vtkIndent indent)
 //------------------------------------------------------------------------------
 bool vtkMiniBaySceneReader::CanReadFile(const char* fileName)
 {
-  if (!fileName)
+  // Regular files only: probing a FIFO would block the GUI's File > Open.
+  std::string error;
+  if (!fileName || !minibay::CheckInputFile(fileName, minibay::TextFileLimit, error))
   {
     return false;
   }
