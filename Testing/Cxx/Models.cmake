@@ -54,6 +54,30 @@ minibay_models_bad_input(timetable "trains\\.lines\\[0\\]\\.trains\\[0\\]\\.stop
 minibay_models_bad_input(unknownid "bad_unknownid\\.json: trains\\.model: unknown id 'tram-car'")
 minibay_models_bad_input(offterrain "bad_offterrain\\.json: trains\\.lines\\[0\\]: .*route: \\(-122\\.3[0-9]*, 37\\.76[0-9]*\\) is outside the terrain.*\"altitude\": \"absolute\"")
 
+# Hostile model files through the command line: a FIFO (refused before it is
+# opened, so nothing blocks; the timeout fails a regression fast) and a 3 GiB
+# sparse .glb (refused from its size, nothing read). Made at configure time.
+set(_mh "${MINIBAY_TEST_TEMP_DIR}/models-hostile")
+file(MAKE_DIRECTORY "${_mh}")
+if (NOT EXISTS "${_mh}/fifo.glb")
+  execute_process(COMMAND mkfifo "${_mh}/fifo.glb")
+endif ()
+file(WRITE "${_mh}/huge.glb" "glTF")
+execute_process(COMMAND truncate -s 3G "${_mh}/huge.glb")
+foreach (_case IN ITEMS "fifo|is a FIFO, not a regular file" "huge|is 3.0 GiB, more than the 1.0 GiB")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _regex)
+  file(WRITE "${_mh}/${_name}.json"
+    "{ \"models\": [ { \"id\": \"m\", \"file\": \"${_name}.glb\", \"lon\": -122.44, \"lat\": 37.75 } ] }\n")
+  minibay_add_cli_failure_test(ModelsBadInput_${_name}
+    REGEX "${_name}\\.json: models\\[0\\]\\.file: [^\n]*${_name}\\.glb: glTF file ${_regex}"
+    NO_FILE "${_mh}/${_name}.png"
+    COMMAND $<TARGET_FILE:minibay> render "${_mh}/${_name}.json" -o "${_mh}/${_name}.png" --size 64x64 -q)
+  set_tests_properties("MiniBay::ModelsBadInput_${_name}" PROPERTIES TIMEOUT 60)
+  set_property(TEST "MiniBay::ModelsBadInput_${_name}" APPEND PROPERTY LABELS models)
+endforeach ()
+
 # The committed BART car is what minibay-bart-car generates, and it reads back.
 add_test(NAME MiniBay::ModelsBartCarGenerate
   COMMAND minibay-bart-car "${MINIBAY_TEST_TEMP_DIR}/bart_car.glb")
