@@ -30,6 +30,23 @@
  * memory) are caught. Each is a vtkErrorMacro naming the file and the field,
  * and a failed request.
  *
+ * Hostile input is refused before anything is allocated for it. Requirements
+ * (reasons in MiniBayGLTFCheck.h and MiniBayImageCheck.h; docs/models.md):
+ * - the model, its buffers and images are regular files (no FIFO, device,
+ *   folder, NUL in the name), at most 1 GiB (model, buffer) and 256 MiB
+ *   (image file);
+ * - at most 4 million JSON values, 100,000 entries per collection, 100,000
+ *   primitives (in all, and drawn), 64 morph targets per primitive, a node
+ *   hierarchy 256 deep; scenes list roots, once each;
+ * - the memory loading takes, estimated from the declared counts, within
+ *   min(4 GiB, half of minibay::MemoryLimit());
+ * - node transforms finite and bounded (translation 1e7, scale 1e6, unit
+ *   rotation, affine matrix);
+ * - textures are PNG or JPEG, at most 16384 pixels a side and 256 MiB
+ *   decoded, and decode whole without a library error;
+ * - loaded attributes are finite and positions, after the node transforms,
+ *   within 1e7 model units.
+ *
  * @sa vtkMiniBayModelPlacement, vtkGLTFImporter
  */
 #ifndef vtkMiniBayGLTFModelReader_h
