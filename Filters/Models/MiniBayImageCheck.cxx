@@ -41,7 +41,10 @@ bool CheckSides(std::uint64_t width, std::uint64_t height, const char* type, std
   return true;
 }
 
-bool CheckDecoded(std::uint64_t bytes, std::uint64_t width, std::uint64_t height, const char* type,
+bool CheckDecoded(std::uint64_t bytes,
+  std::uint64_t width,
+  std::uint64_t height,
+  const char* type,
   std::string& error)
 {
   if (bytes > MaxImageBytes)
@@ -124,7 +127,9 @@ std::uint64_t DecodePNG(png_structp png, png_infop info, PNGSource& src, std::st
   return rowBytes * height;
 }
 
-bool CheckPNG(const unsigned char* data, std::size_t size, std::string& error,
+bool CheckPNG(const unsigned char* data,
+  std::size_t size,
+  std::string& error,
   std::uint64_t* decodedBytes)
 {
   // The IHDR chunk follows the 8-byte signature: its sides before libpng allocates.
@@ -212,7 +217,9 @@ std::uint64_t DecodeJPEG(jpeg_decompress_struct& cinfo, std::string* error)
   return rowBytes * height;
 }
 
-bool CheckJPEG(const unsigned char* data, std::size_t size, std::string& error,
+bool CheckJPEG(const unsigned char* data,
+  std::size_t size,
+  std::string& error,
   std::uint64_t* decodedBytes)
 {
   jpeg_decompress_struct cinfo;
@@ -256,8 +263,10 @@ ImageType DetectImageType(const unsigned char* data, std::size_t size)
   return ImageType::Unknown;
 }
 
-bool CheckImage(
-  const unsigned char* data, std::size_t size, std::string& error, std::uint64_t* decodedBytes)
+bool CheckImage(const unsigned char* data,
+  std::size_t size,
+  std::string& error,
+  std::uint64_t* decodedBytes)
 {
   switch (DetectImageType(data, size))
   {

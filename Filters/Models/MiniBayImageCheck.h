@@ -52,7 +52,9 @@ ImageType DetectImageType(const unsigned char* data, std::size_t size);
  * above. On success `decodedBytes` (when given) is the size VTK's reader
  * will allocate. On failure `error` says why in one line.
  */
-bool CheckImage(const unsigned char* data, std::size_t size, std::string& error,
+bool CheckImage(const unsigned char* data,
+  std::size_t size,
+  std::string& error,
   std::uint64_t* decodedBytes = nullptr);
 }
 

@@ -38,7 +38,6 @@
 #include <fstream>
 #include <map>
 #include <new>
-#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayGLTFModelReader);

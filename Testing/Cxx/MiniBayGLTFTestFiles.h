@@ -31,7 +31,8 @@ inline std::string Base64(const std::string& bytes)
 {
   std::string out(bytes.size() * 4 / 3 + 8, '\0');
   const auto n = vtkBase64Utilities::Encode(reinterpret_cast<const unsigned char*>(bytes.data()),
-    bytes.size(), reinterpret_cast<unsigned char*>(&out[0]));
+    bytes.size(),
+    reinterpret_cast<unsigned char*>(&out[0]));
   out.resize(n);
   return out;
 }
@@ -58,7 +59,8 @@ inline std::vector<float> Triangle()
  * level (",\"images\": [...]").
  */
 inline std::string TriangleGLTF(const std::string& nodes = "[{ \"mesh\": 0 }]",
-  const std::vector<float>& positions = Triangle(), const std::string& extra = "",
+  const std::vector<float>& positions = Triangle(),
+  const std::string& extra = "",
   const std::string& bufferURI = "")
 {
   const std::string data = FloatBytes(positions);
@@ -69,9 +71,9 @@ inline std::string TriangleGLTF(const std::string& nodes = "[{ \"mesh\": 0 }]",
     "\"accessors\": [ { \"bufferView\": 0, \"componentType\": 5126, \"count\": " +
     std::to_string(positions.size() / 3) +
     ", \"type\": \"VEC3\" } ], \"bufferViews\": [ { \"buffer\": 0, \"byteLength\": " +
-    std::to_string(data.size()) + " } ], \"buffers\": [ { \"byteLength\": " +
-    std::to_string(data.size()) + ", \"uri\": \"" + (bufferURI.empty() ? DataURI(data) : bufferURI) +
-    "\" } ]" + extra + " }";
+    std::to_string(data.size()) +
+    " } ], \"buffers\": [ { \"byteLength\": " + std::to_string(data.size()) + ", \"uri\": \"" +
+    (bufferURI.empty() ? DataURI(data) : bufferURI) + "\" } ]" + extra + " }";
 }
 
 /// Reading `file` fails, with an error naming the file and holding `expect`.

@@ -48,7 +48,8 @@ int TestMiniBayGLTFHostileFiles(int, char*[])
   const std::string fifoPng = Fifo("TestHostile.png");
   MINIBAY_CHECK(!fifoPng.empty());
   MINIBAY_CHECK(GLTFFails("TestHostileFifoImage.gltf",
-    TriangleGLTF("[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"TestHostile.png\" } ]"),
+    TriangleGLTF(
+      "[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"TestHostile.png\" } ]"),
     "images[0] ('TestHostile.png'): is a FIFO"));
 
   // Devices that never end: the model, a buffer, an image.
@@ -57,7 +58,8 @@ int TestMiniBayGLTFHostileFiles(int, char*[])
     TriangleGLTF("[{ \"mesh\": 0 }]", Triangle(), "", "/dev/zero"),
     "external buffer '/dev/zero' is a device"));
   MINIBAY_CHECK(GLTFFails("TestHostileRandomImage.gltf",
-    TriangleGLTF("[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"/dev/urandom\" } ]"),
+    TriangleGLTF(
+      "[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"/dev/urandom\" } ]"),
     "images[0] ('/dev/urandom'): is a device"));
 
   // 3 GiB sparse files: a .glb (its header claims the size), a buffer, an image.
@@ -72,7 +74,8 @@ int TestMiniBayGLTFHostileFiles(int, char*[])
     "external buffer 'TestHostileHuge.bin' is 3.0 GiB, more than the 1.0 GiB"));
   MINIBAY_CHECK(!Sparse("TestHostileHuge.png", huge, "\x89PNG\r\n\x1a\n").empty());
   MINIBAY_CHECK(GLTFFails("TestHostileHugeImage.gltf",
-    TriangleGLTF("[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"TestHostileHuge.png\" } ]"),
+    TriangleGLTF(
+      "[{ \"mesh\": 0 }]", Triangle(), ", \"images\": [ { \"uri\": \"TestHostileHuge.png\" } ]"),
     "images[0] ('TestHostileHuge.png'): is 3.0 GiB, more than the 256 MiB"));
   // A buffer declaring more than a buffer may hold (the file need not exist).
   MINIBAY_CHECK(GLTFFails("TestHostileBigBuffer.gltf",
