@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace minibay
@@ -32,6 +33,30 @@ std::string WriteInput(const uint8_t* data, size_t size, const std::string& suff
     std::abort();
   }
   return path;
+}
+
+std::string WriteInputInFolder(
+  const uint8_t* data, size_t size, const std::string& suffix, const std::string& relative)
+{
+  const char* dir = std::getenv("TMPDIR");
+  const std::string folder = std::string(dir && *dir ? dir : "/tmp") + "/minibay-fuzz-" +
+    std::to_string(static_cast<long>(getpid())) + suffix;
+  // The folders on the way to the file, once each run (mkdir of an existing one is a no-op).
+  for (std::string::size_type slash = 0; slash != std::string::npos;
+       slash = relative.find('/', slash + 1))
+  {
+    mkdir((folder + "/" + relative.substr(0, slash)).c_str(), 0755);
+  }
+  const std::string path = folder + "/" + relative;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  out.close();
+  if (!out)
+  {
+    std::fprintf(stderr, "fuzz: cannot write %s\n", path.c_str());
+    std::abort();
+  }
+  return folder;
 }
 
 void QuietVTK()

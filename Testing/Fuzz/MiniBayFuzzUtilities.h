@@ -21,6 +21,14 @@ namespace fuzz
 /// Write the input to this process's temporary file ending in `suffix`; returns its path.
 std::string WriteInput(const uint8_t* data, size_t size, const std::string& suffix);
 
+/**
+ * Write the input to `relative` inside this process's temporary folder
+ * ending in `suffix` (created with the folders `relative` names); returns
+ * the folder's path. For readers that take a folder (a tile pyramid).
+ */
+std::string WriteInputInFolder(
+  const uint8_t* data, size_t size, const std::string& suffix, const std::string& relative);
+
 /// Silence VTK's error output (errors are expected; crashes are what count).
 void QuietVTK();
 }
