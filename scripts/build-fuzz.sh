@@ -9,4 +9,4 @@ jobs="${MINIBAY_JOBS:-$(nproc)}"
 CC="${CC:-clang-14}" CXX="${CXX:-clang++-14}" cmake -G Ninja -S "$here" -B "$build" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMINIBAY_FUZZ=ON -DBUILD_TESTING=OFF \
   -DMINIBAY_ENABLE_PLUGIN=OFF -DMINIBAY_ENABLE_PYTHON=OFF -DMINIBAY_ENABLE_BENCHMARKS=OFF "$@"
-cmake --build "$build" -j "$jobs" --target fuzz_dem fuzz_gltf fuzz_vdb fuzz_scene fuzz_gtfs fuzz_map fuzz_tile
+cmake --build "$build" -j "$jobs" --target fuzz_dem fuzz_gltf fuzz_vdb fuzz_scene fuzz_gtfs fuzz_map fuzz_tile fuzz_image

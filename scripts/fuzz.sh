@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A real fuzzing session of one target (libFuzzer, ASan + UBSan):
-#   scripts/fuzz.sh TARGET MINUTES      TARGET: dem, gltf, vdb, scene, gtfs, map, tile
+#   scripts/fuzz.sh TARGET MINUTES      TARGET: dem, gltf, vdb, scene, gtfs, map, tile, image
 # Builds build-fuzz/ (scripts/build-fuzz.sh) if needed, fuzzes from a working
 # corpus seeded with Testing/Data/Fuzz/TARGET/ (new inputs go to
 # build-fuzz/corpus/TARGET, not into the source tree), one worker, niced.
