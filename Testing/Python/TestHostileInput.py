@@ -397,13 +397,17 @@ def _(c):
 
 
 def main():
+    global TIME_LIMIT
     ap = argparse.ArgumentParser()
     ap.add_argument("--minibay")
     ap.add_argument("--temp", default="/tmp")
     ap.add_argument("--dem-dir", default="")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--time-limit", type=float, default=TIME_LIMIT,
+                    help="seconds before a run counts as a hang (default %(default)s)")
     ap.add_argument("case", nargs="?")
     args = ap.parse_args()
+    TIME_LIMIT = args.time_limit
     if args.list:
         print("\n".join(sorted(CASES)))
         return 0
