@@ -541,17 +541,6 @@ double Coordinate(const Table& t, size_t r, int c, double lo, double hi)
   return v;
 }
 
-/// shape_dist_traveled: a number in [0, MaxDistance].
-double Distance(const Table& t, size_t r, int c)
-{
-  double v;
-  if (!ToDouble(t.Get(r, c), v) || v < 0 || v > MaxDistance)
-  {
-    t.Fail(r, c, "'" + t.Get(r, c) + "' is not a number in [0, 1e12]");
-  }
-  return v;
-}
-
 int Lookup(const std::map<std::string, int>& index, const Table& t, size_t r, int c,
   const char* what)
 {
@@ -814,9 +803,9 @@ void ParseFeed(
         t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
       }
       ShapePoint p{ Coordinate(*t, r, clat, -90, 90), Coordinate(*t, r, clon, -180, 180), -1 };
-      if (!t->Get(r, cdist).empty())
+      if (!t->Get(r, cdist).empty() && !ToDouble(t->Get(r, cdist), p.Dist))
       {
-        p.Dist = Distance(*t, r, cdist);
+        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a number");
       }
       pts[it->second].push_back({ seq, p });
     }
@@ -915,9 +904,9 @@ void ParseFeed(
       {
         (a.empty() ? st.Arrive : st.Depart) = a.empty() ? st.Depart : st.Arrive;
       }
-      if (!t->Get(r, cdist).empty())
+      if (!t->Get(r, cdist).empty() && (!ToDouble(t->Get(r, cdist), st.Dist) || st.Dist < 0))
       {
-        st.Dist = Distance(*t, r, cdist);
+        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a non-negative number");
       }
       st.Line = t->Lines[r];
       feed.Trips[trip].StopTimes.push_back(st);

@@ -82,9 +82,6 @@ struct Limits
   std::uint64_t Memory = 0;
 };
 
-/// The largest shape_dist_traveled accepted (any unit): 1e12, so differences stay exact enough and finite.
-constexpr double MaxDistance = 1e12;
-
 /**
  * Read the feed's files (the ones Parse() uses) from a .zip (libzip) or a
  * folder, within limits. False with a one-line message.

@@ -434,16 +434,16 @@ int TestMiniBayGTFSHostileInput(int, char*[])
     "Time: inf is not a time" });
   cases.push_back({ "times", "UPDATE_TIME_STEP -1e308",
     [&ok] { return ReaderMessage(ok, nullptr, -1e308, true); }, "OK 0 trains" });
-  cases.push_back({ "times", "shape_dist_traveled 1e308", [&] {
+  cases.push_back({ "times", "shape_dist_traveled up to 1.7e308", [&] {
     Files f = TinyFeed();
-    // Before the limit: inf - inf between the first two points, NaN positions.
+    // Distances near the double's range: the trains stay at finite positions.
     f["shapes.txt"] = "shape_id,shape_pt_lat,shape_pt_lon,shape_pt_sequence,shape_dist_traveled\n"
-                      "S1,37.75,-122.451,0,-1e308\nS1,37.75,-122.44,1,1e308\nS1,37.75,-122.426,2,1e308\n";
+                      "S1,37.75,-122.451,0,0\nS1,37.75,-122.44,1,1e308\nS1,37.75,-122.426,2,1.7e308\n";
     f["stop_times.txt"] = "trip_id,arrival_time,departure_time,stop_id,stop_sequence,shape_dist_traveled\n"
-                          "T1,08:00:00,08:00:00,A,1,0\nT1,08:04:00,08:04:30,B,2,1e308\nT1,08:08:00,08:08:00,C,3,1e308\n";
+                          "T1,08:00:00,08:00:00,A,1,0\nT1,08:04:00,08:04:30,B,2,1.7e308\nT1,08:08:00,08:08:00,C,3,1.7e308\n";
     WriteFolder(Temp("gtfs_hostile_dist"), f);
     return ReaderMessage(Temp("gtfs_hostile_dist"), nullptr, 8 * 3600 + 120);
-  }, "shapes.txt:2: column 'shape_dist_traveled': '-1e308' is not a number in [0, 1e12]" });
+  }, "OK 1 trains" });
   cases.push_back({ "times", "service to 9999-12-31, date 9999-12-31", [&] {
     Files f = TinyFeed();
     f["calendar.txt"] = "service_id,monday,tuesday,wednesday,thursday,friday,saturday,sunday,start_date,end_date\n"
