@@ -2,6 +2,7 @@
 #include "MiniBayImageCheck.h"
 
 #include "vtk_jpeg.h"
+#include <jerror.h> // JWRN_JPEG_EOF
 #include "vtk_png.h"
 
 #include <csetjmp>
@@ -181,6 +182,7 @@ struct JPEGErrors
   jpeg_error_mgr Manager;
   std::jmp_buf Jump;
   char Message[JMSG_LENGTH_MAX] = { 0 };
+  bool Truncated = false; ///< the data ended before the image did
 };
 
 extern "C" void MiniBayJPEGError(j_common_ptr cinfo)
@@ -190,7 +192,18 @@ extern "C" void MiniBayJPEGError(j_common_ptr cinfo)
   std::longjmp(errors->Jump, 1);
 }
 
-extern "C" void MiniBayJPEGMessage(j_common_ptr, int) {}
+// Warnings are tolerated, as vtkJPEGReader tolerates them, but one: data
+// that end before the image does. libjpeg's memory source pads those with
+// an end marker; vtkJPEGReader's own memory source (embedded glTF images)
+// does not, and reads past the buffer (a crash found by the `image` fuzz
+// target: a marker length pointing past the end).
+extern "C" void MiniBayJPEGMessage(j_common_ptr cinfo, int level)
+{
+  if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF)
+  {
+    reinterpret_cast<JPEGErrors*>(cinfo->err)->Truncated = true;
+  }
+}
 
 std::uint64_t DecodeJPEG(jpeg_decompress_struct& cinfo, std::string* error)
 {
@@ -241,6 +254,10 @@ bool CheckJPEG(const unsigned char* data,
   jpeg_mem_src(&cinfo, data, static_cast<unsigned long>(size));
   decoded = DecodeJPEG(cinfo, &error);
   jpeg_destroy_decompress(&cinfo);
+  if (error.empty() && errors.Truncated)
+  {
+    error = "truncated JPEG: the data end before the image does";
+  }
   if (decodedBytes)
   {
     *decodedBytes = decoded;

@@ -18,7 +18,10 @@
  *   decoded image, at most MaxImageBytes (256 MiB), so one texture cannot
  *   take the memory of the whole scene;
  * - the stream decodes to its last row without a library error (CRC of a
- *   critical chunk, bad compressed data, truncation).
+ *   critical chunk, bad compressed data, truncation);
+ * - a JPEG's data do not end before the image does (libjpeg only warns,
+ *   but vtkJPEGReader's memory source, used for embedded images, then
+ *   reads past the buffer).
  *
  * Errors are one line, without the image's name (the caller's prefix).
  */
