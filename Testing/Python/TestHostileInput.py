@@ -87,7 +87,12 @@ def run(cmd, env=None, stdin=subprocess.DEVNULL):
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
     if peak <= before * 1024:
         peak = 0  # an earlier child held the maximum; this one was smaller
-    return p.returncode, p.stderr.decode("utf-8", "replace"), peak
+    try:
+        err = p.stderr.decode("utf-8")
+    except UnicodeDecodeError:
+        # Raw file bytes echoed into a message: marked so expect_error sees them.
+        err = p.stderr.decode("utf-8", "replace") + "\x00(stderr is not UTF-8 text)"
+    return p.returncode, err, peak
 
 
 def expect_error(c, cmd, pattern, code=(1,), env=None):
@@ -109,8 +114,8 @@ def expect_error(c, cmd, pattern, code=(1,), env=None):
         problems.append("stderr does not match %r" % pattern)
     if any(len(l) > 1000 for l in lines):
         problems.append("a line of %d characters" % max(len(l) for l in lines))
-    if any(ch < " " and ch not in "\n\t" for ch in err):
-        problems.append("control characters in the message")
+    if any(ch < " " and ch not in "\n\t" for ch in err) or "\ufffd" in err:
+        problems.append("control characters or raw bytes in the message")
     if peak > PEAK_LIMIT:
         problems.append("peak memory %.0f MiB over %.0f MiB" % (peak / 2**20, PEAK_LIMIT / 2**20))
     return problems
@@ -160,8 +165,8 @@ def _(c):
 
 @case("FormatStringPercentN")
 def _(c):
-    cmd = c.render(c.scene("s.json", small(c)), out="g%n.png")
-    return expect_success(cmd, [c.path("g%n.png")])
+    cmd = c.render(c.scene("s.json", small(c)), "--frames", "1", out="g%n.png")
+    return expect_success(cmd, [c.path("g%n_0000.png")])
 
 
 @case("FormatStringPlaceholder")
@@ -353,12 +358,14 @@ def _(c):
     if not problems:
         import matplotlib.image
         img = matplotlib.image.imread(out)[:, :, :3]
-        # The terrain fills the view (5 km above the north quad): the picture
-        # is not one flat background color.
-        spread = float(img.reshape(-1, 3).std(axis=0).max())
-        print("pixel spread:", spread)
+        # The terrain fills the view (5 km above the north quad's shore). The
+        # background is a vertical gradient, constant along each row: the
+        # picture must vary along its rows (mean spread of a row's pixels
+        # at least 0.02), which only drawn geometry makes it do.
+        spread = float(img.std(axis=1).max(axis=1).mean())
+        print("mean spread along rows:", spread)
         if spread < 0.02:
-            problems.append("the straight-down view is flat (only the background?): spread %.4f" % spread)
+            problems.append("the straight-down view shows only the background: row spread %.4f" % spread)
     return problems
 
 
@@ -393,7 +400,11 @@ def _(c):
     p = c.path("s.json")
     with open(p, "wb") as f:
         f.write(b'{"terrain": \x01\x02\xff\xfe garbage}')
-    return expect_error(c, c.render(p), r"s\.json:1:[0-9]+: JSON syntax error")
+    problems = expect_error(c, c.render(p), r"s\.json:1:[0-9]+: JSON syntax error")
+    rc, err, _ = run(c.render(p))
+    if '"terrain"' in err or "last read" in err:
+        problems.append("the file's own bytes are echoed in the message")
+    return problems
 
 
 def main():
