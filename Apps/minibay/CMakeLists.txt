@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 # MiniBay::Scene and the modules below it.
 add_library(MiniBayApp
   MiniBayBake.cxx
+  MiniBayFrameRate.cxx
   MiniBayViewer.cxx
   vtkMiniBayFlightStyle.cxx)
 target_include_directories(MiniBayApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -30,6 +30,7 @@
 #include <vtkVolumeCollection.h>
 #include <vtkWorldPointPicker.h>
 
+#include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -149,6 +150,8 @@ Viewer::Viewer(Scene& scene)
   this->Style->AddObserver(vtkCommand::EndInteractionEvent, this->Callback);
   this->Interactor->AddObserver(vtkCommand::TimerEvent, this->Callback);
   scene.GetRenderer()->AddObserver(vtkCommand::StartEvent, this->Callback);
+  // A frame counts when the window has drawn and presented it.
+  scene.GetRenderWindow()->AddObserver(vtkCommand::EndEvent, this->Callback);
 
   this->Status->GetTextProperty()->SetFontSize(16);
   this->Status->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
@@ -337,6 +340,10 @@ void Viewer::OnEvent(vtkObject*, unsigned long event, void* client, void* call)
         break;
       case vtkCommand::StartEvent:
         self->UpdateStatus();
+        break;
+      case vtkCommand::EndEvent:
+        self->Frames.AddFrame(std::chrono::duration<double>(
+          std::chrono::steady_clock::now().time_since_epoch()).count());
         break;
       default:
         break;
@@ -663,7 +670,7 @@ std::string Viewer::GetStatusText() const
     }
   }
   char fps[32];
-  std::snprintf(fps, sizeof(fps), "%.1f fps", this->Fps);
+  std::snprintf(fps, sizeof(fps), "%.1f fps", this->Frames.GetRate());
   s << "  |  " << fps;
   if (!this->CloudsVisible)
   {
@@ -678,12 +685,6 @@ std::string Viewer::GetStatusText() const
 
 void Viewer::UpdateStatus()
 {
-  // The renderer's time for the previous frame (the last one finished).
-  const double seconds = this->TheScene.GetRenderer()->GetLastRenderTimeInSeconds();
-  if (seconds > 0.0)
-  {
-    this->Fps = 1.0 / seconds;
-  }
   this->Status->SetInput(this->GetStatusText().c_str());
 }
 }

@@ -40,6 +40,7 @@
 #ifndef MiniBayViewer_h
 #define MiniBayViewer_h
 
+#include "MiniBayFrameRate.h"
 #include "MiniBayScene.h"
 
 #include <vtkNew.h>
@@ -144,7 +145,7 @@ private:
   bool Playing = false;
   bool CloudsVisible = true;
   bool CloudShadows = false;
-  double Fps = 0.0;
+  FrameRate Frames; ///< frames presented (the render window's EndEvent)
   double LastTick = -1.0;
   int Reduction = 2;
   int StillFrames = 8;

@@ -2,6 +2,7 @@
 # and its bad input (a bad scene opens no window; no display is a clear error).
 minibay_add_cxx_tests(MiniBayViewTests
   TESTS
+    TestMiniBayFrameRate
     TestMiniBayView
     TestMiniBayViewClouds
     TestMiniBayViewCity
