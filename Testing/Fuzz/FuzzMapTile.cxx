@@ -7,11 +7,10 @@
 // `building`, read over a box inside it.
 #include "MiniBayFuzzUtilities.h"
 
-#include <vtkMiniBayBuildings.h>
+#include "MiniBayFuzzBuildings.h"
+
 #include <vtkMiniBayMapLayerReader.h>
 #include <vtkNew.h>
-#include <vtkPlaneSource.h>
-#include <vtkPolyData.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
@@ -26,19 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   reader->SetLonLatBox(-122.452, 37.737, -122.433, 37.752);
   reader->SetOrigin(-122.4375, 37.75, 0.0);
   reader->Update();
-  vtkPolyData* layer = reader->GetOutput();
-  if (!layer || layer->GetNumberOfCells() == 0 || layer->GetNumberOfCells() > 10000)
-  {
-    return 0;
-  }
-  vtkNew<vtkPlaneSource> ground;
-  ground->SetOrigin(-20000, -20000, 0);
-  ground->SetPoint1(20000, -20000, 0);
-  ground->SetPoint2(-20000, 20000, 0);
-  ground->SetResolution(8, 8);
-  vtkNew<vtkMiniBayBuildings> buildings;
-  buildings->SetInputConnection(reader->GetOutputPort());
-  buildings->SetTerrainConnection(ground->GetOutputPort());
-  buildings->Update();
+  minibay::fuzz::ExtrudeBuildings(reader);
   return 0;
 }

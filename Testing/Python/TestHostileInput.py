@@ -44,7 +44,10 @@ class Case:
         self.fds = []
 
     def path(self, name):
-        return os.path.join(self.dir, name)
+        """A path in the case's folder ("dems/x.dem": the subfolder is made)."""
+        p = os.path.join(self.dir, name)
+        os.makedirs(os.path.dirname(p), exist_ok=True)
+        return p
 
     def scene(self, name, doc):
         p = self.path(name)
@@ -156,6 +159,34 @@ def small(c, **extra):
     return doc
 
 
+def with_dem(c, make):
+    """The small scene, its DEM folder holding make()'s sf_north.dem."""
+    make("dems/sf_north.dem")
+    cmd = c.render(c.scene("s.json", small(c)))
+    cmd[cmd.index("--dem-dir") + 1] = c.path("dems")
+    return cmd
+
+
+def with_model(c, make, name="m.glb"):
+    """The small scene with one model, its file made by make()."""
+    make(name)
+    doc = small(c, models=[{"id": "m", "file": name, "lon": -122.42, "lat": 37.75}])
+    return c.render(c.scene("s.json", doc))
+
+
+def with_feed(c, make):
+    """The small scene with a transit feed folder whose stops.txt make() makes."""
+    make("feed/stops.txt")
+    doc = small(c, transit={"feed": c.path("feed"), "serviceDate": "2018-06-04"})
+    return c.render(c.scene("s.json", doc))
+
+
+def with_events(c, make):
+    """`minibay view` of the small scene playing the event file make() makes."""
+    return [c.args.minibay, "view", c.scene("s.json", small(c)), "--size", "64x64",
+            "--events", make("events.log")]
+
+
 # Format strings: only the frame placeholder is interpreted.
 @case("FormatStringFrames")
 def _(c):
@@ -183,21 +214,12 @@ def _(c):
 
 @case("FifoDem")
 def _(c):
-    dems = c.path("dems")
-    os.mkdir(dems)
-    c.dir, saved = dems, c.dir
-    c.fifo("sf_north.dem")
-    c.dir = saved
-    cmd = c.render(c.scene("s.json", small(c)))
-    cmd[cmd.index("--dem-dir") + 1] = dems
-    return expect_error(c, cmd, r"sf_north\.dem: cannot open DEM file \(is a FIFO")
+    return expect_error(c, with_dem(c, c.fifo), r"sf_north\.dem: cannot open DEM file \(is a FIFO")
 
 
 @case("FifoModel")
 def _(c):
-    c.fifo("m.glb")
-    doc = small(c, models=[{"id": "m", "file": "m.glb", "lon": -122.42, "lat": 37.75}])
-    return expect_error(c, c.render(c.scene("s.json", doc)), r"models\[0\]\.file: .*m\.glb.*FIFO")
+    return expect_error(c, with_model(c, c.fifo), r"models\[0\]\.file: .*m\.glb.*FIFO")
 
 
 @case("FifoGltfBuffer")
@@ -224,20 +246,12 @@ def _(c):
 
 @case("FifoFeedFile")
 def _(c):
-    feed = c.path("feed")
-    os.mkdir(feed)
-    c.dir, saved = feed, c.dir
-    c.fifo("stops.txt")
-    c.dir = saved
-    doc = small(c, transit={"feed": feed, "serviceDate": "2018-06-04"})
-    return expect_error(c, c.render(c.scene("s.json", doc)), r"stops\.txt.*FIFO")
+    return expect_error(c, with_feed(c, c.fifo), r"stops\.txt.*FIFO")
 
 
 @case("FifoEvents")
 def _(c):
-    cmd = [c.args.minibay, "view", c.scene("s.json", small(c)), "--size", "64x64",
-           "--events", c.fifo("events.log")]
-    return expect_error(c, cmd, r"events\.log: --events: cannot open event file \(is a FIFO")
+    return expect_error(c, with_events(c, c.fifo), r"events\.log: --events: cannot open event file \(is a FIFO")
 
 
 # Devices and files of gigabytes: refused from their size or kind, never read.
@@ -253,46 +267,27 @@ def _(c):
 
 @case("SparseDem")
 def _(c):
-    dems = c.path("dems")
-    os.mkdir(dems)
-    c.dir, saved = dems, c.dir
-    c.sparse("sf_north.dem")
-    c.dir = saved
-    cmd = c.render(c.scene("s.json", small(c)))
-    cmd[cmd.index("--dem-dir") + 1] = dems
-    return expect_error(c, cmd, r"sf_north\.dem: cannot open DEM file \(is 3\.0 GiB")
+    return expect_error(c, with_dem(c, c.sparse), r"sf_north\.dem: cannot open DEM file \(is 3\.0 GiB")
 
 
 @case("SparseModel")
 def _(c):
-    c.sparse("m.glb")
-    doc = small(c, models=[{"id": "m", "file": "m.glb", "lon": -122.42, "lat": 37.75}])
-    return expect_error(c, c.render(c.scene("s.json", doc)), r"models\[0\]\.file: .*m\.glb")
+    return expect_error(c, with_model(c, c.sparse), r"models\[0\]\.file: .*m\.glb")
 
 
 @case("DevZeroModel")
 def _(c):
-    c.zero("m.glb")
-    doc = small(c, models=[{"id": "m", "file": "m.glb", "lon": -122.42, "lat": 37.75}])
-    return expect_error(c, c.render(c.scene("s.json", doc)), r"models\[0\]\.file: .*m\.glb")
+    return expect_error(c, with_model(c, c.zero), r"models\[0\]\.file: .*m\.glb")
 
 
 @case("SparseFeedFile")
 def _(c):
-    feed = c.path("feed")
-    os.mkdir(feed)
-    c.dir, saved = feed, c.dir
-    c.sparse("stops.txt")
-    c.dir = saved
-    doc = small(c, transit={"feed": feed, "serviceDate": "2018-06-04"})
-    return expect_error(c, c.render(c.scene("s.json", doc)), r"stops\.txt")
+    return expect_error(c, with_feed(c, c.sparse), r"stops\.txt")
 
 
 @case("DevZeroEvents")
 def _(c):
-    cmd = [c.args.minibay, "view", c.scene("s.json", small(c)), "--size", "64x64",
-           "--events", c.zero("events.log")]
-    return expect_error(c, cmd, r"events\.log: --events: cannot open event file \(is a device")
+    return expect_error(c, with_events(c, c.zero), r"events\.log: --events: cannot open event file \(is a device")
 
 
 # Sizes the machine does not survive.
