@@ -4,17 +4,19 @@ set(classes
   vtkMiniBayGeolocate)
 # Plain-C++ cores shared with the other modules (installed, not wrapped):
 # geodesy, Web Mercator (its latitude limit included), atomic file output,
-# checked input files.
+# checked input files, printable message text.
 set(nowrap_headers
   MiniBayAtomicFile.h
   MiniBayGeodesy.h
   MiniBayInputFile.h
+  MiniBayMessage.h
   MiniBayMercator.h
   MiniBayParameter.h)
 set(sources
   MiniBayAtomicFile.cxx
   MiniBayGeodesy.cxx
-  MiniBayInputFile.cxx)
+  MiniBayInputFile.cxx
+  MiniBayMessage.cxx)
 
 vtk_module_find_package(PACKAGE GeographicLib)
 

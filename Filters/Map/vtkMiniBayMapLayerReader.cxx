@@ -2,6 +2,7 @@
 #include "vtkMiniBayMapLayerReader.h"
 
 #include "MiniBayInputFile.h"
+#include "MiniBayMessage.h"
 #include "MiniBayTiles.h"
 #include "vtkMiniBayFrame.h"
 
@@ -77,16 +78,8 @@ struct QuietGDAL
   static std::string Last()
   {
     const char* m = CPLGetLastErrorMsg();
-    std::string text = (m && *m) ? std::string(m) : std::string("unknown GDAL error");
-    for (char& c : text)
-    {
-      c = (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
-    }
-    if (text.size() > 200)
-    {
-      text = text.substr(0, 197) + "...";
-    }
-    return text;
+    return minibay::PrintableLine(
+      (m && *m) ? std::string(m) : std::string("unknown GDAL error"), 200, ' ');
   }
 
 private:

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayGLTFCheck.h"
 
+#include <MiniBayMessage.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -50,13 +52,7 @@ int JSONNestingDepth(const char* text, std::size_t size, int limit)
 
 std::string QuoteURI(const std::string& uri)
 {
-  std::string out = "'";
-  for (std::size_t i = 0; i < uri.size() && i < 200; ++i)
-  {
-    const unsigned char c = static_cast<unsigned char>(uri[i]);
-    out += (c < 32 || c == 127) ? '?' : uri[i];
-  }
-  return out + (uri.size() > 200 ? "...'" : "'");
+  return "'" + PrintableLine(uri, 200) + "'";
 }
 
 std::size_t JSONValueCount(const char* text, std::size_t size, std::size_t limit)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayImageCheck.h"
 
+#include <MiniBayMessage.h>
+
 #include "vtk_jpeg.h"
 #include <jerror.h> // JWRN_JPEG_EOF
 #include "vtk_png.h"
@@ -16,12 +18,7 @@ namespace
 /// The library's message, printable ASCII only (it may quote chunk names).
 std::string Words(const char* message)
 {
-  std::string out;
-  for (const char* c = message; *c && out.size() < 160; ++c)
-  {
-    out += (*c >= 32 && *c < 127) ? *c : '?';
-  }
-  return out;
+  return PrintableLine(message, 160);
 }
 
 std::uint32_t BigEndian32(const unsigned char* p)

@@ -3,6 +3,7 @@
 
 #include "MiniBayGLTFCheck.h" // JSONNestingDepth
 #include <MiniBayInputFile.h>
+#include <MiniBayMessage.h>
 #include <MiniBayMercator.h>
 
 #include <algorithm>
@@ -92,21 +93,7 @@ void JsonReader::Fail(const std::string& path, const std::string& what) const
 
 std::string JsonReader::Printable(const std::string& text, std::size_t maxLength)
 {
-  // One line of printable text: control bytes (a NUL, a newline) become '?',
-  // and a long key or value is cut (a 10 MB unknown key is not echoed whole).
-  std::string out;
-  const std::size_t n = std::min(text.size(), maxLength);
-  out.reserve(n + 16);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
-  }
-  if (text.size() > maxLength)
-  {
-    out += "... (" + std::to_string(text.size()) + " bytes)";
-  }
-  return out;
+  return PrintableLine(text, maxLength);
 }
 
 void JsonReader::RequireObject(const json& v, const std::string& path) const
