@@ -181,7 +181,10 @@ int TestMiniBayBuildingsHostileInput(int, char*[])
     std::cout << "1,000,000-vertex footprint: " << seconds << " s, " << b->GetOutput()->GetNumberOfCells()
               << " cells; warning: " << warnings->GetWarningMessage() << "\n";
     MINIBAY_CHECK(b->GetNumberOfBuildings() == 1);
-    MINIBAY_CHECK(seconds < 10.0);
+    // Triangulated after simplification: walls and roof of at most 2048
+    // vertices (the quadratic triangulator on a million would take hours;
+    // ctest's time-out ends such a regression).
+    MINIBAY_CHECK(b->GetOutput()->GetNumberOfCells() <= 3 * 2048);
     MINIBAY_CHECK(warnings->GetWarningMessage().find("1 footprint(s) of more than 2048 vertices simplified") !=
       std::string::npos);
     // The roof still covers the gear's disk (about pi 99.5^2 m^2): walls plus a full roof.

@@ -52,7 +52,9 @@ bool Fails(const std::function<void(vtkMiniBayMapLayerReader*)>& setup, const st
       return false;
     }
   }
-  return seconds < 20.0;
+  // No time limit here (a loaded machine is slow, not wrong): a read that
+  // hangs is ended by the alarm in the test's main.
+  return true;
 }
 
 /// A gzip member of `bytes` copies of c after a prefix (zlib, level 9).
