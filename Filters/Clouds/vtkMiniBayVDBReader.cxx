@@ -270,9 +270,11 @@ int vtkMiniBayVDBReader::RequestInformation(
     vtkErrorMacro(<< file << ": " << (error.empty() ? "cannot read" : error) << ".");
     return 0;
   }
-  const long long key = (static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL +
-                          static_cast<long long>(st.st_mtim.tv_nsec)) ^
-    (static_cast<long long>(st.st_size) << 40);
+  // Unsigned: the shifted size of a file of gigabytes wraps, as a key may.
+  const long long key = static_cast<long long>(
+    (static_cast<unsigned long long>(st.st_mtim.tv_sec) * 1000000000ULL +
+      static_cast<unsigned long long>(st.st_mtim.tv_nsec)) ^
+    (static_cast<unsigned long long>(st.st_size) << 40));
   if (!I.HeaderValid || I.File != file || I.FileKey != key || I.Requested != requested)
   {
     I.HeaderValid = false;

@@ -28,6 +28,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+// AddressSanitizer (gcc: __SANITIZE_ADDRESS__; clang: __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define MINIBAY_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MINIBAY_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef MINIBAY_TEST_UNDER_ASAN
+#define MINIBAY_TEST_UNDER_ASAN 0
+#endif
+
 namespace gtfs = minibay::gtfs;
 using minibay_test::Files;
 
@@ -76,8 +88,12 @@ Outcome InChild(const std::function<std::string()>& f, unsigned seconds)
   if (pid == 0)
   {
     close(fds[0]);
+#if !MINIBAY_TEST_UNDER_ASAN
+    // (AddressSanitizer reserves terabytes of address space: there the peak
+    // resident size checked below is the memory bound.)
     rlimit rl{ 4 * GiBytes, 4 * GiBytes };
     setrlimit(RLIMIT_AS, &rl);
+#endif
     alarm(seconds);
     const std::string text = f();
     size_t done = 0;
