@@ -325,11 +325,16 @@ int TestMiniBayGTFSHostileInput(int, char*[])
     ZipDeclaring(Temp("gtfs_hostile_lie.zip"), TinyFeed(), { { "stops.txt", 900 * MiBytes } });
     return LoadMessage(Temp("gtfs_hostile_lie.zip"));
   }, "gtfs_hostile_lie.zip: stops.txt: " });
-  cases.push_back({ "zip", "two members declaring 700 MiB under a 4 GiB memory limit", [&] {
-    ZipDeclaring(Temp("gtfs_hostile_memory.zip"), TinyFeed(),
-      { { "stops.txt", 700 * MiBytes }, { "shapes.txt", 700 * MiBytes } });
-    return LoadMessage(Temp("gtfs_hostile_memory.zip"));
-  }, "gtfs_hostile_memory.zip: the feed's files are 1.4 GiB uncompressed, more than the 1.0 GiB (a quarter of the 4.0 GiB" });
+  // The memory limit is the child's 4 GiB address space, which is not set
+  // under AddressSanitizer.
+  if (!MINIBAY_TEST_UNDER_ASAN)
+  {
+    cases.push_back({ "zip", "two members declaring 700 MiB under a 4 GiB memory limit", [&] {
+      ZipDeclaring(Temp("gtfs_hostile_memory.zip"), TinyFeed(),
+        { { "stops.txt", 700 * MiBytes }, { "shapes.txt", 700 * MiBytes } });
+      return LoadMessage(Temp("gtfs_hostile_memory.zip"));
+    }, "gtfs_hostile_memory.zip: the feed's files are 1.4 GiB uncompressed, more than the 1.0 GiB (a quarter of the 4.0 GiB" });
+  }
   cases.push_back({ "zip", "a member declaring 10 bytes, holding more", [&] {
     ZipDeclaring(Temp("gtfs_hostile_short.zip"), TinyFeed(), { { "stops.txt", 10 } });
     return LoadMessage(Temp("gtfs_hostile_short.zip"));
