@@ -323,6 +323,464 @@ int vtkMiniBayBuildings::FillInputPortInformation(int port, vtkInformation* info
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// The footprints of the input, their rings, and what was wrong with them.
+struct FootprintSet
+{
+  std::vector<std::vector<XY>> Rings;
+  std::vector<bool> Finite; ///< per ring: every coordinate finite
+  std::vector<Footprint> Footprints;
+  // Problems, reported in one warning (and GetWarnings()).
+  Problem BadHeight, BadMinHeight, TextHeight, TextMinHeight, Simplified;
+  std::map<std::string, Problem> Skips;
+  vtkIdType Skipped = 0;
+  double LargestTolerance = 0.0;
+};
+
+/// A footprint's heights from its cell: a value that is no height (not a
+/// number, not finite, not in (0, MaximumHeight] m) is ignored, as a missing one.
+void ReadHeights(const HeightColumn& heights, const HeightColumn& minHeights, vtkIdType cell,
+  double defaultHeight, Footprint& f, FootprintSet& set)
+{
+  double h = 0.0, m = 0.0;
+  switch (heights.Get(cell, h))
+  {
+    case HeightColumn::NUMBER:
+      if (std::isfinite(h) && h > 0.0 && h <= MaximumHeight)
+      {
+        f.Height = h;
+        f.Known = std::abs(h - defaultHeight) > 0.005;
+      }
+      else
+      {
+        set.BadHeight.Add(f.Feature);
+      }
+      break;
+    case HeightColumn::UNPARSABLE:
+      set.TextHeight.Add(f.Feature);
+      break;
+    case HeightColumn::MISSING:
+      break;
+  }
+  switch (minHeights.Get(cell, m))
+  {
+    case HeightColumn::NUMBER:
+      if (std::isfinite(m) && m >= 0.0 && m <= MaximumHeight)
+      {
+        f.MinHeight = m;
+      }
+      else
+      {
+        set.BadMinHeight.Add(f.Feature);
+      }
+      break;
+    case HeightColumn::UNPARSABLE:
+      set.TextMinHeight.Add(f.Feature);
+      break;
+    case HeightColumn::MISSING:
+      break;
+  }
+}
+
+/// Rings and footprints of the input's polygons: a hole (RingId > 0) joins
+/// the footprint of its feature and part.
+void ReadFootprints(vtkPolyData* input, const std::string& heightName,
+  const std::string& minHeightName, double defaultHeight, FootprintSet& set)
+{
+  vtkCellData* cd = input->GetCellData();
+  const vtkIdType firstPolyCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkDataArray* featureIds = cd->GetArray("FeatureId");
+  vtkDataArray* partIds = cd->GetArray("PartId");
+  vtkDataArray* ringIds = cd->GetArray("RingId");
+  const HeightColumn heights(cd, heightName);
+  const HeightColumn minHeights(cd, minHeightName);
+  const bool grouped = featureIds && partIds && ringIds;
+  vtkCellArray* polys = input->GetPolys();
+  vtkNew<vtkIdList> ids;
+  const vtkIdType n = polys->GetNumberOfCells();
+  set.Rings.reserve(static_cast<size_t>(n));
+  vtkIdType prevFeature = -1, prevPart = -1;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const vtkIdType cell = firstPolyCell + i;
+    const vtkIdType feature = grouped ? static_cast<vtkIdType>(featureIds->GetTuple1(cell)) : i;
+    const vtkIdType part = grouped ? static_cast<vtkIdType>(partIds->GetTuple1(cell)) : 0;
+    const bool hole = grouped && ringIds->GetTuple1(cell) > 0;
+    polys->GetCellAtId(i, ids);
+    std::vector<XY> ring(static_cast<size_t>(ids->GetNumberOfIds()));
+    bool ringFinite = true;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      input->GetPoint(ids->GetId(k), p);
+      ring[static_cast<size_t>(k)] = { p[0], p[1] };
+      ringFinite = ringFinite && std::isfinite(p[0]) && std::isfinite(p[1]);
+    }
+    set.Rings.push_back(std::move(ring));
+    set.Finite.push_back(ringFinite);
+    if (hole && !set.Footprints.empty() && feature == prevFeature && part == prevPart)
+    {
+      ++set.Footprints.back().NumberOfRings;
+      continue;
+    }
+    prevFeature = feature;
+    prevPart = part;
+    Footprint f{ set.Rings.size() - 1, 1, feature, defaultHeight, 0.0, false };
+    ReadHeights(heights, minHeights, cell, defaultHeight, f, set);
+    set.Footprints.push_back(f);
+  }
+}
+
+/// The lower and upper corners of a ring's bounding box.
+void RingBounds(const std::vector<XY>& ring, double lo[2], double hi[2])
+{
+  lo[0] = lo[1] = VTK_DOUBLE_MAX;
+  hi[0] = hi[1] = -VTK_DOUBLE_MAX;
+  for (const XY& q : ring)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], q[k]);
+      hi[k] = std::max(hi[k], q[k]);
+    }
+  }
+}
+
+/// Why a footprint cannot be a building (nullptr: it can); simplifies one
+/// of more than MaximumFootprintVertices vertices on the way.
+const char* CheckFootprint(Footprint& f, FootprintSet& set)
+{
+  const char* why = nullptr;
+  for (size_t r = f.FirstRing; !why && r < f.FirstRing + f.NumberOfRings; ++r)
+  {
+    why = set.Finite[r] ? nullptr : "a non-finite coordinate";
+  }
+  if (!why)
+  {
+    // Bounded work per footprint: triangulation is quadratic in its vertices.
+    const double tolerance = Simplify(&set.Rings[f.FirstRing], f.NumberOfRings);
+    if (tolerance > 0.0)
+    {
+      set.Simplified.Add(f.Feature);
+      set.LargestTolerance = std::max(set.LargestTolerance, tolerance);
+    }
+  }
+  const std::vector<XY>& outer = set.Rings[f.FirstRing];
+  // No building is wider than MaximumFootprintSize: a larger ring is bad
+  // input (it would also cost the ground search one sample per 2 m of it).
+  double lo[2], hi[2];
+  RingBounds(outer, lo, hi);
+  if (!why && outer.size() < 3)
+  {
+    why = "fewer than 3 points";
+  }
+  if (!why && !(hi[0] - lo[0] <= MaximumFootprintSize && hi[1] - lo[1] <= MaximumFootprintSize))
+  {
+    why = "wider than 10 km";
+  }
+  if (!why && f.MinHeight >= f.Height)
+  {
+    why = "a min height not below the height";
+  }
+  return why;
+}
+
+/// The lowest terrain height under a footprint's rings: sampled along them
+/// (at most MaximumGroundSamples samples in all) and at the terrain's own
+/// vertices inside; VTK_DOUBLE_MAX when the footprint is off the terrain.
+double LowestGround(const minibay::TerrainProbe& probe, const std::vector<std::vector<XY>>& fr,
+  double spacing, vtkGenericCell* cell, vtkIdList* ids)
+{
+  double lo[2], hi[2];
+  RingBounds(fr[0], lo, hi);
+  double zmin = VTK_DOUBLE_MAX;
+  double perimeter = 0.0;
+  for (const auto& ring : fr)
+  {
+    for (size_t i = 0; i < ring.size(); ++i)
+    {
+      const XY& p = ring[i];
+      const XY& q = ring[(i + 1) % ring.size()];
+      perimeter += std::hypot(q[0] - p[0], q[1] - p[1]);
+    }
+  }
+  const double step = std::max(spacing, perimeter / MaximumGroundSamples);
+  for (const auto& ring : fr)
+  {
+    for (size_t i = 0; i < ring.size(); ++i)
+    {
+      const XY& p = ring[i];
+      const XY& q = ring[(i + 1) % ring.size()];
+      const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
+      // Holes are not size-checked: bound their samples too.
+      const int steps = std::max(1, static_cast<int>(std::min(std::ceil(len / step), 1.0e4)));
+      for (int s = 0; s < steps; ++s)
+      {
+        const double t = static_cast<double>(s) / steps;
+        double z;
+        if (probe.Height(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), z, cell))
+        {
+          zmin = std::min(zmin, z);
+        }
+      }
+    }
+  }
+  ids->Reset();
+  const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+  probe.VerticesNear(cx, cy, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-6, ids);
+  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+  {
+    double v[3];
+    probe.Vertex(ids->GetId(k), v);
+    if (v[0] >= lo[0] && v[0] <= hi[0] && v[1] >= lo[1] && v[1] <= hi[1] && Inside(fr, v[0], v[1]))
+    {
+      zmin = std::min(zmin, v[2]);
+    }
+  }
+  return zmin;
+}
+
+/// Ground level of every good footprint: the lowest terrain point under it.
+void GroundLevels(const minibay::TerrainProbe& probe, double spacing, FootprintSet& set)
+{
+  vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPThreadLocalObject<vtkIdList> near;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(set.Footprints.size()), [&](vtkIdType begin, vtkIdType end) {
+    vtkGenericCell* cell = cells.Local();
+    vtkIdList* ids = near.Local();
+    std::vector<std::vector<XY>> fr;
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      Footprint& f = set.Footprints[static_cast<size_t>(b)];
+      if (f.Bad)
+      {
+        continue;
+      }
+      FootprintRings(set.Rings, f.FirstRing, f.NumberOfRings, fr);
+      const double zmin = LowestGround(probe, fr, spacing, cell, ids);
+      f.OnTerrain = zmin < VTK_DOUBLE_MAX;
+      f.Ground = f.OnTerrain ? zmin : 0.0;
+    }
+  });
+}
+
+/// The output's points, normals, faces and cell arrays as the prisms are made.
+struct Prisms
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkFloatArray> Normals;
+  vtkNew<vtkCellArray> Polys;
+  vtkNew<vtkIdTypeArray> BuildingId;
+  vtkNew<vtkFloatArray> Height, Base, MinHeight;
+  vtkNew<vtkUnsignedCharArray> Known;
+  vtkNew<vtkIdList> Roof;
+  vtkIdType TriangulationFailures = 0;
+
+  Prisms()
+  {
+    this->Points->SetDataTypeToFloat();
+    this->Normals->SetName("Normals");
+    this->Normals->SetNumberOfComponents(3);
+    this->BuildingId->SetName("BuildingId");
+    this->Height->SetName("Height");
+    this->MinHeight->SetName("MinHeight");
+    this->Base->SetName("Base");
+    this->Known->SetName("HeightKnown");
+  }
+
+  /// One building: walls, roof (and a floor under a raised part), its cell data.
+  void Add(const Footprint& f, std::vector<std::vector<XY>>& fr)
+  {
+    for (size_t r = 0; r < fr.size(); ++r)
+    {
+      const double area = SignedArea(fr[r]);
+      if ((r == 0) != (area > 0.0)) // outer counter-clockwise, holes clockwise
+      {
+        std::reverse(fr[r].begin(), fr[r].end());
+      }
+    }
+    const double zb = f.Ground + f.MinHeight, zt = f.Ground + f.Height;
+    const vtkIdType firstCell = this->Polys->GetNumberOfCells();
+    this->Walls(fr, zb, zt);
+    for (int face = 0; face < (f.MinHeight > 0.0 ? 2 : 1); ++face)
+    {
+      this->Face(fr, face == 0 ? zt : zb, face == 1);
+    }
+    for (vtkIdType c = firstCell; c < this->Polys->GetNumberOfCells(); ++c)
+    {
+      this->BuildingId->InsertNextValue(f.Feature);
+      this->Height->InsertNextValue(static_cast<float>(f.Height));
+      this->Base->InsertNextValue(static_cast<float>(f.Ground));
+      this->MinHeight->InsertNextValue(static_cast<float>(f.MinHeight));
+      this->Known->InsertNextValue(f.Known ? 1 : 0);
+    }
+  }
+
+  /// Walls: one quad per edge, outward normals.
+  void Walls(const std::vector<std::vector<XY>>& fr, double zb, double zt)
+  {
+    for (const auto& ring : fr)
+    {
+      for (size_t i = 0; i < ring.size(); ++i)
+      {
+        const XY& p = ring[i];
+        const XY& q = ring[(i + 1) % ring.size()];
+        const double dx = q[0] - p[0], dy = q[1] - p[1], len = std::hypot(dx, dy);
+        if (len < 1e-6)
+        {
+          continue;
+        }
+        const float n[3] = { static_cast<float>(dy / len), static_cast<float>(-dx / len), 0.0f };
+        const vtkIdType quad[4] = { this->Points->InsertNextPoint(p[0], p[1], zb),
+          this->Points->InsertNextPoint(q[0], q[1], zb), this->Points->InsertNextPoint(q[0], q[1], zt),
+          this->Points->InsertNextPoint(p[0], p[1], zt) };
+        for (int k = 0; k < 4; ++k)
+        {
+          this->Normals->InsertNextTypedTuple(n);
+        }
+        this->Polys->InsertNextCell(4, quad);
+      }
+    }
+  }
+
+  /// A roof (or, facing down, a floor) at height z: triangulated once, holes kept.
+  void Face(const std::vector<std::vector<XY>>& fr, double z, bool floor)
+  {
+    const float n[3] = { 0.0f, 0.0f, floor ? -1.0f : 1.0f };
+    const vtkIdType before = this->Polys->GetNumberOfCells();
+    const int ok = fr.size() == 1 ? this->OneRing(fr[0], z, n) : this->WithHoles(fr, z, n);
+    if (!ok)
+    {
+      ++this->TriangulationFailures;
+    }
+    if (floor)
+    {
+      // The floor faces down: reverse its triangles.
+      vtkNew<vtkIdList> tri;
+      for (vtkIdType c = before; c < this->Polys->GetNumberOfCells(); ++c)
+      {
+        this->Polys->GetCellAtId(c, tri);
+        const vtkIdType rev[3] = { tri->GetId(2), tri->GetId(1), tri->GetId(0) };
+        this->Polys->ReplaceCellAtId(c, 3, rev);
+      }
+    }
+  }
+
+  /// A face of one ring: a fan when convex (most footprints are rectangles), else triangulated.
+  int OneRing(const std::vector<XY>& ring, double z, const float n[3])
+  {
+    this->Roof->Reset();
+    for (const XY& p : ring)
+    {
+      this->Roof->InsertNextId(this->Points->InsertNextPoint(p[0], p[1], z));
+      this->Normals->InsertNextTypedTuple(n);
+    }
+    if (!Convex(ring))
+    {
+      return vtkContourTriangulator::TriangulatePolygon(this->Roof, this->Points, this->Polys);
+    }
+    for (vtkIdType k = 1; k + 1 < this->Roof->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType tri[3] = { this->Roof->GetId(0), this->Roof->GetId(k), this->Roof->GetId(k + 1) };
+      this->Polys->InsertNextCell(3, tri);
+    }
+    return 1;
+  }
+
+  /// A face with holes: a small polydata of this face only (the triangulator
+  /// builds links over all its points), fresh each time; local ids map to ours.
+  int WithHoles(const std::vector<std::vector<XY>>& fr, double z, const float n[3])
+  {
+    vtkNew<vtkPoints> local;
+    vtkNew<vtkPolyData> contours;
+    contours->SetPoints(local);
+    vtkNew<vtkCellArray> contourLines;
+    std::vector<vtkIdType> global;
+    for (const auto& ring : fr)
+    {
+      this->Roof->Reset();
+      for (const XY& p : ring)
+      {
+        this->Roof->InsertNextId(local->InsertNextPoint(p[0], p[1], z));
+        global.push_back(this->Points->InsertNextPoint(p[0], p[1], z));
+        this->Normals->InsertNextTypedTuple(n);
+      }
+      this->Roof->InsertNextId(this->Roof->GetId(0));
+      contourLines->InsertNextCell(this->Roof);
+    }
+    contours->SetLines(contourLines);
+    vtkNew<vtkCellArray> triangles;
+    const double up[3] = { 0.0, 0.0, 1.0 };
+    const int ok = vtkContourTriangulator::TriangulateContours(
+      contours, 0, contourLines->GetNumberOfCells(), triangles, up);
+    vtkNew<vtkIdList> tri;
+    for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+    {
+      triangles->GetCellAtId(c, tri);
+      if (tri->GetNumberOfIds() != 3)
+      {
+        continue;
+      }
+      const vtkIdType t[3] = { global[static_cast<size_t>(tri->GetId(0))],
+        global[static_cast<size_t>(tri->GetId(1))], global[static_cast<size_t>(tri->GetId(2))] };
+      this->Polys->InsertNextCell(3, t);
+    }
+    return ok;
+  }
+
+  void Into(vtkPolyData* output)
+  {
+    output->SetPoints(this->Points);
+    output->SetPolys(this->Polys);
+    output->GetPointData()->SetNormals(this->Normals);
+    output->GetCellData()->AddArray(this->BuildingId);
+    output->GetCellData()->AddArray(this->Height);
+    output->GetCellData()->AddArray(this->Base);
+    output->GetCellData()->AddArray(this->MinHeight);
+    output->GetCellData()->AddArray(this->Known);
+  }
+};
+
+/// The run's problems as warning lines (GetWarnings()).
+std::vector<std::string> ProblemLines(const FootprintSet& set, double defaultHeight,
+  const std::string& heightName, const std::string& minHeightName)
+{
+  std::vector<std::string> lines;
+  if (set.Skipped > 0)
+  {
+    std::ostringstream w;
+    w << "skipped " << set.Skipped << " footprint(s):";
+    const char* sep = " ";
+    for (const auto& why : set.Skips)
+    {
+      w << sep << why.second.Count << " with " << why.first << " (" << why.second.Which() << ")";
+      sep = ", ";
+    }
+    lines.push_back(w.str());
+  }
+  std::ostringstream dflt;
+  dflt << "drawn at " << defaultHeight << " m";
+  auto report = [&](const Problem& p, const std::string& what) {
+    if (p.Count > 0)
+    {
+      lines.push_back(std::to_string(p.Count) + " " + what + " (" + p.Which() + ")");
+    }
+  };
+  std::ostringstream range;
+  range << "not a height in (0, " << MaximumHeight << "] m";
+  report(set.BadHeight, heightName + " value(s) " + range.str() + " ignored, " + dflt.str());
+  report(set.TextHeight, heightName + " value(s) not a number ignored, " + dflt.str());
+  report(set.BadMinHeight, minHeightName + " value(s) " + range.str() + " ignored, taken as 0");
+  report(set.TextMinHeight, minHeightName + " value(s) not a number ignored, taken as 0");
+  std::ostringstream simple;
+  simple << "footprint(s) of more than " << MaximumFootprintVertices
+         << " vertices simplified (vertices closer than " << set.LargestTolerance << " m merged)";
+  report(set.Simplified, simple.str());
+  return lines;
+}
+}
+
 int vtkMiniBayBuildings::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -354,257 +812,37 @@ int vtkMiniBayBuildings::RequestData(
     return 0;
   }
 
-  // Rings and footprints.
-  vtkCellData* cd = input->GetCellData();
-  const vtkIdType firstPolyCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  vtkDataArray* featureIds = cd->GetArray("FeatureId");
-  vtkDataArray* partIds = cd->GetArray("PartId");
-  vtkDataArray* ringIds = cd->GetArray("RingId");
-  const HeightColumn heights(cd, this->HeightArrayName);
-  const HeightColumn minHeights(cd, this->MinHeightArrayName);
-  const bool grouped = featureIds && partIds && ringIds;
-
-  std::vector<std::vector<XY>> rings;
-  std::vector<Footprint> footprints;
-  vtkIdType skipped = 0, offTerrain = 0;
-  // Problems, reported in one warning (and GetWarnings()).
-  Problem badHeight, badMinHeight, textHeight, textMinHeight, simplified;
-  std::map<std::string, Problem> skips;
-  double largestTolerance = 0.0;
+  // Rings and footprints, checked once each has all its rings.
+  FootprintSet set;
+  ReadFootprints(input, this->HeightArrayName, this->MinHeightArrayName, this->DefaultHeight, set);
+  for (Footprint& f : set.Footprints)
   {
-    vtkCellArray* polys = input->GetPolys();
-    vtkNew<vtkIdList> ids;
-    const vtkIdType n = polys->GetNumberOfCells();
-    rings.reserve(static_cast<size_t>(n));
-    vtkIdType prevFeature = -1, prevPart = -1;
-    std::vector<bool> finite;
-    for (vtkIdType i = 0; i < n; ++i)
+    if (const char* why = CheckFootprint(f, set))
     {
-      const vtkIdType cell = firstPolyCell + i;
-      const vtkIdType feature = grouped ? static_cast<vtkIdType>(featureIds->GetTuple1(cell)) : i;
-      const vtkIdType part = grouped ? static_cast<vtkIdType>(partIds->GetTuple1(cell)) : 0;
-      const bool hole = grouped && ringIds->GetTuple1(cell) > 0;
-      polys->GetCellAtId(i, ids);
-      std::vector<XY> ring(static_cast<size_t>(ids->GetNumberOfIds()));
-      bool ringFinite = true;
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-      {
-        double p[3];
-        input->GetPoint(ids->GetId(k), p);
-        ring[static_cast<size_t>(k)] = { p[0], p[1] };
-        ringFinite = ringFinite && std::isfinite(p[0]) && std::isfinite(p[1]);
-      }
-      rings.push_back(std::move(ring));
-      finite.push_back(ringFinite);
-      if (hole && !footprints.empty() && feature == prevFeature && part == prevPart)
-      {
-        ++footprints.back().NumberOfRings;
-        continue;
-      }
-      prevFeature = feature;
-      prevPart = part;
-      Footprint f{ rings.size() - 1, 1, feature, this->DefaultHeight, 0.0, false };
-      // Heights: a value that is no height (not a number, not finite, not
-      // in (0, MaximumHeight] m) is ignored, as a missing one.
-      double h = 0.0, m = 0.0;
-      switch (heights.Get(cell, h))
-      {
-        case HeightColumn::NUMBER:
-          if (std::isfinite(h) && h > 0.0 && h <= MaximumHeight)
-          {
-            f.Height = h;
-            f.Known = std::abs(h - this->DefaultHeight) > 0.005;
-          }
-          else
-          {
-            badHeight.Add(feature);
-          }
-          break;
-        case HeightColumn::UNPARSABLE:
-          textHeight.Add(feature);
-          break;
-        case HeightColumn::MISSING:
-          break;
-      }
-      switch (minHeights.Get(cell, m))
-      {
-        case HeightColumn::NUMBER:
-          if (std::isfinite(m) && m >= 0.0 && m <= MaximumHeight)
-          {
-            f.MinHeight = m;
-          }
-          else
-          {
-            badMinHeight.Add(feature);
-          }
-          break;
-        case HeightColumn::UNPARSABLE:
-          textMinHeight.Add(feature);
-          break;
-        case HeightColumn::MISSING:
-          break;
-      }
-      footprints.push_back(f);
-    }
-
-    // Geometry checks, once a footprint has all its rings.
-    for (Footprint& f : footprints)
-    {
-      const char* why = nullptr;
-      for (size_t r = f.FirstRing; !why && r < f.FirstRing + f.NumberOfRings; ++r)
-      {
-        why = finite[r] ? nullptr : "a non-finite coordinate";
-      }
-      if (!why)
-      {
-        // Bounded work per footprint: triangulation is quadratic in its vertices.
-        const double tolerance = Simplify(&rings[f.FirstRing], f.NumberOfRings);
-        if (tolerance > 0.0)
-        {
-          simplified.Add(f.Feature);
-          largestTolerance = std::max(largestTolerance, tolerance);
-        }
-      }
-      const std::vector<XY>& outer = rings[f.FirstRing];
-      // No building is wider than MaximumFootprintSize: a larger ring is bad
-      // input (it would also cost the ground search one sample per 2 m of it).
-      double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-      for (const XY& q : outer)
-      {
-        for (int k = 0; k < 2; ++k)
-        {
-          lo[k] = std::min(lo[k], q[k]);
-          hi[k] = std::max(hi[k], q[k]);
-        }
-      }
-      if (!why && outer.size() < 3)
-      {
-        why = "fewer than 3 points";
-      }
-      if (!why && !(hi[0] - lo[0] <= MaximumFootprintSize && hi[1] - lo[1] <= MaximumFootprintSize))
-      {
-        why = "wider than 10 km";
-      }
-      if (!why && f.MinHeight >= f.Height)
-      {
-        why = "a min height not below the height";
-      }
-      if (why)
-      {
-        f.Bad = true;
-        skips[why].Add(f.Feature);
-        ++skipped;
-      }
+      f.Bad = true;
+      set.Skips[why].Add(f.Feature);
+      ++set.Skipped;
     }
   }
 
   // Ground level of every footprint: the lowest terrain point under it.
   if (probe)
   {
-    vtkSMPThreadLocalObject<vtkGenericCell> cells;
-    vtkSMPThreadLocalObject<vtkIdList> near;
-    const double spacing = this->SampleSpacing;
-    vtkSMPTools::For(0, static_cast<vtkIdType>(footprints.size()), [&](vtkIdType begin, vtkIdType end) {
-      vtkGenericCell* cell = cells.Local();
-      vtkIdList* ids = near.Local();
-      std::vector<std::vector<XY>> fr;
-      for (vtkIdType b = begin; b < end; ++b)
-      {
-        Footprint& f = footprints[static_cast<size_t>(b)];
-        if (f.Bad)
-        {
-          continue;
-        }
-        FootprintRings(rings, f.FirstRing, f.NumberOfRings, fr);
-        double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-        for (const XY& p : fr[0])
-        {
-          for (int k = 0; k < 2; ++k)
-          {
-            lo[k] = std::min(lo[k], p[k]);
-            hi[k] = std::max(hi[k], p[k]);
-          }
-        }
-        double zmin = VTK_DOUBLE_MAX;
-        // Along the rings, at most MaximumGroundSamples samples in all.
-        double perimeter = 0.0;
-        for (const auto& ring : fr)
-        {
-          for (size_t i = 0; i < ring.size(); ++i)
-          {
-            const XY& p = ring[i];
-            const XY& q = ring[(i + 1) % ring.size()];
-            perimeter += std::hypot(q[0] - p[0], q[1] - p[1]);
-          }
-        }
-        const double step = std::max(spacing, perimeter / MaximumGroundSamples);
-        for (const auto& ring : fr)
-        {
-          for (size_t i = 0; i < ring.size(); ++i)
-          {
-            const XY& p = ring[i];
-            const XY& q = ring[(i + 1) % ring.size()];
-            const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
-            // Holes are not size-checked: bound their samples too.
-            const int steps = std::max(1, static_cast<int>(std::min(std::ceil(len / step), 1.0e4)));
-            for (int s = 0; s < steps; ++s)
-            {
-              const double t = static_cast<double>(s) / steps;
-              double z;
-              if (probe->Height(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), z, cell))
-              {
-                zmin = std::min(zmin, z);
-              }
-            }
-          }
-        }
-        // The terrain's own vertices inside.
-        ids->Reset();
-        const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-        probe->VerticesNear(cx, cy, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1]) + 1e-6, ids);
-        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-        {
-          double v[3];
-          probe->Vertex(ids->GetId(k), v);
-          if (v[0] >= lo[0] && v[0] <= hi[0] && v[1] >= lo[1] && v[1] <= hi[1] && Inside(fr, v[0], v[1]))
-          {
-            zmin = std::min(zmin, v[2]);
-          }
-        }
-        f.OnTerrain = zmin < VTK_DOUBLE_MAX;
-        f.Ground = f.OnTerrain ? zmin : 0.0;
-      }
-    });
+    GroundLevels(*probe, this->SampleSpacing, set);
   }
   else
   {
-    for (Footprint& f : footprints)
+    for (Footprint& f : set.Footprints)
     {
       f.Ground = this->GroundHeight;
     }
   }
 
   // The prisms.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdTypeArray> buildingId;
-  buildingId->SetName("BuildingId");
-  vtkNew<vtkFloatArray> heightOut, baseOut, minHeightOut;
-  heightOut->SetName("Height");
-  minHeightOut->SetName("MinHeight");
-  baseOut->SetName("Base");
-  vtkNew<vtkUnsignedCharArray> known;
-  known->SetName("HeightKnown");
-
-  vtkNew<vtkIdList> roof;
-  vtkIdType triangulationFailures = 0;
-  const double up[3] = { 0.0, 0.0, 1.0 };
+  Prisms prisms;
+  vtkIdType offTerrain = 0;
   std::vector<std::vector<XY>> fr;
-  for (Footprint& f : footprints)
+  for (const Footprint& f : set.Footprints)
   {
     if (f.Bad)
     {
@@ -615,179 +853,17 @@ int vtkMiniBayBuildings::RequestData(
       ++offTerrain;
       continue;
     }
-    FootprintRings(rings, f.FirstRing, f.NumberOfRings, fr);
-    for (size_t r = 0; r < fr.size(); ++r)
-    {
-      const double area = SignedArea(fr[r]);
-      if ((r == 0) != (area > 0.0)) // outer counter-clockwise, holes clockwise
-      {
-        std::reverse(fr[r].begin(), fr[r].end());
-      }
-    }
-    const double zb = f.Ground + f.MinHeight, zt = f.Ground + f.Height;
-    const vtkIdType firstCell = polys->GetNumberOfCells();
-    // Walls: one quad per edge, outward normals.
-    for (const auto& ring : fr)
-    {
-      for (size_t i = 0; i < ring.size(); ++i)
-      {
-        const XY& p = ring[i];
-        const XY& q = ring[(i + 1) % ring.size()];
-        const double dx = q[0] - p[0], dy = q[1] - p[1], len = std::hypot(dx, dy);
-        if (len < 1e-6)
-        {
-          continue;
-        }
-        const float n[3] = { static_cast<float>(dy / len), static_cast<float>(-dx / len), 0.0f };
-        const vtkIdType quad[4] = { points->InsertNextPoint(p[0], p[1], zb),
-          points->InsertNextPoint(q[0], q[1], zb), points->InsertNextPoint(q[0], q[1], zt),
-          points->InsertNextPoint(p[0], p[1], zt) };
-        for (int k = 0; k < 4; ++k)
-        {
-          normals->InsertNextTypedTuple(n);
-        }
-        polys->InsertNextCell(4, quad);
-      }
-    }
-    // Roof (and a floor under a raised part): triangulated once, holes kept.
-    for (int face = 0; face < (f.MinHeight > 0.0 ? 2 : 1); ++face)
-    {
-      const double z = face == 0 ? zt : zb;
-      const float n[3] = { 0.0f, 0.0f, face == 0 ? 1.0f : -1.0f };
-      const vtkIdType before = polys->GetNumberOfCells();
-      int ok = 0;
-      if (fr.size() == 1)
-      {
-        roof->Reset();
-        for (const XY& p : fr[0])
-        {
-          roof->InsertNextId(points->InsertNextPoint(p[0], p[1], z));
-          normals->InsertNextTypedTuple(n);
-        }
-        if (Convex(fr[0]))
-        {
-          // Most footprints (rectangles): a fan, no search needed.
-          for (vtkIdType k = 1; k + 1 < roof->GetNumberOfIds(); ++k)
-          {
-            const vtkIdType tri[3] = { roof->GetId(0), roof->GetId(k), roof->GetId(k + 1) };
-            polys->InsertNextCell(3, tri);
-          }
-          ok = 1;
-        }
-        else
-        {
-          ok = vtkContourTriangulator::TriangulatePolygon(roof, points, polys);
-        }
-      }
-      else
-      {
-        // A small polydata of this roof only (the triangulator builds links
-        // over all its points), fresh each time; local ids map to ours.
-        vtkNew<vtkPoints> local;
-        vtkNew<vtkPolyData> contours;
-        contours->SetPoints(local);
-        vtkNew<vtkCellArray> contourLines;
-        std::vector<vtkIdType> global;
-        for (const auto& ring : fr)
-        {
-          roof->Reset();
-          for (const XY& p : ring)
-          {
-            roof->InsertNextId(local->InsertNextPoint(p[0], p[1], z));
-            global.push_back(points->InsertNextPoint(p[0], p[1], z));
-            normals->InsertNextTypedTuple(n);
-          }
-          roof->InsertNextId(roof->GetId(0));
-          contourLines->InsertNextCell(roof);
-        }
-        contours->SetLines(contourLines);
-        vtkNew<vtkCellArray> triangles;
-        ok = vtkContourTriangulator::TriangulateContours(
-          contours, 0, contourLines->GetNumberOfCells(), triangles, up);
-        vtkNew<vtkIdList> tri;
-        for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
-        {
-          triangles->GetCellAtId(c, tri);
-          if (tri->GetNumberOfIds() != 3)
-          {
-            continue;
-          }
-          const vtkIdType t[3] = { global[static_cast<size_t>(tri->GetId(0))],
-            global[static_cast<size_t>(tri->GetId(1))], global[static_cast<size_t>(tri->GetId(2))] };
-          polys->InsertNextCell(3, t);
-        }
-      }
-      if (!ok)
-      {
-        ++triangulationFailures;
-      }
-      if (face == 1)
-      {
-        // The floor faces down: reverse its triangles.
-        vtkNew<vtkIdList> tri;
-        for (vtkIdType c = before; c < polys->GetNumberOfCells(); ++c)
-        {
-          polys->GetCellAtId(c, tri);
-          const vtkIdType rev[3] = { tri->GetId(2), tri->GetId(1), tri->GetId(0) };
-          polys->ReplaceCellAtId(c, 3, rev);
-        }
-      }
-    }
-    for (vtkIdType c = firstCell; c < polys->GetNumberOfCells(); ++c)
-    {
-      buildingId->InsertNextValue(f.Feature);
-      heightOut->InsertNextValue(static_cast<float>(f.Height));
-      baseOut->InsertNextValue(static_cast<float>(f.Ground));
-      minHeightOut->InsertNextValue(static_cast<float>(f.MinHeight));
-      known->InsertNextValue(f.Known ? 1 : 0);
-    }
+    FootprintRings(set.Rings, f.FirstRing, f.NumberOfRings, fr);
+    prisms.Add(f, fr);
     ++this->NumberOfBuildings;
   }
-
-  output->SetPoints(points);
-  output->SetPolys(polys);
-  output->GetPointData()->SetNormals(normals);
-  output->GetCellData()->AddArray(buildingId);
-  output->GetCellData()->AddArray(heightOut);
-  output->GetCellData()->AddArray(baseOut);
-  output->GetCellData()->AddArray(minHeightOut);
-  output->GetCellData()->AddArray(known);
+  prisms.Into(output);
   output->GetFieldData()->PassData(input->GetFieldData());
-  this->NumberOfSkippedBuildings = skipped;
+  this->NumberOfSkippedBuildings = set.Skipped;
   this->NumberOfBuildingsOffTerrain = offTerrain;
 
   // One warning for the run; GetWarnings() has its lines.
-  this->Warnings.clear();
-  if (skipped > 0)
-  {
-    std::ostringstream w;
-    w << "skipped " << skipped << " footprint(s):";
-    const char* sep = " ";
-    for (const auto& why : skips)
-    {
-      w << sep << why.second.Count << " with " << why.first << " (" << why.second.Which() << ")";
-      sep = ", ";
-    }
-    this->Warnings.push_back(w.str());
-  }
-  std::ostringstream dflt;
-  dflt << "drawn at " << this->DefaultHeight << " m";
-  auto report = [&](const Problem& p, const std::string& what) {
-    if (p.Count > 0)
-    {
-      this->Warnings.push_back(std::to_string(p.Count) + " " + what + " (" + p.Which() + ")");
-    }
-  };
-  std::ostringstream range;
-  range << "not a height in (0, " << MaximumHeight << "] m";
-  report(badHeight, this->HeightArrayName + " value(s) " + range.str() + " ignored, " + dflt.str());
-  report(textHeight, this->HeightArrayName + " value(s) not a number ignored, " + dflt.str());
-  report(badMinHeight, this->MinHeightArrayName + " value(s) " + range.str() + " ignored, taken as 0");
-  report(textMinHeight, this->MinHeightArrayName + " value(s) not a number ignored, taken as 0");
-  std::ostringstream simple;
-  simple << "footprint(s) of more than " << MaximumFootprintVertices
-         << " vertices simplified (vertices closer than " << largestTolerance << " m merged)";
-  report(simplified, simple.str());
+  this->Warnings = ProblemLines(set, this->DefaultHeight, this->HeightArrayName, this->MinHeightArrayName);
   if (!this->Warnings.empty())
   {
     std::string all;
@@ -797,9 +873,9 @@ int vtkMiniBayBuildings::RequestData(
     }
     vtkWarningMacro(<< all);
   }
-  if (triangulationFailures > 0)
+  if (prisms.TriangulationFailures > 0)
   {
-    vtkDebugMacro(<< triangulationFailures << " roof(s) triangulated only in part");
+    vtkDebugMacro(<< prisms.TriangulationFailures << " roof(s) triangulated only in part");
   }
   return 1;
 }
