@@ -611,6 +611,210 @@ bool HasBox(const double box[4])
 {
   return box[0] != 0.0 || box[1] != 0.0 || box[2] != 0.0 || box[3] != 0.0;
 }
+
+/// What RequestData reads: the reader's settings, for the two readers below.
+struct LayerRequest
+{
+  std::string File, LayerName, AttributeFilter;
+  std::string LayerText; ///< " layer 'name'", or empty
+  const double* Box;
+  int Zoom;
+};
+
+/// The tile folder's TileJSON (metadata.json), checked and copied into
+/// memory when there is one: a LayerName it does not list is an error.
+bool ReadTileMetadata(const LayerRequest& r, std::unique_ptr<MemoryFile>& copy, std::string& error)
+{
+  const std::string metadata = r.File + "/metadata.json";
+  if (!vtksys::SystemTools::FileExists(metadata))
+  {
+    return true;
+  }
+  std::string text;
+  if (!minibay::ReadInputFile(metadata, minibay::TextFileLimit, text, error))
+  {
+    error = metadata + ": " + error;
+    return false;
+  }
+  copy.reset(new MemoryFile("metadata.json", std::move(text)));
+  CPLJSONDocument tileJson;
+  if (!tileJson.Load(copy->Name))
+  {
+    return true;
+  }
+  CPLJSONArray layers = tileJson.GetRoot().GetArray("vector_layers");
+  std::string names;
+  bool known = !layers.IsValid();
+  for (int i = 0; layers.IsValid() && i < layers.Size(); ++i)
+  {
+    const std::string id = layers[i].GetString("id");
+    known = known || id == r.LayerName;
+    names += std::string(i ? ", " : "") + id;
+  }
+  if (!known)
+  {
+    error = r.File + ": no layer '" + r.LayerName + "' (layers: " + names + ")";
+  }
+  return known;
+}
+
+/// One tile (checked, read into memory) through GDAL's MVT driver into out;
+/// a tile without the layer adds nothing.
+bool ReadOneTile(const LayerRequest& r, int x, int y, const std::string& metadataOption,
+  Collector& out, std::string& error)
+{
+  const std::string tile = r.File + "/" + std::to_string(r.Zoom) + "/" + std::to_string(x) + "/" +
+    std::to_string(y) + ".pbf";
+  std::string bytes;
+  if (!ReadTile(tile, bytes, error))
+  {
+    error = tile + ": " + error;
+    return false;
+  }
+  const MemoryFile copy(std::to_string(x) + "_" + std::to_string(y) + ".pbf", std::move(bytes));
+  const std::string xs = "X=" + std::to_string(x), ys = "Y=" + std::to_string(y),
+                    zs = "Z=" + std::to_string(r.Zoom);
+  const char* const options[] = { xs.c_str(), ys.c_str(), zs.c_str(), "CLIP=YES",
+    metadataOption.c_str(), nullptr };
+  const char* const drivers[] = { "MVT", nullptr };
+  DatasetPtr ds(static_cast<GDALDataset*>(GDALOpenEx(copy.Name.c_str(),
+    GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, drivers, options, nullptr)));
+  if (!ds)
+  {
+    error = tile + ": cannot open as a vector tile (GDAL: " + QuietGDAL::Last() + ")";
+    return false;
+  }
+  OGRLayer* layer = ds->GetLayerByName(r.LayerName.c_str());
+  if (!layer)
+  {
+    return true; // this tile has none of the layer
+  }
+  SetBox(layer, r.Box);
+  if (!r.AttributeFilter.empty() && layer->SetAttributeFilter(r.AttributeFilter.c_str()) != OGRERR_NONE)
+  {
+    error = tile + ":" + r.LayerText + ": bad AttributeFilter '" + r.AttributeFilter +
+      "': " + QuietGDAL::Last();
+    return false;
+  }
+  ReadLayer(layer, out);
+  return true;
+}
+
+/// A tile folder Zoom/x/y.pbf: only the tiles the box needs (a missing one
+/// is open water), at most MaximumTiles of them.
+bool ReadTileFolder(const LayerRequest& r, Collector& out, int& tilesRead, std::string& error)
+{
+  if (r.LayerName.empty())
+  {
+    error = r.File + ": a vector-tile folder needs LayerName";
+    return false;
+  }
+  if (!HasBox(r.Box))
+  {
+    error = r.File + ":" + r.LayerText + ": a vector-tile folder needs LonLatBox";
+    return false;
+  }
+  const std::string zoomDir = r.File + "/" + std::to_string(r.Zoom);
+  if (!vtksys::SystemTools::FileIsDirectory(zoomDir))
+  {
+    error = r.File + ": no tiles for zoom " + std::to_string(r.Zoom) + " (" + zoomDir + " is not a folder)";
+    return false;
+  }
+  std::unique_ptr<MemoryFile> metadata;
+  if (!ReadTileMetadata(r, metadata, error))
+  {
+    return false;
+  }
+  const minibay::TileRange range = minibay::TilesForBox(r.Box, r.Zoom);
+  const std::int64_t tiles = range.XMax < range.XMin || range.YMax < range.YMin
+    ? 0
+    : (std::int64_t(range.XMax) - range.XMin + 1) * (std::int64_t(range.YMax) - range.YMin + 1);
+  if (tiles > MaximumTiles)
+  {
+    error = r.File + ":" + r.LayerText + ": LonLatBox covers " + std::to_string(tiles) +
+      " tiles at zoom " + std::to_string(r.Zoom) + ", more than " + std::to_string(MaximumTiles) +
+      " (a smaller box or zoom)";
+    return false;
+  }
+  const std::string metadataOption = "METADATA_FILE=" + (metadata ? metadata->Name : std::string());
+  for (int x = range.XMin; x <= range.XMax; ++x)
+  {
+    for (int y = range.YMin; y <= range.YMax; ++y)
+    {
+      if (!vtksys::SystemTools::FileExists(zoomDir + "/" + std::to_string(x) + "/" + std::to_string(y) + ".pbf"))
+      {
+        continue; // open water
+      }
+      if (!ReadOneTile(r, x, y, metadataOption, out, error))
+      {
+        return false;
+      }
+      ++tilesRead;
+    }
+  }
+  return true;
+}
+
+/// A vector file (GeoJSON, a .gz of it): checked, then one layer through OGR.
+bool ReadVectorFile(const LayerRequest& r, Collector& out, std::string& error)
+{
+  std::string path = r.File;
+  if (!minibay::CheckInputFile(r.File, VectorFileLimit, error))
+  {
+    error = r.File + ": " + error;
+    return false;
+  }
+  if (vtksys::SystemTools::GetFilenameLastExtension(r.File) == ".gz")
+  {
+    path = "/vsigzip/" + r.File;
+    if (!CheckInflatedSize(path, VectorFileLimit, error))
+    {
+      error = r.File + ": " + error;
+      return false;
+    }
+  }
+  DatasetPtr ds(static_cast<GDALDataset*>(GDALOpenEx(
+    path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, VectorDrivers, nullptr, nullptr)));
+  if (!ds)
+  {
+    error = r.File + ": cannot open as a map layer (GDAL: " + QuietGDAL::Last() + ")";
+    return false;
+  }
+  OGRLayer* layer = r.LayerName.empty() ? (ds->GetLayerCount() > 0 ? ds->GetLayer(0) : nullptr)
+                                        : ds->GetLayerByName(r.LayerName.c_str());
+  if (!layer && r.LayerName.empty())
+  {
+    error = r.File + ": has no vector layer";
+    return false;
+  }
+  if (!layer)
+  {
+    std::string names;
+    for (int i = 0; i < ds->GetLayerCount(); ++i)
+    {
+      names += std::string(i ? ", " : "") + ds->GetLayer(i)->GetName();
+    }
+    error = r.File + ": no layer '" + r.LayerName + "' (layers: " + names + ")";
+    return false;
+  }
+  if (HasBox(r.Box))
+  {
+    SetBox(layer, r.Box);
+  }
+  if (!r.AttributeFilter.empty() && layer->SetAttributeFilter(r.AttributeFilter.c_str()) != OGRERR_NONE)
+  {
+    error = r.File + ": layer '" + layer->GetName() + "': bad AttributeFilter '" + r.AttributeFilter +
+      "': " + QuietGDAL::Last();
+    return false;
+  }
+  ReadLayer(layer, out);
+  if (CPLGetLastErrorType() >= CE_Failure && out.Features == 0 && out.Skipped == 0)
+  {
+    error = r.File + ": layer '" + layer->GetName() + "': " + QuietGDAL::Last();
+    return false;
+  }
+  return true;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -653,182 +857,17 @@ int vtkMiniBayMapLayerReader::RequestData(
 
   QuietGDAL quiet;
   Collector collector(this->Origin);
+  const LayerRequest request{ file, this->LayerName, this->AttributeFilter, layerText, box, this->Zoom };
+  std::string error;
   try
   {
-    if (vtksys::SystemTools::FileIsDirectory(file))
+    const bool read = vtksys::SystemTools::FileIsDirectory(file)
+      ? ReadTileFolder(request, collector, this->NumberOfTiles, error)
+      : ReadVectorFile(request, collector, error);
+    if (!read)
     {
-      // A tile folder: Zoom/x/y.pbf, only the tiles the box needs.
-      if (this->LayerName.empty())
-      {
-        vtkErrorMacro(<< file << ": a vector-tile folder needs LayerName");
-        return 0;
-      }
-      if (!HasBox(box))
-      {
-        vtkErrorMacro(<< file << ":" << layerText << ": a vector-tile folder needs LonLatBox");
-        return 0;
-      }
-      const std::string zoomDir = file + "/" + std::to_string(this->Zoom);
-      if (!vtksys::SystemTools::FileIsDirectory(zoomDir))
-      {
-        vtkErrorMacro(<< file << ": no tiles for zoom " << this->Zoom << " (" << zoomDir
-                      << " is not a folder)");
-        return 0;
-      }
-      // The folder's TileJSON (metadata.json) names its layers: an unknown one is an error.
-      const std::string metadata = file + "/metadata.json";
-      std::unique_ptr<MemoryFile> metadataCopy;
-      if (vtksys::SystemTools::FileExists(metadata))
-      {
-        std::string text, error;
-        if (!minibay::ReadInputFile(metadata, minibay::TextFileLimit, text, error))
-        {
-          vtkErrorMacro(<< metadata << ": " << error);
-          return 0;
-        }
-        metadataCopy.reset(new MemoryFile("metadata.json", std::move(text)));
-      }
-      CPLJSONDocument tileJson;
-      if (metadataCopy && tileJson.Load(metadataCopy->Name))
-      {
-        CPLJSONArray layers = tileJson.GetRoot().GetArray("vector_layers");
-        std::string names;
-        bool known = !layers.IsValid();
-        for (int i = 0; layers.IsValid() && i < layers.Size(); ++i)
-        {
-          const std::string id = layers[i].GetString("id");
-          known = known || id == this->LayerName;
-          names += std::string(i ? ", " : "") + id;
-        }
-        if (!known)
-        {
-          vtkErrorMacro(<< file << ": no layer '" << this->LayerName << "' (layers: " << names << ")");
-          return 0;
-        }
-      }
-      const minibay::TileRange range = minibay::TilesForBox(box, this->Zoom);
-      const std::int64_t tiles = range.XMax < range.XMin || range.YMax < range.YMin
-        ? 0
-        : (std::int64_t(range.XMax) - range.XMin + 1) * (std::int64_t(range.YMax) - range.YMin + 1);
-      if (tiles > MaximumTiles)
-      {
-        vtkErrorMacro(<< file << ":" << layerText << ": LonLatBox covers " << tiles << " tiles at zoom "
-                      << this->Zoom << ", more than " << MaximumTiles << " (a smaller box or zoom)");
-        return 0;
-      }
-      const std::string metadataOption = "METADATA_FILE=" + (metadataCopy ? metadataCopy->Name : std::string());
-      for (int x = range.XMin; x <= range.XMax; ++x)
-      {
-        for (int y = range.YMin; y <= range.YMax; ++y)
-        {
-          const std::string tile = zoomDir + "/" + std::to_string(x) + "/" + std::to_string(y) + ".pbf";
-          if (!vtksys::SystemTools::FileExists(tile))
-          {
-            continue; // open water
-          }
-          // GDAL reads a copy in memory: the tile is checked and bounded first.
-          std::string bytes, error;
-          if (!ReadTile(tile, bytes, error))
-          {
-            vtkErrorMacro(<< tile << ": " << error);
-            return 0;
-          }
-          const MemoryFile copy(std::to_string(x) + "_" + std::to_string(y) + ".pbf", std::move(bytes));
-          const std::string xs = "X=" + std::to_string(x), ys = "Y=" + std::to_string(y),
-                            zs = "Z=" + std::to_string(this->Zoom);
-          const char* const options[] = { xs.c_str(), ys.c_str(), zs.c_str(), "CLIP=YES",
-            metadataOption.c_str(), nullptr };
-          const char* const drivers[] = { "MVT", nullptr };
-          DatasetPtr ds(static_cast<GDALDataset*>(
-            GDALOpenEx(copy.Name.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, drivers, options, nullptr)));
-          if (!ds)
-          {
-            vtkErrorMacro(<< tile << ": cannot open as a vector tile (GDAL: " << QuietGDAL::Last() << ")");
-            return 0;
-          }
-          ++this->NumberOfTiles;
-          OGRLayer* layer = ds->GetLayerByName(this->LayerName.c_str());
-          if (!layer)
-          {
-            continue; // this tile has none of the layer
-          }
-          SetBox(layer, box);
-          if (!this->AttributeFilter.empty() &&
-            layer->SetAttributeFilter(this->AttributeFilter.c_str()) != OGRERR_NONE)
-          {
-            vtkErrorMacro(<< tile << ":" << layerText << ": bad AttributeFilter '"
-                          << this->AttributeFilter << "': " << QuietGDAL::Last());
-            return 0;
-          }
-          ReadLayer(layer, collector);
-        }
-      }
-    }
-    else
-    {
-      std::string path = file, error;
-      if (!minibay::CheckInputFile(file, VectorFileLimit, error))
-      {
-        vtkErrorMacro(<< file << ": " << error);
-        return 0;
-      }
-      if (vtksys::SystemTools::GetFilenameLastExtension(file) == ".gz")
-      {
-        path = "/vsigzip/" + file;
-        if (!CheckInflatedSize(path, VectorFileLimit, error))
-        {
-          vtkErrorMacro(<< file << ": " << error);
-          return 0;
-        }
-      }
-      DatasetPtr ds(static_cast<GDALDataset*>(
-        GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, VectorDrivers, nullptr, nullptr)));
-      if (!ds)
-      {
-        vtkErrorMacro(<< file << ": cannot open as a map layer (GDAL: " << QuietGDAL::Last() << ")");
-        return 0;
-      }
-      OGRLayer* layer = nullptr;
-      if (this->LayerName.empty())
-      {
-        layer = ds->GetLayerCount() > 0 ? ds->GetLayer(0) : nullptr;
-        if (!layer)
-        {
-          vtkErrorMacro(<< file << ": has no vector layer");
-          return 0;
-        }
-      }
-      else
-      {
-        layer = ds->GetLayerByName(this->LayerName.c_str());
-        if (!layer)
-        {
-          std::string names;
-          for (int i = 0; i < ds->GetLayerCount(); ++i)
-          {
-            names += std::string(i ? ", " : "") + ds->GetLayer(i)->GetName();
-          }
-          vtkErrorMacro(<< file << ": no layer '" << this->LayerName << "' (layers: " << names << ")");
-          return 0;
-        }
-      }
-      if (HasBox(box))
-      {
-        SetBox(layer, box);
-      }
-      if (!this->AttributeFilter.empty() &&
-        layer->SetAttributeFilter(this->AttributeFilter.c_str()) != OGRERR_NONE)
-      {
-        vtkErrorMacro(<< file << ": layer '" << layer->GetName() << "': bad AttributeFilter '"
-                      << this->AttributeFilter << "': " << QuietGDAL::Last());
-        return 0;
-      }
-      ReadLayer(layer, collector);
-      if (CPLGetLastErrorType() >= CE_Failure && collector.Features == 0 && collector.Skipped == 0)
-      {
-        vtkErrorMacro(<< file << ": layer '" << layer->GetName() << "': " << QuietGDAL::Last());
-        return 0;
-      }
+      vtkErrorMacro(<< error);
+      return 0;
     }
   }
   catch (const std::bad_alloc&)
