@@ -108,6 +108,67 @@ std::string Describe(const openvdb::GridPtrVec& grids)
   return grids.empty() ? std::string("none") : s.str();
 }
 
+/// The grid to read: the one named `requested`, else the first float grid;
+/// nullptr with error set when there is none.
+openvdb::GridBase::Ptr ChooseGrid(
+  const openvdb::GridPtrVec& grids, const std::string& requested, std::string& error)
+{
+  for (const auto& g : grids)
+  {
+    if ((requested.empty() && g->isType<openvdb::FloatGrid>()) ||
+      (!requested.empty() && g->getName() == requested))
+    {
+      return g;
+    }
+  }
+  error = requested.empty() ? "no float grid (grids: " + Describe(grids) + ")."
+                            : "no grid named '" + requested + "' (grids: " + Describe(grids) + ").";
+  return nullptr;
+}
+
+/// An affine map's index axes as vtkImageData's spacing, origin and
+/// direction matrix; what is wrong when it holds none (nullptr: fine).
+/// Row vectors: world = index * M + t. Row r is index axis r in world
+/// units: its length is the spacing, its direction a column of the image's
+/// direction matrix. The axes must be orthogonal (no shear).
+const char* ImageAxes(const openvdb::Mat4d& m, double spacing[3], double origin[3], double direction[9])
+{
+  double axis[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    const double len = std::sqrt(m[r][0] * m[r][0] + m[r][1] * m[r][1] + m[r][2] * m[r][2]);
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      return "has a zero voxel size.";
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      axis[r][c] = m[r][c] / len;
+    }
+    spacing[r] = len;
+    origin[r] = m[3][r];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = a + 1; b < 3; ++b)
+    {
+      const double dot = axis[a][0] * axis[b][0] + axis[a][1] * axis[b][1] + axis[a][2] * axis[b][2];
+      if (std::abs(dot) > 1e-9)
+      {
+        return "has a sheared transform (index axes not orthogonal), which vtkImageData cannot hold.";
+      }
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction[3 * c + r] = axis[r][c]; // column r of VTK's direction matrix
+    }
+  }
+  return nullptr;
+}
+
 bool Reserved(const std::string& name)
 {
   return name == openvdb::GridBase::META_GRID_NAME ||
@@ -331,27 +392,10 @@ int vtkMiniBayVDBReader::RequestInformation(
         vtkErrorMacro(<< file << ": cannot read the OpenVDB file (no grids).");
         return 0;
       }
-      openvdb::GridBase::Ptr chosen;
-      for (const auto& g : *grids)
-      {
-        if ((requested.empty() && g->isType<openvdb::FloatGrid>()) ||
-          (!requested.empty() && g->getName() == requested))
-        {
-          chosen = g;
-          break;
-        }
-      }
+      openvdb::GridBase::Ptr chosen = ChooseGrid(*grids, requested, error);
       if (!chosen)
       {
-        if (requested.empty())
-        {
-          vtkErrorMacro(<< file << ": no float grid (grids: " << Describe(*grids) << ").");
-        }
-        else
-        {
-          vtkErrorMacro(<< file << ": no grid named '" << requested << "' (grids: "
-                        << Describe(*grids) << ").");
-        }
+        vtkErrorMacro(<< file << ": " << error);
         return 0;
       }
       if (!chosen->isType<openvdb::FloatGrid>())
@@ -368,47 +412,11 @@ int vtkMiniBayVDBReader::RequestInformation(
                       << "), which vtkImageData cannot hold.");
         return 0;
       }
-      // Row vectors: world = index * M + t. Row r is index axis r in world
-      // units: its length is the spacing, its direction a column of the
-      // image's direction matrix. The axes must be orthogonal (no shear).
-      const openvdb::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
-      double axis[3][3];
-      for (int r = 0; r < 3; ++r)
+      if (const char* why = ImageAxes(
+            xform.baseMap()->getAffineMap()->getMat4(), I.Spacing, I.Origin, I.Direction))
       {
-        const double len = std::sqrt(m[r][0] * m[r][0] + m[r][1] * m[r][1] + m[r][2] * m[r][2]);
-        if (!(len > 0.0) || !std::isfinite(len))
-        {
-          vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' has a zero voxel size.");
-          return 0;
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          axis[r][c] = m[r][c] / len;
-        }
-        I.Spacing[r] = len;
-        I.Origin[r] = m[3][r];
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        for (int b = a + 1; b < 3; ++b)
-        {
-          const double dot =
-            axis[a][0] * axis[b][0] + axis[a][1] * axis[b][1] + axis[a][2] * axis[b][2];
-          if (std::abs(dot) > 1e-9)
-          {
-            vtkErrorMacro(<< file << ": grid '" << chosen->getName()
-                          << "' has a sheared transform (index axes not orthogonal), which "
-                             "vtkImageData cannot hold.");
-            return 0;
-          }
-        }
-      }
-      for (int r = 0; r < 3; ++r)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          I.Direction[3 * c + r] = axis[r][c]; // column r of VTK's direction matrix
-        }
+        vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' " << why);
+        return 0;
       }
       I.Data = openvdb::gridPtrCast<openvdb::FloatGrid>(chosen);
       const openvdb::CoordBBox box = I.Data->evalActiveVoxelBoundingBox();
