@@ -6,16 +6,25 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
 namespace minibay
 {
-int JSONNestingDepth(const char* text, std::size_t size, int limit)
+namespace
 {
-  int depth = 0, deepest = 0;
+/// One pass over JSON text outside its strings: the deepest nesting and the
+/// values (every value but the first follows a comma or opens a container),
+/// stopping once either passes its limit.
+void ScanJSON(const char* text, std::size_t size, int depthLimit, std::size_t valueLimit,
+  int& deepest, std::size_t& values)
+{
+  int depth = 0;
+  deepest = 0;
+  values = 1;
   bool inString = false;
-  for (std::size_t i = 0; i < size; ++i)
+  for (std::size_t i = 0; i < size && deepest <= depthLimit && values <= valueLimit; ++i)
   {
     const char c = text[i];
     if (inString)
@@ -37,16 +46,25 @@ int JSONNestingDepth(const char* text, std::size_t size, int limit)
     else if (c == '[' || c == '{')
     {
       deepest = std::max(deepest, ++depth);
-      if (deepest > limit)
-      {
-        return deepest;
-      }
+      ++values;
     }
     else if (c == ']' || c == '}')
     {
       --depth;
     }
+    else if (c == ',')
+    {
+      ++values;
+    }
   }
+}
+}
+
+int JSONNestingDepth(const char* text, std::size_t size, int limit)
+{
+  int deepest = 0;
+  std::size_t values = 0;
+  ScanJSON(text, size, limit, std::numeric_limits<std::size_t>::max(), deepest, values);
   return deepest;
 }
 
@@ -57,32 +75,9 @@ std::string QuoteURI(const std::string& uri)
 
 std::size_t JSONValueCount(const char* text, std::size_t size, std::size_t limit)
 {
-  // Every value but the first follows a comma or opens a container.
-  std::size_t values = 1;
-  bool inString = false;
-  for (std::size_t i = 0; i < size && values <= limit; ++i)
-  {
-    const char c = text[i];
-    if (inString)
-    {
-      if (c == '\\')
-      {
-        ++i;
-      }
-      else if (c == '"')
-      {
-        inString = false;
-      }
-    }
-    else if (c == '"')
-    {
-      inString = true;
-    }
-    else if (c == ',' || c == '[' || c == '{')
-    {
-      ++values;
-    }
-  }
+  int deepest = 0;
+  std::size_t values = 0;
+  ScanJSON(text, size, std::numeric_limits<int>::max(), limit, deepest, values);
   return values;
 }
 
