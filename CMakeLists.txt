@@ -70,8 +70,8 @@ endif ()
 #   Filters/Clouds    the cloud model, cloud sources, OpenVDB I/O
 #   Filters/Transit   GTFS feeds
 #   Filters/Map       the city from OpenStreetMap
-#   Plugin/Rendering  the sun, the atmosphere, the stylized and cloud mappers
-#   Plugin/Scene      scene files: parser, sections, vtkMiniBaySceneReader
+#   Filters/Rendering  the sun, the atmosphere, the stylized and cloud mappers
+#   Filters/Scene      scene files: parser, sections, vtkMiniBaySceneReader
 #   Plugin/Representations  ParaView's representations (with the plugin only)
 set(minibay_module_dirs
   Filters/Core
@@ -80,8 +80,8 @@ set(minibay_module_dirs
   Filters/Clouds
   Filters/Transit
   Filters/Map
-  Plugin/Rendering
-  Plugin/Scene)
+  Filters/Rendering
+  Filters/Scene)
 set(minibay_module_files)
 set(minibay_request_modules)
 foreach (_dir IN LISTS minibay_module_dirs)
@@ -140,9 +140,9 @@ if (MINIBAY_ENABLE_PYTHON)
     OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/MiniBayFilters.py"
     CONTENT "\"\"\"MiniBay 0.1's data module, now split by area (kept for older scripts).\"\"\"\nfrom .MiniBayCore import *\nfrom .MiniBayTerrain import *\nfrom .MiniBayModels import *\nfrom .MiniBayClouds import *\n")
   # The GUI macro that runs OpenScene on a scene opened with File > Open.
-  install(FILES Plugin/Scene/MiniBayOpenScene.py DESTINATION "${CMAKE_INSTALL_DATADIR}/minibay")
+  install(FILES Filters/Scene/MiniBayOpenScene.py DESTINATION "${CMAKE_INSTALL_DATADIR}/minibay")
   # minibay.scene: OpenScene(), a scene file as a ParaView pipeline.
-  configure_file(Plugin/Scene/scene.py
+  configure_file(Filters/Scene/scene.py
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/scene.py" COPYONLY)
   install(FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/__init__.py"
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/MiniBayFilters.py"

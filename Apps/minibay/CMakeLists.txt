@@ -1,10 +1,12 @@
 find_package(CLI11 REQUIRED)
+find_package(X11 REQUIRED)
 
 # The command line's own pieces: `minibay view` (the viewer and its
 # interactor style) and `minibay bake`. Everything a scene means lives in
 # MiniBay::Scene and the modules below it.
 add_library(MiniBayApp
   MiniBayBake.cxx
+  MiniBayDisplay.cxx
   MiniBayFrameRate.cxx
   MiniBayViewer.cxx
   vtkMiniBayFlightStyle.cxx)
@@ -20,7 +22,8 @@ target_link_libraries(MiniBayApp
   PRIVATE
     MiniBay::Clouds
     MiniBay::Terrain
-    VTK::IOImage)
+    VTK::IOImage
+    X11::X11)
 target_compile_options(MiniBayApp PRIVATE ${MINIBAY_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS MiniBayApp MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle VTK::RenderingFreeType MiniBay::Rendering)

@@ -3,6 +3,7 @@
 #include "MiniBayBake.h"
 #include "MiniBayClock.h"
 #include "MiniBayCloudsSection.h"
+#include "MiniBayDisplay.h"
 #include "MiniBayImageOutput.h"
 #include "MiniBayScene.h"
 #include "MiniBayViewer.h"
@@ -226,6 +227,7 @@ int RunView(const ViewOptions& o)
       clouds->SetDriftMode(o.Drift == "move" ? minibay::CloudsSection::MoveGrid
                                              : minibay::CloudsSection::Rebake);
     }
+    minibay::CheckDisplay();
     scene.Build(w, h, o.DemDir);
     for (const std::string& warning : scene.GetContext().Warnings)
     {
@@ -353,6 +355,7 @@ int main(int argc, char* argv[])
     scene.Load(sceneFile);
     // Before the (long) build: the output is no FIFO, device, folder or input.
     minibay::CheckWritable(frames > 0 ? minibay::NumberedFileName(output, 0) : output, "output image");
+    minibay::CheckDisplay();
     scene.Build(w, h, demDir);
     for (const std::string& warning : scene.GetContext().Warnings)
     {

@@ -25,7 +25,6 @@ set(sources
   MiniBayClock.cxx
   MiniBayCloudRendering.cxx
   MiniBayCloudsSection.cxx
-  MiniBayDisplay.cxx
   MiniBayHazeSection.cxx
   MiniBayImageOutput.cxx
   MiniBayJson.cxx
@@ -42,7 +41,6 @@ set(sources
 
 vtk_module_find_package(PACKAGE nlohmann_json)
 vtk_module_find_package(PACKAGE date)
-vtk_module_find_package(PACKAGE X11)
 
 vtk_module_add_module(MiniBay::Scene
   CLASSES ${classes}
@@ -51,7 +49,7 @@ vtk_module_add_module(MiniBay::Scene
 
 vtk_module_link(MiniBay::Scene
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE date::date-tz X11::X11)
+  PRIVATE date::date-tz)
 vtk_module_compile_options(MiniBay::Scene PRIVATE ${MINIBAY_WARNING_FLAGS})
 vtk_module_definitions(MiniBay::Scene
   PRIVATE

@@ -262,7 +262,6 @@ void Scene::Build(int width, int height, const std::string& demDir)
     throw SceneError("Scene::Build: no scene loaded");
   }
   CheckImageSize(width, height);
-  CheckDisplay();
 
   this->Window->SetOffScreenRendering(this->Interactive ? 0 : 1);
   if (this->Interactive)

@@ -97,9 +97,6 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections();
  */
 vtkSmartPointer<vtkActor> MakeStandInActor(vtkActor* full, vtkPolyData* data, vtkRenderer* ren);
 
-/// Throws SceneError when no X display can be opened (rendering needs GLX).
-void CheckDisplay();
-
 /// The DEM folder: `explicitDir` if given, else $MINIBAY_DEM_DIR, else the build's default.
 std::string ResolveDemDir(const std::string& explicitDir);
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Kept apart from the rest: Xlib's macros (Bool, None, Status) clash with C++ names.
-#include "MiniBayScene.h"
+#include "MiniBayDisplay.h"
+
+#include "MiniBayScene.h" // for SceneError
 
 #include <X11/Xlib.h>
 
