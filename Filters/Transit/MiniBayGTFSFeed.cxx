@@ -560,512 +560,534 @@ std::string FormatTime(double s)
   return buf;
 }
 
-void ParseFeed(
-  const FeedFiles& files, Feed& feed, std::vector<std::string>& warnings, const Limits& limits)
+using Warnings = std::vector<std::string>;
+
+/// A feed file's table; nullptr when an optional file is absent.
+std::unique_ptr<Table> LoadTable(
+  const FeedFiles& files, const char* name, bool required, const Limits& limits)
 {
-  bool any = false;
-  for (const auto& f : files)
+  const auto it = files.find(name);
+  if (it == files.end())
   {
-    any = any || IsFeedFile(f.first);
+    if (required)
+    {
+      throw Failure(std::string(name) + ": required file missing from the feed");
+    }
+    return nullptr;
   }
-  if (!any)
+  auto t = std::make_unique<Table>(ParseCsv(name, it->second, limits));
+  if (required && t->Rows.empty())
   {
-    throw Failure("empty feed: no GTFS .txt files");
+    throw Failure(std::string(name) + ":2: no records (empty file)");
   }
-  auto table = [&](const char* name, bool required) -> std::unique_ptr<Table> {
-    const auto it = files.find(name);
-    if (it == files.end())
-    {
-      if (required)
-      {
-        throw Failure(std::string(name) + ": required file missing from the feed");
-      }
-      return nullptr;
-    }
-    auto t = std::make_unique<Table>(ParseCsv(name, it->second, limits));
-    if (required && t->Rows.empty())
-    {
-      throw Failure(std::string(name) + ":2: no records (empty file)");
-    }
-    return t;
-  };
+  return t;
+}
 
-  // agency.txt
+Day DateField(const Table& t, size_t r, int c)
+{
+  Day d;
+  if (!ParseDate(t.Get(r, c), d))
   {
-    auto t = table("agency.txt", true);
-    const int cid = t->Column("agency_id"), cname = t->Require("agency_name"),
-              ctz = t->Require("agency_timezone");
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      Agency a{ t->Get(r, cid), t->Get(r, cname), t->Get(r, ctz) };
-      try
-      {
-        (void)date::locate_zone(a.TimeZone);
-      }
-      catch (const std::exception&)
-      {
-        t->Fail(r, ctz, "unknown time zone '" + a.TimeZone + "'");
-      }
-      feed.Agencies.push_back(a);
-    }
+    t.Fail(r, c, "malformed date '" + t.Get(r, c) + "' (expected YYYYMMDD)");
   }
+  return d;
+}
 
-  // routes.txt
+/// The service of an id, added when new.
+Service& ServiceOf(Feed& feed, const std::string& id)
+{
+  const auto it = feed.ServiceIndex.find(id);
+  if (it != feed.ServiceIndex.end())
   {
-    auto t = table("routes.txt", true);
-    const int cid = t->Require("route_id"), cshort = t->Column("route_short_name"),
-              clong = t->Column("route_long_name"), ctype = t->Column("route_type"),
-              ccolor = t->Column("route_color");
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      Route route;
-      route.Id = t->Get(r, cid);
-      if (route.Id.empty())
-      {
-        t->Fail(r, cid, "empty route_id");
-      }
-      route.ShortName = t->Get(r, cshort);
-      route.LongName = t->Get(r, clong);
-      if (!t->Get(r, ctype).empty() && !ToInt(t->Get(r, ctype), route.Type))
-      {
-        t->Fail(r, ctype, "'" + t->Get(r, ctype) + "' is not an integer");
-      }
-      const std::string& color = t->Get(r, ccolor);
-      if (!color.empty())
-      {
-        if (color.size() != 6 || color.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-        {
-          warnings.push_back(t->Where(r, ccolor) + "'" + color +
-            "' is not a 6-digit hex color; the route is drawn grey");
-        }
-        else
-        {
-          const long v = std::strtol(color.c_str(), nullptr, 16);
-          route.Color = { ((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0 };
-          route.HasColor = true;
-        }
-      }
-      if (!feed.RouteIndex.emplace(route.Id, static_cast<int>(feed.Routes.size())).second)
-      {
-        t->Fail(r, cid, "duplicate route_id '" + route.Id + "'");
-      }
-      feed.Routes.push_back(route);
-    }
+    return feed.Services[it->second];
   }
+  feed.ServiceIndex[id] = static_cast<int>(feed.Services.size());
+  feed.Services.push_back(Service{});
+  feed.Services.back().Id = id;
+  return feed.Services.back();
+}
 
-  // stops.txt
+void ReadAgencies(const Table& t, Feed& feed)
+{
+  const int cid = t.Column("agency_id"), cname = t.Require("agency_name"),
+            ctz = t.Require("agency_timezone");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
   {
-    auto t = table("stops.txt", true);
-    const int cid = t->Require("stop_id"), cname = t->Column("stop_name"),
-              clat = t->Column("stop_lat"), clon = t->Column("stop_lon");
-    for (size_t r = 0; r < t->Rows.size(); ++r)
+    Agency a{ t.Get(r, cid), t.Get(r, cname), t.Get(r, ctz) };
+    try
     {
-      Stop s;
-      s.Id = t->Get(r, cid);
-      if (s.Id.empty())
-      {
-        t->Fail(r, cid, "empty stop_id");
-      }
-      s.Name = t->Get(r, cname);
-      if (!t->Get(r, clat).empty() || !t->Get(r, clon).empty())
-      {
-        s.Lat = Coordinate(*t, r, clat, -90, 90);
-        s.Lon = Coordinate(*t, r, clon, -180, 180);
-        s.HasPosition = true;
-      }
-      if (!feed.StopIndex.emplace(s.Id, static_cast<int>(feed.Stops.size())).second)
-      {
-        t->Fail(r, cid, "duplicate stop_id '" + s.Id + "'");
-      }
-      feed.Stops.push_back(s);
+      (void)date::locate_zone(a.TimeZone);
     }
+    catch (const std::exception&)
+    {
+      t.Fail(r, ctz, "unknown time zone '" + a.TimeZone + "'");
+    }
+    feed.Agencies.push_back(a);
   }
+}
 
-  // calendar.txt, calendar_dates.txt
-  auto calendar = table("calendar.txt", false);
-  auto calendarDates = table("calendar_dates.txt", false);
-  if (!calendar && !calendarDates)
+/// route_color into a route; a warning (and grey) when it is not 6 hex digits.
+void RouteColor(const Table& t, size_t r, int ccolor, Route& route, Warnings& warnings)
+{
+  const std::string& color = t.Get(r, ccolor);
+  if (color.empty())
   {
-    throw Failure("calendar.txt: required file missing from the feed (and no calendar_dates.txt)");
+    return;
   }
-  auto service = [&](const std::string& id) -> Service& {
-    const auto it = feed.ServiceIndex.find(id);
-    if (it != feed.ServiceIndex.end())
-    {
-      return feed.Services[it->second];
-    }
-    feed.ServiceIndex[id] = static_cast<int>(feed.Services.size());
-    feed.Services.push_back(Service{});
-    feed.Services.back().Id = id;
-    return feed.Services.back();
-  };
-  auto dateField = [](const Table& t, size_t r, int c) {
-    Day d;
-    if (!ParseDate(t.Get(r, c), d))
-    {
-      t.Fail(r, c, "malformed date '" + t.Get(r, c) + "' (expected YYYYMMDD)");
-    }
-    return d;
-  };
-  if (calendar)
+  if (color.size() != 6 || color.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
   {
-    const Table& t = *calendar;
-    const int cid = t.Require("service_id");
-    static const char* days[7] = { "monday", "tuesday", "wednesday", "thursday", "friday",
-      "saturday", "sunday" };
-    int cday[7];
+    warnings.push_back(
+      t.Where(r, ccolor) + "'" + color + "' is not a 6-digit hex color; the route is drawn grey");
+    return;
+  }
+  const long v = std::strtol(color.c_str(), nullptr, 16);
+  route.Color = { ((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0 };
+  route.HasColor = true;
+}
+
+void ReadRoutes(const Table& t, Feed& feed, Warnings& warnings)
+{
+  const int cid = t.Require("route_id"), cshort = t.Column("route_short_name"),
+            clong = t.Column("route_long_name"), ctype = t.Column("route_type"),
+            ccolor = t.Column("route_color");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    Route route;
+    route.Id = t.Get(r, cid);
+    if (route.Id.empty())
+    {
+      t.Fail(r, cid, "empty route_id");
+    }
+    route.ShortName = t.Get(r, cshort);
+    route.LongName = t.Get(r, clong);
+    if (!t.Get(r, ctype).empty() && !ToInt(t.Get(r, ctype), route.Type))
+    {
+      t.Fail(r, ctype, "'" + t.Get(r, ctype) + "' is not an integer");
+    }
+    RouteColor(t, r, ccolor, route, warnings);
+    if (!feed.RouteIndex.emplace(route.Id, static_cast<int>(feed.Routes.size())).second)
+    {
+      t.Fail(r, cid, "duplicate route_id '" + route.Id + "'");
+    }
+    feed.Routes.push_back(route);
+  }
+}
+
+void ReadStops(const Table& t, Feed& feed)
+{
+  const int cid = t.Require("stop_id"), cname = t.Column("stop_name"),
+            clat = t.Column("stop_lat"), clon = t.Column("stop_lon");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    Stop s;
+    s.Id = t.Get(r, cid);
+    if (s.Id.empty())
+    {
+      t.Fail(r, cid, "empty stop_id");
+    }
+    s.Name = t.Get(r, cname);
+    if (!t.Get(r, clat).empty() || !t.Get(r, clon).empty())
+    {
+      s.Lat = Coordinate(t, r, clat, -90, 90);
+      s.Lon = Coordinate(t, r, clon, -180, 180);
+      s.HasPosition = true;
+    }
+    if (!feed.StopIndex.emplace(s.Id, static_cast<int>(feed.Stops.size())).second)
+    {
+      t.Fail(r, cid, "duplicate stop_id '" + s.Id + "'");
+    }
+    feed.Stops.push_back(s);
+  }
+}
+
+void ReadCalendar(const Table& t, Feed& feed)
+{
+  const int cid = t.Require("service_id");
+  static const char* days[7] = { "monday", "tuesday", "wednesday", "thursday", "friday",
+    "saturday", "sunday" };
+  int cday[7];
+  for (int k = 0; k < 7; ++k)
+  {
+    cday[k] = t.Require(days[k]);
+  }
+  const int cstart = t.Require("start_date"), cend = t.Require("end_date");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    Service& s = ServiceOf(feed, t.Get(r, cid));
+    if (s.HasCalendar)
+    {
+      t.Fail(r, cid, "duplicate service_id '" + s.Id + "'");
+    }
+    s.HasCalendar = true;
     for (int k = 0; k < 7; ++k)
     {
-      cday[k] = t.Require(days[k]);
+      const std::string& v = t.Get(r, cday[k]);
+      if (v != "0" && v != "1")
+      {
+        t.Fail(r, cday[k], "'" + v + "' is not 0 or 1");
+      }
+      s.Days[k] = v == "1";
     }
-    const int cstart = t.Require("start_date"), cend = t.Require("end_date");
-    for (size_t r = 0; r < t.Rows.size(); ++r)
+    s.Start = DateField(t, r, cstart);
+    s.End = DateField(t, r, cend);
+    if (s.End < s.Start)
     {
-      Service& s = service(t.Get(r, cid));
-      if (s.HasCalendar)
-      {
-        t.Fail(r, cid, "duplicate service_id '" + s.Id + "'");
-      }
-      s.HasCalendar = true;
-      for (int k = 0; k < 7; ++k)
-      {
-        const std::string& v = t.Get(r, cday[k]);
-        if (v != "0" && v != "1")
-        {
-          t.Fail(r, cday[k], "'" + v + "' is not 0 or 1");
-        }
-        s.Days[k] = v == "1";
-      }
-      s.Start = dateField(t, r, cstart);
-      s.End = dateField(t, r, cend);
-      if (s.End < s.Start)
-      {
-        t.Fail(r, cend, "end_date is before start_date");
-      }
+      t.Fail(r, cend, "end_date is before start_date");
     }
   }
-  if (calendarDates)
-  {
-    const Table& t = *calendarDates;
-    const int cid = t.Require("service_id"), cdate = t.Require("date"),
-              ctype = t.Require("exception_type");
-    for (size_t r = 0; r < t.Rows.size(); ++r)
-    {
-      const std::string& type = t.Get(r, ctype);
-      if (type != "1" && type != "2")
-      {
-        t.Fail(r, ctype, "'" + type + "' is not 1 (added) or 2 (removed)");
-      }
-      const Day d = dateField(t, r, cdate);
-      service(t.Get(r, cid)).Exceptions[d] = type == "1" ? 1 : 2;
-    }
-  }
+}
 
-  // feed_info.txt (optional)
-  feed.ServiceSpan(feed.FeedStart, feed.FeedEnd);
-  if (auto t = table("feed_info.txt", false))
+void ReadCalendarDates(const Table& t, Feed& feed)
+{
+  const int cid = t.Require("service_id"), cdate = t.Require("date"),
+            ctype = t.Require("exception_type");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
   {
-    const int cs = t->Column("feed_start_date"), ce = t->Column("feed_end_date");
-    if (!t->Rows.empty())
+    const std::string& type = t.Get(r, ctype);
+    if (type != "1" && type != "2")
     {
-      if (!t->Get(0, cs).empty())
+      t.Fail(r, ctype, "'" + type + "' is not 1 (added) or 2 (removed)");
+    }
+    const Day d = DateField(t, r, cdate);
+    ServiceOf(feed, t.Get(r, cid)).Exceptions[d] = type == "1" ? 1 : 2;
+  }
+}
+
+/// feed_info.txt's dates, over the calendar's span.
+void ReadFeedInfo(const Table& t, Feed& feed)
+{
+  const int cs = t.Column("feed_start_date"), ce = t.Column("feed_end_date");
+  if (t.Rows.empty())
+  {
+    return;
+  }
+  if (!t.Get(0, cs).empty())
+  {
+    feed.FeedStart = DateField(t, 0, cs);
+  }
+  if (!t.Get(0, ce).empty())
+  {
+    feed.FeedEnd = DateField(t, 0, ce);
+  }
+}
+
+void ReadShapes(const Table& t, Feed& feed, Warnings& warnings)
+{
+  const int cid = t.Require("shape_id"), clat = t.Require("shape_pt_lat"),
+            clon = t.Require("shape_pt_lon"), cseq = t.Require("shape_pt_sequence"),
+            cdist = t.Column("shape_dist_traveled");
+  std::vector<std::vector<std::pair<int, ShapePoint>>> pts;
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    const std::string& id = t.Get(r, cid);
+    auto it = feed.ShapeIndex.find(id);
+    if (it == feed.ShapeIndex.end())
+    {
+      it = feed.ShapeIndex.emplace(id, static_cast<int>(feed.Shapes.size())).first;
+      feed.Shapes.push_back(Shape{ id, {} });
+      pts.emplace_back();
+    }
+    int seq;
+    if (!ToInt(t.Get(r, cseq), seq) || seq < 0)
+    {
+      t.Fail(r, cseq, "'" + t.Get(r, cseq) + "' is not a non-negative integer");
+    }
+    ShapePoint p{ Coordinate(t, r, clat, -90, 90), Coordinate(t, r, clon, -180, 180), -1 };
+    if (!t.Get(r, cdist).empty() && !ToDouble(t.Get(r, cdist), p.Dist))
+    {
+      t.Fail(r, cdist, "'" + t.Get(r, cdist) + "' is not a number");
+    }
+    pts[it->second].push_back({ seq, p });
+  }
+  for (size_t s = 0; s < feed.Shapes.size(); ++s)
+  {
+    auto& v = pts[s];
+    std::stable_sort(
+      v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& p : v)
+    {
+      feed.Shapes[s].Points.push_back(p.second);
+    }
+    if (feed.Shapes[s].Points.size() < 2)
+    {
+      warnings.push_back("shapes.txt: shape '" + feed.Shapes[s].Id + "' has " +
+        std::to_string(feed.Shapes[s].Points.size()) +
+        " point; its trips run on the line through their stops");
+    }
+  }
+}
+
+/// A trip's shape_id: its shape when that has 2 or more points; a warning when unknown.
+void TripShape(const Table& t, size_t r, int cshape, const Feed& feed, Trip& trip,
+  Warnings& warnings)
+{
+  const std::string& shape = t.Get(r, cshape);
+  if (shape.empty())
+  {
+    return;
+  }
+  const auto it = feed.ShapeIndex.find(shape);
+  if (it == feed.ShapeIndex.end())
+  {
+    warnings.push_back(t.Where(r, cshape) + "unknown shape_id '" + shape + "'; trip '" +
+      trip.Id + "' runs on the line through its stops");
+  }
+  else if (feed.Shapes[it->second].Points.size() >= 2)
+  {
+    trip.Shape = it->second;
+  }
+}
+
+void ReadTrips(const Table& t, Feed& feed, Warnings& warnings)
+{
+  const int croute = t.Require("route_id"), cservice = t.Require("service_id"),
+            cid = t.Require("trip_id"), cshape = t.Column("shape_id"),
+            cdir = t.Column("direction_id"), chead = t.Column("trip_headsign");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    Trip trip;
+    trip.Id = t.Get(r, cid);
+    if (trip.Id.empty())
+    {
+      t.Fail(r, cid, "empty trip_id");
+    }
+    trip.Route = Lookup(feed.RouteIndex, t, r, croute, "route_id");
+    trip.Service = Lookup(feed.ServiceIndex, t, r, cservice, "service_id");
+    trip.Headsign = t.Get(r, chead);
+    ToInt(t.Get(r, cdir), trip.Direction);
+    TripShape(t, r, cshape, feed, trip, warnings);
+    if (!feed.TripIndex.emplace(trip.Id, static_cast<int>(feed.Trips.size())).second)
+    {
+      t.Fail(r, cid, "duplicate trip_id '" + trip.Id + "'");
+    }
+    feed.Trips.push_back(std::move(trip));
+  }
+}
+
+/// The columns of stop_times.txt.
+struct StopTimeColumns
+{
+  int Trip, Arrive, Depart, Stop, Sequence, Dist;
+};
+
+/// One stop_times.txt row; an absent time is -1 (interpolated later), one of two copies the other.
+StopTime ReadStopTime(const Table& t, size_t r, const StopTimeColumns& c, const Feed& feed)
+{
+  StopTime st;
+  st.Stop = Lookup(feed.StopIndex, t, r, c.Stop, "stop_id");
+  if (!feed.Stops[st.Stop].HasPosition)
+  {
+    t.Fail(r, c.Stop, "stop '" + feed.Stops[st.Stop].Id + "' has no stop_lat/stop_lon");
+  }
+  if (!ToInt(t.Get(r, c.Sequence), st.Sequence) || st.Sequence < 0)
+  {
+    t.Fail(r, c.Sequence, "'" + t.Get(r, c.Sequence) + "' is not a non-negative integer");
+  }
+  const std::string& a = t.Get(r, c.Arrive);
+  const std::string& d = t.Get(r, c.Depart);
+  st.Arrive = st.Depart = -1; // to interpolate
+  if (!a.empty() && !ParseTime(a, st.Arrive))
+  {
+    t.Fail(r, c.Arrive, "malformed time '" + a + "' (expected HH:MM:SS)");
+  }
+  if (!d.empty() && !ParseTime(d, st.Depart))
+  {
+    t.Fail(r, c.Depart, "malformed time '" + d + "' (expected HH:MM:SS)");
+  }
+  if (a.empty() != d.empty())
+  {
+    (a.empty() ? st.Arrive : st.Depart) = a.empty() ? st.Depart : st.Arrive;
+  }
+  if (!t.Get(r, c.Dist).empty() && (!ToDouble(t.Get(r, c.Dist), st.Dist) || st.Dist < 0))
+  {
+    t.Fail(r, c.Dist, "'" + t.Get(r, c.Dist) + "' is not a non-negative number");
+  }
+  st.Line = t.Lines[r];
+  return st;
+}
+
+/// Untimed stops between timed ones: linear in stop index.
+void InterpolateTimes(std::vector<StopTime>& v)
+{
+  size_t prev = 0;
+  for (size_t i = 1; i < v.size(); ++i)
+  {
+    if (v[i].Arrive < 0)
+    {
+      continue;
+    }
+    for (size_t k = prev + 1; k < i; ++k)
+    {
+      const double f = double(k - prev) / double(i - prev);
+      v[k].Arrive = v[k].Depart = v[prev].Depart + f * (v[i].Arrive - v[prev].Depart);
+    }
+    prev = i;
+  }
+}
+
+/// Each stop departs after it arrives, and arrives after the previous one departs.
+void CheckTimeOrder(const Trip& trip)
+{
+  const auto& v = trip.StopTimes;
+  for (size_t i = 0; i < v.size(); ++i)
+  {
+    if (v[i].Depart < v[i].Arrive)
+    {
+      throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+        ": column 'departure_time': departs (" + FormatTime(v[i].Depart) + ") before it arrives (" +
+        FormatTime(v[i].Arrive) + ") in trip '" + trip.Id + "'");
+    }
+    if (i > 0 && v[i].Arrive < v[i - 1].Depart)
+    {
+      throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+        ": column 'arrival_time': stop times out of order in trip '" + trip.Id + "' (arrives " +
+        FormatTime(v[i].Arrive) + " before the previous stop departs " +
+        FormatTime(v[i - 1].Depart) + ")");
+    }
+  }
+}
+
+/// Order, check and complete a trip's stop times.
+void CompleteStopTimes(Trip& trip)
+{
+  auto& v = trip.StopTimes;
+  std::stable_sort(v.begin(), v.end(),
+    [](const StopTime& x, const StopTime& y) { return x.Sequence < y.Sequence; });
+  for (size_t i = 1; i < v.size(); ++i)
+  {
+    if (v[i].Sequence == v[i - 1].Sequence)
+    {
+      throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
+        ": column 'stop_sequence': duplicate stop_sequence " + std::to_string(v[i].Sequence) +
+        " in trip '" + trip.Id + "'");
+    }
+  }
+  if (v.size() < 2)
+  {
+    return; // dropped later
+  }
+  if (v.front().Depart < 0 || v.back().Arrive < 0)
+  {
+    const StopTime& bad = v.front().Depart < 0 ? v.front() : v.back();
+    throw Failure("stop_times.txt:" + std::to_string(bad.Line) +
+      ": column 'arrival_time': the first and last stops of trip '" + trip.Id + "' need times");
+  }
+  InterpolateTimes(v);
+  CheckTimeOrder(trip);
+}
+
+void ReadStopTimes(const Table& t, Feed& feed)
+{
+  const StopTimeColumns c{ t.Require("trip_id"), t.Require("arrival_time"),
+    t.Require("departure_time"), t.Require("stop_id"), t.Require("stop_sequence"),
+    t.Column("shape_dist_traveled") };
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    const int trip = Lookup(feed.TripIndex, t, r, c.Trip, "trip_id");
+    feed.Trips[trip].StopTimes.push_back(ReadStopTime(t, r, c, feed));
+  }
+  for (auto& trip : feed.Trips)
+  {
+    CompleteStopTimes(trip);
+  }
+}
+
+/// Drop trips that cannot run (fewer than 2 stops), then reindex.
+void DropShortTrips(Feed& feed, Warnings& warnings)
+{
+  std::vector<Trip> kept;
+  size_t empty = 0;
+  for (auto& trip : feed.Trips)
+  {
+    if (trip.StopTimes.size() == 1)
+    {
+      warnings.push_back("stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
+        trip.Id + "' has one stop; it is not drawn");
+    }
+    else if (trip.StopTimes.empty())
+    {
+      ++empty;
+    }
+    else
+    {
+      kept.push_back(std::move(trip));
+    }
+  }
+  if (empty)
+  {
+    warnings.push_back("trips.txt: " + std::to_string(empty) +
+      " trip(s) have no stop times; they are not drawn");
+  }
+  feed.Trips = std::move(kept);
+  feed.TripIndex.clear();
+  for (size_t i = 0; i < feed.Trips.size(); ++i)
+  {
+    feed.TripIndex[feed.Trips[i].Id] = static_cast<int>(i);
+  }
+  if (feed.Trips.empty())
+  {
+    throw Failure("stop_times.txt: no trip has two or more stop times (empty feed)");
+  }
+}
+
+/// frequencies.txt; the trips its rows make are counted, against the limit, before any is made.
+void ReadFrequencies(const Table& t, Feed& feed, const Limits& limits)
+{
+  const int ctrip = t.Require("trip_id"), cs = t.Require("start_time"),
+            ce = t.Require("end_time"), ch = t.Require("headway_secs"),
+            cx = t.Column("exact_times");
+  std::uint64_t trips = 0;
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    Frequency f;
+    f.Trip = Lookup(feed.TripIndex, t, r, ctrip, "trip_id");
+    if (!ParseTime(t.Get(r, cs), f.Start))
+    {
+      t.Fail(r, cs, "malformed time '" + t.Get(r, cs) + "' (expected HH:MM:SS)");
+    }
+    if (!ParseTime(t.Get(r, ce), f.End))
+    {
+      t.Fail(r, ce, "malformed time '" + t.Get(r, ce) + "' (expected HH:MM:SS)");
+    }
+    if (!ToDouble(t.Get(r, ch), f.Headway) || f.Headway < 1)
+    {
+      t.Fail(r, ch, "'" + t.Get(r, ch) + "' is not a positive number of seconds (1 or more)");
+    }
+    if (f.End < f.Start)
+    {
+      t.Fail(r, ce, "end_time is before start_time");
+    }
+    trips += f.Count();
+    if (trips > limits.FrequencyTrips)
+    {
+      t.Fail(r, ch, "the feed's frequencies make more than " +
+          std::to_string(limits.FrequencyTrips) + " trips (" + std::to_string(trips) +
+          " with this row's " + std::to_string(f.Count()) + ")");
+    }
+    f.ExactTimes = t.Get(r, cx) == "1";
+    feed.Frequencies.push_back(f);
+  }
+}
+
+/// transfers.txt: references only.
+void CheckTransfers(const Table& t, const Feed& feed, Warnings& warnings)
+{
+  const int cf = t.Column("from_stop_id"), ct = t.Column("to_stop_id");
+  for (size_t r = 0; r < t.Rows.size(); ++r)
+  {
+    for (int c : { cf, ct })
+    {
+      if (c >= 0 && !t.Get(r, c).empty() && !feed.StopIndex.count(t.Get(r, c)))
       {
-        feed.FeedStart = dateField(*t, 0, cs);
-      }
-      if (!t->Get(0, ce).empty())
-      {
-        feed.FeedEnd = dateField(*t, 0, ce);
+        warnings.push_back(
+          t.Where(r, c) + "unknown stop_id '" + t.Get(r, c) + "'; the transfer is ignored");
       }
     }
   }
+}
 
-  // shapes.txt (optional)
-  std::vector<bool> shapeUsable;
-  if (auto t = table("shapes.txt", false))
-  {
-    const int cid = t->Require("shape_id"), clat = t->Require("shape_pt_lat"),
-              clon = t->Require("shape_pt_lon"), cseq = t->Require("shape_pt_sequence"),
-              cdist = t->Column("shape_dist_traveled");
-    std::vector<std::vector<std::pair<int, ShapePoint>>> pts;
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      const std::string& id = t->Get(r, cid);
-      auto it = feed.ShapeIndex.find(id);
-      if (it == feed.ShapeIndex.end())
-      {
-        it = feed.ShapeIndex.emplace(id, static_cast<int>(feed.Shapes.size())).first;
-        feed.Shapes.push_back(Shape{ id, {} });
-        pts.emplace_back();
-      }
-      int seq;
-      if (!ToInt(t->Get(r, cseq), seq) || seq < 0)
-      {
-        t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
-      }
-      ShapePoint p{ Coordinate(*t, r, clat, -90, 90), Coordinate(*t, r, clon, -180, 180), -1 };
-      if (!t->Get(r, cdist).empty() && !ToDouble(t->Get(r, cdist), p.Dist))
-      {
-        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a number");
-      }
-      pts[it->second].push_back({ seq, p });
-    }
-    for (size_t s = 0; s < feed.Shapes.size(); ++s)
-    {
-      auto& v = pts[s];
-      std::stable_sort(
-        v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (const auto& p : v)
-      {
-        feed.Shapes[s].Points.push_back(p.second);
-      }
-      if (feed.Shapes[s].Points.size() < 2)
-      {
-        warnings.push_back("shapes.txt: shape '" + feed.Shapes[s].Id + "' has " +
-          std::to_string(feed.Shapes[s].Points.size()) +
-          " point; its trips run on the line through their stops");
-      }
-    }
-  }
-
-  // trips.txt
-  std::vector<int> tripLines;
-  {
-    auto t = table("trips.txt", true);
-    const int croute = t->Require("route_id"), cservice = t->Require("service_id"),
-              cid = t->Require("trip_id"), cshape = t->Column("shape_id"),
-              cdir = t->Column("direction_id"), chead = t->Column("trip_headsign");
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      Trip trip;
-      trip.Id = t->Get(r, cid);
-      if (trip.Id.empty())
-      {
-        t->Fail(r, cid, "empty trip_id");
-      }
-      trip.Route = Lookup(feed.RouteIndex, *t, r, croute, "route_id");
-      trip.Service = Lookup(feed.ServiceIndex, *t, r, cservice, "service_id");
-      trip.Headsign = t->Get(r, chead);
-      ToInt(t->Get(r, cdir), trip.Direction);
-      const std::string& shape = t->Get(r, cshape);
-      if (!shape.empty())
-      {
-        const auto it = feed.ShapeIndex.find(shape);
-        if (it == feed.ShapeIndex.end())
-        {
-          warnings.push_back(t->Where(r, cshape) + "unknown shape_id '" + shape +
-            "'; trip '" + trip.Id + "' runs on the line through its stops");
-        }
-        else if (feed.Shapes[it->second].Points.size() >= 2)
-        {
-          trip.Shape = it->second;
-        }
-      }
-      if (!feed.TripIndex.emplace(trip.Id, static_cast<int>(feed.Trips.size())).second)
-      {
-        t->Fail(r, cid, "duplicate trip_id '" + trip.Id + "'");
-      }
-      feed.Trips.push_back(std::move(trip));
-      tripLines.push_back(t->Lines[r]);
-    }
-  }
-
-  // stop_times.txt
-  {
-    auto t = table("stop_times.txt", true);
-    const int ctrip = t->Require("trip_id"), carr = t->Require("arrival_time"),
-              cdep = t->Require("departure_time"), cstop = t->Require("stop_id"),
-              cseq = t->Require("stop_sequence"), cdist = t->Column("shape_dist_traveled");
-    std::vector<std::vector<int>> rowsOf(feed.Trips.size());
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      const int trip = Lookup(feed.TripIndex, *t, r, ctrip, "trip_id");
-      StopTime st;
-      st.Stop = Lookup(feed.StopIndex, *t, r, cstop, "stop_id");
-      if (!feed.Stops[st.Stop].HasPosition)
-      {
-        t->Fail(r, cstop, "stop '" + feed.Stops[st.Stop].Id + "' has no stop_lat/stop_lon");
-      }
-      if (!ToInt(t->Get(r, cseq), st.Sequence) || st.Sequence < 0)
-      {
-        t->Fail(r, cseq, "'" + t->Get(r, cseq) + "' is not a non-negative integer");
-      }
-      const std::string& a = t->Get(r, carr);
-      const std::string& d = t->Get(r, cdep);
-      st.Arrive = st.Depart = -1; // to interpolate
-      if (!a.empty() && !ParseTime(a, st.Arrive))
-      {
-        t->Fail(r, carr, "malformed time '" + a + "' (expected HH:MM:SS)");
-      }
-      if (!d.empty() && !ParseTime(d, st.Depart))
-      {
-        t->Fail(r, cdep, "malformed time '" + d + "' (expected HH:MM:SS)");
-      }
-      if (a.empty() != d.empty())
-      {
-        (a.empty() ? st.Arrive : st.Depart) = a.empty() ? st.Depart : st.Arrive;
-      }
-      if (!t->Get(r, cdist).empty() && (!ToDouble(t->Get(r, cdist), st.Dist) || st.Dist < 0))
-      {
-        t->Fail(r, cdist, "'" + t->Get(r, cdist) + "' is not a non-negative number");
-      }
-      st.Line = t->Lines[r];
-      feed.Trips[trip].StopTimes.push_back(st);
-    }
-    // Order, check and complete each trip's stop times.
-    for (auto& trip : feed.Trips)
-    {
-      auto& v = trip.StopTimes;
-      std::stable_sort(
-        v.begin(), v.end(), [](const StopTime& x, const StopTime& y) { return x.Sequence < y.Sequence; });
-      for (size_t i = 1; i < v.size(); ++i)
-      {
-        if (v[i].Sequence == v[i - 1].Sequence)
-        {
-          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
-            ": column 'stop_sequence': duplicate stop_sequence " + std::to_string(v[i].Sequence) +
-            " in trip '" + trip.Id + "'");
-        }
-      }
-      if (v.size() < 2)
-      {
-        continue; // dropped below
-      }
-      if (v.front().Depart < 0 || v.back().Arrive < 0)
-      {
-        const StopTime& bad = v.front().Depart < 0 ? v.front() : v.back();
-        throw Failure("stop_times.txt:" + std::to_string(bad.Line) +
-          ": column 'arrival_time': the first and last stops of trip '" + trip.Id +
-          "' need times");
-      }
-      // Untimed stops between timed ones: linear in stop index.
-      size_t prev = 0;
-      for (size_t i = 1; i < v.size(); ++i)
-      {
-        if (v[i].Arrive < 0)
-        {
-          continue;
-        }
-        for (size_t k = prev + 1; k < i; ++k)
-        {
-          const double f = double(k - prev) / double(i - prev);
-          v[k].Arrive = v[k].Depart = v[prev].Depart + f * (v[i].Arrive - v[prev].Depart);
-        }
-        prev = i;
-      }
-      for (size_t i = 0; i < v.size(); ++i)
-      {
-        if (v[i].Depart < v[i].Arrive)
-        {
-          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
-            ": column 'departure_time': departs (" + FormatTime(v[i].Depart) + ") before it arrives (" +
-            FormatTime(v[i].Arrive) + ") in trip '" + trip.Id + "'");
-        }
-        if (i > 0 && v[i].Arrive < v[i - 1].Depart)
-        {
-          throw Failure("stop_times.txt:" + std::to_string(v[i].Line) +
-            ": column 'arrival_time': stop times out of order in trip '" + trip.Id + "' (arrives " +
-            FormatTime(v[i].Arrive) + " before the previous stop departs " +
-            FormatTime(v[i - 1].Depart) + ")");
-        }
-      }
-    }
-  }
-
-  // Drop trips that cannot run (fewer than 2 stops), then reindex.
-  {
-    std::vector<Trip> kept;
-    size_t empty = 0;
-    for (size_t i = 0; i < feed.Trips.size(); ++i)
-    {
-      auto& trip = feed.Trips[i];
-      if (trip.StopTimes.size() == 1)
-      {
-        warnings.push_back("stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) +
-          ": trip '" + trip.Id + "' has one stop; it is not drawn");
-      }
-      else if (trip.StopTimes.empty())
-      {
-        ++empty;
-      }
-      else
-      {
-        kept.push_back(std::move(trip));
-      }
-    }
-    if (empty)
-    {
-      warnings.push_back("trips.txt: " + std::to_string(empty) +
-        " trip(s) have no stop times; they are not drawn");
-    }
-    feed.Trips = std::move(kept);
-    feed.TripIndex.clear();
-    for (size_t i = 0; i < feed.Trips.size(); ++i)
-    {
-      feed.TripIndex[feed.Trips[i].Id] = static_cast<int>(i);
-    }
-    if (feed.Trips.empty())
-    {
-      throw Failure("stop_times.txt: no trip has two or more stop times (empty feed)");
-    }
-  }
-
-  // frequencies.txt (optional)
-  if (auto t = table("frequencies.txt", false))
-  {
-    const int ctrip = t->Require("trip_id"), cs = t->Require("start_time"),
-              ce = t->Require("end_time"), ch = t->Require("headway_secs"),
-              cx = t->Column("exact_times");
-    std::uint64_t trips = 0;
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      Frequency f;
-      f.Trip = Lookup(feed.TripIndex, *t, r, ctrip, "trip_id");
-      if (!ParseTime(t->Get(r, cs), f.Start))
-      {
-        t->Fail(r, cs, "malformed time '" + t->Get(r, cs) + "' (expected HH:MM:SS)");
-      }
-      if (!ParseTime(t->Get(r, ce), f.End))
-      {
-        t->Fail(r, ce, "malformed time '" + t->Get(r, ce) + "' (expected HH:MM:SS)");
-      }
-      if (!ToDouble(t->Get(r, ch), f.Headway) || f.Headway < 1)
-      {
-        t->Fail(r, ch, "'" + t->Get(r, ch) + "' is not a positive number of seconds (1 or more)");
-      }
-      if (f.End < f.Start)
-      {
-        t->Fail(r, ce, "end_time is before start_time");
-      }
-      // The trips it makes, counted before any is expanded.
-      trips += f.Count();
-      if (trips > limits.FrequencyTrips)
-      {
-        t->Fail(r, ch, "the feed's frequencies make more than " +
-            std::to_string(limits.FrequencyTrips) + " trips (" + std::to_string(trips) +
-            " with this row's " + std::to_string(f.Count()) + ")");
-      }
-      f.ExactTimes = t->Get(r, cx) == "1";
-      feed.Frequencies.push_back(f);
-    }
-  }
-
-  // transfers.txt (optional): references only.
-  if (auto t = table("transfers.txt", false))
-  {
-    const int cf = t->Column("from_stop_id"), ct = t->Column("to_stop_id");
-    for (size_t r = 0; r < t->Rows.size(); ++r)
-    {
-      for (int c : { cf, ct })
-      {
-        if (c >= 0 && !t->Get(r, c).empty() && !feed.StopIndex.count(t->Get(r, c)))
-        {
-          warnings.push_back(t->Where(r, c) + "unknown stop_id '" + t->Get(r, c) +
-            "'; the transfer is ignored");
-        }
-      }
-    }
-  }
-
+void WarnShapeless(const Feed& feed, Warnings& warnings)
+{
   size_t noShape = 0;
   for (const auto& trip : feed.Trips)
   {
@@ -1076,6 +1098,61 @@ void ParseFeed(
     warnings.push_back("trips.txt: " + std::to_string(noShape) +
       " trip(s) have no usable shape; they run on the line through their stops");
   }
+}
+
+/// calendar.txt and/or calendar_dates.txt, both parsed before either is read.
+void ReadServices(const FeedFiles& files, Feed& feed, const Limits& limits)
+{
+  auto calendar = LoadTable(files, "calendar.txt", false, limits);
+  auto calendarDates = LoadTable(files, "calendar_dates.txt", false, limits);
+  if (!calendar && !calendarDates)
+  {
+    throw Failure("calendar.txt: required file missing from the feed (and no calendar_dates.txt)");
+  }
+  if (calendar)
+  {
+    ReadCalendar(*calendar, feed);
+  }
+  if (calendarDates)
+  {
+    ReadCalendarDates(*calendarDates, feed);
+  }
+}
+
+/// The files in the order they refer to each other, then the checks across them.
+void ParseFeed(const FeedFiles& files, Feed& feed, Warnings& warnings, const Limits& limits)
+{
+  if (std::none_of(files.begin(), files.end(), [](const auto& f) { return IsFeedFile(f.first); }))
+  {
+    throw Failure("empty feed: no GTFS .txt files");
+  }
+  const auto required = [&](const char* name) { return LoadTable(files, name, true, limits); };
+  const auto optional = [&](const char* name) { return LoadTable(files, name, false, limits); };
+  ReadAgencies(*required("agency.txt"), feed);
+  ReadRoutes(*required("routes.txt"), feed, warnings);
+  ReadStops(*required("stops.txt"), feed);
+  ReadServices(files, feed, limits);
+  feed.ServiceSpan(feed.FeedStart, feed.FeedEnd);
+  if (auto t = optional("feed_info.txt"))
+  {
+    ReadFeedInfo(*t, feed);
+  }
+  if (auto t = optional("shapes.txt"))
+  {
+    ReadShapes(*t, feed, warnings);
+  }
+  ReadTrips(*required("trips.txt"), feed, warnings);
+  ReadStopTimes(*required("stop_times.txt"), feed);
+  DropShortTrips(feed, warnings);
+  if (auto t = optional("frequencies.txt"))
+  {
+    ReadFrequencies(*t, feed, limits);
+  }
+  if (auto t = optional("transfers.txt"))
+  {
+    CheckTransfers(*t, feed, warnings);
+  }
+  WarnShapeless(feed, warnings);
 }
 }
 
