@@ -4,9 +4,11 @@
  * @brief A scene file turned into a VTK render window.
  *
  * A scene is a JSON object whose top-level keys are sections. The built-in
- * sections are `origin`, `sun`, `camera`, `background` and `window`; every
- * other key is handled by a SceneSection (terrain, models, trains, clouds,
- * styles), listed in MiniBaySceneSections.cxx. An unknown key is an error.
+ * keys are `origin`, `sun`, `camera`, `background`, `time` and, for
+ * documentation only, `description` and `$schema`; every other key is
+ * handled by a SceneSection (`style`, `terrain`, `models`, `trains`,
+ * `clouds`, `haze`, `transit`, `map`, `buildings`), listed in
+ * MiniBaySceneSections.cxx. An unknown key is an error.
  * docs/scene-format.md documents every field.
  */
 #ifndef MiniBayScene_h
@@ -31,6 +33,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 namespace minibay
@@ -216,16 +219,12 @@ private:
   bool Built = false;
   bool Interactive = false;
 };
-}
 
-#endif
-
-class vtkAlgorithm;
-namespace minibay
-{
 /**
  * Update an algorithm and turn a failed request into a SceneError carrying
  * the algorithm's own error message (prefixed by `what`).
  */
 void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& what);
 }
+
+#endif

@@ -91,3 +91,15 @@ minibay_add_cli_failure_test(CliHazeDensity NO_FILE "${_tmp}/out.png"
 minibay_add_cli_failure_test(CliShadowStrength NO_FILE "${_tmp}/out.png"
   REGEX "bad_shadow_strength.json: clouds.shadows.strength: .*"
   COMMAND ${_mb} render "${_scenes}/bad_shadow_strength.json" -o "${_tmp}/out.png")
+
+# The scene library's headers: every declaration inside its include guard,
+# and MiniBayScene.h's list of top-level keys the keys the scene accepts.
+add_test(NAME MiniBay::SceneHeaderGuards
+  COMMAND "${CMAKE_COMMAND}" -DMODE=guards "-DDIR=${PROJECT_SOURCE_DIR}/Filters/Scene"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/SceneHeaderCheck.cmake")
+add_test(NAME MiniBay::SceneHeaderKeys
+  COMMAND "${CMAKE_COMMAND}" -DMODE=keys "-DHEADER=${PROJECT_SOURCE_DIR}/Filters/Scene/MiniBayScene.h"
+    "-DMINIBAY=$<TARGET_FILE:minibay>" "-DSCENE=${_scenes}/unknown_key.json" "-DOUT=${_tmp}/keys.png"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/SceneHeaderCheck.cmake")
+set_tests_properties(MiniBay::SceneHeaderGuards MiniBay::SceneHeaderKeys PROPERTIES
+  LABELS "scene" ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}")
