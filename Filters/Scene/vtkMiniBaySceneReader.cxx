@@ -51,6 +51,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <iterator>
 #include <map>
 #include <vector>
 
@@ -530,7 +531,30 @@ vtkMiniBaySceneReader::vtkMiniBaySceneReader()
 }
 
 //------------------------------------------------------------------------------
-vtkMiniBaySceneReader::~vtkMiniBaySceneReader() = default;
+vtkMiniBaySceneReader::~vtkMiniBaySceneReader()
+{
+  this->ReleaseScene();
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBaySceneReader::ReleaseScene()
+{
+  this->Scene.reset();
+  this->SceneKey.clear();
+  this->SceneDescription.clear();
+  // The entries of scenes no reader holds any more go with them.
+  auto& cache = SceneCache();
+  for (auto it = cache.begin(); it != cache.end();)
+  {
+    it = it->second.expired() ? cache.erase(it) : std::next(it);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBaySceneReader::GetNumberOfSharedScenes()
+{
+  return static_cast<int>(SceneCache().size());
+}
 
 //------------------------------------------------------------------------------
 void vtkMiniBaySceneReader::PrintSelf(ostream& os, vtkIndent indent)
@@ -603,8 +627,7 @@ bool vtkMiniBaySceneReader::Prepare()
   {
     return true;
   }
-  this->Scene.reset();
-  this->SceneDescription.clear();
+  this->ReleaseScene();
   auto& cache = SceneCache();
   auto found = cache.find(key);
   if (found != cache.end())

@@ -28,7 +28,8 @@
  * requested time, as `minibay render --time`.
  *
  * Readers of the same file (DEM folder and view size) share one built
- * scene, so a pipeline of one reader per object loads the file once; each
+ * scene, so a pipeline of one reader per object loads the file once (the
+ * scene is released with the last reader that uses it); each
  * object's data is computed once per scene time (kept until the time
  * changes), however many requests and readers ask for it. Bad input is the
  * CLI's one-line error (file, section and field) through vtkErrorMacro and a
@@ -98,6 +99,13 @@ public:
    */
   int GetNumberOfObjectBuilds() const;
 
+  /**
+   * How many built scenes the readers of this process share (one per file,
+   * DEM folder and view size in use). A scene is held only while a reader
+   * uses it: it is released, and leaves this count, with its last reader.
+   */
+  static int GetNumberOfSharedScenes();
+
   /// Whether a file name looks like a MiniBay scene (a JSON object with a known top-level key).
   static bool CanReadFile(const char* fileName);
 
@@ -119,6 +127,8 @@ private:
 
   /// Load and build the scene (shared with other readers of the same file); false after an error.
   bool Prepare();
+  /// Let go of the shared scene (released with its last reader).
+  void ReleaseScene();
 
   std::string FileName;
   std::string DEMDirectory;

@@ -2,13 +2,14 @@
 // vtkMiniBaySceneReader computes each object's data once per scene time: the
 // description, the information pass, repeated updates and a second reader of
 // the same file share it; a new time, or a new view size (another built
-// scene), computes it again.
+// scene), computes it again. A scene is released with its last reader.
 #include "MiniBayTestUtilities.h"
 
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkMiniBaySceneReader.h"
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
 
 #include <iostream>
 #include <string>
@@ -17,7 +18,8 @@ int TestMiniBaySceneReaderCache(int argc, char* argv[])
 {
   using namespace minibay_test;
   const std::string file = Env("MINIBAY_TEST_INPUT_DIR") + "/clouds_single.json";
-  vtkNew<vtkMiniBaySceneReader> reader;
+  MINIBAY_CHECK(vtkMiniBaySceneReader::GetNumberOfSharedScenes() == 0);
+  auto reader = vtkSmartPointer<vtkMiniBaySceneReader>::New();
   reader->SetFileName(file.c_str());
   reader->SetDEMDirectory(DemDir(argc, argv).c_str());
   reader->SetObjectName("clouds");
@@ -46,8 +48,9 @@ int TestMiniBaySceneReaderCache(int argc, char* argv[])
   reader->UpdateTimeStep(10.0);
   MINIBAY_CHECK(reader->GetNumberOfObjectBuilds() == prepared + 1);
 
+  MINIBAY_CHECK(vtkMiniBaySceneReader::GetNumberOfSharedScenes() == 1);
   // A second reader of the same file and time shares the scene and its data.
-  vtkNew<vtkMiniBaySceneReader> clouds;
+  auto clouds = vtkSmartPointer<vtkMiniBaySceneReader>::New();
   clouds->SetFileName(file.c_str());
   clouds->SetDEMDirectory(DemDir(argc, argv).c_str());
   clouds->SetObjectName("clouds");
@@ -60,6 +63,15 @@ int TestMiniBaySceneReaderCache(int argc, char* argv[])
   reader->SetViewSize(640, 360);
   reader->UpdateInformation();
   MINIBAY_CHECK(reader->GetNumberOfObjectBuilds() == prepared);
+  MINIBAY_CHECK(vtkMiniBaySceneReader::GetNumberOfSharedScenes() == 2);
+
+  // The 1280 x 720 scene goes with its last reader, the other with its own.
+  clouds = nullptr;
+  std::cout << "shared scenes once the second reader is gone: "
+            << vtkMiniBaySceneReader::GetNumberOfSharedScenes() << "\n";
+  MINIBAY_CHECK(vtkMiniBaySceneReader::GetNumberOfSharedScenes() == 1);
+  reader = nullptr;
+  MINIBAY_CHECK(vtkMiniBaySceneReader::GetNumberOfSharedScenes() == 0);
   std::cout << "TestMiniBaySceneReaderCache passed\n";
   return 0;
 }
