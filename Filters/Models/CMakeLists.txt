@@ -6,15 +6,17 @@ set(classes
   vtkMiniBaySceneCatalog
   vtkMiniBayTrainCars
   vtkMiniBayTrainSource)
-# The train motion core is shared with MiniBay::Transit; the parameter table
-# (installed, not wrapped).
+# The train motion and car placement cores are shared with MiniBay::Transit;
+# the parameter table (installed, not wrapped).
 set(nowrap_headers
+  MiniBayCarPlacement.h
   MiniBayModelsParameters.h
   MiniBayTrainMotion.h)
 set(private_headers
   MiniBayGLTFCheck.h
   MiniBayImageCheck.h)
 set(sources
+  MiniBayCarPlacement.cxx
   MiniBayGLTFCheck.cxx
   MiniBayImageCheck.cxx
   MiniBayTrainMotion.cxx)

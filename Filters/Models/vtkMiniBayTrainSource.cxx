@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayTrainSource.h"
 
+#include "MiniBayCarPlacement.h"
 #include "MiniBayTerrainProbe.h"
 #include "MiniBayTrainMotion.h"
 #include "vtkMiniBayFrame.h"
@@ -11,7 +12,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -339,8 +339,8 @@ int vtkMiniBayTrainSource::RequestData(
   }
 
   const double L = impl.Track.Length();
-  const double trainLength =
-    this->NumberOfCars * this->CarLength + (this->NumberOfCars - 1) * this->CarGap;
+  const minibay::train::CarGeometry geometry{ this->CarLength, this->CarGap, this->BogieSpacing };
+  std::vector<minibay::train::CarPose> poses;
   minibay::train::Profile profile;
   profile.MaxSpeed = this->MaxSpeed;
   profile.Acceleration = this->Acceleration;
@@ -402,32 +402,15 @@ int vtkMiniBayTrainSource::RequestData(
     }
     double v = 0.0;
     const double mid = minibay::train::PositionAt(u, train.Used, profile, t, &v);
-    const double front = mid + trainLength / 2.0;
     auto at = [&](double uu, double p[3]) { impl.Track.At(train.Direction > 0 ? uu : L - uu, p); };
+    minibay::train::PlaceCars(at, mid, this->NumberOfCars, geometry, poses);
     for (int c = 0; c < this->NumberOfCars; ++c)
     {
-      const double center = front - c * (this->CarLength + this->CarGap) - this->CarLength / 2.0;
-      double pf[3], pr[3], p[3], f[3];
-      at(center + this->BogieSpacing / 2.0, pf);
-      at(center - this->BogieSpacing / 2.0, pr);
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = 0.5 * (pf[k] + pr[k]);
-        f[k] = pf[k] - pr[k];
-      }
-      double h = vtkMath::DegreesFromRadians(std::atan2(f[0], f[1]));
-      if (h < 0)
-      {
-        h += 360.0;
-      }
-      const double pi = vtkMath::DegreesFromRadians(std::atan2(f[2], std::hypot(f[0], f[1])));
-      double m[3][3], q[4];
-      vtkMiniBayModelPlacement::OrientationMatrix(h, pi, 0.0, vtkMiniBayModelPlacement::Z_UP, m);
-      vtkMath::Matrix3x3ToQuaternion(m, q);
-      points->InsertNextPoint(p);
-      orientation->InsertNextTuple(q);
-      heading->InsertNextValue(h);
-      pitch->InsertNextValue(pi);
+      const minibay::train::CarPose& pose = poses[c];
+      points->InsertNextPoint(pose.Center.data());
+      orientation->InsertNextTuple(pose.Orientation.data());
+      heading->InsertNextValue(pose.Heading);
+      pitch->InsertNextValue(pose.Pitch);
       speed->InsertNextValue(v);
       trainId->InsertNextValue(static_cast<int>(ti));
       carIndex->InsertNextValue(c);

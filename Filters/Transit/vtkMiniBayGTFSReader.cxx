@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayGTFSReader.h"
 
+#include "MiniBayCarPlacement.h"
 #include "MiniBayGTFSFeed.h"
 #include "MiniBayGTFSSchedule.h"
 #include "MiniBayTerrainProbe.h"
 #include "vtkMiniBayFrame.h"
-#include "vtkMiniBayModelPlacement.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -14,7 +14,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -514,14 +513,8 @@ int vtkMiniBayGTFSReader::RequestData(
   runIndex->SetName("RunIndex");
   trainId->SetName("TrainId");
   carIndex->SetName("CarIndex");
-  auto headingPitch = [](const double f[3], double& h, double& pi) {
-    h = vtkMath::DegreesFromRadians(std::atan2(f[0], f[1]));
-    if (h < 0)
-    {
-      h += 360.0;
-    }
-    pi = vtkMath::DegreesFromRadians(std::atan2(f[2], std::hypot(f[0], f[1])));
-  };
+  const minibay::train::CarGeometry geometry{ this->CarLength, this->CarGap, this->BogieSpacing };
+  std::vector<minibay::train::CarPose> poses;
   for (const auto& train : impl.Running)
   {
     const gtfs::Trip& trip = feed.Trips[train.Trip];
@@ -535,7 +528,7 @@ int vtkMiniBayGTFSReader::RequestData(
     {
       f[k] = a[k] - b[k];
     }
-    headingPitch(f, h, pi);
+    minibay::train::HeadingPitch(f, h, pi);
     const vtkIdType row = tpts->InsertNextPoint(p);
     tripId->InsertNextValue(trip.Id);
     routeId->InsertNextValue(route.Id);
@@ -548,33 +541,16 @@ int vtkMiniBayGTFSReader::RequestData(
 
     const auto cars = impl.RouteCars.find(route.Id);
     const int n = cars != impl.RouteCars.end() ? cars->second : this->NumberOfCars;
-    const double length = n * this->CarLength + (n - 1) * this->CarGap;
-    const double front = train.Distance + length / 2.0;
+    minibay::train::PlaceCars(
+      [&track](double s, double q[3]) { track.At(s, q); }, train.Distance, n, geometry, poses);
     for (int c = 0; c < n; ++c)
     {
-      const double center = front - c * (this->CarLength + this->CarGap) - this->CarLength / 2.0;
-      double pf[3], pr[3], pc[3], fc[3], ch, cp;
-      track.At(center + this->BogieSpacing / 2.0, pf);
-      track.At(center - this->BogieSpacing / 2.0, pr);
-      for (int k = 0; k < 3; ++k)
-      {
-        pc[k] = 0.5 * (pf[k] + pr[k]);
-        fc[k] = pf[k] - pr[k];
-      }
-      const double horizontal = std::hypot(fc[0], fc[1]);
-      if (horizontal > 0)
-      {
-        pc[0] += this->TrackOffset * fc[1] / horizontal; // to the right of travel
-        pc[1] -= this->TrackOffset * fc[0] / horizontal;
-      }
-      headingPitch(fc, ch, cp);
-      double m[3][3], q[4];
-      vtkMiniBayModelPlacement::OrientationMatrix(ch, cp, 0.0, vtkMiniBayModelPlacement::Z_UP, m);
-      vtkMath::Matrix3x3ToQuaternion(m, q);
-      cpts->InsertNextPoint(pc);
-      cq->InsertNextTuple(q);
-      cheading->InsertNextValue(ch);
-      cpitch->InsertNextValue(cp);
+      minibay::train::CarPose& pose = poses[c];
+      minibay::train::OffsetSideways(this->TrackOffset, pose);
+      cpts->InsertNextPoint(pose.Center.data());
+      cq->InsertNextTuple(pose.Orientation.data());
+      cheading->InsertNextValue(pose.Heading);
+      cpitch->InsertNextValue(pose.Pitch);
       cspeed->InsertNextValue(train.Speed);
       trainId->InsertNextValue(static_cast<int>(row));
       carIndex->InsertNextValue(c);
