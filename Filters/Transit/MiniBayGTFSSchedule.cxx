@@ -38,6 +38,209 @@ double SegmentDistance(const std::array<double, 3>& a, const std::array<double, 
   *fraction = f;
   return std::hypot(a[0] + f * dx - x, a[1] + f * dy - y);
 }
+
+/// Shapes' tracks, built on first use.
+struct ShapeTracks
+{
+  explicit ShapeTracks(size_t n)
+    : Track(n, -2)
+    , Points(n)
+    , S(n)
+  {
+  }
+  std::vector<int> Track; ///< index into the tracks; -2 unbuilt, -1 unusable
+  std::vector<std::vector<std::array<double, 3>>> Points;
+  std::vector<std::vector<double>> S; ///< arc length at each point
+};
+
+/// The trip's shape, its track built on first use; -1 when it has none or it is unusable.
+int UsableShape(const Feed& feed, const Trip& trip, const Schedule::Projection& project,
+  ShapeTracks& shapes, std::vector<Schedule::TrackInfo>& tracks,
+  std::vector<std::string>* warnings)
+{
+  const int shape = trip.Shape;
+  if (shape >= 0 && shapes.Track[shape] == -2)
+  {
+    auto& pts = shapes.Points[shape];
+    for (const auto& p : feed.Shapes[shape].Points)
+    {
+      pts.push_back(project(p.Lon, p.Lat));
+    }
+    Schedule::TrackInfo info;
+    info.Shape = shape;
+    info.Route = trip.Route;
+    std::string m;
+    if (info.Geometry.Build(pts, &m))
+    {
+      shapes.Track[shape] = static_cast<int>(tracks.size());
+      shapes.S[shape] = ArcLengths(pts);
+      tracks.push_back(std::move(info));
+    }
+    else
+    {
+      shapes.Track[shape] = -1;
+      if (warnings)
+      {
+        warnings->push_back("shapes.txt: shape '" + feed.Shapes[shape].Id +
+          "' has fewer than 2 distinct points; its trips run on the line through their stops");
+      }
+    }
+  }
+  return shape >= 0 && shapes.Track[shape] < 0 ? -1 : shape;
+}
+
+/// Whether the trip's stops and its shape's points all give shape_dist_traveled.
+bool HasDistances(const Feed& feed, const Trip& trip, int shape)
+{
+  if (shape < 0)
+  {
+    return false;
+  }
+  const auto& sp = feed.Shapes[shape].Points;
+  return std::all_of(trip.StopTimes.begin(), trip.StopTimes.end(),
+           [](const StopTime& st) { return st.Dist >= 0; }) &&
+    std::all_of(sp.begin(), sp.end(), [](const ShapePoint& p) { return p.Dist >= 0; });
+}
+
+/// The key of a trip's pattern, shared by trips with the same shape, stops (and distances).
+std::string PatternKey(const Trip& trip, int shape, bool dists)
+{
+  std::ostringstream key;
+  key << shape;
+  for (const auto& st : trip.StopTimes)
+  {
+    key << ' ' << st.Stop;
+  }
+  if (dists)
+  {
+    for (const auto& st : trip.StopTimes)
+    {
+      key << ' ' << st.Dist;
+    }
+  }
+  return key.str();
+}
+
+/// Add a new pattern's stop-to-shape point pairs; false with a message past MaxMatchPairs.
+bool WithinMatchBudget(
+  const Feed& feed, const Trip& trip, int shape, double& pairs, std::string* message)
+{
+  const size_t points = feed.Shapes[shape].Points.size();
+  pairs += static_cast<double>(trip.StopTimes.size()) * static_cast<double>(points);
+  if (pairs <= Schedule::MaxMatchPairs)
+  {
+    return true;
+  }
+  if (message)
+  {
+    *message = "stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
+      trip.Id + "': " + std::to_string(trip.StopTimes.size()) + " stops on shape '" +
+      feed.Shapes[shape].Id + "' of " + std::to_string(points) +
+      " points take the feed's stop-to-shape matching past its limit of 1e9 point pairs";
+  }
+  return false;
+}
+
+/// A shapeless trip's pattern: a new track, the line through its stops.
+bool StopLinePattern(const Feed& feed, const Trip& trip, const Schedule::Projection& project,
+  std::vector<Schedule::TrackInfo>& tracks, Schedule::Pattern& pattern, std::string* message)
+{
+  std::vector<std::array<double, 3>> pts;
+  for (const auto& st : trip.StopTimes)
+  {
+    pts.push_back(project(feed.Stops[st.Stop].Lon, feed.Stops[st.Stop].Lat));
+  }
+  Schedule::TrackInfo info;
+  info.Route = trip.Route;
+  std::string m;
+  if (!info.Geometry.Build(pts, &m))
+  {
+    if (message)
+    {
+      *message = "stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
+        trip.Id + "' has no shape and all its stops at one place";
+    }
+    return false;
+  }
+  pattern.U = ArcLengths(pts);
+  pattern.Track = static_cast<int>(tracks.size());
+  tracks.push_back(std::move(info));
+  return true;
+}
+
+/// The arc position of a shape_dist_traveled, interpolated among the shape's points.
+double ArcOfDistance(const std::vector<ShapePoint>& sp, const std::vector<double>& S, double dist)
+{
+  size_t j = 0;
+  while (j + 2 < sp.size() && sp[j + 1].Dist < dist)
+  {
+    ++j;
+  }
+  const double span = sp[j + 1].Dist - sp[j].Dist;
+  const double f = span > 0 ? std::clamp((dist - sp[j].Dist) / span, 0.0, 1.0) : 0.0;
+  return S[j] + f * (S[j + 1] - S[j]);
+}
+
+/**
+ * The arc position of the shape's point nearest a stop, at or after the
+ * previous stop (segment `seg`, arc `prevS`); among near-ties the earliest,
+ * so loops are taken in order. Advances `seg` to the chosen segment.
+ */
+double NearestArc(const std::vector<std::array<double, 3>>& pts, const std::vector<double>& S,
+  const std::array<double, 3>& xyz, double prevS, size_t& seg)
+{
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> cand; // (distance, s) per segment
+  for (size_t j = seg; j + 1 < pts.size(); ++j)
+  {
+    double f;
+    const double d = SegmentDistance(pts[j], pts[j + 1], xyz[0], xyz[1], &f);
+    double sj = S[j] + f * (S[j + 1] - S[j]);
+    if (j == seg && sj < prevS)
+    {
+      sj = prevS;
+    }
+    cand.push_back({ d, sj });
+    best = std::min(best, d);
+  }
+  size_t pick = 0;
+  for (size_t k = 0; k < cand.size(); ++k)
+  {
+    if (cand[k].first <= best + 25.0)
+    {
+      // Walk to the local minimum of this stretch.
+      pick = k;
+      while (pick + 1 < cand.size() && cand[pick + 1].first < cand[pick].first)
+      {
+        ++pick;
+      }
+      break;
+    }
+  }
+  seg += pick;
+  return cand.empty() ? prevS : cand[pick].second;
+}
+
+/// The arc positions of a trip's stops on its shape, nondecreasing.
+std::vector<double> ShapeArcs(const Feed& feed, const Trip& trip, int shape,
+  const ShapeTracks& shapes, const Schedule::Projection& project, bool dists)
+{
+  const auto& pts = shapes.Points[shape];
+  const auto& S = shapes.S[shape];
+  const auto& sp = feed.Shapes[shape].Points;
+  std::vector<double> U;
+  double prevS = 0.0;
+  size_t seg = 0;
+  for (const auto& st : trip.StopTimes)
+  {
+    const double s = dists
+      ? ArcOfDistance(sp, S, st.Dist)
+      : NearestArc(pts, S, project(feed.Stops[st.Stop].Lon, feed.Stops[st.Stop].Lat), prevS, seg);
+    prevS = std::max(s, prevS);
+    U.push_back(prevS);
+  }
+  return U;
+}
 }
 
 void Schedule::SetFeed(const Feed& feed)
@@ -73,187 +276,41 @@ bool Schedule::Build(
   this->Tracks_.clear();
   this->Patterns.clear();
   this->TripPattern.assign(feed.Trips.size(), -1);
-
-  // Shape tracks (built on first use).
-  std::vector<int> shapeTrack(feed.Shapes.size(), -2); // -2 unbuilt, -1 unusable
-  std::vector<std::vector<std::array<double, 3>>> shapePts(feed.Shapes.size());
-  std::vector<std::vector<double>> shapeS(feed.Shapes.size());
+  ShapeTracks shapes(feed.Shapes.size());
   std::map<std::string, int> patternIndex;
   double pairs = 0; // stop-to-shape point pairs matched so far (MaxMatchPairs)
-
   for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
   {
     const Trip& trip = feed.Trips[ti];
-    int shape = trip.Shape;
-    if (shape >= 0 && shapeTrack[shape] == -2)
-    {
-      auto& pts = shapePts[shape];
-      for (const auto& p : feed.Shapes[shape].Points)
-      {
-        pts.push_back(project(p.Lon, p.Lat));
-      }
-      TrackInfo info;
-      info.Shape = shape;
-      info.Route = trip.Route;
-      std::string m;
-      if (info.Geometry.Build(pts, &m))
-      {
-        shapeTrack[shape] = static_cast<int>(this->Tracks_.size());
-        shapeS[shape] = ArcLengths(pts);
-        this->Tracks_.push_back(std::move(info));
-      }
-      else
-      {
-        shapeTrack[shape] = -1;
-        if (warnings)
-        {
-          warnings->push_back("shapes.txt: shape '" + feed.Shapes[shape].Id +
-            "' has fewer than 2 distinct points; its trips run on the line through their stops");
-        }
-      }
-    }
-    if (shape >= 0 && shapeTrack[shape] < 0)
-    {
-      shape = -1;
-    }
-    // The pattern: track and stop positions, shared by trips with the same stops.
-    std::ostringstream key;
-    key << shape;
-    bool dists = shape >= 0;
-    for (const auto& st : trip.StopTimes)
-    {
-      key << ' ' << st.Stop;
-      dists = dists && st.Dist >= 0;
-    }
-    if (dists)
-    {
-      for (const auto& p : feed.Shapes[shape].Points)
-      {
-        dists = dists && p.Dist >= 0;
-      }
-    }
-    if (dists)
-    {
-      for (const auto& st : trip.StopTimes)
-      {
-        key << ' ' << st.Dist;
-      }
-    }
-    const auto found = patternIndex.find(key.str());
+    const int shape = UsableShape(feed, trip, project, shapes, this->Tracks_, warnings);
+    const bool dists = HasDistances(feed, trip, shape);
+    const std::string key = PatternKey(trip, shape, dists);
+    const auto found = patternIndex.find(key);
     if (found != patternIndex.end())
     {
       this->TripPattern[ti] = found->second;
       continue;
     }
-    if (shape >= 0)
-    {
-      // Matching a pattern's stops to its shape costs stops x shape points.
-      const size_t points = feed.Shapes[shape].Points.size();
-      pairs += static_cast<double>(trip.StopTimes.size()) * static_cast<double>(points);
-      if (pairs > MaxMatchPairs)
-      {
-        if (message)
-        {
-          *message = "stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
-            trip.Id + "': " + std::to_string(trip.StopTimes.size()) + " stops on shape '" +
-            feed.Shapes[shape].Id + "' of " + std::to_string(points) +
-            " points take the feed's stop-to-shape matching past its limit of 1e9 point pairs";
-        }
-        return false;
-      }
-    }
     Pattern pattern;
     if (shape < 0)
     {
-      // The line through the stops.
-      std::vector<std::array<double, 3>> pts;
-      for (const auto& st : trip.StopTimes)
+      if (!StopLinePattern(feed, trip, project, this->Tracks_, pattern, message))
       {
-        pts.push_back(project(feed.Stops[st.Stop].Lon, feed.Stops[st.Stop].Lat));
-      }
-      TrackInfo info;
-      info.Route = trip.Route;
-      std::string m;
-      if (!info.Geometry.Build(pts, &m))
-      {
-        if (message)
-        {
-          *message = "stop_times.txt:" + std::to_string(trip.StopTimes[0].Line) + ": trip '" +
-            trip.Id + "' has no shape and all its stops at one place";
-        }
         return false;
       }
-      const auto s = ArcLengths(pts);
-      pattern.U = s;
-      pattern.Track = static_cast<int>(this->Tracks_.size());
-      this->Tracks_.push_back(std::move(info));
     }
     else
     {
-      pattern.Track = shapeTrack[shape];
-      const auto& pts = shapePts[shape];
-      const auto& S = shapeS[shape];
-      const auto& sp = feed.Shapes[shape].Points;
-      double prevS = 0.0;
-      size_t seg = 0;
-      for (const auto& st : trip.StopTimes)
+      // Matching a pattern's stops to its shape costs stops x shape points.
+      if (!WithinMatchBudget(feed, trip, shape, pairs, message))
       {
-        double s = 0.0;
-        if (dists)
-        {
-          // Interpolate the stop's shape_dist_traveled among the shape's points.
-          size_t j = 0;
-          while (j + 2 < sp.size() && sp[j + 1].Dist < st.Dist)
-          {
-            ++j;
-          }
-          const double span = sp[j + 1].Dist - sp[j].Dist;
-          const double f = span > 0 ? std::clamp((st.Dist - sp[j].Dist) / span, 0.0, 1.0) : 0.0;
-          s = S[j] + f * (S[j + 1] - S[j]);
-        }
-        else
-        {
-          // Nearest point of the shape at or after the previous stop; among
-          // near-ties the earliest, so loops are taken in order.
-          const auto xyz = project(feed.Stops[st.Stop].Lon, feed.Stops[st.Stop].Lat);
-          double best = std::numeric_limits<double>::infinity();
-          std::vector<std::pair<double, double>> cand; // (distance, s) per segment
-          for (size_t j = seg; j + 1 < pts.size(); ++j)
-          {
-            double f;
-            const double d = SegmentDistance(pts[j], pts[j + 1], xyz[0], xyz[1], &f);
-            double sj = S[j] + f * (S[j + 1] - S[j]);
-            if (j == seg && sj < prevS)
-            {
-              sj = prevS;
-            }
-            cand.push_back({ d, sj });
-            best = std::min(best, d);
-          }
-          size_t pick = 0;
-          for (size_t k = 0; k < cand.size(); ++k)
-          {
-            if (cand[k].first <= best + 25.0)
-            {
-              // Walk to the local minimum of this stretch.
-              pick = k;
-              while (pick + 1 < cand.size() && cand[pick + 1].first < cand[pick].first)
-              {
-                ++pick;
-              }
-              break;
-            }
-          }
-          s = cand.empty() ? prevS : cand[pick].second;
-          seg += pick;
-        }
-        s = std::max(s, prevS);
-        pattern.U.push_back(s);
-        prevS = s;
+        return false;
       }
+      pattern.Track = shapes.Track[shape];
+      pattern.U = ShapeArcs(feed, trip, shape, shapes, project, dists);
     }
     this->TripPattern[ti] = static_cast<int>(this->Patterns.size());
-    patternIndex[key.str()] = this->TripPattern[ti];
+    patternIndex[key] = this->TripPattern[ti];
     this->Patterns.push_back(std::move(pattern));
   }
   return true;
