@@ -4,7 +4,8 @@
  * @brief One table of the models' and trains' numeric parameters: name, key, unit, default, range.
  *
  * Each parameter of vtkMiniBayModelPlacement, vtkMiniBayTrainSource and
- * vtkMiniBayTrainCars is one fact here, read by every place that needs it:
+ * vtkMiniBayTrainCars is one fact here (those of every train, shared with
+ * vtkMiniBayGTFSReader, in TrainParameters), read by every place that needs it:
  * the classes' defaults and set-clamps (vtkSetClampMacro with the table's
  * Min and Max) or execution checks, the scene file's `models` and `trains`
  * checks (`key`, default, range) and the documentation (docs/models.md).
@@ -41,6 +42,27 @@ constexpr Parameter Scale{ "Scale", "scale", "m per model unit", 1.0, 0.0, 1.0e6
 constexpr const Parameter* All[] = { &Longitude, &Latitude, &Altitude, &Pitch, &Scale };
 }
 
+/**
+ * The parameters of every train, whichever class runs it: its cars'
+ * dimensions and its acceleration. vtkMiniBayTrainSource's table
+ * (TrainSourceParameters) and vtkMiniBayGTFSReader's
+ * (GTFSReaderParameters, MiniBayTransitParameters.h) name these entries, so
+ * both classes have the same names, keys, defaults and ranges (inline: one
+ * object, the same one in every table that names it).
+ */
+namespace TrainParameters
+{
+inline constexpr Parameter CarLength{ "CarLength", "carLength", "m", 21.3, 1.0, 100.0, false,
+  false };
+inline constexpr Parameter CarGap{ "CarGap", "carGap", "m", 1.0, 0.0, 10.0, false, false };
+inline constexpr Parameter BogieSpacing{ "BogieSpacing", "bogieSpacing", "m", 15.0, 0.1, 100.0,
+  false, false };
+inline constexpr Parameter Acceleration{ "Acceleration", "acceleration", "m/s^2", 1.0, 0.01, 10.0,
+  false, false };
+
+constexpr const Parameter* All[] = { &CarLength, &CarGap, &BogieSpacing, &Acceleration };
+}
+
 /// vtkMiniBayTrainSource's parameters (a `trains.lines[i]` entry of the scene file).
 namespace TrainSourceParameters
 {
@@ -48,13 +70,11 @@ constexpr Parameter ClampSpacing{ "ClampSpacing", nullptr, "m", 10.0, 0.5, 1000.
 constexpr Parameter StationTolerance{ "StationTolerance", nullptr, "m", 150.0, 0.0, 1.0e5, false,
   false };
 constexpr Parameter NumberOfCars{ "NumberOfCars", "cars", "", 8, 1, 20, true, false };
-constexpr Parameter CarLength{ "CarLength", "carLength", "m", 21.3, 1.0, 100.0, false, false };
-constexpr Parameter CarGap{ "CarGap", "carGap", "m", 1.0, 0.0, 10.0, false, false };
-constexpr Parameter BogieSpacing{ "BogieSpacing", "bogieSpacing", "m", 15.0, 0.1, 100.0, false,
-  false };
+inline constexpr const Parameter& CarLength = TrainParameters::CarLength;
+inline constexpr const Parameter& CarGap = TrainParameters::CarGap;
+inline constexpr const Parameter& BogieSpacing = TrainParameters::BogieSpacing;
 constexpr Parameter MaxSpeed{ "MaxSpeed", "maxSpeed", "m/s", 22.0, 0.1, 150.0, false, false };
-constexpr Parameter Acceleration{ "Acceleration", "acceleration", "m/s^2", 1.0, 0.01, 10.0, false,
-  false };
+inline constexpr const Parameter& Acceleration = TrainParameters::Acceleration;
 constexpr Parameter DwellTime{ "DwellTime", "dwell", "s", 30.0, 0.0, 3600.0, false, false };
 
 constexpr const Parameter* All[] = { &ClampSpacing, &StationTolerance, &NumberOfCars, &CarLength,

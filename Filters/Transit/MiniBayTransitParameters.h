@@ -3,10 +3,11 @@
  * @file MiniBayTransitParameters.h
  * @brief One table of the GTFS reader's numeric parameters: name, key, unit, default, range.
  *
- * Each parameter of vtkMiniBayGTFSReader is one fact here, read by every
- * place that needs it: the reader's defaults and set-clamps
- * (vtkSetClampMacro with the table's Min and Max), the scene file's
- * `transit.trains` checks (`key`, default, range) and the documentation
+ * Each parameter of vtkMiniBayGTFSReader is one fact here (those of every
+ * train, shared with vtkMiniBayTrainSource, are MiniBayModelsParameters.h's
+ * TrainParameters, which this table names), read by every place that needs
+ * it: the reader's defaults and set-clamps (vtkSetClampMacro with the
+ * table's Min and Max), the scene file's `transit.trains` checks (`key`, default, range) and the documentation
  * (docs/transit.md). The ParaView XML (Plugin/MiniBayTransit.xml) is
  * static; TestMiniBayTransitParameters parses it and checks that each
  * property's default and range domain equal the table.
@@ -14,7 +15,8 @@
 #ifndef MiniBayTransitParameters_h
 #define MiniBayTransitParameters_h
 
-#include "MiniBayParameter.h" // For minibay::Parameter
+#include "MiniBayModelsParameters.h" // For minibay::TrainParameters, shared with the train source
+#include "MiniBayParameter.h"        // For minibay::Parameter
 
 namespace minibay
 {
@@ -22,14 +24,12 @@ namespace minibay
 namespace GTFSReaderParameters
 {
 constexpr Parameter NumberOfCars{ "NumberOfCars", "cars", "", 10, 1, 20, true, false };
-constexpr Parameter CarLength{ "CarLength", "carLength", "m", 21.3, 1.0, 100.0, false, false };
-constexpr Parameter CarGap{ "CarGap", "carGap", "m", 1.0, 0.0, 10.0, false, false };
-constexpr Parameter BogieSpacing{ "BogieSpacing", "bogieSpacing", "m", 15.0, 0.1, 100.0, false,
-  false };
+inline constexpr const Parameter& CarLength = TrainParameters::CarLength;
+inline constexpr const Parameter& CarGap = TrainParameters::CarGap;
+inline constexpr const Parameter& BogieSpacing = TrainParameters::BogieSpacing;
 constexpr Parameter TrackOffset{ "TrackOffset", "trackOffset", "m", 2.0, -10.0, 10.0, false,
   false };
-constexpr Parameter Acceleration{ "Acceleration", "acceleration", "m/s^2", 1.0, 0.01, 10.0, false,
-  false };
+inline constexpr const Parameter& Acceleration = TrainParameters::Acceleration;
 constexpr Parameter TimeStep{ "TimeStep", nullptr, "s", 60.0, 1.0, 3600.0, false, false };
 
 constexpr const Parameter* All[] = { &NumberOfCars, &CarLength, &CarGap, &BogieSpacing,

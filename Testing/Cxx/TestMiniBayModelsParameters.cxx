@@ -27,6 +27,7 @@ int TestMiniBayModelsParameters(int, char*[])
   auto xml = ReadPluginXML("MiniBayModels.xml");
   MINIBAY_CHECK(xml);
   int errors = CheckTable("ModelPlacementParameters", M::All) +
+    CheckTable("TrainParameters", minibay::TrainParameters::All) +
     CheckTable("TrainSourceParameters", T::All) + CheckTable("TrainCarsParameters", C::All);
   errors += CheckProxy(xml, "MiniBayModelPlacement", Properties(M::All));
   errors += CheckProxy(xml, "MiniBayTrainSource", Properties(T::All));

@@ -7,6 +7,7 @@
 #include "MiniBayParameterXMLCheck.h"
 #include "MiniBayTestUtilities.h"
 
+#include <MiniBayTransitLinesParameters.h>
 #include <MiniBayTransitParameters.h>
 #include <vtkMiniBayGTFSReader.h>
 #include <vtkNew.h>
@@ -20,7 +21,13 @@ int TestMiniBayTransitParameters(int, char*[])
   auto xml = ReadPluginXML("MiniBayTransit.xml");
   MINIBAY_CHECK(xml);
   int errors = CheckTable("GTFSReaderParameters", G::All);
+  // The cars' dimensions and the acceleration are the train source's entries.
+  namespace S = minibay::TrainSourceParameters;
+  MINIBAY_CHECK(&G::CarLength == &S::CarLength && &G::CarGap == &S::CarGap &&
+    &G::BogieSpacing == &S::BogieSpacing && &G::Acceleration == &S::Acceleration);
   errors += CheckProxy(xml, "MiniBayGTFSFeed", Properties(G::All));
+  errors += CheckTable("TransitLinesParameters", minibay::TransitLinesParameters::All);
+  errors += CheckProxy(xml, "MiniBayTransitLines", Properties(minibay::TransitLinesParameters::All));
   MINIBAY_CHECK(errors == 0);
 
   vtkNew<vtkMiniBayGTFSReader> r;
