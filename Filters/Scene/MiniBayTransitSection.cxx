@@ -11,22 +11,19 @@
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
-#include <vtkCellArray.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
+#include <vtkMiniBayTransitLines.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkRibbonFilter.h>
 #include <vtkStringArray.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
-#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -38,54 +35,6 @@ namespace minibay
 {
 namespace
 {
-/**
- * The network's polylines split where the track turns back on itself (BART's
- * shapes reverse at SFO): a ribbon cannot bevel a U-turn. Cell data follows
- * each piece.
- */
-vtkSmartPointer<vtkPolyData> SplitAtReversals(vtkPolyData* in)
-{
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(in->GetPoints());
-  out->GetCellData()->CopyAllocate(in->GetCellData());
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
-  {
-    in->GetCellPoints(c, ids);
-    std::vector<vtkIdType> piece;
-    auto flush = [&]() {
-      if (piece.size() >= 2)
-      {
-        const vtkIdType cell = lines->InsertNextCell(static_cast<vtkIdType>(piece.size()), piece.data());
-        out->GetCellData()->CopyData(in->GetCellData(), c, cell);
-      }
-    };
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      piece.push_back(ids->GetId(i));
-      if (i > 0 && i + 1 < ids->GetNumberOfIds())
-      {
-        double a[3], b[3], n[3];
-        in->GetPoint(ids->GetId(i - 1), a);
-        in->GetPoint(ids->GetId(i), b);
-        in->GetPoint(ids->GetId(i + 1), n);
-        const double u[2] = { b[0] - a[0], b[1] - a[1] }, v[2] = { n[0] - b[0], n[1] - b[1] };
-        const double lu = std::hypot(u[0], u[1]), lv = std::hypot(v[0], v[1]);
-        if (lu > 0 && lv > 0 && (u[0] * v[0] + u[1] * v[1]) / (lu * lv) < -0.5)
-        {
-          flush();
-          piece.assign(1, ids->GetId(i));
-        }
-      }
-    }
-    flush();
-  }
-  out->SetLines(lines);
-  out->GetFieldData()->ShallowCopy(in->GetFieldData());
-  return out;
-}
-
 bool LooksLikeDate(const std::string& s)
 {
   return s.size() == 10 && s[4] == '-' && s[7] == '-' &&
@@ -146,8 +95,9 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
       reader.Fail("transit.lines.style",
         "expected \"ribbon\", \"tube\" or \"none\", got \"" + this->LineStyle + "\"");
     }
-    this->LineWidth = reader.Number(l, "width", p, this->LineWidth, 0.1, 10000.0);
-    this->LineHeight = reader.Number(l, "height", p, this->LineHeight, -100.0, 10000.0);
+    // The lines filter's parameters (MiniBayTransitLinesParameters.h): key, default, range.
+    this->LineWidth = reader.Number(l, p, TransitLinesParameters::Width, this->LineWidth);
+    this->LineHeight = reader.Number(l, p, TransitLinesParameters::Height, this->LineHeight);
   }
   if (v.contains("stations"))
   {
@@ -287,47 +237,7 @@ void TransitSection::Build(SceneContext& ctx)
   // Lines in their route colors, lifted a little above the ground.
   if (this->LineStyle != "none")
   {
-    vtkNew<vtkTransform> lift;
-    lift->Translate(0, 0, this->LineHeight * k);
-    // A copy: the reader re-executes every frame, the lines need not.
-    vtkSmartPointer<vtkPolyData> network =
-      SplitAtReversals(this->Reader->GetOutput(vtkMiniBayGTFSReader::NETWORK));
-    auto up = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-    up->SetInputData(network);
-    up->SetTransform(lift);
-    vtkSmartPointer<vtkPolyDataAlgorithm> shape;
-    if (this->LineStyle == "tube")
-    {
-      auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-      tube->SetRadius(this->LineWidth / 2.0);
-      tube->SetNumberOfSides(8);
-      tube->CappingOn();
-      shape = tube;
-    }
-    else
-    {
-      auto ribbon = vtkSmartPointer<vtkRibbonFilter>::New();
-      ribbon->SetWidth(this->LineWidth / 2.0);
-      ribbon->UseDefaultNormalOn();
-      ribbon->SetDefaultNormal(0, 0, 1);
-      shape = ribbon;
-    }
-    shape->SetInputConnection(up->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(shape->GetOutputPort());
-    mapper->SetScalarModeToUseCellFieldData();
-    mapper->SelectColorArray("RouteColor");
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-    // Seen from kilometers away a few meters above the water are within the
-    // depth buffer's resolution: draw the lines in front of what they lie on.
-    mapper->SetResolveCoincidentTopologyToPolygonOffset();
-    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -8.0);
-    this->LinesActor = vtkSmartPointer<vtkActor>::New();
-    this->LinesActor->SetMapper(mapper);
-    this->LinesActor->GetProperty()->SetAmbient(0.7);
-    this->LinesActor->GetProperty()->SetDiffuse(0.5);
-    ctx.Renderer->AddActor(this->LinesActor);
+    this->BuildLines(ctx, k);
   }
 
   // Stations: a white disc each, and its name on a billboard above it.
@@ -486,6 +396,35 @@ void TransitSection::Build(SceneContext& ctx)
     this->CarMappers.push_back(mapper);
   }
   ModelsSection::KeepNearPlaneClose(ctx.Renderer);
+}
+
+void TransitSection::BuildLines(SceneContext& ctx, double k)
+{
+  // A copy: the reader re-executes every frame, the lines need not.
+  auto network = vtkSmartPointer<vtkPolyData>::New();
+  network->ShallowCopy(this->Reader->GetOutput(vtkMiniBayGTFSReader::NETWORK));
+  auto lines = vtkSmartPointer<vtkMiniBayTransitLines>::New();
+  lines->SetInputData(network);
+  lines->SetStyle(
+    this->LineStyle == "tube" ? vtkMiniBayTransitLines::TUBE : vtkMiniBayTransitLines::RIBBON);
+  lines->SetWidth(this->LineWidth);
+  lines->SetHeight(this->LineHeight * k);
+  UpdateOrThrow(lines, this->File + ": transit.lines");
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(lines->GetOutputPort());
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray("RouteColor");
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  // Seen from kilometers away a few meters above the water are within the
+  // depth buffer's resolution: draw the lines in front of what they lie on.
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -8.0);
+  this->LinesActor = vtkSmartPointer<vtkActor>::New();
+  this->LinesActor->SetMapper(mapper);
+  this->LinesActor->GetProperty()->SetAmbient(0.7);
+  this->LinesActor->GetProperty()->SetDiffuse(0.5);
+  ctx.Renderer->AddActor(this->LinesActor);
 }
 
 void TransitSection::SetTime(SceneContext& ctx, double t)

@@ -15,6 +15,7 @@
 
 #include <vtkActor.h>
 #include <vtkGlyph3DMapper.h>
+#include <MiniBayTransitLinesParameters.h>
 #include <MiniBayTransitParameters.h>
 #include <vtkMiniBayGTFSReader.h>
 #include <vtkMiniBayLabels.h>
@@ -51,12 +52,16 @@ public:
   const std::set<std::string>& GetTrainIds() const { return this->TrainIds; }
 
 private:
+  /// The lines (vtkMiniBayTransitLines on the reader's network) and their actor.
+  void BuildLines(SceneContext& ctx, double k);
+
   std::string File, Path;
   std::string Feed, ServiceDate, IdPrefix;
   std::vector<std::string> Routes;
   bool Terrain = true;
   std::string LineStyle = "ribbon";
-  double LineWidth = 30.0, LineHeight = 2.0;
+  double LineWidth = TransitLinesParameters::Width.Default;
+  double LineHeight = TransitLinesParameters::Height.Default;
   bool Markers = true, LabelsOn = true;
   double MarkerSize = 60.0, LabelHeight = 70.0, LabelSpacing = 0.0;
   int LabelSize = 14;

@@ -1,9 +1,11 @@
 # MiniBay::Transit: GTFS feeds. Plain-C++ cores (feed parsing, schedule and
-# motion) wrapped by one reader.
+# motion) wrapped by one reader, and the network's lines ready to draw.
 set(classes
-  vtkMiniBayGTFSReader)
-# The parameter table (installed, not wrapped).
+  vtkMiniBayGTFSReader
+  vtkMiniBayTransitLines)
+# The parameter tables (installed, not wrapped).
 set(nowrap_headers
+  MiniBayTransitLinesParameters.h
   MiniBayTransitParameters.h)
 set(private_headers
   MiniBayGTFSFeed.h

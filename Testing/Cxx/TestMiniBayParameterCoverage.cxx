@@ -20,7 +20,7 @@ int TestMiniBayParameterCoverage(int, char*[])
     "MiniBayVDBReader", "MiniBayCloudVolumeRepresentation", "MiniBayTerrainReader",
     "MiniBayTerrainSource", "MiniBayModelPlacement", "MiniBayTrainSource", "MiniBayTrainCars",
     "MiniBayMapLayer", "MiniBayBuildings", "MiniBayDrape", "MiniBayGTFSFeed",
-    "MiniBayStylizedRepresentation", "MiniBayLabelsRepresentation" };
+    "MiniBayTransitLines", "MiniBayStylizedRepresentation", "MiniBayLabelsRepresentation" };
   std::set<std::string> found;
   for (const char* file : { "MiniBayClouds.xml", "MiniBayGeolocate.xml", "MiniBayMap.xml",
          "MiniBayModels.xml", "MiniBayRepresentations.xml", "MiniBayScene.xml",

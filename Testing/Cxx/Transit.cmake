@@ -12,6 +12,7 @@ minibay_add_cxx_tests(MiniBayTransitTests
     TestMiniBayGTFSBadInput
     TestMiniBayGTFSHostileInput
     TestMiniBayGTFSReaderBART
+    TestMiniBayTransitLines
   LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
 # The tests use the plain-C++ cores (private headers) and write zips with libzip.
