@@ -71,6 +71,7 @@ endif ()
 #   Filters/Transit   GTFS feeds
 #   Filters/Map       the city from OpenStreetMap
 #   Filters/Rendering  the sun, the atmosphere, the stylized and cloud mappers
+#   Filters/Interaction  the interactor style (orbit and flight over the terrain)
 #   Filters/Scene      scene files: parser, sections, vtkMiniBaySceneReader
 #   Plugin/Representations  ParaView's representations (with the plugin only)
 set(minibay_module_dirs
@@ -81,6 +82,7 @@ set(minibay_module_dirs
   Filters/Transit
   Filters/Map
   Filters/Rendering
+  Filters/Interaction
   Filters/Scene)
 set(minibay_module_files)
 set(minibay_request_modules)
@@ -133,7 +135,7 @@ if (MINIBAY_ENABLE_PYTHON)
   # The package's __init__.py
   file(GENERATE
     OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/minibay/__init__.py"
-    CONTENT "\"\"\"MiniBay: San Francisco in 3D on VTK. One module per area: minibay.MiniBayCore (frame, geodesy), MiniBayTerrain, MiniBayModels, MiniBayClouds, MiniBayTransit, MiniBayMap, MiniBayRendering, MiniBayScene.\"\"\"\n")
+    CONTENT "\"\"\"MiniBay: San Francisco in 3D on VTK. One module per area: minibay.MiniBayCore (frame, geodesy), MiniBayTerrain, MiniBayModels, MiniBayClouds, MiniBayTransit, MiniBayMap, MiniBayRendering, MiniBayInteraction (the interactor style), MiniBayScene.\"\"\"\n")
   # minibay.MiniBayFilters, the single data module of MiniBay 0.1, re-exports
   # the data-side modules so that older scripts keep working.
   file(GENERATE

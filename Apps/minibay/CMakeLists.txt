@@ -1,20 +1,20 @@
 find_package(CLI11 REQUIRED)
 find_package(X11 REQUIRED)
 
-# The command line's own pieces: `minibay view` (the viewer and its
-# interactor style) and `minibay bake`. Everything a scene means lives in
-# MiniBay::Scene and the modules below it.
+# The command line's own pieces: `minibay view` (the viewer; its interactor
+# style is MiniBay::Interaction's) and `minibay bake`. Everything a scene
+# means lives in MiniBay::Scene and the modules below it.
 add_library(MiniBayApp
   MiniBayBake.cxx
   MiniBayDisplay.cxx
   MiniBayFrameRate.cxx
-  MiniBayViewer.cxx
-  vtkMiniBayFlightStyle.cxx)
+  MiniBayViewer.cxx)
 target_include_directories(MiniBayApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MiniBayApp
   PUBLIC
     MiniBay::Scene
     MiniBay::Rendering
+    MiniBay::Interaction
     VTK::InteractionStyle
     VTK::RenderingOpenGL2
     VTK::RenderingVolumeOpenGL2

@@ -32,3 +32,12 @@ minibay_add_cli_failure_test(CliViewNoDisplay NO_FILE "${_tmp}/nodisplay_0000.pn
 minibay_add_cli_failure_test(CliViewMissingEvents
   REGEX "no_such.log: --events: cannot open event file"
   COMMAND ${_mb} view "${_scenes}/small.json" --events "${_tmp}/no_such.log")
+
+# The interactor style from pvpython (minibay.MiniBayInteraction).
+find_program(MINIBAY_PVPYTHON pvpython)
+if (MINIBAY_ENABLE_PYTHON AND MINIBAY_PVPYTHON)
+  add_test(NAME MiniBay::ViewFlightStylePython
+    COMMAND "${MINIBAY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/TestFlightStylePython.py")
+  set_tests_properties(MiniBay::ViewFlightStylePython PROPERTIES
+    ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}" LABELS "view;python")
+endif ()

@@ -31,6 +31,7 @@
 #ifndef vtkMiniBayFlightStyle_h
 #define vtkMiniBayFlightStyle_h
 
+#include "MiniBayInteractionModule.h" // For export macro
 #include <vtkCommand.h>
 #include <vtkInteractorStyle.h>
 
@@ -38,7 +39,7 @@
 
 class vtkCamera;
 
-class vtkMiniBayFlightStyle : public vtkInteractorStyle
+class MINIBAYINTERACTION_EXPORT vtkMiniBayFlightStyle : public vtkInteractorStyle
 {
 public:
   static vtkMiniBayFlightStyle* New();
@@ -112,10 +113,14 @@ public:
   void OnMouseWheelBackward() override;
   void OnChar() override;
 
-  /// Invoked for every key the style does not use; call data: the key code (char*).
-  static constexpr unsigned long KeyEvent = vtkCommand::UserEvent + 1401;
-  /// Invoked when the mouse moves without a drag (the cursor's object may have changed).
-  static constexpr unsigned long HoverEvent = vtkCommand::UserEvent + 1402;
+  /// The style's events (an enum so that Python sees them as class constants).
+  enum EventIds : unsigned long
+  {
+    /// Invoked for every key the style does not use; call data: the key code (char*).
+    KeyEvent = vtkCommand::UserEvent + 1401,
+    /// Invoked when the mouse moves without a drag (the cursor's object may have changed).
+    HoverEvent = vtkCommand::UserEvent + 1402
+  };
 
 protected:
   vtkMiniBayFlightStyle();
