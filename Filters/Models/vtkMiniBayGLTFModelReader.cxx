@@ -365,6 +365,129 @@ vtkIdType FirstBadValue(vtkDataArray* array, double limit)
   }
   return -1;
 }
+
+/// The model file, read whole: a regular file of bounded size (FIFOs and devices refused unopened).
+bool ReadModelFile(const std::string& file, std::string& bytes, std::string* message)
+{
+  if (file.empty())
+  {
+    return Fail(message, "FileName", "no glTF file name given");
+  }
+  std::string error;
+  if (!minibay::ReadInputFile(file, minibay::MaxModelFileBytes, bytes, error))
+  {
+    error = Why(file, error);
+    return Fail(message, file, error == "not found" ? "glTF file not found" : "glTF file " + error);
+  }
+  if (bytes.empty())
+  {
+    return Fail(message, file, "empty glTF file");
+  }
+  return true;
+}
+
+/**
+ * VTK's loader recurses through the JSON: bound the nesting first, and the
+ * number of values (each parsed value takes memory, twice: here and in VTK).
+ */
+bool CheckJSONSize(
+  const std::string& jsonText, const std::string& file, std::size_t& values, std::string* message)
+{
+  const int depth = minibay::JSONNestingDepth(jsonText.data(), jsonText.size(), minibay::MaxJSONDepth);
+  if (depth > minibay::MaxJSONDepth)
+  {
+    return Fail(message, file, "corrupt glTF: JSON nested deeper than " +
+        std::to_string(minibay::MaxJSONDepth) + " levels");
+  }
+  values = minibay::JSONValueCount(jsonText.data(), jsonText.size(), minibay::MaxJSONValues);
+  if (values > minibay::MaxJSONValues)
+  {
+    return Fail(message, file, "the glTF JSON holds more than " +
+        std::to_string(minibay::MaxJSONValues) + " values, the most a model may have");
+  }
+  return true;
+}
+
+/// The JSON parsed, with a glTF 2.x asset.version.
+bool ParseDocument(const Container& container, const std::string& file, nlohmann::json& doc,
+  std::string* message)
+{
+  try
+  {
+    doc = nlohmann::json::parse(container.JSON);
+  }
+  catch (const nlohmann::json::parse_error& e)
+  {
+    return Fail(message, file,
+      std::string("corrupt glTF: the JSON does not parse (") +
+        (container.Binary ? "in the .glb JSON chunk, " : "") + "a syntax error at byte " +
+        std::to_string(e.byte) + ")");
+  }
+  if (!doc.is_object() || !doc.contains("asset") || !doc["asset"].is_object() ||
+    !doc["asset"].contains("version") || !doc["asset"]["version"].is_string())
+  {
+    return Fail(message, file, "corrupt glTF: no asset.version (not a glTF 2.0 file)");
+  }
+  const std::string version = doc["asset"]["version"].get<std::string>();
+  if (version.rfind("2.", 0) != 0)
+  {
+    return Fail(message, file,
+      "unsupported glTF asset.version " + minibay::QuoteURI(version) + " (only 2.x)");
+  }
+  return true;
+}
+
+/// extensionsUsed and extensionsRequired are arrays, and VTK supports every required one.
+bool CheckExtensions(const nlohmann::json& doc, const std::string& file, std::string* message)
+{
+  for (const char* key : { "extensionsUsed", "extensionsRequired" })
+  {
+    if (doc.contains(key) && !doc[key].is_array())
+    {
+      return Fail(message, file, std::string("corrupt glTF: ") + key + " is not an array");
+    }
+  }
+  if (!doc.contains("extensionsRequired"))
+  {
+    return true;
+  }
+  vtkNew<vtkGLTFDocumentLoader> loader;
+  const std::vector<std::string>& supported = loader->GetSupportedExtensions();
+  for (const auto& ext : doc["extensionsRequired"])
+  {
+    const std::string name = ext.is_string() ? ext.get<std::string>() : ext.dump();
+    if (std::find(supported.begin(), supported.end(), name) == supported.end())
+    {
+      return Fail(message, file, "requires glTF extension " + minibay::QuoteURI(name) +
+          ", which VTK's glTF loader does not support");
+    }
+  }
+  return true;
+}
+
+/**
+ * Everything VTK's loader trusts: indices, required keys, buffer, view and
+ * accessor bounds, counts, depth, memory (MiniBayGLTFCheck.h), within
+ * `budget`; `load` is the memory its buffers take.
+ */
+bool CheckStructure(const nlohmann::json& doc, const Container& container,
+  const std::string& file, std::uint64_t budget, std::uint64_t& load, std::string* message)
+{
+  std::string error;
+  if (minibay::CheckGLTFDocument(doc, container.BinLength,
+        [&file](const std::string& uri, std::string& why) {
+          return ResourceSize(uri, file, minibay::MaxBufferBytes, why);
+        },
+        budget, error, &load))
+  {
+    return true;
+  }
+  const bool truncated = error.find("truncated") != std::string::npos;
+  const bool limit = error.find("more than the") != std::string::npos;
+  return Fail(message, file,
+    std::string(truncated ? "truncated glTF: " : limit ? "glTF beyond a limit: " : "corrupt glTF: ") +
+      error);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -388,108 +511,26 @@ bool vtkMiniBayGLTFModelReader::CheckFile(const std::string& file, std::string* 
 //------------------------------------------------------------------------------
 bool vtkMiniBayGLTFModelReader::CheckFileContents(const std::string& file, std::string* message)
 {
-  if (file.empty())
-  {
-    return Fail(message, "FileName", "no glTF file name given");
-  }
-  // A regular file of bounded size, read whole (FIFOs and devices refused unopened).
-  std::string bytes, error;
-  if (!minibay::ReadInputFile(file, minibay::MaxModelFileBytes, bytes, error))
-  {
-    error = Why(file, error);
-    return Fail(message, file, error == "not found" ? "glTF file not found" : "glTF file " + error);
-  }
-  if (bytes.empty())
-  {
-    return Fail(message, file, "empty glTF file");
-  }
+  std::string bytes;
   Container container;
-  if (!ReadContainer(bytes, file, container, message))
+  std::size_t values = 0;
+  nlohmann::json doc;
+  if (!ReadModelFile(file, bytes, message) || !ReadContainer(bytes, file, container, message) ||
+    !CheckJSONSize(container.JSON, file, values, message) ||
+    !ParseDocument(container, file, doc, message) || !CheckExtensions(doc, file, message))
   {
     return false;
   }
-  const std::string& jsonText = container.JSON;
-
-  // VTK's loader recurses through the JSON: bound the nesting first, and the
-  // number of values (each parsed value takes memory, twice: here and in VTK).
-  const int depth = minibay::JSONNestingDepth(jsonText.data(), jsonText.size(), minibay::MaxJSONDepth);
-  if (depth > minibay::MaxJSONDepth)
-  {
-    return Fail(message, file, "corrupt glTF: JSON nested deeper than " +
-        std::to_string(minibay::MaxJSONDepth) + " levels");
-  }
-  const std::size_t values =
-    minibay::JSONValueCount(jsonText.data(), jsonText.size(), minibay::MaxJSONValues);
-  if (values > minibay::MaxJSONValues)
-  {
-    return Fail(message, file, "the glTF JSON holds more than " +
-        std::to_string(minibay::MaxJSONValues) + " values, the most a model may have");
-  }
-  nlohmann::json doc;
-  try
-  {
-    doc = nlohmann::json::parse(jsonText);
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    return Fail(message, file,
-      std::string("corrupt glTF: the JSON does not parse (") +
-        (container.Binary ? "in the .glb JSON chunk, " : "") + "a syntax error at byte " +
-        std::to_string(e.byte) + ")");
-  }
-  if (!doc.is_object() || !doc.contains("asset") || !doc["asset"].is_object() ||
-    !doc["asset"].contains("version") || !doc["asset"]["version"].is_string())
-  {
-    return Fail(message, file, "corrupt glTF: no asset.version (not a glTF 2.0 file)");
-  }
-  const std::string version = doc["asset"]["version"].get<std::string>();
-  if (version.rfind("2.", 0) != 0)
-  {
-    return Fail(message, file,
-      "unsupported glTF asset.version " + minibay::QuoteURI(version) + " (only 2.x)");
-  }
-
-  for (const char* key : { "extensionsUsed", "extensionsRequired" })
-  {
-    if (doc.contains(key) && !doc[key].is_array())
-    {
-      return Fail(message, file, std::string("corrupt glTF: ") + key + " is not an array");
-    }
-  }
-  if (doc.contains("extensionsRequired"))
-  {
-    vtkNew<vtkGLTFDocumentLoader> loader;
-    const std::vector<std::string>& supported = loader->GetSupportedExtensions();
-    for (const auto& ext : doc["extensionsRequired"])
-    {
-      const std::string name = ext.is_string() ? ext.get<std::string>() : ext.dump();
-      if (std::find(supported.begin(), supported.end(), name) == supported.end())
-      {
-        return Fail(message, file, "requires glTF extension " + minibay::QuoteURI(name) +
-            ", which VTK's glTF loader does not support");
-      }
-    }
-  }
-
-  // Everything VTK's loader trusts: indices, required keys, buffer, view and
-  // accessor bounds, counts, depth, memory (MiniBayGLTFCheck.h). The file is
-  // read twice more by VTK, and its JSON parsed once more.
+  // The file is read twice more by VTK, and its JSON parsed once more.
   const std::uint64_t budget = LoadBudget();
   const std::uint64_t fileCost = 2 * bytes.size() + 100 * values;
   std::uint64_t load = 0;
-  if (!minibay::CheckGLTFDocument(doc, container.BinLength,
-        [&file](const std::string& uri, std::string& why) {
-          return ResourceSize(uri, file, minibay::MaxBufferBytes, why);
-        },
-        budget > fileCost ? budget - fileCost : 0, error, &load))
+  if (!CheckStructure(doc, container, file, budget > fileCost ? budget - fileCost : 0, load, message))
   {
-    const bool truncated = error.find("truncated") != std::string::npos;
-    const bool limit = error.find("more than the") != std::string::npos;
-    return Fail(message, file,
-      std::string(truncated ? "truncated glTF: " : limit ? "glTF beyond a limit: " : "corrupt glTF: ") +
-        error);
+    return false;
   }
   // Images last: they are decoded whole, within what is left of the budget.
+  std::string error;
   ImageChecker images(doc, file, bytes, container);
   if (!images.Run(budget - std::min(budget, fileCost + load), error))
   {
