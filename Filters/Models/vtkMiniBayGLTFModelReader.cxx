@@ -22,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -38,6 +39,7 @@
 #include <fstream>
 #include <map>
 #include <new>
+#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayGLTFModelReader);
@@ -488,6 +490,218 @@ bool CheckStructure(const nlohmann::json& doc, const Container& container,
     std::string(truncated ? "truncated glTF: " : limit ? "glTF beyond a limit: " : "corrupt glTF: ") +
       error);
 }
+
+using Model = vtkGLTFDocumentLoader::Model;
+
+/// Loads the model's structure, buffers and geometry, and its nodes' global transforms.
+bool LoadModel(vtkGLTFDocumentLoader* loader, const std::string& file, std::string& error)
+{
+  std::vector<char> glb;
+  if (!loader->LoadModelMetaDataFromFile(file))
+  {
+    error = file + ": corrupt glTF: VTK could not read its JSON structure";
+    return false;
+  }
+  // Binary or text by content (as CheckFile decided), not by extension.
+  char magic[4] = { 0, 0, 0, 0 };
+  std::ifstream(file, std::ios::binary).read(magic, 4);
+  if (std::memcmp(magic, "glTF", 4) == 0 && !loader->LoadFileBuffer(file, glb))
+  {
+    error = file + ": corrupt .glb: VTK could not read its binary chunk";
+    return false;
+  }
+  if (!loader->LoadModelData(glb) || !loader->BuildModelVTKGeometry())
+  {
+    error = file + ": corrupt glTF: VTK could not load its buffers or geometry";
+    return false;
+  }
+  loader->BuildGlobalTransforms();
+  return true;
+}
+
+/// The nodes to draw from: the default scene's, else the first's, else every root node.
+std::vector<int> RootNodes(const Model& model)
+{
+  if (!model.Scenes.empty())
+  {
+    const int s =
+      (model.DefaultScene >= 0 && model.DefaultScene < static_cast<int>(model.Scenes.size()))
+      ? model.DefaultScene
+      : 0;
+    return { model.Scenes[s].Nodes.begin(), model.Scenes[s].Nodes.end() };
+  }
+  std::vector<char> child(model.Nodes.size(), 0);
+  for (const auto& node : model.Nodes)
+  {
+    for (int c : node.Children)
+    {
+      if (c >= 0 && c < static_cast<int>(child.size()))
+      {
+        child[c] = 1;
+      }
+    }
+  }
+  std::vector<int> roots;
+  for (size_t n = 0; n < model.Nodes.size(); ++n)
+  {
+    if (!child[n])
+    {
+      roots.push_back(static_cast<int>(n));
+    }
+  }
+  return roots;
+}
+
+/// The nodes to draw, depth first from the roots (as CheckGLTFDocument counted them).
+std::vector<int> DrawnNodes(const Model& model)
+{
+  const std::vector<int> roots = RootNodes(model);
+  std::vector<int> nodes;
+  std::vector<int> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty())
+  {
+    const int n = stack.back();
+    stack.pop_back();
+    if (n < 0 || n >= static_cast<int>(model.Nodes.size()))
+    {
+      continue;
+    }
+    nodes.push_back(n);
+    const auto& children = model.Nodes[n].Children;
+    stack.insert(stack.end(), children.rbegin(), children.rend());
+  }
+  return nodes;
+}
+
+/**
+ * Index values are data, not structure: every cell's vertex indices within
+ * the vertices, and every attribute a value per vertex.
+ */
+bool CheckIndices(const std::string& file, int mesh, vtkPolyData* geometry, std::string& error)
+{
+  const vtkIdType npts = geometry->GetNumberOfPoints();
+  std::ostringstream os;
+  for (vtkCellArray* cells :
+    { geometry->GetVerts(), geometry->GetLines(), geometry->GetPolys(), geometry->GetStrips() })
+  {
+    vtkDataArray* conn = cells ? cells->GetConnectivityArray() : nullptr;
+    if (conn && conn->GetNumberOfTuples() > 0)
+    {
+      double range[2];
+      conn->GetRange(range, 0);
+      if (range[0] < 0 || range[1] >= static_cast<double>(npts))
+      {
+        os << file << ": corrupt glTF: mesh " << mesh << " has a vertex index "
+           << (range[0] < 0 ? range[0] : range[1]) << " outside its " << npts << " vertices";
+        error = os.str();
+        return false;
+      }
+    }
+  }
+  for (int a = 0; a < geometry->GetPointData()->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = geometry->GetPointData()->GetAbstractArray(a);
+    if (array && array->GetNumberOfTuples() < npts)
+    {
+      os << file << ": corrupt glTF: mesh " << mesh << " attribute "
+         << (array->GetName() ? array->GetName() : "(unnamed)") << " has "
+         << array->GetNumberOfTuples() << " values for " << npts << " vertices";
+      error = os.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * A primitive's geometry with its node's transform applied to its points
+ * (float, within MaxModelCoordinate) and normals; null with an error past
+ * the bound.
+ */
+vtkSmartPointer<vtkPolyData> PlacedGeometry(const std::string& file, int node, int mesh,
+  vtkPolyData* geometry, vtkTransform* transform, std::string& error)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->ShallowCopy(geometry);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  transform->TransformPoints(geometry->GetPoints(), points);
+  const vtkIdType far = FirstBadValue(points->GetData(), minibay::MaxModelCoordinate);
+  if (far >= 0)
+  {
+    double x[3];
+    points->GetPoint(far, x);
+    std::ostringstream os;
+    os << file << ": nodes[" << node << "]: its transforms put mesh " << mesh << " vertex " << far
+       << " at (" << x[0] << ", " << x[1] << ", " << x[2] << "), beyond the "
+       << minibay::MaxModelCoordinate << " model units a model may span";
+    error = os.str();
+    return nullptr;
+  }
+  poly->SetPoints(points);
+  if (vtkDataArray* normals = geometry->GetPointData()->GetNormals())
+  {
+    vtkNew<vtkFloatArray> n2;
+    n2->SetName(normals->GetName());
+    n2->SetNumberOfComponents(3);
+    transform->TransformNormals(normals, n2);
+    poly->GetPointData()->SetNormals(n2);
+  }
+  return poly;
+}
+
+/// One value as a named field-data array of `components` components.
+void AddFieldValue(vtkPolyData* poly, const char* name, const double* value, int components)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->InsertNextTuple(value);
+  poly->GetFieldData()->AddArray(array);
+}
+
+/**
+ * The primitive's material: "Colors" (base color times COLOR_0, 8-bit RGB,
+ * the active scalars) and field data BaseColor, Metallic and Roughness.
+ */
+void AddMaterial(const Model& model, const vtkGLTFDocumentLoader::Primitive& primitive,
+  vtkPolyData* poly)
+{
+  double base[4] = { 1, 1, 1, 1 };
+  double metallic = 1.0, roughness = 1.0;
+  if (primitive.Material >= 0 && primitive.Material < static_cast<int>(model.Materials.size()))
+  {
+    const auto& pbr = model.Materials[primitive.Material].PbrMetallicRoughness;
+    for (size_t c = 0; c < 4 && c < pbr.BaseColorFactor.size(); ++c)
+    {
+      base[c] = pbr.BaseColorFactor[c];
+    }
+    metallic = pbr.MetallicFactor;
+    roughness = pbr.RoughnessFactor;
+  }
+  vtkDataArray* vertexColors = primitive.Geometry->GetPointData()->GetArray("COLOR_0");
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(poly->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      double v = base[c];
+      if (vertexColors && vertexColors->GetNumberOfComponents() >= 3)
+      {
+        v *= vertexColors->GetComponent(p, c);
+      }
+      colors->SetValue(3 * p + c, static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
+    }
+  }
+  poly->GetPointData()->AddArray(colors);
+  poly->GetPointData()->SetActiveScalars("Colors");
+  AddFieldValue(poly, "BaseColor", base, 4);
+  AddFieldValue(poly, "Metallic", &metallic, 1);
+  AddFieldValue(poly, "Roughness", &roughness, 1);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -579,84 +793,15 @@ int vtkMiniBayGLTFModelReader::ReadModel(
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   const std::string file = this->FileName ? this->FileName : "";
   std::string message;
-  if (!CheckFile(file, &message))
+  vtkNew<vtkGLTFDocumentLoader> loader;
+  if (!CheckFile(file, &message) || !LoadModel(loader, file, message))
   {
     vtkErrorMacro(<< message);
     return 0;
   }
-
-  vtkNew<vtkGLTFDocumentLoader> loader;
-  std::vector<char> glb;
-  if (!loader->LoadModelMetaDataFromFile(file))
-  {
-    vtkErrorMacro(<< file << ": corrupt glTF: VTK could not read its JSON structure");
-    return 0;
-  }
-  // Binary or text by content (as CheckFile decided), not by extension.
-  char magic[4] = { 0, 0, 0, 0 };
-  std::ifstream(file, std::ios::binary).read(magic, 4);
-  if (std::memcmp(magic, "glTF", 4) == 0 && !loader->LoadFileBuffer(file, glb))
-  {
-    vtkErrorMacro(<< file << ": corrupt .glb: VTK could not read its binary chunk");
-    return 0;
-  }
-  if (!loader->LoadModelData(glb) || !loader->BuildModelVTKGeometry())
-  {
-    vtkErrorMacro(<< file << ": corrupt glTF: VTK could not load its buffers or geometry");
-    return 0;
-  }
-  loader->BuildGlobalTransforms();
-  auto model = loader->GetInternalModel();
-
-  // The nodes to draw: the default scene, else the first, else every root
-  // node (as CheckGLTFDocument counted them).
-  std::vector<int> roots;
-  if (!model->Scenes.empty())
-  {
-    const int s = (model->DefaultScene >= 0 &&
-                    model->DefaultScene < static_cast<int>(model->Scenes.size()))
-      ? model->DefaultScene
-      : 0;
-    roots.assign(model->Scenes[s].Nodes.begin(), model->Scenes[s].Nodes.end());
-  }
-  else
-  {
-    std::vector<char> child(model->Nodes.size(), 0);
-    for (const auto& node : model->Nodes)
-    {
-      for (int c : node.Children)
-      {
-        if (c >= 0 && c < static_cast<int>(child.size()))
-        {
-          child[c] = 1;
-        }
-      }
-    }
-    for (size_t n = 0; n < model->Nodes.size(); ++n)
-    {
-      if (!child[n])
-      {
-        roots.push_back(static_cast<int>(n));
-      }
-    }
-  }
-  std::vector<int> nodes;
-  std::vector<int> stack(roots.rbegin(), roots.rend());
-  while (!stack.empty())
-  {
-    const int n = stack.back();
-    stack.pop_back();
-    if (n < 0 || n >= static_cast<int>(model->Nodes.size()))
-    {
-      continue;
-    }
-    nodes.push_back(n);
-    const auto& children = model->Nodes[n].Children;
-    stack.insert(stack.end(), children.rbegin(), children.rend());
-  }
-
+  const auto model = loader->GetInternalModel();
   unsigned int block = 0;
-  for (int n : nodes)
+  for (int n : DrawnNodes(*model))
   {
     const auto& node = model->Nodes[n];
     if (node.Mesh < 0 || node.Mesh >= static_cast<int>(model->Meshes.size()))
@@ -674,115 +819,25 @@ int vtkMiniBayGLTFModelReader::ReadModel(
       {
         continue;
       }
-      // Index values are data, not structure: check them before anything
-      // downstream follows them.
-      const vtkIdType npts = primitive.Geometry->GetNumberOfPoints();
-      for (vtkCellArray* cells : { primitive.Geometry->GetVerts(), primitive.Geometry->GetLines(),
-             primitive.Geometry->GetPolys(), primitive.Geometry->GetStrips() })
+      // Check data before anything downstream follows it. Values too (accessor
+      // min/max may lie): a NaN or infinite position, normal or color would
+      // draw nothing, silently.
+      if (!CheckIndices(file, node.Mesh, primitive.Geometry, message))
       {
-        vtkDataArray* conn = cells ? cells->GetConnectivityArray() : nullptr;
-        if (conn && conn->GetNumberOfTuples() > 0)
-        {
-          double range[2];
-          conn->GetRange(range, 0);
-          if (range[0] < 0 || range[1] >= static_cast<double>(npts))
-          {
-            vtkErrorMacro(<< file << ": corrupt glTF: mesh " << node.Mesh
-                          << " has a vertex index " << (range[0] < 0 ? range[0] : range[1])
-                          << " outside its " << npts << " vertices");
-            return 0;
-          }
-        }
+        vtkErrorMacro(<< message);
+        return 0;
       }
-      for (int a = 0; a < primitive.Geometry->GetPointData()->GetNumberOfArrays(); ++a)
-      {
-        vtkAbstractArray* array = primitive.Geometry->GetPointData()->GetAbstractArray(a);
-        if (array && array->GetNumberOfTuples() < npts)
-        {
-          vtkErrorMacro(<< file << ": corrupt glTF: mesh " << node.Mesh << " attribute "
-                        << (array->GetName() ? array->GetName() : "(unnamed)") << " has "
-                        << array->GetNumberOfTuples() << " values for " << npts << " vertices");
-          return 0;
-        }
-      }
-      // Values are data too (accessor min/max may lie): a NaN or infinite
-      // position, normal or color would draw nothing, silently.
       if (!this->CheckValues(file, node.Mesh, primitive.Geometry))
       {
         return 0;
       }
-      vtkNew<vtkPolyData> poly;
-      poly->ShallowCopy(primitive.Geometry);
-      vtkNew<vtkPoints> points;
-      points->SetDataTypeToFloat();
-      transform->TransformPoints(primitive.Geometry->GetPoints(), points);
-      const vtkIdType far = FirstBadValue(points->GetData(), minibay::MaxModelCoordinate);
-      if (far >= 0)
+      auto poly = PlacedGeometry(file, n, node.Mesh, primitive.Geometry, transform, message);
+      if (!poly)
       {
-        double x[3];
-        points->GetPoint(far, x);
-        vtkErrorMacro(<< file << ": nodes[" << n << "]: its transforms put mesh " << node.Mesh
-                      << " vertex " << far << " at (" << x[0] << ", " << x[1] << ", " << x[2]
-                      << "), beyond the " << minibay::MaxModelCoordinate
-                      << " model units a model may span");
+        vtkErrorMacro(<< message);
         return 0;
       }
-      poly->SetPoints(points);
-      if (vtkDataArray* normals = primitive.Geometry->GetPointData()->GetNormals())
-      {
-        vtkNew<vtkFloatArray> n2;
-        n2->SetName(normals->GetName());
-        n2->SetNumberOfComponents(3);
-        transform->TransformNormals(normals, n2);
-        poly->GetPointData()->SetNormals(n2);
-      }
-
-      double base[4] = { 1, 1, 1, 1 };
-      double metallic = 1.0, roughness = 1.0;
-      if (primitive.Material >= 0 && primitive.Material < static_cast<int>(model->Materials.size()))
-      {
-        const auto& pbr = model->Materials[primitive.Material].PbrMetallicRoughness;
-        for (size_t c = 0; c < 4 && c < pbr.BaseColorFactor.size(); ++c)
-        {
-          base[c] = pbr.BaseColorFactor[c];
-        }
-        metallic = pbr.MetallicFactor;
-        roughness = pbr.RoughnessFactor;
-      }
-      vtkDataArray* vertexColors = primitive.Geometry->GetPointData()->GetArray("COLOR_0");
-      vtkNew<vtkUnsignedCharArray> colors;
-      colors->SetName("Colors");
-      colors->SetNumberOfComponents(3);
-      colors->SetNumberOfTuples(poly->GetNumberOfPoints());
-      for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          double v = base[c];
-          if (vertexColors && vertexColors->GetNumberOfComponents() >= 3)
-          {
-            v *= vertexColors->GetComponent(p, c);
-          }
-          colors->SetValue(3 * p + c, static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
-        }
-      }
-      poly->GetPointData()->AddArray(colors);
-      poly->GetPointData()->SetActiveScalars("Colors");
-
-      vtkNew<vtkDoubleArray> baseColor;
-      baseColor->SetName("BaseColor");
-      baseColor->SetNumberOfComponents(4);
-      baseColor->InsertNextTuple(base);
-      vtkNew<vtkDoubleArray> metal;
-      metal->SetName("Metallic");
-      metal->InsertNextValue(metallic);
-      vtkNew<vtkDoubleArray> rough;
-      rough->SetName("Roughness");
-      rough->InsertNextValue(roughness);
-      poly->GetFieldData()->AddArray(baseColor);
-      poly->GetFieldData()->AddArray(metal);
-      poly->GetFieldData()->AddArray(rough);
-
+      AddMaterial(*model, primitive, poly);
       output->SetBlock(block, poly);
       output->GetMetaData(block)->Set(
         vtkCompositeDataSet::NAME(), ("primitive-" + std::to_string(block)).c_str());
