@@ -34,7 +34,6 @@ constexpr double MinimumSunZ = 0.0174524;
 /// Edge, in voxels, of the blocks whose emptiness lets the march skip them.
 constexpr int BlockSize = 8;
 
-/// One cloud grid as the march reads it.
 /// True, with the translation, when every matrix of `now` is the same-index
 /// matrix of `before` moved by one common translation (and nothing else).
 bool CommonTranslation(const std::vector<std::array<double, 16>>& before,
@@ -63,6 +62,7 @@ bool CommonTranslation(const std::vector<std::array<double, 16>>& before,
   return true;
 }
 
+/// One cloud grid as the march reads it.
 struct Cloud
 {
   const float* Density = nullptr; // x fastest, zero outside: the grid's own floats or Owned
@@ -241,6 +241,138 @@ struct Cloud
 };
 }
 
+namespace
+{
+/// What the map depends on, gathered from the volumes (cheap).
+struct ShadowInputs
+{
+  std::vector<vtkMTimeType> Stamps;      // volumes, mappers, grids, resolution
+  std::vector<vtkMTimeType> ShapeStamps; // the same without the volumes' own times
+  std::vector<std::array<double, 16>> Matrices;
+  std::vector<std::pair<vtkVolume*, vtkMiniBayCloudMapper::MarchParameters>> Clouds;
+  double Sun[3] = { 0, 0, 1 };
+  bool HaveSun = false;
+};
+
+/// The visible cloud volumes that can be marched, their stamps and the sun.
+ShadowInputs GatherInputs(
+  const std::vector<vtkWeakPointer<vtkVolume>>& volumes, vtkRenderer* ren, int resolution)
+{
+  ShadowInputs in;
+  for (const auto& weak : volumes)
+  {
+    vtkVolume* vol = weak;
+    auto* mapper = vol ? vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper()) : nullptr;
+    if (!mapper || !vol->GetVisibility())
+    {
+      continue;
+    }
+    vtkMiniBayCloudMapper::MarchParameters p;
+    if (!mapper->ComputeMarchParameters(ren, vol, p))
+    {
+      continue;
+    }
+    auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    if (!image)
+    {
+      continue;
+    }
+    in.Stamps.push_back(vol->GetMTime());
+    in.Stamps.push_back(mapper->GetMTime());
+    in.Stamps.push_back(image->GetMTime());
+    in.ShapeStamps.push_back(mapper->GetMTime());
+    in.ShapeStamps.push_back(image->GetMTime());
+    std::array<double, 16> m;
+    std::copy(&vol->GetMatrix()->Element[0][0], &vol->GetMatrix()->Element[0][0] + 16, m.begin());
+    in.Matrices.push_back(m);
+    std::copy(p.SunDir, p.SunDir + 3, in.Sun);
+    in.HaveSun = true;
+    in.Clouds.emplace_back(vol, p);
+  }
+  in.Stamps.push_back(static_cast<vtkMTimeType>(resolution));
+  in.ShapeStamps.push_back(static_cast<vtkMTimeType>(resolution));
+  return in;
+}
+
+/// The grid's densities as floats: its own array, or a copy of another type.
+void ReadDensity(Cloud& c, vtkDataArray* array)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  c.Array = array;
+  if (auto* floats = vtkFloatArray::SafeDownCast(array))
+  {
+    c.Density = floats->GetPointer(0);
+    return;
+  }
+  c.Owned.resize(static_cast<size_t>(n));
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      c.Owned[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+    }
+  });
+  c.Density = c.Owned.data();
+}
+
+/// World -> index and the smallest voxel edge; false for a grid without extent.
+bool PlaceGrid(Cloud& c, const vtkMiniBayCloudMapper::MarchParameters& p)
+{
+  // index = dims * LocalToTex * (world - center) - 0.5
+  double shift[16];
+  vtkMatrix4x4::Identity(shift);
+  for (int k = 0; k < 3; ++k)
+  {
+    shift[k * 4 + 3] = -p.Center[k];
+  }
+  double scale[16];
+  vtkMatrix4x4::Identity(scale);
+  for (int k = 0; k < 3; ++k)
+  {
+    scale[k * 4 + k] = c.Dims[k];
+    scale[k * 4 + 3] = -0.5;
+  }
+  double tmp[16];
+  vtkMatrix4x4::Multiply4x4(p.LocalToTex, shift, tmp);
+  vtkMatrix4x4::Multiply4x4(scale, tmp, c.WorldToIndex);
+  double indexToWorld[16];
+  vtkMatrix4x4::Invert(c.WorldToIndex, indexToWorld);
+  c.Voxel = VTK_DOUBLE_MAX;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double len = std::sqrt(indexToWorld[k] * indexToWorld[k] +
+      indexToWorld[4 + k] * indexToWorld[4 + k] + indexToWorld[8 + k] * indexToWorld[8 + k]);
+    if (c.Dims[k] > 1 && len > 0.0)
+    {
+      c.Voxel = std::min(c.Voxel, len);
+    }
+  }
+  return c.Voxel < VTK_DOUBLE_MAX;
+}
+
+/// One grid: its density, world -> index, world box, extinction, voxel size.
+/// False when its mapper has no single-component density or the grid no extent.
+bool LoadCloud(vtkVolume* vol, const vtkMiniBayCloudMapper::MarchParameters& p, Cloud& c)
+{
+  auto* mapper = vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper());
+  auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  vtkDataArray* array = image->GetPointData()->GetArray(mapper->GetDensityArrayName());
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    return false;
+  }
+  image->GetDimensions(c.Dims);
+  ReadDensity(c, array);
+  c.BuildOccupancy();
+  if (!PlaceGrid(c, p))
+  {
+    return false;
+  }
+  vol->GetBounds(c.Bounds);
+  c.Extinction = p.Extinction;
+  return true;
+}
+}
+
 struct vtkMiniBayCloudShadowMap::Internals
 {
   std::vector<vtkWeakPointer<vtkVolume>> Volumes;
@@ -269,6 +401,103 @@ struct vtkMiniBayCloudShadowMap::Internals
       tau += c.OpticalDepth(p, this->Sun, stepFraction);
     }
     return std::exp(-tau);
+  }
+
+  /// Whether the sun is the one the map was built for (true without a sun).
+  bool SameSun(const ShadowInputs& now) const
+  {
+    return !now.HaveSun ||
+      (now.Sun[0] == this->StampSun[0] && now.Sun[1] == this->StampSun[1] &&
+        now.Sun[2] == this->StampSun[2]);
+  }
+
+  /// Every cloud moved by the same translation (a drifting grid): the map
+  /// moves with it, no rebuild. A point p reads the old map at p - shift.
+  void MoveBy(const double shift[3])
+  {
+    this->Footprint[0] += shift[0];
+    this->Footprint[1] += shift[0];
+    this->Footprint[2] += shift[1];
+    this->Footprint[3] += shift[1];
+    this->Z0 += shift[2];
+    for (Cloud& c : this->Clouds)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        double* row = c.WorldToIndex + 4 * r;
+        row[3] -= row[0] * shift[0] + row[1] * shift[1] + row[2] * shift[2];
+        c.Bounds[2 * r] += shift[r];
+        c.Bounds[2 * r + 1] += shift[r];
+      }
+    }
+  }
+
+  /// The footprint: every box corner projected along the sun onto z = zLow,
+  /// with one voxel of margin so that the border texels see clear sky.
+  void ComputeFootprint(double zLow)
+  {
+    this->Z0 = zLow;
+    const double* sun = this->Sun;
+    double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    double finest = VTK_DOUBLE_MAX;
+    for (const Cloud& c : this->Clouds)
+    {
+      finest = std::min(finest, c.Voxel);
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const double x = c.Bounds[(corner & 1) ? 1 : 0];
+        const double y = c.Bounds[(corner & 2) ? 3 : 2];
+        const double z = c.Bounds[(corner & 4) ? 5 : 4];
+        const double px = x - sun[0] / sun[2] * (z - zLow);
+        const double py = y - sun[1] / sun[2] * (z - zLow);
+        lo[0] = std::min(lo[0], px);
+        hi[0] = std::max(hi[0], px);
+        lo[1] = std::min(lo[1], py);
+        hi[1] = std::max(hi[1], py);
+      }
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] -= finest;
+      hi[k] += finest;
+    }
+    this->Footprint[0] = lo[0];
+    this->Footprint[1] = hi[0];
+    this->Footprint[2] = lo[1];
+    this->Footprint[3] = hi[1];
+  }
+
+  /// The map's size (`resolution` texels along the footprint's longer side)
+  /// and its texels, each marched from the plane toward the sun.
+  void MarchMap(int resolution)
+  {
+    const double lo[2] = { this->Footprint[0], this->Footprint[2] };
+    const double sx = this->Footprint[1] - lo[0], sy = this->Footprint[3] - lo[1];
+    if (sx >= sy)
+    {
+      this->Width = resolution;
+      this->Height = std::max(2, static_cast<int>(std::ceil(resolution * sy / sx)));
+    }
+    else
+    {
+      this->Height = resolution;
+      this->Width = std::max(2, static_cast<int>(std::ceil(resolution * sx / sy)));
+    }
+    this->Map.assign(static_cast<size_t>(this->Width) * this->Height, 1.0f);
+    const int width = this->Width, height = this->Height;
+    const double zLow = this->Z0;
+    vtkSMPTools::For(0, height, [&](int r0, int r1) {
+      for (int r = r0; r < r1; ++r)
+      {
+        const double y = lo[1] + (r + 0.5) * sy / height;
+        for (int col = 0; col < width; ++col)
+        {
+          const double p[3] = { lo[0] + (col + 0.5) * sx / width, y, zLow };
+          this->Map[static_cast<size_t>(r) * width + col] =
+            static_cast<float>(this->Transmittance(p, 0.5));
+        }
+      }
+    });
   }
 };
 
@@ -326,224 +555,56 @@ bool vtkMiniBayCloudShadowMap::Update(vtkRenderer* ren)
 {
   Internals& in = *this->Internal;
   // What the map depends on, gathered first (cheap), compared with the last build.
-  std::vector<vtkMTimeType> stamps, shapeStamps;
-  std::vector<std::array<double, 16>> matrices;
-  std::vector<std::pair<vtkVolume*, vtkMiniBayCloudMapper::MarchParameters>> clouds;
-  double sun[3] = { 0, 0, 1 };
-  bool haveSun = false;
-  for (const auto& weak : in.Volumes)
-  {
-    vtkVolume* vol = weak;
-    auto* mapper = vol ? vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper()) : nullptr;
-    if (!mapper || !vol->GetVisibility())
-    {
-      continue;
-    }
-    vtkMiniBayCloudMapper::MarchParameters p;
-    if (!mapper->ComputeMarchParameters(ren, vol, p))
-    {
-      continue;
-    }
-    auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-    if (!image)
-    {
-      continue;
-    }
-    stamps.push_back(vol->GetMTime());
-    stamps.push_back(mapper->GetMTime());
-    stamps.push_back(image->GetMTime());
-    shapeStamps.push_back(mapper->GetMTime());
-    shapeStamps.push_back(image->GetMTime());
-    std::array<double, 16> m;
-    std::copy(&vol->GetMatrix()->Element[0][0], &vol->GetMatrix()->Element[0][0] + 16, m.begin());
-    matrices.push_back(m);
-    std::copy(p.SunDir, p.SunDir + 3, sun);
-    haveSun = true;
-    clouds.emplace_back(vol, p);
-  }
-  stamps.push_back(static_cast<vtkMTimeType>(this->Resolution));
-  const bool same = stamps == in.Stamps && (!haveSun ||
-    (sun[0] == in.StampSun[0] && sun[1] == in.StampSun[1] && sun[2] == in.StampSun[2]));
-  if (same && this->BuildCount > 0)
+  ShadowInputs now = GatherInputs(in.Volumes, ren, this->Resolution);
+  const bool sameSun = in.SameSun(now);
+  if (now.Stamps == in.Stamps && sameSun && this->BuildCount > 0)
   {
     return in.Valid;
   }
-  shapeStamps.push_back(static_cast<vtkMTimeType>(this->Resolution));
-  const bool sameSun = !haveSun ||
-    (sun[0] == in.StampSun[0] && sun[1] == in.StampSun[1] && sun[2] == in.StampSun[2]);
   double shift[3];
-  if (this->BuildCount > 0 && in.Valid && sameSun && shapeStamps == in.ShapeStamps &&
-    CommonTranslation(in.Matrices, matrices, shift))
+  if (this->BuildCount > 0 && in.Valid && sameSun && now.ShapeStamps == in.ShapeStamps &&
+    CommonTranslation(in.Matrices, now.Matrices, shift))
   {
-    // Every cloud moved by the same translation (a drifting grid): the map
-    // moves with it, no rebuild. A point p reads the old map at p - shift.
-    in.Footprint[0] += shift[0];
-    in.Footprint[1] += shift[0];
-    in.Footprint[2] += shift[1];
-    in.Footprint[3] += shift[1];
-    in.Z0 += shift[2];
-    for (Cloud& c : in.Clouds)
-    {
-      for (int r = 0; r < 3; ++r)
-      {
-        double* row = c.WorldToIndex + 4 * r;
-        row[3] -= row[0] * shift[0] + row[1] * shift[1] + row[2] * shift[2];
-        c.Bounds[2 * r] += shift[r];
-        c.Bounds[2 * r + 1] += shift[r];
-      }
-    }
-    in.Stamps = stamps;
-    in.Matrices = matrices;
+    in.MoveBy(shift);
+    in.Stamps = now.Stamps;
+    in.Matrices = now.Matrices;
     ++this->MoveCount;
     return true;
   }
-  in.Stamps = stamps;
-  in.ShapeStamps = shapeStamps;
-  in.Matrices = matrices;
-  std::copy(sun, sun + 3, in.StampSun);
+  in.Stamps = now.Stamps;
+  in.ShapeStamps = now.ShapeStamps;
+  in.Matrices = now.Matrices;
+  std::copy(now.Sun, now.Sun + 3, in.StampSun);
 
   const auto start = std::chrono::steady_clock::now();
   in.Clouds.clear();
   in.Valid = false;
   in.Width = in.Height = 0;
   in.Map.clear();
-  std::copy(sun, sun + 3, in.Sun);
-  if (clouds.empty() || !(sun[2] > MinimumSunZ))
+  std::copy(now.Sun, now.Sun + 3, in.Sun);
+  if (now.Clouds.empty() || !(now.Sun[2] > MinimumSunZ))
   {
     ++this->BuildCount;
     this->LastBuildSeconds = 0.0;
     return false;
   }
-
-  // Each grid: its density, world -> index, world box, extinction, voxel size.
   double zLow = VTK_DOUBLE_MAX;
-  for (auto& [vol, p] : clouds)
+  for (const auto& [vol, p] : now.Clouds)
   {
-    auto* mapper = vtkMiniBayCloudMapper::SafeDownCast(vol->GetMapper());
-    auto* image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-    vtkDataArray* array = image->GetPointData()->GetArray(mapper->GetDensityArrayName());
-    if (!array || array->GetNumberOfComponents() != 1)
-    {
-      continue;
-    }
     Cloud c;
-    image->GetDimensions(c.Dims);
-    const vtkIdType n = array->GetNumberOfTuples();
-    c.Array = array;
-    if (auto* floats = vtkFloatArray::SafeDownCast(array))
+    if (LoadCloud(vol, p, c))
     {
-      c.Density = floats->GetPointer(0);
+      zLow = std::min(zLow, c.Bounds[4]);
+      in.Clouds.push_back(std::move(c));
     }
-    else
-    {
-      c.Owned.resize(static_cast<size_t>(n));
-      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          c.Owned[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
-        }
-      });
-      c.Density = c.Owned.data();
-    }
-    c.BuildOccupancy();
-    // index = dims * LocalToTex * (world - center) - 0.5
-    double shift[16];
-    vtkMatrix4x4::Identity(shift);
-    for (int k = 0; k < 3; ++k)
-    {
-      shift[k * 4 + 3] = -p.Center[k];
-    }
-    double scale[16];
-    vtkMatrix4x4::Identity(scale);
-    for (int k = 0; k < 3; ++k)
-    {
-      scale[k * 4 + k] = c.Dims[k];
-      scale[k * 4 + 3] = -0.5;
-    }
-    double tmp[16];
-    vtkMatrix4x4::Multiply4x4(p.LocalToTex, shift, tmp);
-    vtkMatrix4x4::Multiply4x4(scale, tmp, c.WorldToIndex);
-    double indexToWorld[16];
-    vtkMatrix4x4::Invert(c.WorldToIndex, indexToWorld);
-    c.Voxel = VTK_DOUBLE_MAX;
-    for (int k = 0; k < 3; ++k)
-    {
-      const double len = std::sqrt(indexToWorld[k] * indexToWorld[k] +
-        indexToWorld[4 + k] * indexToWorld[4 + k] + indexToWorld[8 + k] * indexToWorld[8 + k]);
-      if (c.Dims[k] > 1 && len > 0.0)
-      {
-        c.Voxel = std::min(c.Voxel, len);
-      }
-    }
-    if (!(c.Voxel < VTK_DOUBLE_MAX))
-    {
-      continue;
-    }
-    vol->GetBounds(c.Bounds);
-    c.Extinction = p.Extinction;
-    zLow = std::min(zLow, c.Bounds[4]);
-    in.Clouds.push_back(std::move(c));
   }
   if (in.Clouds.empty())
   {
     ++this->BuildCount;
     return false;
   }
-
-  // The footprint: every box corner projected along the sun onto z = zLow.
-  in.Z0 = zLow;
-  double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  double finest = VTK_DOUBLE_MAX;
-  for (const Cloud& c : in.Clouds)
-  {
-    finest = std::min(finest, c.Voxel);
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double x = c.Bounds[(corner & 1) ? 1 : 0];
-      const double y = c.Bounds[(corner & 2) ? 3 : 2];
-      const double z = c.Bounds[(corner & 4) ? 5 : 4];
-      const double px = x - sun[0] / sun[2] * (z - zLow);
-      const double py = y - sun[1] / sun[2] * (z - zLow);
-      lo[0] = std::min(lo[0], px);
-      hi[0] = std::max(hi[0], px);
-      lo[1] = std::min(lo[1], py);
-      hi[1] = std::max(hi[1], py);
-    }
-  }
-  // One voxel of margin, so the border texels see clear sky.
-  for (int k = 0; k < 2; ++k)
-  {
-    lo[k] -= finest;
-    hi[k] += finest;
-  }
-  in.Footprint[0] = lo[0];
-  in.Footprint[1] = hi[0];
-  in.Footprint[2] = lo[1];
-  in.Footprint[3] = hi[1];
-  const double sx = hi[0] - lo[0], sy = hi[1] - lo[1];
-  if (sx >= sy)
-  {
-    in.Width = this->Resolution;
-    in.Height = std::max(2, static_cast<int>(std::ceil(this->Resolution * sy / sx)));
-  }
-  else
-  {
-    in.Height = this->Resolution;
-    in.Width = std::max(2, static_cast<int>(std::ceil(this->Resolution * sx / sy)));
-  }
-  in.Map.assign(static_cast<size_t>(in.Width) * in.Height, 1.0f);
-  const int width = in.Width;
-  vtkSMPTools::For(0, in.Height, [&](int r0, int r1) {
-    for (int r = r0; r < r1; ++r)
-    {
-      const double y = lo[1] + (r + 0.5) * sy / in.Height;
-      for (int col = 0; col < width; ++col)
-      {
-        const double p[3] = { lo[0] + (col + 0.5) * sx / width, y, zLow };
-        in.Map[static_cast<size_t>(r) * width + col] = static_cast<float>(in.Transmittance(p, 0.5));
-      }
-    }
-  });
+  in.ComputeFootprint(zLow);
+  in.MarchMap(this->Resolution);
   in.Valid = true;
   ++this->BuildCount;
   this->LastBuildSeconds =
