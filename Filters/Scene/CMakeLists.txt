@@ -6,6 +6,7 @@ set(classes
 # The scene library (plain C++ over the VTK modules; installed, not wrapped).
 set(nowrap_headers
   MiniBayBuildingsSection.h
+  MiniBayCarGlyphs.h
   MiniBayClock.h
   MiniBayCloudRendering.h
   MiniBayCloudsSection.h
@@ -22,6 +23,7 @@ set(nowrap_headers
   MiniBayTransitSection.h)
 set(sources
   MiniBayBuildingsSection.cxx
+  MiniBayCarGlyphs.cxx
   MiniBayClock.cxx
   MiniBayCloudRendering.cxx
   MiniBayCloudsSection.cxx

@@ -1,18 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayTrainsSection.h"
 
+#include "MiniBayCarGlyphs.h"
 #include "MiniBayModelsSection.h"
 #include "MiniBayTerrainSection.h"
 
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
-#include <vtkFieldData.h>
 #include <vtkGlyph3DMapper.h>
-#include <vtkMatrix4x4.h>
 #include <MiniBayMercator.h>
 #include <vtkMiniBayFrame.h>
-#include <vtkMultiBlockDataSet.h>
 #include <MiniBayModelsParameters.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
@@ -23,8 +19,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
 
 #include <cmath>
 
@@ -342,39 +336,13 @@ void TrainsSection::Build(SceneContext& ctx)
     this->Actors.push_back(actor);
     return;
   }
-  vtkNew<vtkTransform> toScene;
-  vtkMiniBayModelPlacement::SceneAxesTransform(vtkMiniBayModelPlacement::GLTF_Y_UP, k, toScene);
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(vtkCompositeDataSet::SafeDownCast(car)->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  for (const CarPart& part : CarModelParts(car, k))
   {
-    auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    if (!part)
-    {
-      continue;
-    }
-    vtkNew<vtkTransformPolyDataFilter> tf;
-    tf->SetInputData(part);
-    tf->SetTransform(toScene);
-    tf->Update();
-    vtkNew<vtkGlyph3DMapper> mapper;
+    vtkSmartPointer<vtkGlyph3DMapper> mapper = NewCarGlyphMapper(part.Shape);
     mapper->SetInputConnection(this->AllCars->GetOutputPort());
-    mapper->SetSourceData(tf->GetOutput());
-    mapper->OrientOn();
-    mapper->SetOrientationModeToQuaternion();
-    mapper->SetOrientationArray("Orientation");
-    mapper->ScalingOff();
     mapper->ScalarVisibilityOff();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    double rgba[4] = { 0.8, 0.8, 0.8, 1.0 };
-    if (vtkDataArray* bc = part->GetFieldData()->GetArray("BaseColor"))
-    {
-      bc->GetTuple(0, rgba);
-    }
-    actor->GetProperty()->SetColor(rgba);
-    ModelsSection::ApplyStockLighting(actor);
-    ctx.Renderer->AddActor(actor);
+    vtkSmartPointer<vtkActor> actor = AddCarActor(mapper, ctx.Renderer);
+    actor->GetProperty()->SetColor(part.Color[0], part.Color[1], part.Color[2]);
     this->Actors.push_back(actor);
   }
 }

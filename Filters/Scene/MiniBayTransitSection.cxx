@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayTransitSection.h"
 
+#include "MiniBayCarGlyphs.h"
 #include "MiniBayModelsSection.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
-#include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -308,79 +306,39 @@ void TransitSection::Build(SceneContext& ctx)
     ctx.Renderer->AddViewProp(this->Labels);
   }
 
-  // The cars: one glyph mapper per model part (one draw per part for every car).
-  std::vector<vtkSmartPointer<vtkPolyData>> parts;
-  if (!this->Model.empty())
+  this->BuildCars(ctx, k);
+  ModelsSection::KeepNearPlaneClose(ctx.Renderer);
+}
+
+std::vector<CarPart> TransitSection::CarParts(SceneContext& ctx, double k) const
+{
+  if (this->Model.empty())
   {
-    vtkMiniBayModelPlacement* entry =
-      ctx.Catalog->HasEntry(this->Model) ? ctx.Catalog->GetPlacement(this->Model) : nullptr;
-    if (!entry)
-    {
-      throw SceneError(this->File + ": transit.trains.model: unknown id '" + this->Model +
-        "' (give the id of a model in \"models\")");
-    }
-    vtkAlgorithm* carReader = entry->GetInputAlgorithm(0, 0);
-    UpdateOrThrow(carReader, this->File + ": transit.trains.model '" + this->Model + "'");
-    vtkDataObject* car = carReader->GetOutputDataObject(0);
-    vtkNew<vtkTransform> toScene;
-    vtkMiniBayModelPlacement::SceneAxesTransform(
-      vtkMiniBayModelPlacement::GLTF_Y_UP, k * this->Scale, toScene);
-    auto add = [&](vtkPolyData* part) {
-      vtkNew<vtkTransformPolyDataFilter> tf;
-      tf->SetInputData(part);
-      tf->SetTransform(toScene);
-      tf->Update();
-      auto out = vtkSmartPointer<vtkPolyData>::New();
-      out->ShallowCopy(tf->GetOutput());
-      double rgba[4] = { 0.8, 0.8, 0.8, 1.0 };
-      if (vtkDataArray* bc = part->GetFieldData()->GetArray("BaseColor"))
-      {
-        bc->GetTuple(0, rgba);
-      }
-      out->GetPointData()->SetScalars(nullptr);
-      parts.push_back(out);
-      this->PartColors.push_back({ { rgba[0], rgba[1], rgba[2] } });
-    };
-    if (auto* composite = vtkCompositeDataSet::SafeDownCast(car))
-    {
-      vtkSmartPointer<vtkCompositeDataIterator> it;
-      it.TakeReference(composite->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-        {
-          add(part);
-        }
-      }
-    }
-    else if (auto* part = vtkPolyData::SafeDownCast(car))
-    {
-      add(part);
-    }
+    return { CarBoxPart(this->CarLength, k * this->Scale) };
   }
-  else
+  vtkMiniBayModelPlacement* entry =
+    ctx.Catalog->HasEntry(this->Model) ? ctx.Catalog->GetPlacement(this->Model) : nullptr;
+  if (!entry)
   {
-    // No model: a plain car body, 3.2 m wide and 3.6 m high, on the track.
-    vtkNew<vtkCubeSource> box;
-    const double ks = k * this->Scale;
-    box->SetXLength(3.2 * ks);
-    box->SetYLength(this->CarLength * ks);
-    box->SetZLength(3.6 * ks);
-    box->SetCenter(0, 0, 1.8 * ks);
-    box->Update();
-    parts.push_back(box->GetOutput());
-    this->PartColors.push_back({ { 0.85, 0.86, 0.88 } });
+    throw SceneError(this->File + ": transit.trains.model: unknown id '" + this->Model +
+      "' (give the id of a model in \"models\")");
   }
+  vtkAlgorithm* carReader = entry->GetInputAlgorithm(0, 0);
+  UpdateOrThrow(carReader, this->File + ": transit.trains.model '" + this->Model + "'");
+  return CarModelParts(carReader->GetOutputDataObject(0), k * this->Scale);
+}
+
+void TransitSection::BuildCars(SceneContext& ctx, double k)
+{
+  // One glyph mapper per model part (one draw per part for every car), each
+  // part tinted toward its route color (the Tint<part> arrays of SetTime).
   this->CarPoints = vtkSmartPointer<vtkPolyData>::New();
+  const std::vector<CarPart> parts = this->CarParts(ctx, k);
   for (size_t i = 0; i < parts.size(); ++i)
   {
-    auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+    this->PartColors.push_back(parts[i].Color);
+    vtkSmartPointer<vtkGlyph3DMapper> mapper = NewCarGlyphMapper(parts[i].Shape);
     mapper->SetInputData(this->CarPoints);
-    mapper->SetSourceData(parts[i]);
-    mapper->OrientOn();
-    mapper->SetOrientationModeToQuaternion();
-    mapper->SetOrientationArray("Orientation");
-    mapper->ScalingOff();
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray(("Tint" + std::to_string(i)).c_str());
     mapper->SetColorModeToDirectScalars();
@@ -388,14 +346,9 @@ void TransitSection::Build(SceneContext& ctx)
     // In front of the lines they ride on (which are in front of the water).
     mapper->SetResolveCoincidentTopologyToPolygonOffset();
     mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -24.0);
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    ModelsSection::ApplyStockLighting(actor);
-    ctx.Renderer->AddActor(actor);
-    this->CarActors.push_back(actor);
+    this->CarActors.push_back(AddCarActor(mapper, ctx.Renderer));
     this->CarMappers.push_back(mapper);
   }
-  ModelsSection::KeepNearPlaneClose(ctx.Renderer);
 }
 
 void TransitSection::BuildLines(SceneContext& ctx, double k)

@@ -10,6 +10,7 @@
 #ifndef MiniBayTransitSection_h
 #define MiniBayTransitSection_h
 
+#include "MiniBayCarGlyphs.h"
 #include "MiniBayScene.h"
 #include "MiniBayStyle.h"
 
@@ -54,6 +55,10 @@ public:
 private:
   /// The lines (vtkMiniBayTransitLines on the reader's network) and their actor.
   void BuildLines(SceneContext& ctx, double k);
+  /// The car model's parts (trains.model), or a plain box without one.
+  std::vector<CarPart> CarParts(SceneContext& ctx, double k) const;
+  /// One glyph mapper and actor per car part.
+  void BuildCars(SceneContext& ctx, double k);
 
   std::string File, Path;
   std::string Feed, ServiceDate, IdPrefix;
