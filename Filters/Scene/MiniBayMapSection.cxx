@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayMapSection.h"
 
+#include <MiniBayLabelsParameters.h>
 #include <MiniBayMercator.h>
 #include <vtkActor2DCollection.h>
 #include <vtkCellArray.h>
@@ -168,7 +169,9 @@ void MapSection::Parse(const nlohmann::json& v, const JsonReader& reader)
         this->LabelLayers.push_back(name);
       }
     }
-    this->LabelSize = reader.Integer(l, "size", path, 16, 4, 200);
+    // The font size's range is the labels' own (MiniBayLabelsParameters.h).
+    this->LabelSize = reader.Integer(l, "size", path, 16, LabelsParameters::FontSize.IntMin(),
+      LabelsParameters::FontSize.IntMax());
     this->MaxLabels = reader.Integer(l, "max", path, 60, 0, 100000);
   }
   else

@@ -45,6 +45,8 @@ endfunction ()
 minibay_map_bad_input(roads_key "bad_roads_key\\.json: map\\.roads\\.clases: unknown key")
 minibay_map_bad_input(box "bad_box\\.json: buildings\\.box: expected \\[west, south, east, north\\]")
 minibay_map_bad_input(label_layer "bad_label_layer\\.json: map\\.labels\\.layers\\[1\\]: expected place, mountain_peak or poi")
+# The label size takes its range from the labels' table (MiniBayLabelsParameters.h).
+minibay_map_bad_input(label_size "bad_label_size\\.json: map\\.labels\\.size: 513 is outside \\[1, 512\\]")
 # A NUL in a file name would open a different file (the name cut at the NUL).
 minibay_map_bad_input(file_nul "bad_file_nul\\.json: buildings\\.file: holds a NUL character")
 minibay_add_cli_test(MapMissingData
