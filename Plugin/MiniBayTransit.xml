@@ -107,6 +107,12 @@
         <DoubleRangeDomain name="range" min="0.01" max="10" />
         <Documentation>Acceleration and braking between stops, m/s^2. Default 1.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxSpeed" command="SetMaxSpeed"
+                            number_of_elements="1" default_values="150"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="150" />
+        <Documentation>Top speed between stops, m/s: a leg timetabled to cruise faster cruises at it, accelerating harder to keep its times. Default 150 (the timetable alone sets the speeds).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeStep" command="SetTimeStep"
                             number_of_elements="1" default_values="60"
                             panel_visibility="advanced">
@@ -144,6 +150,7 @@
         <Property name="BogieSpacing" />
         <Property name="TrackOffset" />
         <Property name="Acceleration" />
+        <Property name="MaxSpeed" />
         <Property name="TimeStep" />
       </PropertyGroup>
       <PropertyGroup label="Scene Frame">

@@ -160,8 +160,11 @@ bool CheckTimetable(const std::vector<Stop>& stops, std::string* message)
 
 namespace
 {
-/// Distance covered tau seconds into a leg of length d and duration T.
-double LegDistance(double d, double T, double a, double tau, double* speed)
+/**
+ * Distance covered tau seconds into a leg of length d and duration T, with
+ * acceleration a and top speed vmax.
+ */
+double LegDistance(double d, double T, double a, double vmax, double tau, double* speed)
 {
   if (T <= 0.0 || d <= 0.0)
   {
@@ -177,6 +180,13 @@ double LegDistance(double d, double T, double a, double tau, double* speed)
   {
     a = 4.0 * d / (T * T); // too little time for a: brake and accelerate harder
     v = a * T / 2.0;
+  }
+  if (v > vmax && d < vmax * T)
+  {
+    // Faster than vmax where the leg leaves time for it: cruise at vmax, reached
+    // and left with the acceleration that still covers d in T (then v / a <= T / 2).
+    a = vmax * vmax / (vmax * T - d);
+    v = vmax;
   }
   const double ta = v / a;
   tau = std::clamp(tau, 0.0, T);
@@ -218,7 +228,7 @@ double PositionAt(const std::vector<double>& u, const std::vector<Stop>& stops,
       {
         pos = u[i] +
           LegDistance(u[i + 1] - u[i], stops[i + 1].Arrive - stops[i].Depart,
-            profile.Acceleration, t - stops[i].Depart, &v);
+            profile.Acceleration, profile.MaxSpeed, t - stops[i].Depart, &v);
         break;
       }
     }

@@ -10,7 +10,10 @@
  * profile (MakeTimetable) and an explicit one (stop times given) use the same
  * motion: for an explicit leg of distance D and duration T the cruise speed is
  * the one that covers D in T with acceleration a (or, if T is too short for a,
- * the smallest acceleration that does, with no cruise).
+ * the smallest acceleration that does, with no cruise). A cruise speed over
+ * the profile's MaxSpeed becomes MaxSpeed, reached and left with the
+ * acceleration that still covers D in T, wherever the leg's average speed
+ * D / T is below MaxSpeed (a leg that averages more keeps the timetable).
  */
 #ifndef MiniBayTrainMotion_h
 #define MiniBayTrainMotion_h
@@ -48,7 +51,7 @@ struct Stop
 
 struct Profile
 {
-  double MaxSpeed = 22.0;    ///< m/s
+  double MaxSpeed = 22.0;    ///< m/s: generated timetables' cruise, every leg's top speed
   double Acceleration = 1.0; ///< m/s^2, used for acceleration and braking
 };
 

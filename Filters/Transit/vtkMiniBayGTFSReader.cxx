@@ -479,7 +479,7 @@ int vtkMiniBayGTFSReader::RequestData(
                               "finite).");
     return 0;
   }
-  impl.Schedule.SetProfile({ 22.0, this->Acceleration });
+  impl.Schedule.SetProfile({ this->MaxSpeed, this->Acceleration });
   impl.Schedule.Running(t, impl.Running);
   this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
   if (impl.Running.size() > MaxRunningTrains)
@@ -592,7 +592,7 @@ void vtkMiniBayGTFSReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Routes: " << this->Impl->Routes.size() << " selected (0: all)\n";
   os << indent << "NumberOfCars: " << this->NumberOfCars << ", CarLength: " << this->CarLength
      << " m, CarGap: " << this->CarGap << " m, BogieSpacing: " << this->BogieSpacing << " m\n";
-  os << indent << "Acceleration: " << this->Acceleration << " m/s^2, TrackOffset: "
-     << this->TrackOffset << " m\n";
+  os << indent << "Acceleration: " << this->Acceleration << " m/s^2, MaxSpeed: " << this->MaxSpeed
+     << " m/s, TrackOffset: " << this->TrackOffset << " m\n";
   os << indent << "Time: " << this->Time << " s, TimeStep: " << this->TimeStep << " s\n";
 }

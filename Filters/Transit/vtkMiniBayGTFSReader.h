@@ -167,6 +167,20 @@ public:
 
   ///@{
   /**
+   * Top speed between stops, m/s. A leg whose timetable would have the
+   * train cruise faster (with Acceleration) cruises at MaxSpeed, reached
+   * and left with the harder acceleration that still keeps the timetable;
+   * a leg that averages more than MaxSpeed keeps its timetable's speed.
+   * Default 150 (above any train in service: the timetable alone sets the
+   * speeds), 0.1..150.
+   */
+  vtkSetClampMacro(MaxSpeed, double, minibay::GTFSReaderParameters::MaxSpeed.Min,
+    minibay::GTFSReaderParameters::MaxSpeed.Max);
+  vtkGetMacro(MaxSpeed, double);
+  ///@}
+
+  ///@{
+  /**
    * Time, seconds since the start of the service date, used when the
    * pipeline requests none. Default 8 h (08:00:00).
    */
@@ -211,6 +225,7 @@ protected:
   double CarGap = minibay::GTFSReaderParameters::CarGap.Default;
   double BogieSpacing = minibay::GTFSReaderParameters::BogieSpacing.Default;
   double Acceleration = minibay::GTFSReaderParameters::Acceleration.Default;
+  double MaxSpeed = minibay::GTFSReaderParameters::MaxSpeed.Default;
   double TrackOffset = minibay::GTFSReaderParameters::TrackOffset.Default;
   double Time = 8 * 3600.0;
   double TimeStep = minibay::GTFSReaderParameters::TimeStep.Default;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Trains at known times: stopped at a station, mid-way (the speed profile is
 // symmetric), dwelling, running in reverse, following a curve car by car, on
-// an explicit timetable, and ground clamped.
+// an explicit timetable (within MaxSpeed), and ground clamped.
 #include "MiniBayTestUtilities.h"
 
 #include "vtkDataArray.h"
@@ -189,6 +189,17 @@ int TestMiniBayTrainSource(int, char*[])
   src->Update();
   TrainMiddle(out, timed, mid);
   MINIBAY_CHECK(mid[0] > 150.0 && mid[0] < 2000.0);
+  // A top speed under the leg's cruise (about 12 m/s) and over its average
+  // (11.2 m/s): cruised at, the timetable kept.
+  MINIBAY_CHECK(out->GetPointData()->GetArray("Speed")->GetTuple1(0) > 11.9);
+  src->SetMaxSpeed(11.5);
+  src->Update();
+  MINIBAY_CHECK_NEAR(out->GetPointData()->GetArray("Speed")->GetTuple1(0), 11.5, 1e-9);
+  src->SetTime(230.0);
+  src->Update();
+  TrainMiddle(out, timed, mid);
+  MINIBAY_CHECK(std::hypot(mid[0] - c[0], mid[1] - c[1]) < 5.0);
+  src->SetMaxSpeed(20.0);
   // Outside its service, a train is not shown.
   src->SetTime(1000.0);
   src->Update();

@@ -12,6 +12,7 @@ minibay_add_cxx_tests(MiniBayTransitTests
     TestMiniBayGTFSBadInput
     TestMiniBayGTFSHostileInput
     TestMiniBayGTFSReaderBART
+    TestMiniBayGTFSReaderMaxSpeed
     TestMiniBayTransitLines
   LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
@@ -28,6 +29,7 @@ endforeach ()
 minibay_add_cxx_tests(MiniBayTransitSceneTests
   TESTS
     TestMiniBaySolarPosition
+    TestMiniBayTransitScene
   RENDER_TESTS
     TestMiniBayTransitNetwork
     TestMiniBayTransitStation
