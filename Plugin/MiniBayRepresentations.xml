@@ -526,6 +526,44 @@
       </IntVectorProperty>
     </RepresentationProxy>
 
+    <!-- MiniBay Scene: a scene file's multiblock drawn as minibay render draws it. -->
+    <MiniBaySceneRepresentationProxy name="MiniBaySceneRepresentation"
+                                     class="vtkMiniBaySceneRepresentation"
+                                     processes="client|renderserver|dataserver">
+      <Documentation>
+        Draws the objects of a MiniBay scene file (the MiniBay Scene
+        reader's multiblock) each as minibay render does, from the reader's
+        scene description: surfaces as Stylized Surface with their style,
+        material and coloring, cloud fields as Cloud Volume with the scene's
+        cloud settings, labels as MiniBay Labels, and the map's attribution
+        text. The first time it is shown in a render view it sets the view's
+        camera, its one light (the sun) and gradient background from the
+        scene, and turns the orientation axes and depth peeling off.
+        File > Open a scene .json and Apply shows it (the reader's hint).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject" />
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="Visibility"
+                         command="SetVisibility"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <StringVectorProperty name="SceneDescription"
+                            command="SetSceneDescription"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="never">
+        <Documentation>
+          The scene description (the reader's SceneDescription, JSON); the
+          proxy copies it from its input before each push.
+        </Documentation>
+      </StringVectorProperty>
+    </MiniBaySceneRepresentationProxy>
+
     <Extension name="GeometryRepresentation">
       <Documentation>Adds the MiniBay "Stylized Surface" representation.</Documentation>
       <RepresentationType subproxy="MiniBayStylizedRepresentation"

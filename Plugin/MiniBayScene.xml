@@ -81,6 +81,8 @@
       <Hints>
         <ReaderFactory extensions="json"
                        file_description="MiniBay Scene Files" />
+        <!-- Apply shows the scene as minibay render draws it. -->
+        <Representation view="RenderView" type="MiniBaySceneRepresentation" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -110,6 +110,24 @@ if (MINIBAY_PVPYTHON AND TARGET minibay)
   endforeach ()
 endif ()
 
+# File > Open + Apply is enough: OpenDataFile + Show + Render of a scene file
+# (the reader's hint gives it the MiniBay Scene representation, which sets the
+# view's camera, sun and background) draws minibay render's picture
+# (TestSceneOpenApply.py, the metric of TestSceneSameness.py). The limits are
+# the feature's requirements, not measurements: VTK's image metric 0.15, at
+# most 1 % of pixels off by more than 8/255, mean difference at most 1/255.
+# Scenes that do not meet them (docs/paraview.md says why) are not listed.
+set(MINIBAY_OPEN_APPLY_SCENES bart)
+if (MINIBAY_PVPYTHON AND TARGET minibay)
+  foreach (_name IN LISTS MINIBAY_OPEN_APPLY_SCENES)
+    minibay_add_plugin_test("SceneOpenApply.${_name}" SCRIPT TestSceneOpenApply.py TIMEOUT 600
+      ARGS --scene "${PROJECT_SOURCE_DIR}/Data/scenes/${_name}.json"
+        --minibay "$<TARGET_FILE:minibay>" --size 480x270
+        --threshold 0.15 --max-differing 1.0 --max-mean 1.0)
+    set_property(TEST "MiniBay::SceneOpenApply.${_name}" APPEND PROPERTY LABELS sameness)
+  endforeach ()
+endif ()
+
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
 if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   minibay_add_plugin_test(PluginParallelTerrain SCRIPT TestPluginParallelTerrain.py

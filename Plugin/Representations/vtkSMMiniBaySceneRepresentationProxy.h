@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSMMiniBaySceneRepresentationProxy
+ * @brief   the server-manager side of the "MiniBay Scene" representation: the scene's view settings
+ *
+ * The proxy of vtkMiniBaySceneRepresentation (XML tag
+ * MiniBaySceneRepresentationProxy). Before its properties are pushed it
+ * copies its input's SceneDescription (the information property of the
+ * MiniBaySceneReader proxy) into its own SceneDescription property, so each
+ * process's representation builds the same sub-representations; a changed
+ * description (a new file, say) is picked up after the next view update.
+ * For a reader of one object (ObjectName set) only that object is kept.
+ *
+ * When the representation is first added to a render view, the proxy sets
+ * that view's properties from the description, as `minibay render` draws the
+ * scene: the sun as the view's one light (a Scene-coordinates directional
+ * light proxy in AdditionalLights, the light kit off), the camera, the
+ * gradient background; the orientation axes and depth peeling off (the
+ * command line draws neither). Nothing is set again afterwards: the user's
+ * changes stay. ParaView resets the camera to fit the data right after
+ * Apply (GUI) and at pvpython's first Render; the first camera reset of the
+ * view after the scene is shown returns to the scene's camera instead, and
+ * later resets fit the data as usual. A representation loaded from a state
+ * file leaves its views as the state has them.
+ *
+ * The proxy reserves one global id per possible scene object (MaximumObjects)
+ * so each sub-representation has its own identifier (see
+ * vtkPVDataRepresentation::Initialize).
+ *
+ * @sa vtkMiniBaySceneRepresentation, vtkMiniBaySceneReader
+ */
+#ifndef vtkSMMiniBaySceneRepresentationProxy_h
+#define vtkSMMiniBaySceneRepresentationProxy_h
+
+#include "MiniBayRepresentationsModule.h" // For export macro
+#include "vtkSMRepresentationProxy.h"
+#include "vtkWeakPointer.h" // For the views
+
+#include <string> // For the description
+#include <vector> // For the views
+
+class MINIBAYREPRESENTATIONS_EXPORT vtkSMMiniBaySceneRepresentationProxy
+  : public vtkSMRepresentationProxy
+{
+public:
+  static vtkSMMiniBaySceneRepresentationProxy* New();
+  vtkTypeMacro(vtkSMMiniBaySceneRepresentationProxy, vtkSMRepresentationProxy);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The most objects a scene shown with this representation may have.
+  static constexpr unsigned int MaximumObjects = 255;
+
+  /// Overridden to copy the input's scene description first.
+  void UpdateVTKObjects() override;
+
+  /// Overridden to pick up a changed scene description.
+  void ViewUpdated(vtkSMProxy* view) override;
+
+  /// Overridden to reserve the sub-representations' identifiers.
+  vtkTypeUInt32 GetGlobalID() override;
+
+  /**
+   * Set a render view's camera, sun and background (and no axes, no depth
+   * peeling) from a scene description, as the proxy does when first shown in
+   * it. Returns false (view unchanged) when the description cannot be read.
+   */
+  static bool ApplyViewSettings(vtkSMProxy* view, const std::string& description);
+
+  /// Set a render view's camera (properties) from a scene description.
+  static bool ApplyCamera(vtkSMProxy* view, const std::string& description);
+
+protected:
+  vtkSMMiniBaySceneRepresentationProxy();
+  ~vtkSMMiniBaySceneRepresentationProxy() override;
+
+  void CreateVTKObjects() override;
+  /// Overridden to leave the views of a loaded state as the state has them.
+  int LoadXMLState(vtkPVXMLElement* element, vtkSMProxyLocator* locator) override;
+  void AddConsumer(vtkSMProperty* property, vtkSMProxy* proxy) override;
+  void RemoveConsumer(vtkSMProperty* property, vtkSMProxy* proxy) override;
+
+private:
+  vtkSMMiniBaySceneRepresentationProxy(const vtkSMMiniBaySceneRepresentationProxy&) = delete;
+  void operator=(const vtkSMMiniBaySceneRepresentationProxy&) = delete;
+
+  /// Copy the input's description into SceneDescription; true when it changed.
+  bool CopyInputDescription();
+  /// The view's first camera reset after the scene is shown: back to the scene's camera.
+  void OnResetCamera(vtkObject* view, unsigned long, void*);
+
+  struct ViewEntry
+  {
+    vtkWeakPointer<vtkSMProxy> View;
+    unsigned long ResetObserver;
+  };
+  std::vector<ViewEntry> Views; ///< views the settings were applied to
+  bool FromState = false;       ///< loaded from a state file: views keep their settings
+};
+
+#endif
