@@ -62,19 +62,9 @@ std::array<std::array<double, 3>, 8> Corners(const double indexToWorld[16], cons
   }
   return out;
 }
-}
 
-//------------------------------------------------------------------------------
-double CloudExtinctionFromOpacity(double opacity, double voxelSize)
-{
-  // One voxel at density 1 lets 1 - opacity through: exp(-sigma voxel) = 1 - opacity.
-  const double o = std::min(std::max(opacity, 0.0), 0.999999);
-  return -std::log(1.0 - o) / voxelSize;
-}
-
-//------------------------------------------------------------------------------
-bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene,
-  CloudMarchParameters& p, std::string& error)
+/// The step and the step count: false with a one-line error when out of range.
+bool CheckSteps(const CloudMarchSettings& s, std::string& error)
 {
   if (!(s.StepFraction > 0.0) || !std::isfinite(s.StepFraction))
   {
@@ -91,15 +81,13 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
       ").";
     return false;
   }
+  return true;
+}
 
-  // The whole grid and the drawn piece (both default to the input's extent).
-  const int* ext = scene.Extent;
-  int dims[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    dims[k] = ext[2 * k + 1] - ext[2 * k] + 1;
-  }
-  int whole[6], piece[6];
+/// The whole grid and the drawn piece (both default to the input's extent `ext`).
+bool ResolveExtents(const CloudMarchSettings& s, const int* ext, int whole[6], int piece[6],
+  std::string& error)
+{
   std::copy(ext, ext + 6, whole);
   std::copy(ext, ext + 6, piece);
   if (Valid(s.WholeExtent))
@@ -120,12 +108,14 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
     }
     std::copy(s.PieceExtent, s.PieceExtent + 6, piece);
   }
+  return true;
+}
 
-  // Step 1, the bounding sphere: corners of the whole grid and of the piece in world coordinates.
-  double indexToWorld[16];
-  vtkMatrix4x4::Multiply4x4(scene.ModelToWorld, scene.IndexToPhysical, indexToWorld);
-  const auto wholeCorners = Corners(indexToWorld, whole);
-  const auto corners = Corners(indexToWorld, piece);
+/// Step 1, the bounding sphere of the whole grid's world corners: Center,
+/// Radius and the corners' height range about the center (ZLo, ZHi).
+bool BoundingSphere(const std::array<std::array<double, 3>, 8>& wholeCorners,
+  CloudMarchParameters& p, std::string& error)
+{
   double center[3] = { 0, 0, 0 };
   for (const auto& c : wholeCorners)
   {
@@ -152,8 +142,12 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
   }
   std::copy(center, center + 3, p.Center);
   p.Radius = radius;
+  return true;
+}
 
-  // Step 2, the camera: NDC -> local is translate(-center) * inverse(world -> NDC).
+/// Step 2, the camera: NDC -> local is translate(-center) * inverse(world -> NDC).
+void CameraRays(const CloudMarchScene& scene, CloudMarchParameters& p)
+{
   p.Viewport[0] = scene.Viewport[0];
   p.Viewport[1] = scene.Viewport[1];
   p.Viewport[2] = std::max(scene.Viewport[2], 1);
@@ -161,11 +155,22 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
   double ndcToWorld[16];
   vtkMatrix4x4::Invert(scene.WorldToNdc, ndcToWorld);
   double shift[16];
-  Translation(-center[0], -center[1], -center[2], shift);
+  Translation(-p.Center[0], -p.Center[1], -p.Center[2], shift);
   vtkMatrix4x4::Multiply4x4(shift, ndcToWorld, p.InvViewProj);
+}
 
-  // Step 3, the texture: local -> texture is scale to texel centers *
-  // physical-to-index * inverse(model) * translate(+center).
+/// Step 3, the texture: local -> texture is scale to texel centers *
+/// physical-to-index * inverse(model) * translate(+center); the whole grid's
+/// box, the piece's and the trilinear support in texture coordinates.
+void TextureMapping(const CloudMarchScene& scene, const int whole[6], const int piece[6],
+  CloudMarchParameters& p)
+{
+  const int* ext = scene.Extent;
+  int dims[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    dims[k] = ext[2 * k + 1] - ext[2 * k] + 1;
+  }
   double worldToModel[16];
   vtkMatrix4x4::Invert(scene.ModelToWorld, worldToModel);
   double indexToTex[16];
@@ -192,16 +197,21 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
     p.TexSupportHi[k] = 1.0 + 0.5 / dims[k];
   }
   double unshift[16];
-  Translation(center[0], center[1], center[2], unshift);
+  Translation(p.Center[0], p.Center[1], p.Center[2], unshift);
   double tmp[16], tmp2[16];
   vtkMatrix4x4::Multiply4x4(worldToModel, unshift, tmp);
   vtkMatrix4x4::Multiply4x4(scene.PhysicalToIndex, tmp, tmp2);
   vtkMatrix4x4::Multiply4x4(indexToTex, tmp2, p.LocalToTex);
   CloudOccupancyDims(dims, p.OccupancyDims);
   p.BlockSize = CloudBlockSize;
+}
 
-  // Step 4, the march and the lighting, lengths from units of L to world units.
-  const double length = s.ReferenceLength > 0.0 ? s.ReferenceLength : radius;
+/// Step 4, the march and the lighting, lengths from units of L (the
+/// reference length, else the radius) to world units.
+void MarchAndLighting(const CloudMarchSettings& s, const CloudMarchScene& scene,
+  const double indexToWorld[16], CloudMarchParameters& p)
+{
+  const double length = s.ReferenceLength > 0.0 ? s.ReferenceLength : p.Radius;
   p.UseBox = s.BoundsShape == 1 ? 1 : 0;
   p.StepSize = s.StepFraction * length;
   p.MaxSteps = s.MaximumNumberOfSteps;
@@ -238,8 +248,11 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
     p.SunDir[k] = scene.SunDir[k];
     p.SunRadiance[k] = scene.SunRadiance[k];
   }
+}
 
-  // Step 5, the dither: blue noise shifted by the golden-ratio sequence.
+/// Step 5, the dither: blue noise shifted by the golden-ratio sequence.
+void Dither(const CloudMarchSettings& s, CloudMarchParameters& p)
+{
   p.UseDither = s.Dithering ? 1 : 0;
   p.NoiseSize = BlueNoiseSize;
   const double golden = 0.6180339887498949;
@@ -248,9 +261,13 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
   p.FragOrigin[0] = p.Viewport[0];
   p.FragOrigin[1] = p.Viewport[1];
   p.PixelScale = 1.0;
+}
 
-  // Step 6, the screen rectangle covering the piece's box (whole viewport if
-  // a corner is behind the eye, e.g. with the camera inside the cloud).
+/// Step 6, the screen rectangle covering the piece's box (whole viewport if
+/// a corner is behind the eye, e.g. with the camera inside the cloud).
+void ScreenRectangle(const CloudMarchScene& scene,
+  const std::array<std::array<double, 3>, 8>& corners, CloudMarchParameters& p)
+{
   double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
   bool full = false;
   for (const auto& c : corners)
@@ -288,6 +305,38 @@ bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene
   p.QuadRect[1] = lo[1];
   p.QuadRect[2] = hi[0];
   p.QuadRect[3] = hi[1];
+}
+}
+
+//------------------------------------------------------------------------------
+double CloudExtinctionFromOpacity(double opacity, double voxelSize)
+{
+  // One voxel at density 1 lets 1 - opacity through: exp(-sigma voxel) = 1 - opacity.
+  const double o = std::min(std::max(opacity, 0.0), 0.999999);
+  return -std::log(1.0 - o) / voxelSize;
+}
+
+//------------------------------------------------------------------------------
+bool ComputeCloudMarch(const CloudMarchSettings& s, const CloudMarchScene& scene,
+  CloudMarchParameters& p, std::string& error)
+{
+  int whole[6], piece[6];
+  if (!CheckSteps(s, error) || !ResolveExtents(s, scene.Extent, whole, piece, error))
+  {
+    return false;
+  }
+  // The corners of the whole grid and of the piece in world coordinates.
+  double indexToWorld[16];
+  vtkMatrix4x4::Multiply4x4(scene.ModelToWorld, scene.IndexToPhysical, indexToWorld);
+  if (!BoundingSphere(Corners(indexToWorld, whole), p, error))
+  {
+    return false;
+  }
+  CameraRays(scene, p);
+  TextureMapping(scene, whole, piece, p);
+  MarchAndLighting(s, scene, indexToWorld, p);
+  Dither(s, p);
+  ScreenRectangle(scene, Corners(indexToWorld, piece), p);
   return true;
 }
 
