@@ -4,6 +4,7 @@ set(classes
   vtkMiniBayGLTFModelReader
   vtkMiniBayModelPlacement
   vtkMiniBaySceneCatalog
+  vtkMiniBayTimedTrainSource
   vtkMiniBayTrainCars
   vtkMiniBayTrainSource)
 # The train motion and car placement cores are shared with MiniBay::Transit;

@@ -6,6 +6,7 @@ minibay_add_cxx_tests(MiniBayModelsTests
     TestMiniBayModelPlacement
     TestMiniBayModelPlacementBadValues
     TestMiniBaySceneCatalog
+    TestMiniBayTimedTrainSource
     TestMiniBayTrainSource
     TestMiniBayTrainSourceBadInput
   LIBS MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersSources VTK::FiltersCore VTK::CommonTransforms

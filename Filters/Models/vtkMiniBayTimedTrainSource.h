@@ -14,10 +14,10 @@
 #ifndef vtkMiniBayTimedTrainSource_h
 #define vtkMiniBayTimedTrainSource_h
 
-#include "MiniBayRepresentationsModule.h" // For export macro
+#include "MiniBayModelsModule.h" // For export macro
 #include "vtkMiniBayTrainSource.h"
 
-class MINIBAYREPRESENTATIONS_EXPORT vtkMiniBayTimedTrainSource : public vtkMiniBayTrainSource
+class MINIBAYMODELS_EXPORT vtkMiniBayTimedTrainSource : public vtkMiniBayTrainSource
 {
 public:
   static vtkMiniBayTimedTrainSource* New();
