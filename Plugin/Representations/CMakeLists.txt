@@ -5,7 +5,7 @@ set(classes
   vtkMiniBaySceneBlock
   vtkMiniBaySceneRepresentation
   vtkMiniBayStylizedCompositeMapper
-  vtkMiniBayStylizedRepresentation)
+  vtkMiniBayStylizedRepresentation
   vtkSMMiniBaySceneRepresentationProxy)
 
 vtk_module_find_package(PACKAGE nlohmann_json)
