@@ -162,4 +162,51 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="filters">
+    <SourceProxy name="MiniBayTransitLines"
+                 class="vtkMiniBayTransitLines"
+                 label="MiniBay Transit Lines">
+      <Documentation
+        short_help="A transit network's lines as ribbons or tubes in their route colors."
+        long_help="Sweeps the Network output of MiniBay GTFS Feed into ribbons or tubes, lifted above the ground.">
+        Apply to the Network output (port 0) of MiniBay GTFS Feed. Each
+        polyline is split where the track turns back on itself (a ribbon
+        cannot bevel a U-turn), lifted Height meters and swept into a flat
+        ribbon Width wide or a tube Width across, as the scene files draw
+        the network. RouteColor is the active cell scalars: color by it
+        with Map Scalars off to see every line in its route color.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The network: output 0 of MiniBay GTFS Feed.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Style" command="SetStyle"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Ribbon" />
+          <Entry value="1" text="Tube" />
+        </EnumerationDomain>
+        <Documentation>Ribbon (default): a flat band facing up; Tube: an 8-sided capped tube.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Width" command="SetWidth"
+                            number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0.1" max="10000" />
+        <Documentation>Width of a ribbon, diameter of a tube, meters. Default 30.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Height" command="SetHeight"
+                            number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="-100" max="10000" />
+        <Documentation>Lift above the track, meters. Default 2.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="MiniBay" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -115,4 +115,13 @@ def share(rgb):
 yellow, red, blue = share((255, 255, 51)), share((255, 0, 0)), share((0, 153, 204))
 print("route color pixel shares: yellow %.4f red %.4f blue %.4f" % (yellow, red, blue))
 T.check(yellow > 0.001 and red > 0.0005 and blue > 0.0005, "the lines are not drawn in route colors")
+
+# The network as the scene files draw it: ribbons split at the reversals, lifted.
+ribbons = MiniBayTransitLines(Input=OutputPort(feed, 0), Width=120.0, Height=3.0)
+ribbons.UpdatePipeline(8 * 3600.0)
+info = ribbons.GetDataInformation()
+T.check(info.GetNumberOfCells() > network.GetNumberOfCells(),
+        "%d ribbons from %d lines: not split at the reversals" % (info.GetNumberOfCells(), network.GetNumberOfCells()))
+T.check(abs(info.GetBounds()[4] - 3.0) < 1e-6, "ribbons not lifted 3 m (z from %.3f)" % info.GetBounds()[4])
+T.check("RouteColor" in ribbons.CellData.keys(), "the ribbons lost RouteColor")
 print("TestPluginTransit passed")
