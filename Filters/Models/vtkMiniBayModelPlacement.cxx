@@ -25,6 +25,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -70,6 +71,55 @@ void LowestZ(vtkPointSet* ps, const double m[3][3], double s, double& zmin)
     pts->GetPoint(i, p);
     zmin = std::min(zmin, s * (m[2][0] * p[0] + m[2][1] * p[1] + m[2][2] * p[2]));
   }
+}
+
+/// Lowest z of a model's points (a point set, or a composite's) under a linear map; 0 if none.
+double ModelLowestZ(vtkDataObject* input, const double m[3][3], double s)
+{
+  double zmin = std::numeric_limits<double>::infinity();
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* ps = vtkPointSet::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        LowestZ(ps, m, s, zmin);
+      }
+    }
+  }
+  else
+  {
+    LowestZ(vtkPointSet::SafeDownCast(input), m, s, zmin);
+  }
+  return std::isfinite(zmin) ? zmin : 0.0;
+}
+
+/// The placement matrix: rotation `m` scaled by `s`, then translation to `pos`.
+void PlacementMatrix(const double m[3][3], double s, const double pos[3], vtkMatrix4x4* matrix)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      matrix->SetElement(i, j, s * m[i][j]);
+    }
+    matrix->SetElement(i, 3, pos[i]);
+  }
+}
+
+/// The matrix as the output's field data (16 values, row-major).
+void StoreMatrix(vtkDataObject* output, const char* name, const double matrix[16])
+{
+  vtkNew<vtkDoubleArray> stored;
+  stored->SetName(name);
+  stored->SetNumberOfTuples(16);
+  for (int i = 0; i < 16; ++i)
+  {
+    stored->SetValue(i, matrix[i]);
+  }
+  output->GetFieldData()->AddArray(stored);
 }
 }
 
@@ -219,6 +269,101 @@ bool vtkMiniBayModelPlacement::CheckPlacement(double lon, double lat, double alt
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayModelPlacement::CheckInputs(vtkDataObject* input, vtkPolyData* terrain)
+{
+  std::string message;
+  if (!CheckPlacement(this->Longitude, this->Latitude, this->Altitude, this->Heading, this->Pitch,
+        this->Roll, this->Scale, &message))
+  {
+    vtkErrorMacro(<< message);
+    return false;
+  }
+  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
+  {
+    vtkErrorMacro(<< message);
+    return false;
+  }
+  vtkDataObject* both[2] = { input, terrain };
+  if (!vtkMiniBayFrame::CheckCompatible(both, terrain ? 2 : 1, &message))
+  {
+    vtkErrorMacro("model and terrain: " << message);
+    return false;
+  }
+  std::string originError;
+  if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
+  {
+    vtkErrorMacro("terrain: " << originError << ".");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayModelPlacement::GroundHeightAt(vtkPolyData* terrain, const double pos[3], double& ground)
+{
+  ground = this->GroundHeight;
+  if (!terrain && this->UseGroundHeight)
+  {
+    if (!std::isfinite(ground))
+    {
+      vtkErrorMacro("GroundHeight = " << ground << ": must be finite");
+      return false;
+    }
+    return true;
+  }
+  if (!terrain || terrain->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("AltitudeMode: RELATIVE_TO_TERRAIN needs a terrain on input port 1.");
+    return false;
+  }
+  if (!this->Probe || this->ProbeData != terrain || this->ProbeTime != terrain->GetMTime())
+  {
+    this->Probe = minibay::TerrainProbe::For(terrain);
+    this->ProbeData = terrain;
+    this->ProbeTime = terrain->GetMTime();
+  }
+  if (!this->Probe)
+  {
+    vtkErrorMacro("AltitudeMode: RELATIVE_TO_TERRAIN needs a terrain surface (polygons) on "
+                  "input port 1.");
+    return false;
+  }
+  if (!this->Probe->Height(pos[0], pos[1], ground))
+  {
+    vtkErrorMacro("Longitude/Latitude (" << this->Longitude << ", " << this->Latitude
+                                         << "): outside the terrain, cannot ground clamp.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayModelPlacement::PlaceBlocks(vtkCompositeDataSet* input, vtkCompositeDataSet* output,
+  vtkTransform* transform, vtkMiniBayFrame* frame)
+{
+  output->CopyStructure(input);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(input->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkPointSet* ps = vtkPointSet::SafeDownCast(it->GetCurrentDataObject());
+    if (!ps)
+    {
+      vtkErrorMacro("model: block " << it->GetCurrentFlatIndex()
+                                    << " is not a point set; only point sets can be placed.");
+      return false;
+    }
+    vtkSmartPointer<vtkPointSet> moved;
+    moved.TakeReference(ps->NewInstance());
+    TransformPointSet(ps, moved, transform);
+    frame->StampFieldData(moved);
+    output->SetDataSet(it, moved);
+  }
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkMiniBayModelPlacement::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -231,34 +376,14 @@ int vtkMiniBayModelPlacement::RequestData(
     vtkErrorMacro("Missing model input.");
     return 0;
   }
-
-  std::string message;
-  if (!CheckPlacement(this->Longitude, this->Latitude, this->Altitude, this->Heading, this->Pitch,
-        this->Roll, this->Scale, &message))
+  if (!this->CheckInputs(input, terrain))
   {
-    vtkErrorMacro(<< message);
-    return 0;
-  }
-  if (!vtkMiniBayFrame::CheckValidOrigin(this->Origin, &message))
-  {
-    vtkErrorMacro(<< message);
     return 0;
   }
   vtkNew<vtkMiniBayFrame> frame;
   frame->SetOrigin(this->Origin);
-  vtkDataObject* both[2] = { input, terrain };
-  if (!vtkMiniBayFrame::CheckCompatible(both, terrain ? 2 : 1, &message))
-  {
-    vtkErrorMacro("model and terrain: " << message);
-    return 0;
-  }
-  std::string originError;
-  if (!vtkMiniBayFrame::CheckOrigin(terrain, this->Origin, &originError))
-  {
-    vtkErrorMacro("terrain: " << originError << ".");
-    return 0;
-  }
 
+  // Orientation, scale and position, ground clamped in RELATIVE_TO_TERRAIN mode.
   double m[3][3];
   OrientationMatrix(this->Heading, this->Pitch, this->Roll, this->ModelAxes, m);
   const double s = this->Scale * frame->AltitudeScale(this->Latitude);
@@ -270,118 +395,35 @@ int vtkMiniBayModelPlacement::RequestData(
     vtkErrorMacro("Latitude = " << this->Latitude << ": outside Web Mercator.");
     return 0;
   }
-
-  vtkCompositeDataSet* inComposite = vtkCompositeDataSet::SafeDownCast(input);
   if (this->AltitudeMode == RELATIVE_TO_TERRAIN)
   {
-    double ground = this->GroundHeight;
-    if (!terrain && this->UseGroundHeight)
+    double ground;
+    if (!this->GroundHeightAt(terrain, pos, ground))
     {
-      if (!std::isfinite(ground))
-      {
-        vtkErrorMacro("GroundHeight = " << ground << ": must be finite");
-        return 0;
-      }
-    }
-    else if (!terrain || terrain->GetNumberOfCells() == 0)
-    {
-      vtkErrorMacro("AltitudeMode: RELATIVE_TO_TERRAIN needs a terrain on input port 1.");
       return 0;
     }
-    else
-    {
-      if (!this->Probe || this->ProbeData != terrain || this->ProbeTime != terrain->GetMTime())
-      {
-        this->Probe = minibay::TerrainProbe::For(terrain);
-        this->ProbeData = terrain;
-        this->ProbeTime = terrain->GetMTime();
-      }
-      if (!this->Probe)
-      {
-        vtkErrorMacro("AltitudeMode: RELATIVE_TO_TERRAIN needs a terrain surface (polygons) on "
-                      "input port 1.");
-        return 0;
-      }
-      if (!this->Probe->Height(pos[0], pos[1], ground))
-      {
-        vtkErrorMacro("Longitude/Latitude (" << this->Longitude << ", " << this->Latitude
-                                             << "): outside the terrain, cannot ground clamp.");
-        return 0;
-      }
-    }
-    double zmin = std::numeric_limits<double>::infinity();
-    if (inComposite)
-    {
-      vtkSmartPointer<vtkCompositeDataIterator> it;
-      it.TakeReference(inComposite->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        if (auto* ps = vtkPointSet::SafeDownCast(it->GetCurrentDataObject()))
-        {
-          LowestZ(ps, m, s, zmin);
-        }
-      }
-    }
-    else
-    {
-      LowestZ(vtkPointSet::SafeDownCast(input), m, s, zmin);
-    }
-    if (!std::isfinite(zmin))
-    {
-      zmin = 0.0;
-    }
-    pos[2] = ground + this->Altitude * frame->AltitudeScale(this->Latitude) - zmin;
+    pos[2] = ground + this->Altitude * frame->AltitudeScale(this->Latitude) -
+      ModelLowestZ(input, m, s);
   }
-
   vtkNew<vtkMatrix4x4> matrix;
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      matrix->SetElement(i, j, s * m[i][j]);
-    }
-    matrix->SetElement(i, 3, pos[i]);
-  }
+  PlacementMatrix(m, s, pos, matrix);
   std::copy(&matrix->GetData()[0], &matrix->GetData()[0] + 16, this->Matrix);
   vtkNew<vtkTransform> transform;
   transform->SetMatrix(matrix);
 
-  if (inComposite)
+  if (auto* inComposite = vtkCompositeDataSet::SafeDownCast(input))
   {
-    vtkCompositeDataSet* outComposite = vtkCompositeDataSet::SafeDownCast(output);
-    outComposite->CopyStructure(inComposite);
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(inComposite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    if (!this->PlaceBlocks(inComposite, vtkCompositeDataSet::SafeDownCast(output), transform, frame))
     {
-      vtkPointSet* ps = vtkPointSet::SafeDownCast(it->GetCurrentDataObject());
-      if (!ps)
-      {
-        vtkErrorMacro("model: block " << it->GetCurrentFlatIndex()
-                                      << " is not a point set; only point sets can be placed.");
-        return 0;
-      }
-      vtkSmartPointer<vtkPointSet> moved;
-      moved.TakeReference(ps->NewInstance());
-      TransformPointSet(ps, moved, transform);
-      frame->StampFieldData(moved);
-      outComposite->SetDataSet(it, moved);
+      return 0;
     }
-    outComposite->GetFieldData()->ShallowCopy(inComposite->GetFieldData());
   }
   else
   {
     TransformPointSet(vtkPointSet::SafeDownCast(input), vtkPointSet::SafeDownCast(output), transform);
   }
   frame->StampFieldData(output);
-  vtkNew<vtkDoubleArray> stored;
-  stored->SetName(MatrixFieldName());
-  stored->SetNumberOfTuples(16);
-  for (int i = 0; i < 16; ++i)
-  {
-    stored->SetValue(i, this->Matrix[i]);
-  }
-  output->GetFieldData()->AddArray(stored);
+  StoreMatrix(output, MatrixFieldName(), this->Matrix);
   return 1;
 }
 

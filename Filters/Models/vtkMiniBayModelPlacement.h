@@ -47,6 +47,9 @@ class vtkTransform;
 #include <string> // For CheckPlacement
 
 class vtkAlgorithmOutput;
+class vtkCompositeDataSet;
+class vtkMiniBayFrame;
+class vtkPolyData;
 namespace minibay
 {
 class TerrainProbe;
@@ -212,6 +215,12 @@ protected:
   vtkDataObject* ProbeData = nullptr;
 
 private:
+  // RequestData's phases; each reports its own error.
+  bool CheckInputs(vtkDataObject* input, vtkPolyData* terrain);
+  bool GroundHeightAt(vtkPolyData* terrain, const double pos[3], double& ground);
+  bool PlaceBlocks(vtkCompositeDataSet* input, vtkCompositeDataSet* output,
+    vtkTransform* transform, vtkMiniBayFrame* frame);
+
   vtkMiniBayModelPlacement(const vtkMiniBayModelPlacement&) = delete;
   void operator=(const vtkMiniBayModelPlacement&) = delete;
 };
