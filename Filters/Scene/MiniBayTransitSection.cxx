@@ -9,6 +9,7 @@
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <MiniBayLabelsParameters.h>
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBayTransitLines.h>
@@ -108,7 +109,9 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     this->Markers = reader.Bool(s, "markers", p, this->Markers);
     this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
     this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
-    this->LabelSize = reader.Integer(s, "labelSize", p, this->LabelSize, 4, 200);
+    // The labels' font sizes (MiniBayLabelsParameters.h).
+    this->LabelSize = reader.Integer(s, "labelSize", p, this->LabelSize,
+      LabelsParameters::FontSize.IntMin(), LabelsParameters::FontSize.IntMax());
     this->LabelHeight = reader.Number(s, "labelHeight", p, this->LabelHeight, 0.0, 10000.0);
     if (s.contains("labelColor"))
     {
