@@ -111,6 +111,33 @@ struct vtkMiniBayCloudMapper::Internals
     this->UploadedImage = nullptr;
     this->DepthSize[0] = this->DepthSize[1] = 0;
   }
+
+  /// How ReadyQuad left the march's program.
+  enum QuadState
+  {
+    QuadReady,  ///< compiled, ready to draw
+    QuadFailed, ///< this source just failed to compile (report it once)
+    QuadSkipped ///< no program to draw with (failed before, nothing changed)
+  };
+  /// The march's program for fragment shader `fs`, rebuilt when the source changed.
+  QuadState ReadyQuad(vtkOpenGLRenderWindow* renWin, const char* fs);
+  /// The blue-noise mask, once per context.
+  void ReadyNoise(vtkOpenGLRenderWindow* renWin);
+  /// The opaque geometry's depth, copied from the current frame buffer.
+  void CopyDepth(vtkOpenGLRenderWindow* renWin, const int viewport[4]);
+  /// The march's program in use, every uniform and sampler set.
+  void BindMarch(
+    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const minibay::CloudMarchParameters& p);
+  /// The march's textures released from their units.
+  void UnbindMarch();
+  /// The offscreen layer of lw × lh texels; true when it was (re)allocated.
+  bool ReadyLayer(vtkOpenGLRenderWindow* renWin, int lw, int lh);
+  /// The march into the layer, averaged with the frames accumulated before.
+  void MarchIntoLayer(vtkOpenGLRenderWindow* renWin, int lw, int lh);
+  /// The layer composited over the frame (size[0] × size[1] pixels), upsampled
+  /// from low[0] × low[1] texels with the opaque depth.
+  void CompositeLayer(vtkRenderer* ren, vtkOpenGLRenderWindow* renWin, const int size[2],
+    const int low[2], int factor);
 };
 
 namespace
@@ -203,7 +230,219 @@ void SetMarchUniforms(vtkShaderProgram* prog, const minibay::CloudMarchParameter
     }
   }
 }
+
+// The bytes a frame's rays depend on: the parameters (the dither offset, which
+// moves every frame, left out) and the mapper's, volume's, input's times and
+// the reduction factor.
+std::vector<unsigned char> AccumulationKey(
+  const minibay::CloudMarchParameters& p, const vtkMTimeType times[4])
+{
+  using P = minibay::CloudMarchParameters;
+  std::vector<unsigned char> key(sizeof(P) + 4 * sizeof(vtkMTimeType));
+  std::memcpy(key.data(), &p, sizeof(P));
+  // The dither offset moves every frame: left out.
+  std::memset(key.data() + offsetof(P, DitherOffset), 0, sizeof(p.DitherOffset));
+  std::memcpy(key.data() + sizeof(P), times, 4 * sizeof(vtkMTimeType));
+  return key;
 }
+}
+
+//------------------------------------------------------------------------------
+vtkMiniBayCloudMapper::Internals::QuadState vtkMiniBayCloudMapper::Internals::ReadyQuad(
+  vtkOpenGLRenderWindow* renWin, const char* fs)
+{
+  if (!this->Quad || this->QuadBuildTime < this->ShaderChangeTime)
+  {
+    if (this->Quad)
+    {
+      this->Quad->ReleaseGraphicsResources(renWin);
+      delete this->Quad;
+      this->Quad = nullptr;
+    }
+    if (this->ShaderFailed && this->QuadBuildTime > this->ShaderChangeTime)
+    {
+      return QuadSkipped;
+    }
+    this->QuadBuildTime.Modified();
+    vtkShaderProgram* prog = renWin->GetShaderCache()->ReadyShaderProgram(MiniBayCloudVS, fs, "");
+    if (!prog || !prog->GetCompiled())
+    {
+      this->ShaderFailed = true;
+      return QuadFailed;
+    }
+    this->ShaderFailed = false;
+    this->Quad = new vtkOpenGLQuadHelper(renWin, MiniBayCloudVS, fs, "");
+  }
+  return this->Quad && this->Quad->Program ? QuadReady : QuadSkipped;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::ReadyNoise(vtkOpenGLRenderWindow* renWin)
+{
+  if (this->Noise && this->Noise->GetHandle())
+  {
+    return;
+  }
+  if (!this->Noise)
+  {
+    this->Noise = vtkTextureObject::New();
+  }
+  this->Noise->SetContext(renWin);
+  this->Noise->SetWrapS(vtkTextureObject::Repeat);
+  this->Noise->SetWrapT(vtkTextureObject::Repeat);
+  this->Noise->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Noise->SetMagnificationFilter(vtkTextureObject::Nearest);
+  const std::vector<float>& mask = minibay::CloudBlueNoise();
+  this->Noise->Create2DFromRaw(
+    minibay::BlueNoiseSize, minibay::BlueNoiseSize, 1, VTK_FLOAT, const_cast<float*>(mask.data()));
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::CopyDepth(
+  vtkOpenGLRenderWindow* renWin, const int viewport[4])
+{
+  if (!this->Depth)
+  {
+    this->Depth = vtkTextureObject::New();
+  }
+  this->Depth->SetContext(renWin);
+  if (!this->Depth->GetHandle() || this->DepthSize[0] != viewport[2] ||
+    this->DepthSize[1] != viewport[3])
+  {
+    this->Depth->ReleaseGraphicsResources(renWin);
+    this->Depth->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Depth->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->Depth->AllocateDepth(viewport[2], viewport[3], vtkTextureObject::Float32);
+    this->DepthSize[0] = viewport[2];
+    this->DepthSize[1] = viewport[3];
+  }
+  this->Depth->CopyFromFrameBuffer(viewport[0], viewport[1], 0, 0, viewport[2], viewport[3]);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::BindMarch(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const minibay::CloudMarchParameters& p)
+{
+  vtkShaderProgram* prog = this->Quad->Program;
+  renWin->GetShaderCache()->ReadyShaderProgram(prog);
+  // Every uniform of the march from the parameters (MiniBayCloudMarch's table).
+  SetMarchUniforms(prog, p);
+  vtkTextureObject* const textures[4] = { this->Density, this->Occupancy, this->Depth,
+    this->Noise };
+  const std::vector<const char*>& samplers = minibay::CloudMarchSamplers();
+  for (size_t i = 0; i < samplers.size(); ++i)
+  {
+    textures[i]->Activate();
+    prog->SetUniformi(samplers[i], textures[i]->GetTextureUnit());
+  }
+  vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::UnbindMarch()
+{
+  this->Noise->Deactivate();
+  this->Depth->Deactivate();
+  this->Occupancy->Deactivate();
+  this->Density->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayCloudMapper::Internals::ReadyLayer(vtkOpenGLRenderWindow* renWin, int lw, int lh)
+{
+  // Premultiplied RGBA in float (accumulation needs the precision).
+  if (!this->Layer)
+  {
+    this->Layer = vtkTextureObject::New();
+  }
+  this->Layer->SetContext(renWin);
+  if (this->Layer->GetHandle() && this->LayerSize[0] == lw && this->LayerSize[1] == lh)
+  {
+    return false;
+  }
+  this->Layer->ReleaseGraphicsResources(renWin);
+  this->Layer->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Layer->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Layer->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Layer->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Layer->SetInternalFormat(GL_RGBA32F);
+  this->Layer->SetFormat(GL_RGBA);
+  this->Layer->SetDataType(GL_FLOAT);
+  this->Layer->Allocate2D(lw, lh, 4, VTK_FLOAT);
+  this->LayerSize[0] = lw;
+  this->LayerSize[1] = lh;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::MarchIntoLayer(
+  vtkOpenGLRenderWindow* renWin, int lw, int lh)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkOpenGLFramebufferObject::New();
+  }
+  this->Framebuffer->SetContext(renWin);
+  vtkOpenGLState::ScopedglViewport viewport(ostate);
+  vtkOpenGLState::ScopedglScissor scissor(ostate);
+  vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+  vtkOpenGLState::ScopedglClearColor clearColor(ostate);
+  ostate->PushFramebufferBindings();
+  this->Framebuffer->Bind(GL_FRAMEBUFFER);
+  this->Framebuffer->AddColorAttachment(0, this->Layer);
+  this->Framebuffer->ActivateDrawBuffer(0);
+  ostate->vtkglViewport(0, 0, lw, lh);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglDepthMask(GL_FALSE);
+  if (this->Accumulated == 1)
+  {
+    ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
+  // layer = layer (1 - 1/n) + frame / n: the running mean of n frames.
+  ostate->vtkglEnable(GL_BLEND);
+  const float weight = 1.0f / static_cast<float>(this->Accumulated);
+  glBlendColor(0.0f, 0.0f, 0.0f, weight);
+  ostate->vtkglBlendFuncSeparate(
+    GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+  this->Quad->Render();
+  glBlendColor(0.0f, 0.0f, 0.0f, 0.0f);
+  this->Framebuffer->RemoveColorAttachment(0);
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::Internals::CompositeLayer(vtkRenderer* ren,
+  vtkOpenGLRenderWindow* renWin, const int size[2], const int low[2], int factor)
+{
+  vtkShaderProgram* up = this->Upsample->Program;
+  renWin->GetShaderCache()->ReadyShaderProgram(up);
+  this->Layer->Activate();
+  up->SetUniformi("cloudTex", this->Layer->GetTextureUnit());
+  up->SetUniformi("depthTex", this->Depth->GetTextureUnit());
+  up->SetUniform2i("viewportSize", size);
+  up->SetUniform2i("lowSize", low);
+  up->SetUniformf("pixelScale", static_cast<float>(factor));
+  double range[2];
+  ren->GetActiveCamera()->GetClippingRange(range);
+  const float clip[2] = { static_cast<float>(range[0]), static_cast<float>(range[1]) };
+  up->SetUniform2f("clipRange", clip);
+  up->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0);
+  up->SetUniformf("depthTolerance", 0.05f);
+  DrawPremultipliedOver(renWin->GetState(), [this]() { this->Upsample->Render(); });
+  this->Layer->Deactivate();
+}
+
 
 //------------------------------------------------------------------------------
 vtkMiniBayCloudMapper::vtkMiniBayCloudMapper()
@@ -470,91 +709,27 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
   Internals& in = *this->Internal;
-  vtkOpenGLState* ostate = renWin->GetState();
 
   // Shader program (a failed compile is reported once per source change).
-  if (!in.Quad || in.QuadBuildTime < in.ShaderChangeTime)
+  const char* fs =
+    this->FragmentShaderCode.empty() ? MiniBayCloudFS : this->FragmentShaderCode.c_str();
+  const Internals::QuadState quad = in.ReadyQuad(renWin, fs);
+  if (quad == Internals::QuadFailed)
   {
-    if (in.Quad)
+    vtkErrorMacro("The cloud fragment shader failed to compile or link; clouds are not drawn.");
+    // Leave no GL error behind from the failed compile (bounded: a lost
+    // context may report errors forever).
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
     {
-      in.Quad->ReleaseGraphicsResources(renWin);
-      delete in.Quad;
-      in.Quad = nullptr;
     }
-    if (in.ShaderFailed && in.QuadBuildTime > in.ShaderChangeTime)
-    {
-      return;
-    }
-    in.QuadBuildTime.Modified();
-    const char* fs =
-      this->FragmentShaderCode.empty() ? MiniBayCloudFS : this->FragmentShaderCode.c_str();
-    vtkShaderProgram* prog = renWin->GetShaderCache()->ReadyShaderProgram(MiniBayCloudVS, fs, "");
-    if (!prog || !prog->GetCompiled())
-    {
-      in.ShaderFailed = true;
-      vtkErrorMacro("The cloud fragment shader failed to compile or link; clouds are not drawn.");
-      // Leave no GL error behind from the failed compile (bounded: a lost
-      // context may report errors forever).
-      for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
-      {
-      }
-      return;
-    }
-    in.ShaderFailed = false;
-    in.Quad = new vtkOpenGLQuadHelper(renWin, MiniBayCloudVS, fs, "");
   }
-  if (!in.Quad || !in.Quad->Program)
+  if (quad != Internals::QuadReady || !this->UploadDensity(ren, image))
   {
     return;
   }
+  in.ReadyNoise(renWin);
+  in.CopyDepth(renWin, p.Viewport);
 
-  if (!this->UploadDensity(ren, image))
-  {
-    return;
-  }
-
-  // Blue-noise mask, once per context.
-  if (!in.Noise || !in.Noise->GetHandle())
-  {
-    if (!in.Noise)
-    {
-      in.Noise = vtkTextureObject::New();
-    }
-    in.Noise->SetContext(renWin);
-    in.Noise->SetWrapS(vtkTextureObject::Repeat);
-    in.Noise->SetWrapT(vtkTextureObject::Repeat);
-    in.Noise->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.Noise->SetMagnificationFilter(vtkTextureObject::Nearest);
-    const std::vector<float>& mask = minibay::CloudBlueNoise();
-    in.Noise->Create2DFromRaw(
-      minibay::BlueNoiseSize, minibay::BlueNoiseSize, 1, VTK_FLOAT, const_cast<float*>(mask.data()));
-  }
-
-  // The opaque geometry's depth, copied from the current frame buffer.
-  if (!in.Depth)
-  {
-    in.Depth = vtkTextureObject::New();
-  }
-  in.Depth->SetContext(renWin);
-  if (!in.Depth->GetHandle() || in.DepthSize[0] != p.Viewport[2] ||
-    in.DepthSize[1] != p.Viewport[3])
-  {
-    in.Depth->ReleaseGraphicsResources(renWin);
-    in.Depth->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.Depth->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.Depth->AllocateDepth(p.Viewport[2], p.Viewport[3], vtkTextureObject::Float32);
-    in.DepthSize[0] = p.Viewport[2];
-    in.DepthSize[1] = p.Viewport[3];
-  }
-  in.Depth->CopyFromFrameBuffer(
-    p.Viewport[0], p.Viewport[1], 0, 0, p.Viewport[2], p.Viewport[3]);
-
-  vtkShaderProgram* prog = in.Quad->Program;
-  renWin->GetShaderCache()->ReadyShaderProgram(prog);
-
-  // Every uniform of the march from the parameters (MiniBayCloudMarch's table).
   const bool layered =
     (this->ReductionFactor > 1 || this->Accumulate) && this->FragmentShaderCode.empty();
   if (layered)
@@ -562,16 +737,7 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     p.FragOrigin[0] = p.FragOrigin[1] = 0.0;
     p.PixelScale = this->ReductionFactor;
   }
-  SetMarchUniforms(prog, p);
-  vtkTextureObject* const textures[4] = { in.Density, in.Occupancy, in.Depth, in.Noise };
-  const std::vector<const char*>& samplers = minibay::CloudMarchSamplers();
-  for (size_t i = 0; i < samplers.size(); ++i)
-  {
-    textures[i]->Activate();
-    prog->SetUniformi(samplers[i], textures[i]->GetTextureUnit());
-  }
-  vtkMiniBayAtmosphere::SetCloudUniforms(prog, ren, p.Center);
-
+  in.BindMarch(renWin, ren, p);
   if (layered)
   {
     this->RenderLayered(ren, vol, &p);
@@ -579,15 +745,11 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     // Premultiplied color over what is drawn; the cloud writes no depth.
-    DrawPremultipliedOver(ostate, [&in]() { in.Quad->Render(); });
+    DrawPremultipliedOver(renWin->GetState(), [&in]() { in.Quad->Render(); });
     in.Accumulated = 1;
     in.LastKey.clear();
   }
-
-  in.Noise->Deactivate();
-  in.Depth->Deactivate();
-  in.Occupancy->Deactivate();
-  in.Density->Deactivate();
+  in.UnbindMarch();
   if (this->AutoAdvanceDither)
   {
     ++this->DitherFrame;
@@ -610,33 +772,10 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
   const MarchParameters& p = *static_cast<const MarchParameters*>(params);
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   Internals& in = *this->Internal;
-  vtkOpenGLState* ostate = renWin->GetState();
   const int f = this->ReductionFactor;
-  const int w = p.Viewport[2], h = p.Viewport[3];
-  const int lw = (w + f - 1) / f, lh = (h + f - 1) / f;
-
-  // The layer: premultiplied RGBA in float (accumulation needs the precision).
-  if (!in.Layer)
-  {
-    in.Layer = vtkTextureObject::New();
-  }
-  in.Layer->SetContext(renWin);
-  bool fresh = false;
-  if (!in.Layer->GetHandle() || in.LayerSize[0] != lw || in.LayerSize[1] != lh)
-  {
-    in.Layer->ReleaseGraphicsResources(renWin);
-    in.Layer->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.Layer->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.Layer->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.Layer->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.Layer->SetInternalFormat(GL_RGBA32F);
-    in.Layer->SetFormat(GL_RGBA);
-    in.Layer->SetDataType(GL_FLOAT);
-    in.Layer->Allocate2D(lw, lh, 4, VTK_FLOAT);
-    in.LayerSize[0] = lw;
-    in.LayerSize[1] = lh;
-    fresh = true;
-  }
+  const int size[2] = { p.Viewport[2], p.Viewport[3] };
+  const int low[2] = { (size[0] + f - 1) / f, (size[1] + f - 1) / f };
+  const bool fresh = in.ReadyLayer(renWin, low[0], low[1]);
 
   // What this frame's rays depend on; the same key as the last frame lets it
   // join the average. The dither frame is left out on purpose.
@@ -646,56 +785,12 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
     const vtkMTimeType times[4] = { this->GetMTime(), vol->GetMTime(),
       this->GetInput() ? this->GetInput()->GetMTime() : 0,
       static_cast<vtkMTimeType>(f) };
-    key.resize(sizeof(MarchParameters) + sizeof(times));
-    std::memcpy(key.data(), &p, sizeof(MarchParameters));
-    // The dither offset moves every frame: left out.
-    std::memset(key.data() + offsetof(MarchParameters, DitherOffset), 0, sizeof(p.DitherOffset));
-    std::memcpy(key.data() + sizeof(MarchParameters), times, sizeof(times));
+    key = AccumulationKey(p, times);
   }
   const bool join = this->Accumulate && !fresh && in.Accumulated > 0 && key == in.LastKey;
   in.Accumulated = join ? std::min(in.Accumulated + 1, this->MaximumAccumulatedFrames) : 1;
   in.LastKey = key;
-
-  if (!in.Framebuffer)
-  {
-    in.Framebuffer = vtkOpenGLFramebufferObject::New();
-  }
-  in.Framebuffer->SetContext(renWin);
-  {
-    vtkOpenGLState::ScopedglViewport viewport(ostate);
-    vtkOpenGLState::ScopedglScissor scissor(ostate);
-    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
-    vtkOpenGLState::ScopedglEnableDisable scissorTest(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
-    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
-    vtkOpenGLState::ScopedglClearColor clearColor(ostate);
-    ostate->PushFramebufferBindings();
-    in.Framebuffer->Bind(GL_FRAMEBUFFER);
-    in.Framebuffer->AddColorAttachment(0, in.Layer);
-    in.Framebuffer->ActivateDrawBuffer(0);
-    ostate->vtkglViewport(0, 0, lw, lh);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDisable(GL_CULL_FACE);
-    ostate->vtkglDepthMask(GL_FALSE);
-    if (in.Accumulated == 1)
-    {
-      ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
-      ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-    }
-    // layer = layer (1 - 1/n) + frame / n: the running mean of n frames.
-    ostate->vtkglEnable(GL_BLEND);
-    const float weight = 1.0f / static_cast<float>(in.Accumulated);
-    glBlendColor(0.0f, 0.0f, 0.0f, weight);
-    ostate->vtkglBlendFuncSeparate(
-      GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    in.Quad->Render();
-    glBlendColor(0.0f, 0.0f, 0.0f, 0.0f);
-    in.Framebuffer->RemoveColorAttachment(0);
-    ostate->PopFramebufferBindings();
-  }
+  in.MarchIntoLayer(renWin, low[0], low[1]);
 
   // Composite the layer over the frame, upsampled with the opaque depth.
   if (!in.Upsample)
@@ -707,26 +802,7 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
     vtkErrorMacro("The cloud upsampling shader failed to compile; clouds are not drawn.");
     return;
   }
-  vtkShaderProgram* up = in.Upsample->Program;
-  renWin->GetShaderCache()->ReadyShaderProgram(up);
-  in.Layer->Activate();
-  up->SetUniformi("cloudTex", in.Layer->GetTextureUnit());
-  up->SetUniformi("depthTex", in.Depth->GetTextureUnit());
-  const int vps[2] = { w, h };
-  up->SetUniform2i("viewportSize", vps);
-  const int low[2] = { lw, lh };
-  up->SetUniform2i("lowSize", low);
-  up->SetUniformf("pixelScale", static_cast<float>(f));
-  double range[2];
-  ren->GetActiveCamera()->GetClippingRange(range);
-  const float clip[2] = { static_cast<float>(range[0]), static_cast<float>(range[1]) };
-  up->SetUniform2f("clipRange", clip);
-  up->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection() ? 1 : 0);
-  up->SetUniformf("depthTolerance", 0.05f);
-  {
-    DrawPremultipliedOver(ostate, [&in]() { in.Upsample->Render(); });
-  }
-  in.Layer->Deactivate();
+  in.CompositeLayer(ren, renWin, size, low, f);
 }
 
 void vtkMiniBayCloudMapper::PrintSelf(ostream& os, vtkIndent indent)
