@@ -140,8 +140,7 @@ std::string vtkMiniBayGTFSReader::GetTimeZone() const
 }
 
 //------------------------------------------------------------------------------
-int vtkMiniBayGTFSReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMiniBayGTFSReader::LoadFeed()
 {
   Internals& impl = *this->Impl;
   // The feed, reparsed only when the file name or the file changes.
@@ -153,78 +152,93 @@ int vtkMiniBayGTFSReader::RequestInformation(
   {
     key << " " << st.st_size << " " << st.st_mtime;
   }
-  if (!impl.FeedValid || impl.FeedKey != key.str())
+  if (impl.FeedValid && impl.FeedKey == key.str())
   {
-    impl.FeedValid = impl.DateValid = impl.GeometryValid = false;
-    impl.Warnings.clear();
-    std::string message;
-    ++this->LoadCount;
-    if (!gtfs::Load(path, impl.Feed, &impl.Warnings, &message))
-    {
-      vtkErrorMacro(<< message);
-      return 0;
-    }
-    size_t shown = 0;
-    for (const auto& w : impl.Warnings)
-    {
-      if (++shown <= 10)
-      {
-        vtkWarningMacro(<< w);
-      }
-    }
-    if (shown > 10)
-    {
-      vtkWarningMacro(<< path << ": " << shown - 10 << " more warnings (GetWarnings())");
-    }
-    impl.Schedule.SetFeed(impl.Feed);
-    impl.FeedKey = key.str();
-    impl.FeedValid = true;
+    return 1;
   }
+  impl.FeedValid = impl.DateValid = impl.GeometryValid = false;
+  impl.Warnings.clear();
+  std::string message;
+  ++this->LoadCount;
+  if (!gtfs::Load(path, impl.Feed, &impl.Warnings, &message))
+  {
+    vtkErrorMacro(<< message);
+    return 0;
+  }
+  size_t shown = 0;
+  for (const auto& w : impl.Warnings)
+  {
+    if (++shown <= 10)
+    {
+      vtkWarningMacro(<< w);
+    }
+  }
+  if (shown > 10)
+  {
+    vtkWarningMacro(<< path << ": " << shown - 10 << " more warnings (GetWarnings())");
+  }
+  impl.Schedule.SetFeed(impl.Feed);
+  impl.FeedKey = key.str();
+  impl.FeedValid = true;
+  return 1;
+}
 
-  // The runs of the service date.
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::SetUpServiceDate()
+{
+  Internals& impl = *this->Impl;
+  // The runs of the service date, recomputed only when the date or the routes change.
   std::ostringstream dkey;
   dkey << (this->ServiceDate ? this->ServiceDate : "") << "|";
   for (const auto& r : impl.Routes)
   {
     dkey << r << ",";
   }
-  if (!impl.DateValid || impl.DateKey != dkey.str())
+  if (impl.DateValid && impl.DateKey == dkey.str())
   {
-    impl.DateValid = false;
-    gtfs::Day day, last;
-    impl.Feed.ServiceSpan(day, last);
-    if (this->ServiceDate && *this->ServiceDate && !gtfs::ParseDate(this->ServiceDate, day))
-    {
-      vtkErrorMacro("ServiceDate: '" << this->ServiceDate << "' is not a date (YYYY-MM-DD).");
-      return 0;
-    }
-    std::vector<bool> routes;
-    if (!impl.Routes.empty())
-    {
-      routes.assign(impl.Feed.Routes.size(), false);
-      for (const auto& r : impl.Routes)
-      {
-        const auto it = impl.Feed.RouteIndex.find(r);
-        if (it == impl.Feed.RouteIndex.end())
-        {
-          vtkErrorMacro("Routes: " << path << " has no route_id '" << r << "'.");
-          return 0;
-        }
-        routes[it->second] = true;
-      }
-    }
-    std::string message;
-    if (!impl.Schedule.SetServiceDate(day, routes, &message))
-    {
-      vtkErrorMacro(<< path << ": " << message << ".");
-      return 0;
-    }
-    impl.DateKey = dkey.str();
-    impl.DateValid = true;
+    return 1;
   }
+  impl.DateValid = false;
+  const std::string path = this->FileName ? this->FileName : "";
+  gtfs::Day day, last;
+  impl.Feed.ServiceSpan(day, last);
+  if (this->ServiceDate && *this->ServiceDate && !gtfs::ParseDate(this->ServiceDate, day))
+  {
+    vtkErrorMacro("ServiceDate: '" << this->ServiceDate << "' is not a date (YYYY-MM-DD).");
+    return 0;
+  }
+  std::vector<bool> routes;
+  if (!impl.Routes.empty())
+  {
+    routes.assign(impl.Feed.Routes.size(), false);
+    for (const auto& r : impl.Routes)
+    {
+      const auto it = impl.Feed.RouteIndex.find(r);
+      if (it == impl.Feed.RouteIndex.end())
+      {
+        vtkErrorMacro("Routes: " << path << " has no route_id '" << r << "'.");
+        return 0;
+      }
+      routes[it->second] = true;
+    }
+  }
+  std::string message;
+  if (!impl.Schedule.SetServiceDate(day, routes, &message))
+  {
+    vtkErrorMacro(<< path << ": " << message << ".");
+    return 0;
+  }
+  impl.DateKey = dkey.str();
+  impl.DateValid = true;
+  return 1;
+}
 
-  this->TimeRange[0] = impl.Schedule.StartTime();
-  this->TimeRange[1] = std::max(impl.Schedule.EndTime(), this->TimeRange[0]);
+//------------------------------------------------------------------------------
+void vtkMiniBayGTFSReader::AdvertiseTime(vtkInformationVector* outputVector)
+{
+  const gtfs::Schedule& schedule = this->Impl->Schedule;
+  this->TimeRange[0] = schedule.StartTime();
+  this->TimeRange[1] = std::max(schedule.EndTime(), this->TimeRange[0]);
   std::vector<double> steps;
   for (double t = std::floor(this->TimeRange[0] / this->TimeStep) * this->TimeStep;
        t <= this->TimeRange[1]; t += this->TimeStep)
@@ -242,6 +256,17 @@ int vtkMiniBayGTFSReader::RequestInformation(
     info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(),
       static_cast<int>(steps.size()));
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->LoadFeed() || !this->SetUpServiceDate())
+  {
+    return 0;
+  }
+  this->AdvertiseTime(outputVector);
   return 1;
 }
 
@@ -286,214 +311,191 @@ void Verts(vtkPolyData* pd)
   }
   pd->SetVerts(verts);
 }
+
+/// The scene point at (lon, lat) on the ground: on the terrain where `probe` covers it, else z = 0.
+std::array<double, 3> OnGround(vtkMiniBayFrame* frame, const minibay::TerrainProbe* probe,
+  vtkGenericCell* cell, double lon, double lat)
+{
+  std::array<double, 3> p{ { 0, 0, 0 } };
+  const double lla[3] = { lon, lat, 0.0 };
+  frame->GeographicToScene(lla, p.data());
+  double z;
+  if (probe && probe->Height(p[0], p[1], z, cell))
+  {
+    p[2] = z;
+  }
+  return p;
+}
+
+/// Network: the tracks of the selected routes' trips, one polyline each.
+vtkSmartPointer<vtkPolyData> NetworkOf(const gtfs::Feed& feed, const gtfs::Schedule& schedule,
+  const std::vector<bool>& routeOn, vtkMiniBayFrame* frame)
+{
+  const auto& tracks = schedule.Tracks();
+  std::vector<int> trackRoute(tracks.size(), -1);
+  for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
+  {
+    const int r = feed.Trips[ti].Route;
+    int& tr = trackRoute[schedule.PatternOf(static_cast<int>(ti)).Track];
+    if (routeOn[r] && tr < 0)
+    {
+      tr = r;
+    }
+  }
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto routeId = StringArray("RouteId"), routeName = StringArray("RouteName"),
+       shapeId = StringArray("ShapeId");
+  auto color = ColorArray();
+  for (size_t k = 0; k < tracks.size(); ++k)
+  {
+    if (trackRoute[k] < 0)
+    {
+      continue;
+    }
+    const auto& P = tracks[k].Geometry.Points();
+    lines->InsertNextCell(static_cast<int>(P.size()));
+    for (const auto& p : P)
+    {
+      lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
+    }
+    const auto& route = feed.Routes[trackRoute[k]];
+    routeId->InsertNextValue(route.Id);
+    routeName->InsertNextValue(route.DisplayName());
+    shapeId->InsertNextValue(tracks[k].Shape >= 0 ? feed.Shapes[tracks[k].Shape].Id : "");
+    InsertColor(color, route.Color);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(pts);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(routeId);
+  out->GetCellData()->AddArray(routeName);
+  out->GetCellData()->AddArray(shapeId);
+  out->GetCellData()->AddArray(color);
+  frame->StampFieldData(out);
+  return out;
+}
+
+/// Stations: the stops served by the selected routes, on the ground.
+vtkSmartPointer<vtkPolyData> StationsOf(const gtfs::Feed& feed, const std::vector<bool>& routeOn,
+  const gtfs::Schedule::Projection& project, vtkMiniBayFrame* frame)
+{
+  std::vector<bool> served(feed.Stops.size(), false);
+  for (const auto& trip : feed.Trips)
+  {
+    if (routeOn[trip.Route])
+    {
+      for (const auto& st : trip.StopTimes)
+      {
+        served[st.Stop] = true;
+      }
+    }
+  }
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  auto id = StringArray("StopId"), name = StringArray("StopName");
+  for (size_t s = 0; s < feed.Stops.size(); ++s)
+  {
+    if (served[s])
+    {
+      pts->InsertNextPoint(project(feed.Stops[s].Lon, feed.Stops[s].Lat).data());
+      id->InsertNextValue(feed.Stops[s].Id);
+      name->InsertNextValue(feed.Stops[s].Name);
+    }
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(pts);
+  Verts(out);
+  out->GetPointData()->AddArray(id);
+  out->GetPointData()->AddArray(name);
+  frame->StampFieldData(out);
+  return out;
+}
+
+/// The time the pipeline requests (the first output's UPDATE_TIME_STEP), else `fallback`.
+double RequestedTime(vtkInformationVector* outputVector, double fallback)
+{
+  for (int p = 0; p < outputVector->GetNumberOfInformationObjects(); ++p)
+  {
+    vtkInformation* info = outputVector->GetInformationObject(p);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      return info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+  }
+  return fallback;
+}
 }
 
 //------------------------------------------------------------------------------
-int vtkMiniBayGTFSReader::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMiniBayGTFSReader::UpdateTracks(vtkMiniBayFrame* frame, vtkPolyData* terrain)
 {
   Internals& impl = *this->Impl;
-  if (!impl.FeedValid || !impl.DateValid)
-  {
-    vtkErrorMacro("No feed loaded" << (this->FileName ? std::string(" from ") + this->FileName : "")
-                                   << ".");
-    return 0;
-  }
-  const gtfs::Feed& feed = impl.Feed;
-  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
-  std::string originError;
-  vtkNew<vtkMiniBayFrame> frame;
-  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
-  {
-    vtkErrorMacro(<< originError);
-    return 0;
-  }
-  if (terrain)
-  {
-    if (terrain->GetNumberOfCells() == 0)
-    {
-      terrain = nullptr;
-    }
-    else if (terrain->GetNumberOfPolys() + terrain->GetNumberOfStrips() == 0)
-    {
-      vtkErrorMacro("terrain: the input has no polygons (" << terrain->GetNumberOfCells()
-                                                        << " other cells); connect a terrain "
-                                                           "surface (vtkMiniBayTerrainSource).");
-      return 0;
-    }
-  }
-
   // Tracks and stop positions, rebuilt only when the frame or terrain changes.
   std::ostringstream gkey;
   gkey.precision(17);
   gkey << impl.FeedKey << " " << this->Origin[0] << " " << this->Origin[1] << " "
        << this->Origin[2] << " " << terrain << " " << (terrain ? terrain->GetMTime() : 0);
-  vtkNew<vtkGenericCell> cell;
-  auto project = [&](double lon, double lat) {
-    std::array<double, 3> p{ { 0, 0, 0 } };
-    const double lla[3] = { lon, lat, 0.0 };
-    frame->GeographicToScene(lla, p.data());
-    double z;
-    if (impl.Probe && impl.Probe->Height(p[0], p[1], z, cell))
-    {
-      p[2] = z;
-    }
-    return p;
-  };
-  if (!impl.GeometryValid || impl.GeometryKey != gkey.str())
+  if (impl.GeometryValid && impl.GeometryKey == gkey.str())
   {
-    impl.GeometryValid = false;
-    impl.Probe = minibay::TerrainProbe::For(terrain);
-    std::vector<std::string> warnings;
-    std::string message;
-    if (!impl.Schedule.Build(project, &warnings, &message))
-    {
-      vtkErrorMacro(<< feed.Source << ": " << message << ".");
-      return 0;
-    }
-    for (const auto& w : warnings)
-    {
-      vtkWarningMacro(<< feed.Source << ": " << w);
-      impl.Warnings.push_back(feed.Source + ": " + w);
-    }
-    impl.GeometryKey = gkey.str();
-    impl.GeometryValid = true;
+    return 1;
   }
-  const auto& tracks = impl.Schedule.Tracks();
+  impl.GeometryValid = false;
+  impl.Probe = minibay::TerrainProbe::For(terrain);
+  vtkNew<vtkGenericCell> cell;
+  const minibay::TerrainProbe* probe = impl.Probe.get();
+  auto project = [&](double lon, double lat) { return OnGround(frame, probe, cell, lon, lat); };
+  const gtfs::Feed& feed = impl.Feed;
+  std::vector<std::string> warnings;
+  std::string message;
+  if (!impl.Schedule.Build(project, &warnings, &message))
+  {
+    vtkErrorMacro(<< feed.Source << ": " << message << ".");
+    return 0;
+  }
+  for (const auto& w : warnings)
+  {
+    vtkWarningMacro(<< feed.Source << ": " << w);
+    impl.Warnings.push_back(feed.Source + ": " + w);
+  }
+  impl.GeometryKey = gkey.str();
+  impl.GeometryValid = true;
+  return 1;
+}
 
-  // Which routes are drawn.
+//------------------------------------------------------------------------------
+void vtkMiniBayGTFSReader::UpdateNetworkAndStations(vtkMiniBayFrame* frame)
+{
+  Internals& impl = *this->Impl;
+  // They do not change with time: rebuilt only with the geometry or the route choice.
+  const std::string staticKey = impl.GeometryKey + "|" + impl.DateKey;
+  if (impl.Network && impl.StaticKey == staticKey)
+  {
+    return;
+  }
+  const gtfs::Feed& feed = impl.Feed;
   std::vector<bool> routeOn(feed.Routes.size(), impl.Routes.empty());
   for (const auto& r : impl.Routes)
   {
     routeOn[feed.RouteIndex.at(r)] = true;
   }
-
-  const std::string staticKey = gkey.str() + "|" + impl.DateKey;
-  const bool staticValid = impl.Network && impl.StaticKey == staticKey;
-  if (!staticValid)
-  {
-    impl.Network = vtkSmartPointer<vtkPolyData>::New();
-    impl.Stations = vtkSmartPointer<vtkPolyData>::New();
-  }
-
-  // Network: the tracks of the selected routes' trips.
-  if (!staticValid)
-  {
-    vtkPolyData* out = impl.Network;
-    std::vector<int> trackRoute(tracks.size(), -1);
-    for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
-    {
-      const int r = feed.Trips[ti].Route;
-      int& tr = trackRoute[impl.Schedule.PatternOf(static_cast<int>(ti)).Track];
-      if (routeOn[r] && tr < 0)
-      {
-        tr = r;
-      }
-    }
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    auto routeId = StringArray("RouteId"), routeName = StringArray("RouteName"),
-         shapeId = StringArray("ShapeId");
-    auto color = ColorArray();
-    for (size_t k = 0; k < tracks.size(); ++k)
-    {
-      if (trackRoute[k] < 0)
-      {
-        continue;
-      }
-      const auto& P = tracks[k].Geometry.Points();
-      lines->InsertNextCell(static_cast<int>(P.size()));
-      for (const auto& p : P)
-      {
-        lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
-      }
-      const auto& route = feed.Routes[trackRoute[k]];
-      routeId->InsertNextValue(route.Id);
-      routeName->InsertNextValue(route.DisplayName());
-      shapeId->InsertNextValue(tracks[k].Shape >= 0 ? feed.Shapes[tracks[k].Shape].Id : "");
-      InsertColor(color, route.Color);
-    }
-    out->SetPoints(pts);
-    out->SetLines(lines);
-    out->GetCellData()->AddArray(routeId);
-    out->GetCellData()->AddArray(routeName);
-    out->GetCellData()->AddArray(shapeId);
-    out->GetCellData()->AddArray(color);
-    frame->StampFieldData(out);
-  }
-
-  // Stations: stops served by the selected routes.
-  if (!staticValid)
-  {
-    vtkPolyData* out = impl.Stations;
-    std::vector<bool> served(feed.Stops.size(), false);
-    for (const auto& trip : feed.Trips)
-    {
-      if (routeOn[trip.Route])
-      {
-        for (const auto& st : trip.StopTimes)
-        {
-          served[st.Stop] = true;
-        }
-      }
-    }
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    auto id = StringArray("StopId"), name = StringArray("StopName");
-    for (size_t s = 0; s < feed.Stops.size(); ++s)
-    {
-      if (served[s])
-      {
-        pts->InsertNextPoint(project(feed.Stops[s].Lon, feed.Stops[s].Lat).data());
-        id->InsertNextValue(feed.Stops[s].Id);
-        name->InsertNextValue(feed.Stops[s].Name);
-      }
-    }
-    out->SetPoints(pts);
-    Verts(out);
-    out->GetPointData()->AddArray(id);
-    out->GetPointData()->AddArray(name);
-    frame->StampFieldData(out);
-  }
-
+  vtkNew<vtkGenericCell> cell;
+  const minibay::TerrainProbe* probe = impl.Probe.get();
+  impl.Network = NetworkOf(feed, impl.Schedule, routeOn, frame);
+  impl.Stations = StationsOf(
+    feed, routeOn,
+    [&](double lon, double lat) { return OnGround(frame, probe, cell, lon, lat); }, frame);
   impl.StaticKey = staticKey;
-  vtkPolyData::GetData(outputVector, NETWORK)->ShallowCopy(impl.Network);
-  vtkPolyData::GetData(outputVector, STATIONS)->ShallowCopy(impl.Stations);
+}
 
-  // The time.
-  double t = this->Time;
-  for (int p = 0; p < this->GetNumberOfOutputPorts(); ++p)
-  {
-    vtkInformation* info = outputVector->GetInformationObject(p);
-    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-      break;
-    }
-  }
-  if (!std::isfinite(t))
-  {
-    vtkErrorMacro("Time: " << t
-                           << " is not a time (seconds since the start of the service date; must be "
-                              "finite).");
-    return 0;
-  }
-  impl.Schedule.SetProfile({ this->MaxSpeed, this->Acceleration });
-  impl.Schedule.Running(t, impl.Running);
-  this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
-  if (impl.Running.size() > MaxRunningTrains)
-  {
-    vtkErrorMacro(<< feed.Source << ": " << impl.Running.size() << " trains running at "
-                  << ClockTime(t) << ", more than the " << MaxRunningTrains
-                  << " this reader draws at once.");
-    impl.Running.clear();
-    return 0;
-  }
-
-  // Trains and their cars.
-  vtkPolyData* trainsOut = vtkPolyData::GetData(outputVector, TRAINS);
-  vtkPolyData* carsOut = vtkPolyData::GetData(outputVector, CARS);
+//------------------------------------------------------------------------------
+void vtkMiniBayGTFSReader::FillTrainsAndCars(
+  vtkMiniBayFrame* frame, vtkPolyData* trainsOut, vtkPolyData* carsOut)
+{
+  Internals& impl = *this->Impl;
+  const gtfs::Feed& feed = impl.Feed;
+  const auto& tracks = impl.Schedule.Tracks();
   vtkNew<vtkPoints> tpts, cpts;
   tpts->SetDataTypeToDouble();
   cpts->SetDataTypeToDouble();
@@ -573,6 +575,71 @@ int vtkMiniBayGTFSReader::RequestData(
     carsOut->GetPointData()->AddArray(arr);
   }
   frame->StampFieldData(carsOut);
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.FeedValid || !impl.DateValid)
+  {
+    vtkErrorMacro("No feed loaded" << (this->FileName ? std::string(" from ") + this->FileName : "")
+                                   << ".");
+    return 0;
+  }
+  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
+  std::string originError;
+  vtkNew<vtkMiniBayFrame> frame;
+  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
+  {
+    vtkErrorMacro(<< originError);
+    return 0;
+  }
+  if (terrain)
+  {
+    if (terrain->GetNumberOfCells() == 0)
+    {
+      terrain = nullptr;
+    }
+    else if (terrain->GetNumberOfPolys() + terrain->GetNumberOfStrips() == 0)
+    {
+      vtkErrorMacro("terrain: the input has no polygons (" << terrain->GetNumberOfCells()
+                                                        << " other cells); connect a terrain "
+                                                           "surface (vtkMiniBayTerrainSource).");
+      return 0;
+    }
+  }
+  if (!this->UpdateTracks(frame, terrain))
+  {
+    return 0;
+  }
+  this->UpdateNetworkAndStations(frame);
+  vtkPolyData::GetData(outputVector, NETWORK)->ShallowCopy(impl.Network);
+  vtkPolyData::GetData(outputVector, STATIONS)->ShallowCopy(impl.Stations);
+
+  // The trains running at the time.
+  const double t = RequestedTime(outputVector, this->Time);
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro("Time: " << t
+                           << " is not a time (seconds since the start of the service date; must be "
+                              "finite).");
+    return 0;
+  }
+  impl.Schedule.SetProfile({ this->MaxSpeed, this->Acceleration });
+  impl.Schedule.Running(t, impl.Running);
+  this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
+  if (impl.Running.size() > MaxRunningTrains)
+  {
+    vtkErrorMacro(<< impl.Feed.Source << ": " << impl.Running.size() << " trains running at "
+                  << ClockTime(t) << ", more than the " << MaxRunningTrains
+                  << " this reader draws at once.");
+    impl.Running.clear();
+    return 0;
+  }
+  this->FillTrainsAndCars(
+    frame, vtkPolyData::GetData(outputVector, TRAINS), vtkPolyData::GetData(outputVector, CARS));
   for (int p = 0; p < this->GetNumberOfOutputPorts(); ++p)
   {
     vtkDataObject* out = vtkDataObject::GetData(outputVector, p);

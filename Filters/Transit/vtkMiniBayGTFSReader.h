@@ -61,6 +61,8 @@
 #include <memory> // For the implementation pointer
 #include <string> // For route ids
 
+class vtkMiniBayFrame;
+class vtkPolyData;
 class vtkStringArray;
 
 class MINIBAYTRANSIT_EXPORT vtkMiniBayGTFSReader : public vtkPolyDataAlgorithm
@@ -236,6 +238,23 @@ protected:
 private:
   vtkMiniBayGTFSReader(const vtkMiniBayGTFSReader&) = delete;
   void operator=(const vtkMiniBayGTFSReader&) = delete;
+
+  ///@{
+  /// RequestInformation's phases: the feed, the runs of the service date, the time steps.
+  int LoadFeed();
+  int SetUpServiceDate();
+  void AdvertiseTime(vtkInformationVector* outputVector);
+  ///@}
+
+  ///@{
+  /**
+   * RequestData's phases: the tracks on the ground, the network and
+   * stations (cached until they change), the running trains and their cars.
+   */
+  int UpdateTracks(vtkMiniBayFrame* frame, vtkPolyData* terrain);
+  void UpdateNetworkAndStations(vtkMiniBayFrame* frame);
+  void FillTrainsAndCars(vtkMiniBayFrame* frame, vtkPolyData* trainsOut, vtkPolyData* carsOut);
+  ///@}
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
