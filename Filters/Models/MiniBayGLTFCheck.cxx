@@ -1231,127 +1231,168 @@ public:
     return this->Drawn(drawn);
   }
 
+  /// An animation sampler's accessors and interpolation, as checked.
+  struct AnimationSampler
+  {
+    long long Input = -1, Output = -1;
+    std::string Interpolation = "LINEAR";
+  };
+
   bool Animations()
   {
     const json& animations = this->Items("animations");
     for (std::size_t i = 0; i < animations.size(); ++i)
     {
-      const json& anim = animations[i];
-      const std::string p = At("animations", i);
-      const auto samplers = anim.find("samplers");
-      const auto channels = anim.find("channels");
-      if (samplers == anim.end() || !samplers->is_array())
+      if (!this->Animation(animations[i], At("animations", i)))
       {
-        return this->Fail(At(p, "samplers"), "expected an array");
+        return false;
       }
-      if (channels == anim.end() || !channels->is_array())
+    }
+    return true;
+  }
+
+  /// One animation: its samplers, counted over all animations, then its channels.
+  bool Animation(const json& anim, const std::string& p)
+  {
+    const auto samplers = anim.find("samplers");
+    const auto channels = anim.find("channels");
+    if (samplers == anim.end() || !samplers->is_array())
+    {
+      return this->Fail(At(p, "samplers"), "expected an array");
+    }
+    if (channels == anim.end() || !channels->is_array())
+    {
+      return this->Fail(At(p, "channels"), "expected an array");
+    }
+    this->Samplers += static_cast<long long>(samplers->size());
+    this->Channels += static_cast<long long>(channels->size());
+    if (this->Samplers > MaxGLTFEntries || this->Channels > MaxGLTFEntries)
+    {
+      return this->Fail(p, "more than " + std::to_string(MaxGLTFEntries) +
+          " animation samplers or channels in all, the most a model may have");
+    }
+    std::vector<AnimationSampler> checked(samplers->size());
+    for (std::size_t k = 0; k < samplers->size(); ++k)
+    {
+      if (!this->Sampler((*samplers)[k], At(At(p, "samplers"), k), checked[k]))
       {
-        return this->Fail(At(p, "channels"), "expected an array");
+        return false;
       }
-      this->Samplers += static_cast<long long>(samplers->size());
-      this->Channels += static_cast<long long>(channels->size());
-      if (this->Samplers > MaxGLTFEntries || this->Channels > MaxGLTFEntries)
+    }
+    for (std::size_t k = 0; k < channels->size(); ++k)
+    {
+      if (!this->Channel((*channels)[k], At(At(p, "channels"), k), p, checked))
       {
-        return this->Fail(p, "more than " + std::to_string(MaxGLTFEntries) +
-            " animation samplers or channels in all, the most a model may have");
+        return false;
       }
-      std::vector<std::pair<long long, long long>> io;
-      std::vector<std::string> interp;
-      for (std::size_t k = 0; k < samplers->size(); ++k)
+    }
+    return true;
+  }
+
+  /// A sampler: a SCALAR float input with max, a float output; their decoded bytes to Load.
+  bool Sampler(const json& s, const std::string& sp, AnimationSampler& out)
+  {
+    if (!s.is_object())
+    {
+      return this->Fail(sp, "expected an object");
+    }
+    std::string& mode = out.Interpolation;
+    if (!this->Index(s, "input", sp, true, "accessors", out.Input) ||
+      !this->Index(s, "output", sp, true, "accessors", out.Output) ||
+      !this->String(s, "interpolation", sp, false, mode))
+    {
+      return false;
+    }
+    if (mode != "LINEAR" && mode != "STEP" && mode != "CUBICSPLINE")
+    {
+      return this->Fail(At(sp, "interpolation"), QuoteURI(mode) + " is not LINEAR, STEP or CUBICSPLINE");
+    }
+    const Accessor& a = this->AccessorInfo[out.Input];
+    if (a.Type != "SCALAR" || a.ComponentType != 5126 ||
+      !this->Items("accessors")[out.Input].contains("max"))
+    {
+      return this->Fail(At(sp, "input"), "expected a SCALAR float accessor with max");
+    }
+    if (this->AccessorInfo[out.Output].ComponentType != 5126)
+    {
+      return this->Fail(At(sp, "output"), "expected a float accessor");
+    }
+    this->Load += this->AccessorInfo[out.Input].Decoded() + this->AccessorInfo[out.Output].Decoded();
+    return true;
+  }
+
+  /**
+   * The accessor type a channel's target path animates, and the values per
+   * key frame (a weights target: one per morph target of the node's mesh);
+   * false for an unknown path.
+   */
+  bool TargetValues(const std::string& path, long long node, std::string& type, long long& per)
+  {
+    per = 1;
+    if (path == "translation" || path == "scale")
+    {
+      type = "VEC3";
+    }
+    else if (path == "rotation")
+    {
+      type = "VEC4";
+    }
+    else if (path == "weights")
+    {
+      type = "SCALAR";
+      const long long mesh = node >= 0 && this->Items("nodes")[node].contains("mesh")
+        ? this->Items("nodes")[node]["mesh"].get<long long>()
+        : -1;
+      if (mesh >= 0)
       {
-        const json& s = (*samplers)[k];
-        const std::string sp = At(At(p, "samplers"), k);
-        long long in = -1, out = -1;
-        std::string mode = "LINEAR";
-        if (!s.is_object())
-        {
-          return this->Fail(sp, "expected an object");
-        }
-        if (!this->Index(s, "input", sp, true, "accessors", in) ||
-          !this->Index(s, "output", sp, true, "accessors", out) ||
-          !this->String(s, "interpolation", sp, false, mode))
-        {
-          return false;
-        }
-        if (mode != "LINEAR" && mode != "STEP" && mode != "CUBICSPLINE")
-        {
-          return this->Fail(At(sp, "interpolation"), QuoteURI(mode) + " is not LINEAR, STEP or CUBICSPLINE");
-        }
-        const Accessor& a = this->AccessorInfo[in];
-        if (a.Type != "SCALAR" || a.ComponentType != 5126 ||
-          !this->Items("accessors")[in].contains("max"))
-        {
-          return this->Fail(At(sp, "input"), "expected a SCALAR float accessor with max");
-        }
-        if (this->AccessorInfo[out].ComponentType != 5126)
-        {
-          return this->Fail(At(sp, "output"), "expected a float accessor");
-        }
-        io.emplace_back(in, out);
-        interp.push_back(mode);
-        this->Load += this->AccessorInfo[in].Decoded() + this->AccessorInfo[out].Decoded();
+        per = std::max<long long>(1, this->MorphTargets[mesh]);
       }
-      for (std::size_t k = 0; k < channels->size(); ++k)
-      {
-        const json& c = (*channels)[k];
-        const std::string cp = At(At(p, "channels"), k);
-        long long sampler = -1, node = -1;
-        const json* target = nullptr;
-        std::string path;
-        if (!c.is_object())
-        {
-          return this->Fail(cp, "expected an object");
-        }
-        if (!this->Int(c, "sampler", cp, true, 0, INT_MAX, sampler) ||
-          !this->Object(c, "target", cp, true, target) ||
-          !this->Index(*target, "node", At(cp, "target"), false, "nodes", node) ||
-          !this->String(*target, "path", At(cp, "target"), true, path))
-        {
-          return false;
-        }
-        if (sampler >= static_cast<long long>(io.size()))
-        {
-          return this->Fail(At(cp, "sampler"), "index " + std::to_string(sampler) + " but " + p +
-              " has " + std::to_string(io.size()) + " samplers");
-        }
-        long long per = 0;
-        std::string type;
-        if (path == "translation" || path == "scale")
-        {
-          per = 1;
-          type = "VEC3";
-        }
-        else if (path == "rotation")
-        {
-          per = 1;
-          type = "VEC4";
-        }
-        else if (path == "weights")
-        {
-          per = 1;
-          type = "SCALAR";
-          const long long mesh = node >= 0 && this->Items("nodes")[node].contains("mesh")
-            ? this->Items("nodes")[node]["mesh"].get<long long>()
-            : -1;
-          if (mesh >= 0)
-          {
-            per = std::max<long long>(1, this->MorphTargets[mesh]);
-          }
-        }
-        else
-        {
-          return this->Fail(At(cp, "target.path"), QuoteURI(path) + " is not translation, rotation, scale or weights");
-        }
-        const Accessor& in = this->AccessorInfo[io[sampler].first];
-        const Accessor& out = this->AccessorInfo[io[sampler].second];
-        const long long need = in.Count * per * (interp[sampler] == "CUBICSPLINE" ? 3 : 1);
-        if (out.Type != type || out.Count < need)
-        {
-          return this->Fail(At(p, "samplers[" + std::to_string(sampler) + "].output"),
-            "expected " + std::to_string(need) + " " + type + " values for " + path + ", got " +
-              std::to_string(out.Count) + " " + out.Type);
-        }
-      }
+    }
+    else
+    {
+      return false;
+    }
+    return true;
+  }
+
+  /// A channel: its sampler of its animation (`p`), its target, and enough output values.
+  bool Channel(const json& c, const std::string& cp, const std::string& p,
+    const std::vector<AnimationSampler>& samplers)
+  {
+    long long sampler = -1, node = -1;
+    const json* target = nullptr;
+    std::string path;
+    if (!c.is_object())
+    {
+      return this->Fail(cp, "expected an object");
+    }
+    if (!this->Int(c, "sampler", cp, true, 0, INT_MAX, sampler) ||
+      !this->Object(c, "target", cp, true, target) ||
+      !this->Index(*target, "node", At(cp, "target"), false, "nodes", node) ||
+      !this->String(*target, "path", At(cp, "target"), true, path))
+    {
+      return false;
+    }
+    if (sampler >= static_cast<long long>(samplers.size()))
+    {
+      return this->Fail(At(cp, "sampler"), "index " + std::to_string(sampler) + " but " + p +
+          " has " + std::to_string(samplers.size()) + " samplers");
+    }
+    long long per = 0;
+    std::string type;
+    if (!this->TargetValues(path, node, type, per))
+    {
+      return this->Fail(At(cp, "target.path"), QuoteURI(path) + " is not translation, rotation, scale or weights");
+    }
+    const AnimationSampler& s = samplers[sampler];
+    const Accessor& in = this->AccessorInfo[s.Input];
+    const Accessor& out = this->AccessorInfo[s.Output];
+    const long long need = in.Count * per * (s.Interpolation == "CUBICSPLINE" ? 3 : 1);
+    if (out.Type != type || out.Count < need)
+    {
+      return this->Fail(At(p, "samplers[" + std::to_string(sampler) + "].output"),
+        "expected " + std::to_string(need) + " " + type + " values for " + path + ", got " +
+          std::to_string(out.Count) + " " + out.Type);
     }
     return true;
   }
