@@ -82,14 +82,14 @@ void SetCamera(vtkCamera* camera, const json& c)
 }
 
 /// The scene's sun as a directional light in scene coordinates, added to the view.
-void AddSun(vtkSMProxy* view, const json& sun)
+vtkSMProxy* AddSun(vtkSMProxy* view, const json& sun)
 {
   vtkSMSessionProxyManager* pxm = view->GetSessionProxyManager();
   vtkSmartPointer<vtkSMProxy> light;
   light.TakeReference(pxm->NewProxy("additional_lights", "Light"));
   if (!light)
   {
-    return;
+    return nullptr;
   }
   vtkNew<vtkSMParaViewPipelineController> controller;
   controller->InitializeProxy(light);
@@ -103,6 +103,7 @@ void AddSun(vtkSMProxy* view, const json& sun)
   light->UpdateVTKObjects();
   controller->RegisterLightProxy(light, view, nullptr);
   vtkSMPropertyHelper(view, "AdditionalLights").Add(light);
+  return light; // held by the proxy manager and the view
 }
 }
 
@@ -186,6 +187,7 @@ void vtkSMMiniBaySceneRepresentationProxy::UpdateVTKObjects()
 {
   this->CopyInputDescription();
   this->Superclass::UpdateVTKObjects();
+  this->SwitchSuns();
 }
 
 void vtkSMMiniBaySceneRepresentationProxy::ViewUpdated(vtkSMProxy* view)
@@ -207,13 +209,28 @@ void vtkSMMiniBaySceneRepresentationProxy::AddConsumer(vtkSMProperty* property, 
     return;
   }
   const char* description = vtkSMPropertyHelper(this, "SceneDescription").GetAsString();
-  if (!description || !ApplyViewSettings(view, description))
+  vtkSMProxy* sun = nullptr;
+  if (!description || !ApplyViewSettings(view, description, &sun))
   {
     return;
   }
   const unsigned long observer = view->AddObserver(
     vtkCommand::ResetCameraEvent, this, &vtkSMMiniBaySceneRepresentationProxy::OnResetCamera);
-  this->Views.push_back({ view, observer });
+  this->Views.push_back({ view, observer, sun });
+  this->SwitchSuns();
+}
+
+void vtkSMMiniBaySceneRepresentationProxy::SwitchSuns()
+{
+  const int on = vtkSMPropertyHelper(this, "Visibility").GetAsInt() != 0 ? 1 : 0;
+  for (ViewEntry& entry : this->Views)
+  {
+    if (entry.Sun && vtkSMPropertyHelper(entry.Sun, "LightSwitch").GetAsInt() != on)
+    {
+      vtkSMPropertyHelper(entry.Sun, "LightSwitch").Set(on);
+      entry.Sun->UpdateVTKObjects();
+    }
+  }
 }
 
 void vtkSMMiniBaySceneRepresentationProxy::RemoveConsumer(
@@ -227,6 +244,12 @@ void vtkSMMiniBaySceneRepresentationProxy::RemoveConsumer(
       {
         proxy->RemoveObserver(it->ResetObserver);
       }
+      if (it->Sun)
+      {
+        // The scene leaves the view: its sun goes out (the light stays listed).
+        vtkSMPropertyHelper(it->Sun, "LightSwitch").Set(0);
+        it->Sun->UpdateVTKObjects();
+      }
       this->Views.erase(it);
       break;
     }
@@ -236,23 +259,19 @@ void vtkSMMiniBaySceneRepresentationProxy::RemoveConsumer(
 
 void vtkSMMiniBaySceneRepresentationProxy::OnResetCamera(vtkObject* caller, unsigned long, void*)
 {
+  // The scene's camera is the view's home: fitting the scene's bounds (its
+  // sea plane reaches far beyond the camera's view) is no view of it.
   auto* view = vtkSMRenderViewProxy::SafeDownCast(caller);
-  for (ViewEntry& entry : this->Views)
+  vtkCamera* camera = view ? view->GetActiveCamera() : nullptr;
+  if (!camera || vtkSMPropertyHelper(this, "Visibility").GetAsInt() == 0)
   {
-    if (entry.View == view && entry.ResetObserver)
-    {
-      // One reset only (the one of Apply or the first Render); the observer
-      // goes once this returns, later resets fit the data.
-      view->RemoveObserver(entry.ResetObserver);
-      entry.ResetObserver = 0;
-      const char* description = vtkSMPropertyHelper(this, "SceneDescription").GetAsString();
-      const json doc = Parse(description ? description : "");
-      vtkCamera* camera = view->GetActiveCamera();
-      if (!doc.is_discarded() && doc.contains("camera") && camera)
-      {
-        SetCamera(camera, doc.at("camera"));
-      }
-    }
+    return;
+  }
+  const char* description = vtkSMPropertyHelper(this, "SceneDescription").GetAsString();
+  const json doc = Parse(description ? description : "");
+  if (!doc.is_discarded() && doc.contains("camera"))
+  {
+    SetCamera(camera, doc.at("camera"));
   }
 }
 
@@ -284,7 +303,7 @@ bool vtkSMMiniBaySceneRepresentationProxy::ApplyCamera(
 }
 
 bool vtkSMMiniBaySceneRepresentationProxy::ApplyViewSettings(
-  vtkSMProxy* view, const std::string& description)
+  vtkSMProxy* view, const std::string& description, vtkSMProxy** sunOut)
 {
   const json doc = Parse(description);
   if (doc.is_discarded() || !view || !view->GetProperty("AdditionalLights"))
@@ -305,8 +324,12 @@ bool vtkSMMiniBaySceneRepresentationProxy::ApplyViewSettings(
     // The sun is the view's only light.
     vtkSMPropertyHelper(view, "UseLight").Set(0);
     vtkSMPropertyHelper(view, "KeyLightIntensity").Set(0.0);
-    AddSun(view, doc.at("sun"));
+    vtkSMProxy* sun = AddSun(view, doc.at("sun"));
     view->UpdateVTKObjects();
+    if (sunOut)
+    {
+      *sunOut = sun;
+    }
     return ApplyCamera(view, description);
   }
   catch (const std::exception& e)

@@ -17,11 +17,14 @@
  * light proxy in AdditionalLights, the light kit off), the camera, the
  * gradient background; the orientation axes and depth peeling off (the
  * command line draws neither). Nothing is set again afterwards: the user's
- * changes stay. ParaView resets the camera to fit the data right after
- * Apply (GUI) and at pvpython's first Render; the first camera reset of the
- * view after the scene is shown returns to the scene's camera instead, and
- * later resets fit the data as usual. A representation loaded from a state
- * file leaves its views as the state has them.
+ * changes stay, but the sun shines only while the scene is visible (its
+ * light's Enable follows the representation's Visibility, and it goes out
+ * when the representation leaves the view). Reset Camera in a view where the scene is visible returns
+ * to the scene's camera, the scene's home view (fitting the scene's bounds,
+ * whose sea plane reaches far beyond the picture, is no view of it): so the
+ * resets ParaView does right after Apply (GUI) and at pvpython's first
+ * Render keep the scene's camera. A representation loaded from a state file
+ * leaves its views as the state has them.
  *
  * The proxy reserves one global id per possible scene object (MaximumObjects)
  * so each sub-representation has its own identifier (see
@@ -62,9 +65,11 @@ public:
   /**
    * Set a render view's camera, sun and background (and no axes, no depth
    * peeling) from a scene description, as the proxy does when first shown in
-   * it. Returns false (view unchanged) when the description cannot be read.
+   * it; the sun's light proxy is returned in `sun` when given. Returns false
+   * (view unchanged) when the description cannot be read.
    */
-  static bool ApplyViewSettings(vtkSMProxy* view, const std::string& description);
+  static bool ApplyViewSettings(
+    vtkSMProxy* view, const std::string& description, vtkSMProxy** sun = nullptr);
 
   /// Set a render view's camera (properties) from a scene description.
   static bool ApplyCamera(vtkSMProxy* view, const std::string& description);
@@ -85,14 +90,17 @@ private:
 
   /// Copy the input's description into SceneDescription; true when it changed.
   bool CopyInputDescription();
-  /// The view's first camera reset after the scene is shown: back to the scene's camera.
+  /// A camera reset of a view where the scene is visible: back to the scene's camera.
   void OnResetCamera(vtkObject* view, unsigned long, void*);
 
   struct ViewEntry
   {
     vtkWeakPointer<vtkSMProxy> View;
-    unsigned long ResetObserver;
+    unsigned long ResetObserver; ///< ResetCameraEvent of the view
+    vtkWeakPointer<vtkSMProxy> Sun; ///< the light added to the view
   };
+  /// The suns shine while the representation is visible.
+  void SwitchSuns();
   std::vector<ViewEntry> Views; ///< views the settings were applied to
   bool FromState = false;       ///< loaded from a state file: views keep their settings
 };

@@ -146,6 +146,21 @@ if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   set_property(TEST "MiniBay::PluginParallelClouds" APPEND PROPERTY LABELS mpi)
   set_property(TEST "MiniBay::PluginParallelClouds" PROPERTY PROCESSORS 2)
   set_property(TEST "MiniBay::PluginParallelClouds" PROPERTY FIXTURES_REQUIRED MiniBayCloudsSerial)
+
+  # A scene file through minibay.scene.OpenScene: the 2-rank picture is the
+  # serial one (every cloud of the field drawn, every cloud shadow cast).
+  # downtown.json's clouds, camera and sun without its city (which takes
+  # minutes to build on each rank).
+  set(_scene_serial "--serial-dir" "${MINIBAY_TEST_TEMP_DIR}/scene-serial"
+    "--scene" "${MINIBAY_TEST_INPUT_DIR}/scenes/downtown_clouds.json")
+  minibay_add_plugin_test(PluginSceneSerial SCRIPT TestPluginParallelScene.py
+    PROGRAM pvbatch ARGS ${_scene_serial})
+  set_property(TEST "MiniBay::PluginSceneSerial" PROPERTY FIXTURES_SETUP MiniBaySceneSerial)
+  minibay_add_plugin_test(PluginParallelScene SCRIPT TestPluginParallelScene.py
+    PROGRAM pvbatch RANKS 2 TIMEOUT 180 ARGS ${_scene_serial})
+  set_property(TEST "MiniBay::PluginParallelScene" APPEND PROPERTY LABELS mpi)
+  set_property(TEST "MiniBay::PluginParallelScene" PROPERTY PROCESSORS 2)
+  set_property(TEST "MiniBay::PluginParallelScene" PROPERTY FIXTURES_REQUIRED MiniBaySceneSerial)
 endif ()
 
 # The plugin in the paraview GUI (under Xvfb): the script quits the
@@ -172,6 +187,21 @@ if (MINIBAY_PARAVIEW AND TARGET minibay)
     COMMAND "${MINIBAY_PARAVIEW}" --dr "--script=${_plugin_py_dir}/TestSceneGui.py")
   set_tests_properties("MiniBay::SceneSamenessGui" PROPERTIES
     ENVIRONMENT "${_gui_env};MINIBAY_SCENE=${PROJECT_SOURCE_DIR}/Data/scenes/bart.json;MINIBAY_COMMAND=$<TARGET_FILE:minibay>;MINIBAY_DEM_DIR=${MINIBAY_DEM_DIR};MINIBAY_TEST_TEMP_DIR=${MINIBAY_TEST_TEMP_DIR}/scene-gui"
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "MINIBAY-GUI-OK"
+    FAIL_REGULAR_EXPRESSION "MINIBAY-GUI-FAILED;ERR\\|;Traceback;Segmentation"
+    LABELS "plugin;render;sameness")
+endif ()
+
+# File > Open + Apply in the GUI: paraview opens bart.json with the reader
+# factory and applies it as pqApplyBehavior does (the controller's Show, camera
+# reset, animation time steps); its screenshot is compared with minibay
+# render's within the limits of SceneOpenApply (TestSceneOpenApplyGui.py).
+if (MINIBAY_PARAVIEW AND TARGET minibay)
+  add_test(NAME "MiniBay::SceneOpenApplyGui"
+    COMMAND "${MINIBAY_PARAVIEW}" --dr "--script=${_plugin_py_dir}/TestSceneOpenApplyGui.py")
+  set_tests_properties("MiniBay::SceneOpenApplyGui" PROPERTIES
+    ENVIRONMENT "${_gui_env};MINIBAY_SCENE=${PROJECT_SOURCE_DIR}/Data/scenes/bart.json;MINIBAY_COMMAND=$<TARGET_FILE:minibay>;MINIBAY_DEM_DIR=${MINIBAY_DEM_DIR};MINIBAY_TEST_TEMP_DIR=${MINIBAY_TEST_TEMP_DIR}/open-apply-gui"
     TIMEOUT 300
     PASS_REGULAR_EXPRESSION "MINIBAY-GUI-OK"
     FAIL_REGULAR_EXPRESSION "MINIBAY-GUI-FAILED;ERR\\|;Traceback;Segmentation"

@@ -11,7 +11,8 @@ the limits are the requirements of the feature, given on the command line
 largest channel difference exceeds 8/255, --max-mean: mean absolute
 difference in 1/255). Also checked: the representation type, one
 sub-representation per object of the scene description, the sun as the
-view's one light, and the scene's camera after Render. Prints one
+view's one light (off while the scene is hidden), and the scene's camera
+after Render. Prints one
 OPEN-APPLY line with the figures.
 """
 import json
@@ -75,6 +76,17 @@ for prop, key in (("CameraPosition", "position"), ("CameraFocalPoint", "focalPoi
     got = view.GetPropertyValue(prop)
     t.check(all(abs(a - b) < 1e-6 * (1 + abs(b)) for a, b in zip(got, cam[key])),
             "%s: %s %s after Render, the scene's is %s" % (scene_file, prop, list(got), cam[key]))
+
+# The sun shines while the scene is shown: hidden, its light is off.
+def sun_on():
+    return lights[0].SMProxy.GetProperty("LightSwitch").GetElement(0) == 1
+
+
+simple.Hide(reader, view)
+t.check(not sun_on(), "%s: the sun stays on with the scene hidden" % scene_file)
+simple.Show(reader, view)
+t.check(sun_on() and len(view.AdditionalLights) == 1,
+        "%s: showing the scene again did not bring back its one sun" % scene_file)
 
 passed, differing, mean = t.compare_doors(cli_png, pv_png, args.threshold, args.temp)
 print("OPEN-APPLY scene=%s size=%dx%d objects=%d vtk=%s differing=%.3f%% mean=%.3f/255"
