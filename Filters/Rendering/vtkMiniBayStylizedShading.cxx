@@ -113,7 +113,123 @@ struct vtkMiniBayStylizedShading::ScreenPass
   int QuadStyle = -1;
   bool Failed = false;
   vtkWeakPointer<vtkWindow> Window; // the context the objects belong to
+
+  /// The object drawn by `draw` into the pass's own w × h image: color
+  /// (alpha = coverage) and depth.
+  void DrawObject(vtkOpenGLRenderWindow* renWin, int w, int h, const std::function<void()>& draw);
+  /// The compositing program for `style` (rebuilt when the style changed).
+  vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* renWin, int style);
+  /// The object's image composited into the current framebuffer with its depth.
+  void Composite(vtkOpenGLState* ostate, const vtkMiniBayStylizedShading& shading,
+    vtkShaderProgram* program, int w, int h);
 };
+
+//------------------------------------------------------------------------------
+void vtkMiniBayStylizedShading::ScreenPass::DrawObject(
+  vtkOpenGLRenderWindow* renWin, int w, int h, const std::function<void()>& draw)
+{
+  if (!this->Color)
+  {
+    this->Color = vtkSmartPointer<vtkTextureObject>::New();
+    this->Color->SetContext(renWin);
+    this->Color->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Color->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->Color->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Color->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Color->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    this->Depth = vtkSmartPointer<vtkTextureObject>::New();
+    this->Depth->SetContext(renWin);
+    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(renWin);
+  }
+  this->Color->Resize(w, h);
+  this->Depth->Resize(w, h);
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  this->Framebuffer->Bind();
+  this->Framebuffer->AddColorAttachment(0, this->Color);
+  this->Framebuffer->AddDepthAttachment(this->Depth);
+  this->Framebuffer->ActivateDrawBuffers(1);
+  {
+    vtkOpenGLState::ScopedglViewport viewport(ostate);
+    vtkOpenGLState::ScopedglScissor scissor(ostate);
+    vtkOpenGLState::ScopedglClearColor clearColor(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglScissor(0, 0, w, h);
+    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ostate->vtkglDisable(GL_BLEND);
+    draw();
+  }
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkMiniBayStylizedShading::ScreenPass::ReadyQuad(
+  vtkOpenGLRenderWindow* renWin, int style)
+{
+  if (this->Quad && this->QuadStyle != style)
+  {
+    this->Quad->ReleaseGraphicsResources(renWin);
+    this->Quad.reset();
+  }
+  if (!this->Quad)
+  {
+    std::string fs = MiniBayStylizedScreenFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec",
+      std::string("//VTK::System::Dec\n") + StyleDefine(style));
+    this->Quad.reset(new vtkOpenGLQuadHelper(
+      renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+    this->QuadStyle = style;
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  return this->Quad->Program;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayStylizedShading::ScreenPass::Composite(vtkOpenGLState* ostate,
+  const vtkMiniBayStylizedShading& shading, vtkShaderProgram* program, int w, int h)
+{
+  this->Color->Activate();
+  this->Depth->Activate();
+  program->SetUniformi("mbColorTexture", this->Color->GetTextureUnit());
+  program->SetUniformi("mbDepthTexture", this->Depth->GetTextureUnit());
+  const int size[2] = { w, h };
+  program->SetUniform2i("mbImageSize", size);
+  if (shading.Style == PIXEL)
+  {
+    program->SetUniformi("mbPixelSize", shading.PixelSize);
+  }
+  else
+  {
+    program->SetUniformf("mbEdgeThreshold", static_cast<float>(shading.EdgeThreshold));
+    program->SetUniformi("mbEdgeWidth", shading.EdgeWidth);
+    const float c[3] = { static_cast<float>(shading.EdgeColor[0]),
+      static_cast<float>(shading.EdgeColor[1]), static_cast<float>(shading.EdgeColor[2]) };
+    program->SetUniform3f("mbEdgeColor", c);
+  }
+  {
+    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+    vtkOpenGLState::ScopedglDepthFunc depthFunc(ostate);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    this->Quad->Render();
+  }
+  this->Depth->Deactivate();
+  this->Color->Deactivate();
+}
 
 //------------------------------------------------------------------------------
 vtkMiniBayStylizedShading::vtkMiniBayStylizedShading()
@@ -459,7 +575,6 @@ void vtkMiniBayStylizedShading::RenderScreenPass(
     return;
   }
   auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
-  vtkOpenGLState* ostate = renWin->GetState();
   ScreenPass& pass = *this->Pass;
   pass.Window = renWin;
 
@@ -469,69 +584,10 @@ void vtkMiniBayStylizedShading::RenderScreenPass(
   {
     return;
   }
-
-  // The object's own image: color (alpha = coverage) and depth.
-  if (!pass.Color)
-  {
-    pass.Color = vtkSmartPointer<vtkTextureObject>::New();
-    pass.Color->SetContext(renWin);
-    pass.Color->SetMinificationFilter(vtkTextureObject::Nearest);
-    pass.Color->SetMagnificationFilter(vtkTextureObject::Nearest);
-    pass.Color->SetWrapS(vtkTextureObject::ClampToEdge);
-    pass.Color->SetWrapT(vtkTextureObject::ClampToEdge);
-    pass.Color->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
-    pass.Depth = vtkSmartPointer<vtkTextureObject>::New();
-    pass.Depth->SetContext(renWin);
-    pass.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    pass.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    pass.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
-    pass.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    pass.Framebuffer->SetContext(renWin);
-  }
-  pass.Color->Resize(w, h);
-  pass.Depth->Resize(w, h);
-
-  ostate->PushFramebufferBindings();
-  pass.Framebuffer->Bind();
-  pass.Framebuffer->AddColorAttachment(0, pass.Color);
-  pass.Framebuffer->AddDepthAttachment(pass.Depth);
-  pass.Framebuffer->ActivateDrawBuffers(1);
-  {
-    vtkOpenGLState::ScopedglViewport viewport(ostate);
-    vtkOpenGLState::ScopedglScissor scissor(ostate);
-    vtkOpenGLState::ScopedglClearColor clearColor(ostate);
-    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
-    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
-    ostate->vtkglViewport(0, 0, w, h);
-    ostate->vtkglScissor(0, 0, w, h);
-    ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    ostate->vtkglDisable(GL_BLEND);
-    draw();
-  }
-  ostate->PopFramebufferBindings();
+  pass.DrawObject(renWin, w, h, draw);
 
   // The compositing pass.
-  if (pass.Quad && pass.QuadStyle != this->Style)
-  {
-    pass.Quad->ReleaseGraphicsResources(renWin);
-    pass.Quad.reset();
-  }
-  if (!pass.Quad)
-  {
-    std::string fs = MiniBayStylizedScreenFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec",
-      std::string("//VTK::System::Dec\n") + StyleDefine(this->Style));
-    pass.Quad.reset(new vtkOpenGLQuadHelper(
-      renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-    pass.QuadStyle = this->Style;
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(pass.Quad->Program);
-  }
-  vtkShaderProgram* program = pass.Quad->Program;
+  vtkShaderProgram* program = pass.ReadyQuad(renWin, this->Style);
   if (!program || !program->GetCompiled())
   {
     vtkErrorMacro("the " << GetStyleName(this->Style)
@@ -540,35 +596,7 @@ void vtkMiniBayStylizedShading::RenderScreenPass(
     draw();
     return;
   }
-  pass.Color->Activate();
-  pass.Depth->Activate();
-  program->SetUniformi("mbColorTexture", pass.Color->GetTextureUnit());
-  program->SetUniformi("mbDepthTexture", pass.Depth->GetTextureUnit());
-  const int size[2] = { w, h };
-  program->SetUniform2i("mbImageSize", size);
-  if (this->Style == PIXEL)
-  {
-    program->SetUniformi("mbPixelSize", this->PixelSize);
-  }
-  else
-  {
-    program->SetUniformf("mbEdgeThreshold", static_cast<float>(this->EdgeThreshold));
-    program->SetUniformi("mbEdgeWidth", this->EdgeWidth);
-    const float c[3] = { static_cast<float>(this->EdgeColor[0]),
-      static_cast<float>(this->EdgeColor[1]), static_cast<float>(this->EdgeColor[2]) };
-    program->SetUniform3f("mbEdgeColor", c);
-  }
-  {
-    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
-    vtkOpenGLState::ScopedglDepthFunc depthFunc(ostate);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    pass.Quad->Render();
-  }
-  pass.Depth->Deactivate();
-  pass.Color->Deactivate();
+  pass.Composite(renWin->GetState(), *this, program, w, h);
 }
 
 //------------------------------------------------------------------------------
