@@ -313,11 +313,18 @@ void TransitSection::Build(SceneContext& ctx)
   ModelsSection::KeepNearPlaneClose(ctx.Renderer);
 }
 
+double TransitSection::CarScale() const
+{
+  // The reader clamps the scaled car length to its range: the drawn cars
+  // follow the length it spaces them by, so they never overlap.
+  return this->Reader->GetCarLength() / this->CarLength;
+}
+
 std::vector<CarPart> TransitSection::CarParts(SceneContext& ctx, double k) const
 {
   if (this->Model.empty())
   {
-    return { CarBoxPart(this->CarLength, k * this->Scale) };
+    return { CarBoxPart(this->CarLength, k * this->CarScale()) };
   }
   vtkMiniBayModelPlacement* entry =
     ctx.Catalog->HasEntry(this->Model) ? ctx.Catalog->GetPlacement(this->Model) : nullptr;
@@ -328,7 +335,7 @@ std::vector<CarPart> TransitSection::CarParts(SceneContext& ctx, double k) const
   }
   vtkAlgorithm* carReader = entry->GetInputAlgorithm(0, 0);
   UpdateOrThrow(carReader, this->File + ": transit.trains.model '" + this->Model + "'");
-  return CarModelParts(carReader->GetOutputDataObject(0), k * this->Scale);
+  return CarModelParts(carReader->GetOutputDataObject(0), k * this->CarScale());
 }
 
 void TransitSection::BuildCars(SceneContext& ctx, double k)

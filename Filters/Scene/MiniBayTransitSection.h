@@ -55,6 +55,8 @@ public:
 private:
   /// The lines (vtkMiniBayTransitLines on the reader's network) and their actor.
   void BuildLines(SceneContext& ctx, double k);
+  /// The drawn cars' scale: trains.scale as far as the reader's (clamped) car length follows it.
+  double CarScale() const;
   /// The car model's parts (trains.model), or a plain box without one.
   std::vector<CarPart> CarParts(SceneContext& ctx, double k) const;
   /// One glyph mapper and actor per car part.

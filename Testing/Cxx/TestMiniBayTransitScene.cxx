@@ -1,12 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The transit section on the project's tiny feed (Testing/Data/Input/gtfs/tiny,
 // at sea level, no DEMs): station label sizes take the labels' table range
-// (MiniBayLabelsParameters.h).
+// (MiniBayLabelsParameters.h), and cars enlarged by trains.scale (10, as
+// Data/scenes/bart-gtfs.json) never overlap: the reader clamps the scaled car
+// length to 100 m, and the drawn cars (the model, or the plain box without
+// one) follow the length it uses.
 #include "MiniBayScene.h"
 #include "MiniBayTestUtilities.h"
 #include "MiniBayTransitSection.h"
 
 #include <MiniBayLabelsParameters.h>
+#include <vtkActor.h>
+#include <vtkDataArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include <fstream>
 #include <iostream>
@@ -67,10 +78,59 @@ int CheckLabelSizes()
     WriteScene("TransitLabelZero", size + "0}"), "transit.stations.labelSize: 0 is outside [1, 512]"));
   return EXIT_SUCCESS;
 }
+
+/// The drawn cars' extent along the track (+Y of the glyphs), the union of the parts'.
+void DrawnExtent(minibay::TransitSection* transit, double& lo, double& hi)
+{
+  lo = HUGE_VAL;
+  hi = -HUGE_VAL;
+  for (const auto& actor : transit->GetCarActors())
+  {
+    double b[6];
+    vtkGlyph3DMapper::SafeDownCast(actor->GetMapper())->GetSource()->GetBounds(b);
+    lo = std::min(lo, b[2]);
+    hi = std::max(hi, b[3]);
+  }
+}
+
+/// A train of 10 cars standing at Beta at trains.scale 10: successive cars apart.
+int CheckCarsApart(const std::string& name, const std::string& model)
+{
+  minibay::Scene scene;
+  scene.Load(WriteScene(name, "\"trains\": {" + model + "\"cars\": 10, \"scale\": 10}"));
+  scene.BuildObjects();
+  scene.SetTime(8 * 3600.0 + 255.0); // 08:04:15, standing at Beta
+  auto* transit = scene.FindSection<minibay::TransitSection>();
+  MINIBAY_CHECK(transit && !transit->GetCarActors().empty());
+  vtkPolyData* cars = transit->GetReader()->GetOutput(vtkMiniBayGTFSReader::CARS);
+  MINIBAY_CHECK(cars->GetNumberOfPoints() == 10);
+  vtkDataArray* index = cars->GetPointData()->GetArray("CarIndex");
+  double lo, hi;
+  DrawnExtent(transit, lo, hi);
+  std::cout << name << ": cars drawn " << hi - lo << " m long, the reader's "
+            << transit->GetReader()->GetCarLength() << " m\n";
+  for (vtkIdType i = 1; i < cars->GetNumberOfPoints(); ++i)
+  {
+    MINIBAY_CHECK(index->GetTuple1(i) == index->GetTuple1(i - 1) + 1);
+    double a[3], b[3];
+    cars->GetPoint(i - 1, a);
+    cars->GetPoint(i, b);
+    const double apart = std::hypot(b[0] - a[0], b[1] - a[1]);
+    if (apart < hi - lo)
+    {
+      std::cerr << name << ": cars " << i - 1 << " and " << i << " are " << apart
+                << " m apart but drawn " << hi - lo << " m long: they overlap\n";
+      return EXIT_FAILURE;
+    }
+  }
+  return EXIT_SUCCESS;
+}
 }
 
 int TestMiniBayTransitScene(int, char*[])
 {
   MINIBAY_CHECK(CheckLabelSizes() == EXIT_SUCCESS);
+  MINIBAY_CHECK(CheckCarsApart("TransitScaledModel", "\"model\": \"car\", ") == EXIT_SUCCESS);
+  MINIBAY_CHECK(CheckCarsApart("TransitScaledBox", "") == EXIT_SUCCESS);
   return EXIT_SUCCESS;
 }
