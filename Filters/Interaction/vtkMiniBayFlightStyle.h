@@ -25,7 +25,8 @@
  * StartInteractionEvent / EndInteractionEvent bracket every drag so that an
  * application can render cheaply while the camera moves (IsMoving()).
  *
- * Units: scene meters, +Z up.
+ * Units: scene meters, +Z up. Wrapped for Python (minibay.MiniBayInteraction),
+ * where the ground is sea level: SetTerrainHeight takes a C++ callback.
  * @sa vtkInteractorStyleTerrain, vtkInteractorStyleFlight
  */
 #ifndef vtkMiniBayFlightStyle_h
