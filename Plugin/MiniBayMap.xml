@@ -230,5 +230,100 @@
         <Documentation>Color of water. Default (0.17, 0.39, 0.58).</Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
+
+    <SourceProxy name="MiniBayMapLabels"
+                 class="vtkMiniBayMapLabels"
+                 label="MiniBay Map Labels">
+      <Documentation
+        short_help="Label anchors of places, peaks and landmarks, by priority."
+        long_help="Picks the named points of map layers (place, mountain_peak, poi), ranks them and keeps the most important, lifted above the terrain.">
+        Each input is a MiniBay Map Layer; its rules come from its layer
+        name: place (city 100, town and island 80, neighbourhood 70, else
+        30), mountain_peak (60 - rank), poi (landmarks only: attraction,
+        museum, stadium, theatre, monument, castle, tower; 40 - rank), any
+        other (40 - rank). The output is one point per label, highest
+        priority first (ties in input order), at most Maximum Number Of
+        Labels, Lift meters above the terrain, with point arrays Name,
+        Priority and Size. Show it with the MiniBay Labels representation
+        (Placed, label array Name). Map data © OpenStreetMap contributors.
+      </Documentation>
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs"
+                     multiple_input="1" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The label layers (MiniBay Map Layer of place.geojson, mountain_peak.geojson, poi.geojson).</Documentation>
+      </InputProperty>
+      <InputProperty name="Terrain" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The terrain (same scene frame). Without it the anchors stand Lift above 0.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="TextArrayName" command="SetTextArrayName"
+                            number_of_elements="1" default_values="name:latin">
+        <Documentation>Cell array with the text. Default name:latin.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfLabels" command="SetMaximumNumberOfLabels"
+                         number_of_elements="1" default_values="60">
+        <IntRangeDomain name="range" min="0" max="100000" />
+        <Documentation>Most labels, the highest priorities. Default 60.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Lift" command="SetLift"
+                            number_of_elements="1" default_values="25">
+        <DoubleRangeDomain name="range" min="0" max="10000" />
+        <Documentation>Height (m) of the anchors above the terrain. Default 25.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FontSize" command="SetFontSize"
+                         number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="512" />
+        <Documentation>The Size array: font size (pixels at a 900-pixel-high view). Default 16.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="MiniBay" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="MiniBayRoadsLOD"
+                 class="vtkMiniBayRoadsLOD"
+                 label="MiniBay Roads LOD">
+      <Documentation
+        short_help="Only the wide roads of draped ribbons."
+        long_help="Keeps the ribbons of MiniBay Drape Roads at least Minimum Width wide: a light stand-in while the view moves.">
+        Keeps the polygons of MiniBay Drape Roads whose Width cell value is at
+        least Minimum Width (meters; 12, the default, keeps motorway, trunk
+        and primary), with their cell data; points are shared. An input
+        without a Width cell array fails.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The ribbons (MiniBay Drape Roads).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MinimumWidth" command="SetMinimumWidth"
+                            number_of_elements="1" default_values="12">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Narrowest ribbon kept (m). Default 12; 0 keeps all.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="MiniBay" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -186,4 +186,40 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="MiniBayTerrainLOD"
+                 class="vtkMiniBayTerrainLOD"
+                 label="MiniBay Terrain LOD">
+      <Documentation
+        short_help="A coarse terrain of about Target Triangle Count triangles."
+        long_help="Clusters a terrain on a regular grid in plan to about Target Triangle Count triangles, keeping its point data: a light stand-in while the view moves.">
+        The terrain (MiniBay Terrain, or the same painted by MiniBay Ground
+        Map) clustered with vtkQuadricClustering on a grid in plan sized for
+        about Target Triangle Count triangles; each vertex takes the point
+        data (TerrainColors, Water, Elevation) of the nearest input vertex,
+        normals recomputed.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The terrain.</Documentation>
+      </InputProperty>
+      <IdTypeVectorProperty name="TargetTriangleCount"
+                            command="SetTargetTriangleCount"
+                            number_of_elements="1"
+                            default_values="150000">
+        <IntRangeDomain name="range" min="2" max="1000000000" />
+        <Documentation>Triangles of the coarse terrain (about), 2 to 1e9. Default 150000.</Documentation>
+      </IdTypeVectorProperty>
+      <Hints>
+        <ShowInMenu category="MiniBay" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -5,7 +5,9 @@ set(map_classes
   vtkMiniBayBuildings
   vtkMiniBayBuildingsLOD
   vtkMiniBayDrape
-  vtkMiniBayGroundMap)
+  vtkMiniBayGroundMap
+  vtkMiniBayMapLabels
+  vtkMiniBayRoadsLOD)
 # The parameter table (installed, not wrapped).
 set(map_nowrap_headers
   MiniBayMapParameters.h)

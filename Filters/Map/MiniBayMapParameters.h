@@ -4,7 +4,8 @@
  * @brief One table of the city's numeric parameters: name, key, unit, default, range.
  *
  * Each parameter of vtkMiniBayMapLayerReader, vtkMiniBayBuildings,
- * vtkMiniBayBuildingsLOD, vtkMiniBayDrape and vtkMiniBayGroundMap is one
+ * vtkMiniBayBuildingsLOD, vtkMiniBayDrape, vtkMiniBayGroundMap,
+ * vtkMiniBayMapLabels and vtkMiniBayRoadsLOD is one
  * fact here, read by every place that needs it: the classes' defaults and
  * set-clamps (vtkSetClampMacro with the table's Min and Max), the scene
  * file's `map` and `buildings` checks (`key`, default, range) and the
@@ -65,6 +66,26 @@ namespace GroundMapParameters
 constexpr Parameter LandLift{ "LandLift", nullptr, "m", 0.3, 0.0, 100.0, false, false };
 
 constexpr const Parameter* All[] = { &LandLift };
+}
+
+/// vtkMiniBayMapLabels's parameters (the scene file's `map.labels`). FontSize
+/// has the labels' own range (LabelsParameters::FontSize, MiniBayLabelsParameters.h).
+namespace MapLabelsParameters
+{
+constexpr Parameter MaximumNumberOfLabels{ "MaximumNumberOfLabels", "max", "", 60, 0, 100000, true,
+  false };
+constexpr Parameter Lift{ "Lift", nullptr, "m", 25.0, 0.0, 10000.0, false, false };
+constexpr Parameter FontSize{ "FontSize", "size", "px", 16, 1, 512, true, false };
+
+constexpr const Parameter* All[] = { &MaximumNumberOfLabels, &Lift, &FontSize };
+}
+
+/// vtkMiniBayRoadsLOD's parameters.
+namespace RoadsLODParameters
+{
+constexpr Parameter MinimumWidth{ "MinimumWidth", nullptr, "m", 12.0, 0.0, 1000.0, false, false };
+
+constexpr const Parameter* All[] = { &MinimumWidth };
 }
 }
 

@@ -8,11 +8,13 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkFieldData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -358,6 +360,7 @@ public:
   vtkIdType Features = 0;
   vtkIdType Skipped = 0;
   std::map<std::string, vtkIdType> SkipReasons;
+  std::string LayerName; ///< the OGR layer read (the last one, for tiles)
 
   /// Validates and adds one feature (lon/lat geometry); counts a bad one.
   void AddFeature(OGRFeature* feature, const OGRGeometry* geometry)
@@ -562,6 +565,7 @@ private:
 /// Reads one OGR layer (already filtered) into the collector, in lon/lat.
 void ReadLayer(OGRLayer* layer, Collector& out)
 {
+  out.LayerName = layer->GetName();
   OGRSpatialReference wgs84;
   wgs84.SetWellKnownGeogCS("WGS84");
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
@@ -883,6 +887,10 @@ int vtkMiniBayMapLayerReader::RequestData(
 
   collector.Fill(output);
   vtkMiniBayFrame::StampFieldData(output, this->Origin);
+  vtkNew<vtkStringArray> layerName;
+  layerName->SetName(vtkMiniBayMapLayerReader::LayerNameFieldName());
+  layerName->InsertNextValue(collector.LayerName.empty() ? this->LayerName : collector.LayerName);
+  output->GetFieldData()->AddArray(layerName);
   this->NumberOfFeatures = collector.Features;
   this->NumberOfSkippedFeatures = collector.Skipped;
   if (collector.Skipped > 0)

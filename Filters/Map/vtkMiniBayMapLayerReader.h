@@ -27,7 +27,8 @@
  * `PartId` (the polygon within a multipolygon) and `RingId` (0 outer, 1.. holes)
  * say how rings belong together. Every attribute of the layer becomes a cell
  * array: numbers as double (NaN where a feature has no value), text as a
- * vtkStringArray. The frame travels as field data (vtkMiniBayFrame).
+ * vtkStringArray. The frame travels as field data (vtkMiniBayFrame), and
+ * so does the layer's name (LayerNameFieldName(), the OGR layer read).
  *
  * Requirements on the input, each checked before GDAL reads anything (an
  * input that fails one fails the request with one error line naming the
@@ -120,6 +121,10 @@ public:
   vtkGetMacro(NumberOfSkippedFeatures, vtkIdType);
   vtkGetMacro(NumberOfTiles, int);
   ///@}
+
+  /// The output's field array (one string) naming the layer read, e.g.
+  /// `place`: vtkMiniBayMapLabels picks its rules by it.
+  static const char* LayerNameFieldName() { return "LayerName"; }
 
 protected:
   vtkMiniBayMapLayerReader();

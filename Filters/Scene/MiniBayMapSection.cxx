@@ -4,32 +4,29 @@
 #include <MiniBayLabelsParameters.h>
 #include <MiniBayMercator.h>
 #include <vtkActor2DCollection.h>
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkIdList.h>
-#include <vtkIntArray.h>
 #include <vtkMiniBayDrape.h>
 #include <vtkMiniBayGroundMap.h>
 #include <vtkMiniBayLabels.h>
+#include <vtkMiniBayMapLabels.h>
 #include <vtkMiniBayMapLayerReader.h>
+#include <vtkMiniBayModelPlacement.h>
+#include <vtkMiniBayRoadsLOD.h>
 #include <vtkMiniBaySceneCatalog.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cstdlib>
-#include <numeric>
 
 namespace minibay
 {
@@ -169,16 +166,33 @@ void MapSection::Parse(const nlohmann::json& v, const JsonReader& reader)
         this->LabelLayers.push_back(name);
       }
     }
-    // The font size's range is the labels' own (MiniBayLabelsParameters.h).
-    this->LabelSize = reader.Integer(l, "size", path, 16, LabelsParameters::FontSize.IntMin(),
-      LabelsParameters::FontSize.IntMax());
-    this->MaxLabels = reader.Integer(l, "max", path, 60, 0, 100000);
+    // vtkMiniBayMapLabels's table; the font size has the labels' own range.
+    namespace P = MapLabelsParameters;
+    static_assert(P::FontSize.Min == LabelsParameters::FontSize.Min &&
+        P::FontSize.Max == LabelsParameters::FontSize.Max,
+      "map.labels.size takes the labels' FontSize range");
+    this->LabelSize = reader.Integer(l, path, P::FontSize, P::FontSize.IntDefault());
+    this->MaxLabels =
+      reader.Integer(l, path, P::MaximumNumberOfLabels, P::MaximumNumberOfLabels.IntDefault());
   }
   else
   {
     this->Labels = reader.Bool(v, "labels", key, true);
   }
   this->Style = ParseOptionalStyle(v, "style", key, reader);
+}
+
+vtkSmartPointer<vtkMiniBayMapLayerReader> MapSection::ReadLayer(
+  SceneContext& ctx, const std::string& dir, const std::string& file, const std::string& filter) const
+{
+  const double* origin = ctx.Frame->GetOrigin();
+  auto reader = vtkSmartPointer<vtkMiniBayMapLayerReader>::New();
+  reader->SetFileName((dir + "/" + file).c_str());
+  reader->SetOrigin(origin[0], origin[1], origin[2]);
+  reader->SetLonLatBox(this->Box[0], this->Box[1], this->Box[2], this->Box[3]);
+  reader->SetAttributeFilter(filter.c_str());
+  UpdateOrThrow(reader, this->File + ": map: " + file);
+  return reader;
 }
 
 void MapSection::Build(SceneContext& ctx)
@@ -194,161 +208,113 @@ void MapSection::Build(SceneContext& ctx)
       " (set MINIBAY_OSM_DIR or map.dir). Rendering the rest of the scene.");
     return;
   }
-  const double* origin = ctx.Frame->GetOrigin();
   vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
   const bool terrain = catalog->HasEntry(TerrainId);
-  auto layer = [&](const std::string& file, const std::string& filter) {
-    auto reader = vtkSmartPointer<vtkMiniBayMapLayerReader>::New();
-    reader->SetFileName((dir + "/" + file).c_str());
-    reader->SetOrigin(origin[0], origin[1], origin[2]);
-    reader->SetLonLatBox(this->Box[0], this->Box[1], this->Box[2], this->Box[3]);
-    reader->SetAttributeFilter(filter.c_str());
-    UpdateOrThrow(reader, this->File + ": map: " + file);
-    return reader;
-  };
-
+  // The labels stand on the terrain as the terrain section made it (the
+  // ground lookup of the scene), not on the map's painted copy.
+  vtkNew<vtkPolyData> unpainted;
+  if (terrain)
+  {
+    unpainted->ShallowCopy(catalog->GetPlacement(TerrainId)->GetOutputDataObject(0));
+  }
   if (this->Ground && terrain)
   {
-    // The terrain entry's data becomes the painted terrain (same mesh, map colors).
-    vtkNew<vtkMiniBayGroundMap> ground;
-    ground->SetInputConnection(catalog->GetOutputPort(TerrainId));
-    ground->SetLandConnection(layer("sf/land.geojson", "")->GetOutputPort());
-    ground->SetLandCoverConnection(layer("sf/landcover.geojson", "")->GetOutputPort());
-    UpdateOrThrow(ground, this->File + ": map.ground");
-    vtkNew<vtkPolyData> painted;
-    painted->DeepCopy(ground->GetOutput());
-    catalog->SetData(TerrainId, painted);
+    this->BuildGround(ctx, dir);
   }
   else if (this->Ground)
   {
     ctx.Warnings.push_back(this->File + ": map.ground: no terrain to paint; leaving it out");
   }
-
   if (this->Roads && terrain)
   {
-    std::string filter;
-    for (const std::string& c : this->RoadClasses)
-    {
-      filter += (filter.empty() ? "class IN ('" : "', '") + c;
-    }
-    filter += filter.empty() ? "" : "')";
-    auto roads = layer("sf/transportation.geojson.gz", filter);
-    vtkNew<vtkMiniBayDrape> drape;
-    drape->SetInputConnection(roads->GetOutputPort());
-    drape->SetTerrainConnection(catalog->GetOutputPort(TerrainId));
-    drape->SetWidthScale(this->WidthScale);
-    UpdateOrThrow(drape, this->File + ": map.roads");
-    vtkNew<vtkPolyData> ribbons;
-    ribbons->DeepCopy(drape->GetOutput());
-    vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
-    mapper->SetInputData(ribbons);
-    mapper->SetScalarModeToUseCellFieldData();
-    mapper->SelectColorArray("Colors");
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-    this->RoadActor = vtkSmartPointer<vtkActor>::New();
-    this->RoadActor->SetMapper(mapper);
-    this->RoadActor->GetProperty()->SetAmbient(0.9);
-    this->RoadActor->GetProperty()->SetDiffuse(0.5);
-    ctx.Renderer->AddActor(this->RoadActor);
+    this->BuildRoads(ctx, dir);
   }
   else if (this->Roads)
   {
     ctx.Warnings.push_back(this->File + ": map.roads: no terrain to drape the roads on; leaving them out");
   }
-
   if (this->Labels && !this->LabelLayers.empty() && this->MaxLabels > 0)
   {
-    // Label points a little above the ground, by priority: cities, then
-    // towns and neighbourhoods, peaks by rank, landmarks by rank.
-    struct Label
-    {
-      double X, Y, Z;
-      std::string Text;
-      int Priority;
-    };
-    std::vector<Label> labels;
-    for (const std::string& name : this->LabelLayers)
-    {
-      // Points of interest: landmarks only, not every shop.
-      auto reader = layer("sf/" + name + ".geojson",
-        name == "poi" ? "class IN ('attraction', 'museum', 'stadium', 'theatre', 'monument', 'castle', 'tower')" : "");
-      vtkPolyData* pd = reader->GetOutput();
-      auto* text = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("name:latin"));
-      auto* cls = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("class"));
-      vtkDataArray* rank = pd->GetCellData()->GetArray("rank");
-      if (!text)
-      {
-        continue;
-      }
-      for (vtkIdType c = 0; c < pd->GetNumberOfVerts(); ++c)
-      {
-        if (text->GetValue(c).empty())
-        {
-          continue;
-        }
-        double p[3];
-        pd->GetPoint(pd->GetCell(c)->GetPointId(0), p);
-        double z = 0.0;
-        if (ctx.TerrainHeight)
-        {
-          ctx.TerrainHeight(p[0], p[1], z);
-        }
-        const std::string k = cls ? cls->GetValue(c) : std::string();
-        const double r = rank && !std::isnan(rank->GetTuple1(c)) ? rank->GetTuple1(c) : 10.0;
-        int priority = 10;
-        if (name == "place")
-        {
-          priority = k == "city" ? 100 : (k == "town" || k == "island") ? 80 : k == "neighbourhood" ? 70 : 30;
-        }
-        else if (name == "mountain_peak")
-        {
-          priority = 60 - static_cast<int>(r);
-        }
-        else
-        {
-          priority = 40 - static_cast<int>(r);
-        }
-        labels.push_back({ p[0], p[1], z + 25.0, text->GetValue(c), priority });
-      }
-    }
-    std::stable_sort(labels.begin(), labels.end(),
-      [](const Label& a, const Label& b) { return a.Priority > b.Priority; });
-    if (static_cast<int>(labels.size()) > this->MaxLabels)
-    {
-      labels.resize(static_cast<size_t>(this->MaxLabels));
-    }
-    vtkNew<vtkPolyData> points;
-    vtkNew<vtkPoints> xyz;
-    vtkNew<vtkStringArray> names;
-    names->SetName("Name");
-    vtkNew<vtkIntArray> priorities;
-    priorities->SetName("Priority");
-    for (const Label& l : labels)
-    {
-      xyz->InsertNextPoint(l.X, l.Y, l.Z);
-      names->InsertNextValue(l.Text);
-      priorities->InsertNextValue(l.Priority);
-    }
-    points->SetPoints(xyz);
-    points->GetPointData()->AddArray(names);
-    points->GetPointData()->AddArray(priorities);
-    this->LabelActor = vtkSmartPointer<vtkMiniBayLabels>::New();
-    this->LabelActor->SetModeToPlaced();
-    this->LabelActor->SetInputData(points);
-    this->LabelActor->SetLabelArrayName("Name");
-    this->LabelActor->SetPriorityArrayName("Priority");
-    vtkTextProperty* tp = this->LabelActor->GetTextProperty();
-    tp->SetFontSize(std::max(8, this->LabelSize * ctx.WindowSize[1] / 900));
-    tp->SetColor(0.12, 0.12, 0.16);
-    tp->SetBold(true);
-    tp->SetBackgroundColor(1.0, 1.0, 1.0);
-    tp->SetBackgroundOpacity(0.55);
-    tp->SetJustificationToCentered();
-    tp->SetVerticalJustificationToCentered();
-    ctx.Renderer->AddViewProp(this->LabelActor);
+    this->BuildLabels(ctx, dir, terrain ? unpainted.Get() : nullptr);
   }
   AddMapAttribution(ctx);
+}
+
+void MapSection::BuildGround(SceneContext& ctx, const std::string& dir)
+{
+  // The terrain entry's data becomes the painted terrain (same mesh, map colors).
+  vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
+  vtkNew<vtkMiniBayGroundMap> ground;
+  ground->SetInputConnection(catalog->GetOutputPort(TerrainId));
+  ground->SetLandConnection(this->ReadLayer(ctx, dir, "sf/land.geojson", "")->GetOutputPort());
+  ground->SetLandCoverConnection(
+    this->ReadLayer(ctx, dir, "sf/landcover.geojson", "")->GetOutputPort());
+  UpdateOrThrow(ground, this->File + ": map.ground");
+  vtkNew<vtkPolyData> painted;
+  painted->DeepCopy(ground->GetOutput());
+  catalog->SetData(TerrainId, painted);
+}
+
+void MapSection::BuildRoads(SceneContext& ctx, const std::string& dir)
+{
+  std::string filter;
+  for (const std::string& c : this->RoadClasses)
+  {
+    filter += (filter.empty() ? "class IN ('" : "', '") + c;
+  }
+  filter += filter.empty() ? "" : "')";
+  auto roads = this->ReadLayer(ctx, dir, "sf/transportation.geojson.gz", filter);
+  vtkNew<vtkMiniBayDrape> drape;
+  drape->SetInputConnection(roads->GetOutputPort());
+  drape->SetTerrainConnection(ctx.Catalog->GetOutputPort(TerrainId));
+  drape->SetWidthScale(this->WidthScale);
+  UpdateOrThrow(drape, this->File + ": map.roads");
+  vtkNew<vtkPolyData> ribbons;
+  ribbons->DeepCopy(drape->GetOutput());
+  vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
+  mapper->SetInputData(ribbons);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray("Colors");
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  this->RoadActor = vtkSmartPointer<vtkActor>::New();
+  this->RoadActor->SetMapper(mapper);
+  this->RoadActor->GetProperty()->SetAmbient(0.9);
+  this->RoadActor->GetProperty()->SetDiffuse(0.5);
+  ctx.Renderer->AddActor(this->RoadActor);
+}
+
+void MapSection::BuildLabels(SceneContext& ctx, const std::string& dir, vtkPolyData* terrain)
+{
+  // vtkMiniBayMapLabels picks, ranks and caps the labels (its rules by layer name).
+  vtkNew<vtkMiniBayMapLabels> labels;
+  for (const std::string& name : this->LabelLayers)
+  {
+    labels->AddInputConnection(this->ReadLayer(ctx, dir, "sf/" + name + ".geojson", "")->GetOutputPort());
+  }
+  if (terrain)
+  {
+    labels->SetInputData(1, terrain);
+  }
+  labels->SetMaximumNumberOfLabels(this->MaxLabels);
+  labels->SetFontSize(this->LabelSize);
+  UpdateOrThrow(labels, this->File + ": map.labels");
+  vtkNew<vtkPolyData> points;
+  points->ShallowCopy(labels->GetOutput());
+  this->LabelActor = vtkSmartPointer<vtkMiniBayLabels>::New();
+  this->LabelActor->SetModeToPlaced();
+  this->LabelActor->SetInputData(points);
+  this->LabelActor->SetLabelArrayName("Name");
+  this->LabelActor->SetPriorityArrayName("Priority");
+  vtkTextProperty* tp = this->LabelActor->GetTextProperty();
+  tp->SetFontSize(std::max(8, this->LabelSize * ctx.WindowSize[1] / 900));
+  tp->SetColor(0.12, 0.12, 0.16);
+  tp->SetBold(true);
+  tp->SetBackgroundColor(1.0, 1.0, 1.0);
+  tp->SetBackgroundOpacity(0.55);
+  tp->SetJustificationToCentered();
+  tp->SetVerticalJustificationToCentered();
+  ctx.Renderer->AddViewProp(this->LabelActor);
 }
 
 void MapSection::SetInteracting(SceneContext& ctx, bool interacting)
@@ -360,29 +326,17 @@ void MapSection::SetInteracting(SceneContext& ctx, bool interacting)
   if (interacting && !this->MajorRoadActor)
   {
     auto* roads = vtkPolyData::SafeDownCast(this->RoadActor->GetMapper()->GetInputDataObject(0, 0));
-    vtkDataArray* width = roads ? roads->GetCellData()->GetArray("Width") : nullptr;
-    if (!width || roads->GetNumberOfVerts() + roads->GetNumberOfLines() + roads->GetNumberOfStrips() > 0)
+    if (!roads || !roads->GetCellData()->GetArray("Width"))
     {
       return;
     }
-    // The ribbons are polygons only: cell i is polygon i.
-    vtkNew<vtkPolyData> major;
-    major->SetPoints(roads->GetPoints());
-    major->GetPointData()->PassData(roads->GetPointData());
-    vtkNew<vtkCellArray> polys;
-    vtkNew<vtkIdList> cell;
-    major->GetCellData()->CopyAllocate(roads->GetCellData());
-    vtkCellArray* in = roads->GetPolys();
-    for (vtkIdType i = 0; i < in->GetNumberOfCells(); ++i)
-    {
-      if (width->GetTuple1(i) >= this->InteractiveRoadWidth)
-      {
-        in->GetCellAtId(i, cell);
-        major->GetCellData()->CopyData(roads->GetCellData(), i, polys->InsertNextCell(cell));
-      }
-    }
-    major->SetPolys(polys);
-    this->MajorRoadActor = MakeStandInActor(this->RoadActor, major, ctx.Renderer);
+    vtkNew<vtkMiniBayRoadsLOD> major;
+    major->SetInputData(roads);
+    major->SetMinimumWidth(this->InteractiveRoadWidth);
+    major->Update();
+    vtkNew<vtkPolyData> stand;
+    stand->ShallowCopy(major->GetOutput());
+    this->MajorRoadActor = MakeStandInActor(this->RoadActor, stand, ctx.Renderer);
   }
   if (this->MajorRoadActor)
   {

@@ -20,6 +20,7 @@
 #include <MiniBayMapParameters.h>
 #include <vtkActor2D.h>
 #include <vtkMiniBayLabels.h>
+#include <vtkMiniBayMapLayerReader.h>
 #include <vtkSmartPointer.h>
 
 #include <optional>
@@ -52,10 +53,10 @@ public:
   vtkActor* GetRoadActor() const { return this->RoadActor; }
   vtkActor* GetInteractiveRoadActor() const { return this->MajorRoadActor; }
   ///@{
-  /// Narrowest road (ribbon width, m) drawn while interacting. Default 12:
-  /// motorway, trunk and primary (vtkMiniBayDrape's class widths); the
-  /// secondary, tertiary and minor streets are most of the triangles, and
-  /// the software renderer's vertex work grows with them.
+  /// Narrowest road (ribbon width, m) drawn while interacting (vtkMiniBayRoadsLOD's
+  /// MinimumWidth). Default 12: motorway, trunk and primary (vtkMiniBayDrape's
+  /// class widths); the secondary, tertiary and minor streets are most of the
+  /// triangles, and the software renderer's vertex work grows with them.
   void SetInteractiveRoadWidth(double w) { this->InteractiveRoadWidth = w; }
   double GetInteractiveRoadWidth() const { return this->InteractiveRoadWidth; }
   ///@}
@@ -74,13 +75,21 @@ private:
   double WidthScale = DrapeParameters::WidthScale.Default;
   bool Labels = true;
   std::vector<std::string> LabelLayers{ "place", "mountain_peak" };
-  int LabelSize = 16;
-  int MaxLabels = 60;
+  int LabelSize = MapLabelsParameters::FontSize.IntDefault();
+  int MaxLabels = MapLabelsParameters::MaximumNumberOfLabels.IntDefault();
   std::optional<StyleSettings> Style;
   vtkSmartPointer<vtkActor> RoadActor;
   vtkSmartPointer<vtkActor> MajorRoadActor;
-  double InteractiveRoadWidth = 12.0;
+  double InteractiveRoadWidth = RoadsLODParameters::MinimumWidth.Default;
   vtkSmartPointer<vtkMiniBayLabels> LabelActor;
+
+  /// One layer of the OSM folder in the scene frame, inside Box (updated; a failure throws).
+  vtkSmartPointer<vtkMiniBayMapLayerReader> ReadLayer(SceneContext& context,
+    const std::string& dir, const std::string& file, const std::string& filter) const;
+  /// Build's phases: the painted terrain, the draped roads, the labels.
+  void BuildGround(SceneContext& context, const std::string& dir);
+  void BuildRoads(SceneContext& context, const std::string& dir);
+  void BuildLabels(SceneContext& context, const std::string& dir, vtkPolyData* terrain);
 };
 }
 

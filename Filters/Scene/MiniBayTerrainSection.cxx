@@ -4,15 +4,12 @@
 #include <vtkMiniBayFrame.h>
 #include <vtkMiniBayModelPlacement.h>
 #include <vtkMiniBaySceneCatalog.h>
+#include <vtkMiniBayTerrainLOD.h>
 #include <vtkMiniBayTerrainSource.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
-#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
-#include <vtkQuadricClustering.h>
-#include <vtkStaticPointLocator.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtksys/SystemTools.hxx>
@@ -26,47 +23,6 @@ namespace
 {
 // Diffuse weight of the terrain and the water (ambient 1, scaled by the sun's ambient).
 constexpr double TerrainDiffuse = 0.72;
-
-/// The full terrain clustered to about `triangles` (vtkQuadricClustering: one
-/// vertex per grid bin, linear time); each vertex takes the point data of the
-/// nearest full-mesh post (colors, water, elevation), normals recomputed.
-vtkSmartPointer<vtkPolyData> CoarseTerrain(vtkPolyData* full, long long triangles)
-{
-  double b[6];
-  full->GetBounds(b);
-  const double w = std::max(b[1] - b[0], 1.0), h = std::max(b[3] - b[2], 1.0);
-  // A full grid of nx x ny bins gives about 2 nx ny triangles.
-  const double bin = std::sqrt(w * h / (triangles / 2.0));
-  vtkNew<vtkQuadricClustering> cluster;
-  cluster->SetInputData(full);
-  cluster->AutoAdjustNumberOfDivisionsOff();
-  cluster->SetNumberOfDivisions(std::max(2, static_cast<int>(std::ceil(w / bin))),
-    std::max(2, static_cast<int>(std::ceil(h / bin))), 1);
-  cluster->Update();
-  vtkPolyData* coarse = cluster->GetOutput();
-
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(full);
-  locator->BuildLocator();
-  vtkNew<vtkPolyData> out;
-  out->SetPoints(coarse->GetPoints());
-  out->SetPolys(coarse->GetPolys());
-  vtkPointData* in = full->GetPointData();
-  out->GetPointData()->CopyNormalsOff();
-  out->GetPointData()->CopyAllocate(in, coarse->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < coarse->GetNumberOfPoints(); ++i)
-  {
-    out->GetPointData()->CopyData(in, locator->FindClosestPoint(coarse->GetPoint(i)), i);
-  }
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(out);
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  normals->ComputeCellNormalsOff();
-  normals->Update();
-  vtkSmartPointer<vtkPolyData> result = normals->GetOutput();
-  return result;
-}
 }
 
 void TerrainSection::SetInteracting(SceneContext& ctx, bool interacting)
@@ -84,8 +40,13 @@ void TerrainSection::SetInteracting(SceneContext& ctx, bool interacting)
     {
       return; // already small: drawn as it is
     }
-    this->CoarseActor =
-      MakeStandInActor(this->Actor, CoarseTerrain(full, this->InteractiveTriangles), ctx.Renderer);
+    vtkNew<vtkMiniBayTerrainLOD> coarse;
+    coarse->SetInputData(full);
+    coarse->SetTargetTriangleCount(this->InteractiveTriangles);
+    coarse->Update();
+    vtkNew<vtkPolyData> stand;
+    stand->ShallowCopy(coarse->GetOutput());
+    this->CoarseActor = MakeStandInActor(this->Actor, stand, ctx.Renderer);
   }
   if (this->CoarseActor)
   {

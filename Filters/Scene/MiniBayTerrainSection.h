@@ -40,7 +40,7 @@ public:
   vtkMiniBayTerrainSource* GetSource() const { return this->Source; }
   /// The coarse terrain drawn while interacting (null until the first interaction).
   vtkActor* GetInteractiveActor() const { return this->CoarseActor; }
-  /// Triangles of the coarse terrain (quadric clustering of the full mesh). Default 150000.
+  /// Triangles of the coarse terrain (vtkMiniBayTerrainLOD's TargetTriangleCount). Default 150000.
   void SetInteractiveTriangles(long long n) { this->InteractiveTriangles = std::max(2LL, n); }
   /// Names of the USGS quads the default scene uses, for the "not found" hint.
   static const char* QuadHint();
@@ -62,7 +62,7 @@ private:
   vtkSmartPointer<vtkActor> Water;
   std::shared_ptr<const TerrainProbe> Probe;
   vtkSmartPointer<vtkActor> CoarseActor;
-  long long InteractiveTriangles = 150000;
+  long long InteractiveTriangles = TerrainLODParameters::TargetTriangleCount.IntDefault();
 };
 }
 

@@ -1,5 +1,6 @@
-# MiniBay::Terrain: USGS DEMs to a terrain mesh; the terrain probe.
+# MiniBay::Terrain: USGS DEMs to a terrain mesh, its coarse stand-in; the terrain probe.
 set(classes
+  vtkMiniBayTerrainLOD
   vtkMiniBayTerrainSource)
 # Plain-C++ cores (installed, not wrapped): the DEM parser, the DEM mosaic,
 # the parameter table and the probe every ground clamp uses (model placement, trains, transit,

@@ -3,7 +3,7 @@
  * @file MiniBayTerrainParameters.h
  * @brief One table of the terrain source's numeric parameters: name, key, unit, default, range.
  *
- * Each parameter of vtkMiniBayTerrainSource is one fact here, read by every
+ * Each parameter of vtkMiniBayTerrainSource and vtkMiniBayTerrainLOD is one fact here, read by every
  * place that needs it: the source's defaults and set-clamps
  * (vtkSetClampMacro with the table's Min and Max), the scene file's
  * `terrain` checks (`key`, default, range) and the documentation
@@ -27,6 +27,15 @@ constexpr Parameter TargetTriangleCount{ "TargetTriangleCount", "triangles", "",
 constexpr Parameter SeaLevel{ "SeaLevel", "seaLevel", "m", 0.0, -500.0, 500.0, false, false };
 
 constexpr const Parameter* All[] = { &TargetTriangleCount, &SeaLevel };
+}
+
+/// vtkMiniBayTerrainLOD's parameters (the coarse terrain of moving views).
+namespace TerrainLODParameters
+{
+constexpr Parameter TargetTriangleCount{ "TargetTriangleCount", nullptr, "", 150000, 2, 1.0e9, true,
+  false };
+
+constexpr const Parameter* All[] = { &TargetTriangleCount };
 }
 }
 

@@ -11,6 +11,9 @@ minibay_add_cxx_tests(MiniBayMapTests
     TestMiniBayBuildingsHostileInput
     TestMiniBayBuildingsOnTerrain
     TestMiniBayGroundMap
+    TestMiniBayMapLabels
+    TestMiniBayRoadsLOD
+    TestMiniBayTerrainLOD
   LIBS MiniBay::Map MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonSystem
     VTK::CommonDataModel VTK::zlib
   LABELS map)

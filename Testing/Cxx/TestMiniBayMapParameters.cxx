@@ -8,12 +8,15 @@
 #include "MiniBayParameterXMLCheck.h"
 #include "MiniBayTestUtilities.h"
 
+#include <MiniBayLabelsParameters.h>
 #include <MiniBayMapParameters.h>
 #include <vtkMiniBayBuildings.h>
 #include <vtkMiniBayBuildingsLOD.h>
 #include <vtkMiniBayDrape.h>
 #include <vtkMiniBayGroundMap.h>
+#include <vtkMiniBayMapLabels.h>
 #include <vtkMiniBayMapLayerReader.h>
+#include <vtkMiniBayRoadsLOD.h>
 #include <vtkNew.h>
 
 #include <cstdlib>
@@ -26,11 +29,19 @@ int TestMiniBayMapParameters(int, char*[])
   namespace D = minibay::DrapeParameters;
   namespace G = minibay::GroundMapParameters;
   namespace R = minibay::MapLayerParameters;
+  namespace M = minibay::MapLabelsParameters;
+  namespace W = minibay::RoadsLODParameters;
   auto xml = ReadPluginXML("MiniBayMap.xml");
   MINIBAY_CHECK(xml);
   int errors = CheckTable("BuildingsParameters", B::All) +
     CheckTable("BuildingsLODParameters", L::All) + CheckTable("DrapeParameters", D::All) +
-    CheckTable("GroundMapParameters", G::All) + CheckTable("MapLayerParameters", R::All);
+    CheckTable("GroundMapParameters", G::All) + CheckTable("MapLayerParameters", R::All) +
+    CheckTable("MapLabelsParameters", M::All) + CheckTable("RoadsLODParameters", W::All);
+  errors += CheckProxy(xml, "MiniBayMapLabels", Properties(M::All));
+  errors += CheckProxy(xml, "MiniBayRoadsLOD", Properties(W::All));
+  // The map labels' font size has the labels' own range.
+  MINIBAY_CHECK(M::FontSize.Min == minibay::LabelsParameters::FontSize.Min &&
+    M::FontSize.Max == minibay::LabelsParameters::FontSize.Max);
   errors += CheckProxy(xml, "MiniBayMapLayer", Properties(R::All));
   errors += CheckProxy(xml, "MiniBayBuildings", Properties(B::All));
   errors += CheckProxy(xml, "MiniBayDrape", Properties(D::All));
@@ -62,5 +73,14 @@ int TestMiniBayMapParameters(int, char*[])
   MINIBAY_CHECK(ground->GetLandLift() == G::LandLift.Default);
   ground->SetLandLift(1e3);
   MINIBAY_CHECK(ground->GetLandLift() == G::LandLift.Max);
+  vtkNew<vtkMiniBayMapLabels> labels;
+  MINIBAY_CHECK(labels->GetMaximumNumberOfLabels() == M::MaximumNumberOfLabels.IntDefault() &&
+    labels->GetLift() == M::Lift.Default && labels->GetFontSize() == M::FontSize.IntDefault());
+  labels->SetLift(-1.0);
+  MINIBAY_CHECK(labels->GetLift() == M::Lift.Min);
+  vtkNew<vtkMiniBayRoadsLOD> roads;
+  MINIBAY_CHECK(roads->GetMinimumWidth() == W::MinimumWidth.Default);
+  roads->SetMinimumWidth(-1.0);
+  MINIBAY_CHECK(roads->GetMinimumWidth() == W::MinimumWidth.Min);
   return EXIT_SUCCESS;
 }

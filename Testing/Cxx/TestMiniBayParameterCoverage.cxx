@@ -19,7 +19,8 @@ int TestMiniBayParameterCoverage(int, char*[])
   const std::set<std::string> checked = { "MiniBayCloudSource", "MiniBayCloudFieldSource",
     "MiniBayVDBReader", "MiniBayCloudVolumeRepresentation", "MiniBayTerrainReader",
     "MiniBayTerrainSource", "MiniBayModelPlacement", "MiniBayTrainSource", "MiniBayTrainCars",
-    "MiniBayMapLayer", "MiniBayBuildings", "MiniBayDrape", "MiniBayGTFSFeed",
+    "MiniBayMapLayer", "MiniBayBuildings", "MiniBayDrape", "MiniBayMapLabels", "MiniBayRoadsLOD",
+    "MiniBayTerrainLOD", "MiniBayGTFSFeed",
     "MiniBayTransitLines", "MiniBayStylizedRepresentation", "MiniBayLabelsRepresentation" };
   std::set<std::string> found;
   for (const char* file : { "MiniBayClouds.xml", "MiniBayGeolocate.xml", "MiniBayMap.xml",

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The terrain source's parameter table (MiniBayTerrainParameters.h) against
-// the ParaView XML (Plugin/MiniBayTerrain.xml: the reader and the source
-// proxies) and the source: each property the table names has its default and
+// The terrain's parameter tables (MiniBayTerrainParameters.h) against
+// the ParaView XML (Plugin/MiniBayTerrain.xml: the reader, the source and
+// the LOD proxies) and the classes: each property the table names has its default and
 // range domain, every one-value property with a range domain is in the
 // table, and the source starts at the defaults and clamps to the ranges.
 #include "MiniBayParameterXMLCheck.h"
 #include "MiniBayTestUtilities.h"
 
 #include <MiniBayTerrainParameters.h>
+#include <vtkMiniBayTerrainLOD.h>
 #include <vtkMiniBayTerrainSource.h>
 #include <vtkNew.h>
 
@@ -17,11 +18,14 @@ int TestMiniBayTerrainParameters(int, char*[])
 {
   using namespace minibay::test;
   namespace T = minibay::TerrainSourceParameters;
+  namespace L = minibay::TerrainLODParameters;
   auto xml = ReadPluginXML("MiniBayTerrain.xml");
   MINIBAY_CHECK(xml);
-  int errors = CheckTable("TerrainSourceParameters", T::All);
+  int errors = CheckTable("TerrainSourceParameters", T::All) +
+    CheckTable("TerrainLODParameters", L::All);
   errors += CheckProxy(xml, "MiniBayTerrainReader", Properties(T::All));
   errors += CheckProxy(xml, "MiniBayTerrainSource", Properties(T::All));
+  errors += CheckProxy(xml, "MiniBayTerrainLOD", Properties(L::All));
   MINIBAY_CHECK(errors == 0);
 
   vtkNew<vtkMiniBayTerrainSource> s;
@@ -33,5 +37,10 @@ int TestMiniBayTerrainParameters(int, char*[])
   MINIBAY_CHECK(s->GetTargetTriangleCount() == static_cast<vtkIdType>(T::TargetTriangleCount.Max));
   s->SetSeaLevel(-1e4);
   MINIBAY_CHECK(s->GetSeaLevel() == T::SeaLevel.Min);
+
+  vtkNew<vtkMiniBayTerrainLOD> lod;
+  MINIBAY_CHECK(lod->GetTargetTriangleCount() == L::TargetTriangleCount.IntDefault());
+  lod->SetTargetTriangleCount(0);
+  MINIBAY_CHECK(lod->GetTargetTriangleCount() == static_cast<vtkIdType>(L::TargetTriangleCount.Min));
   return EXIT_SUCCESS;
 }

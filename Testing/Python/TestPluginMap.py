@@ -3,8 +3,9 @@ here (a courtyard building and a tower) and a box of the OpenStreetMap vector
 tiles; MiniBay Buildings stands the footprints on the USGS terrain (each
 base at or below the terrain under its corners, top at base + height, the
 default height flagged); MiniBay Ground Map and MiniBay Drape Roads run on
-the real layers when the OSM data is present; the buildings render with the
-Stylized Surface representation."""
+the real layers when the OSM data is present, with MiniBay Map Labels, MiniBay
+Roads LOD and MiniBay Terrain LOD (what a scene's map section draws); the
+buildings render with the Stylized Surface representation."""
 import json
 import os
 
@@ -74,6 +75,26 @@ if osm and os.path.isfile(os.path.join(osm, "sf", "land.geojson")):
     T.check(ground.PointData.GetArray("MapClass") is not None, "no MapClass")
     r = ground.PointData.GetArray("Water").GetRange()
     T.check(r[0] == 0 and r[1] == 1, "Water range %s" % (r,))
+    # What a scene's map draws, from the filter menu: the labels of two
+    # layers on the terrain, the wide roads and the coarse terrain.
+    box = [-122.43, 37.768, -122.382, 37.81]
+    places = MiniBayMapLayer(FileName=os.path.join(osm, "sf", "place.geojson"), LonLatBox=box)
+    pois = MiniBayMapLayer(FileName=os.path.join(osm, "sf", "poi.geojson"), LonLatBox=box)
+    labels = MiniBayMapLabels(Input=[places, pois], Terrain=terrain, MaximumNumberOfLabels=30)
+    labels.UpdatePipeline()
+    anchors = servermanager.Fetch(labels)
+    T.check(anchors.GetNumberOfPoints() == 30, "labels: %d" % anchors.GetNumberOfPoints())
+    for name in ("Name", "Priority", "Size"):
+        T.check(anchors.GetPointData().GetAbstractArray(name) is not None, "labels: no %s" % name)
+    major = MiniBayRoadsLOD(Input=roads, MinimumWidth=9)
+    major.UpdatePipeline()
+    n = major.GetDataInformation().GetNumberOfCells()
+    T.check(0 < n < roads.GetDataInformation().GetNumberOfCells(), "wide roads: %d" % n)
+    coarse = MiniBayTerrainLOD(Input=ground, TargetTriangleCount=20000)
+    coarse.UpdatePipeline()
+    n = coarse.GetDataInformation().GetNumberOfCells()
+    T.check(5000 < n < 40000, "coarse terrain: %d triangles" % n)
+    T.check(coarse.PointData.GetArray("TerrainColors") is not None, "coarse terrain: no TerrainColors")
 else:
     print("OSM data not found: map layers from the data skipped")
 print("ok")
