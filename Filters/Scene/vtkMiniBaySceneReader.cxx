@@ -721,7 +721,13 @@ int vtkMiniBaySceneReader::RequestInformation(
     info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   }
   info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  info->Remove(CAN_PRODUCE_SUB_EXTENT());
   // A cloud field is image data: the pipeline needs its structure up front.
+  // In parallel every rank gets the whole field (it is built on every rank):
+  // the Cloud Volume representation draws the rank's own piece of it and
+  // casts the shadows of all of it on the rank's surfaces. A source that
+  // cannot produce sub-extents would run on rank 0 alone, and the field's
+  // other pieces would be drawn by no rank.
   for (const minibay::Scene::Object& object : scene.GetObjects())
   {
     if (object.Id != this->ObjectName || !vtkVolume::SafeDownCast(object.Prop))
@@ -733,6 +739,7 @@ int vtkMiniBaySceneReader::RequestInformation(
       info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
       info->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
       info->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+      info->Set(CAN_PRODUCE_SUB_EXTENT(), 1);
     }
   }
   return 1;
