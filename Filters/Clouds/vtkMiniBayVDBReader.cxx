@@ -53,6 +53,12 @@ struct vtkMiniBayVDBReader::Internals
   double TreeBytes = 0.0; ///< the file's trees in memory (MiniBayVDBCheck's estimate)
   // The grid, read with the header (OpenVDB streams cannot skip voxel data safely).
   openvdb::FloatGrid::Ptr Data;
+
+  /// Read the file within the budget and its grid's header; false with what is wrong.
+  bool ReadHeader(const std::string& file, const std::string& requested, std::uint64_t size,
+    double budgetMiB, std::string& what);
+  /// The grid's image geometry, extent and metadata; false with what is wrong.
+  bool SetGrid(openvdb::FloatGrid::Ptr grid, std::string& what);
 };
 
 namespace
@@ -263,6 +269,164 @@ void MetaToFieldData(const openvdb::MetaMap& meta, vtkFieldData* fd)
     }
   }
 }
+
+/// A key of a file's modification time and size (the header cache's).
+long long FileKey(const vtksys::SystemTools::Stat_t& st)
+{
+  // Unsigned: the shifted size of a file of gigabytes wraps, as a key may.
+  return static_cast<long long>(
+    (static_cast<unsigned long long>(st.st_mtim.tv_sec) * 1000000000ULL +
+      static_cast<unsigned long long>(st.st_mtim.tv_nsec)) ^
+    (static_cast<unsigned long long>(st.st_size) << 40));
+}
+
+/**
+ * OpenVDB trusts the sizes a file declares: walk its structure first
+ * (MiniBayVDBCheck.h), and refuse a tree larger than the budget. The file
+ * is read once, whole, within a size known before reading. False with what
+ * is wrong; the trees' memory in `treeBytes`.
+ */
+bool ReadCheckedFile(const std::string& file, std::uint64_t size, double budgetMiB,
+  std::string& bytes, double& treeBytes, std::string& what)
+{
+  const std::uint64_t limit = FileLimit(budgetMiB);
+  std::ostringstream os;
+  if (size > limit)
+  {
+    os << minibay::FormatBytes(size) << " file, over the " << minibay::FormatBytes(limit)
+       << " this reader may hold (the MemoryBudget of " << budgetMiB
+       << " MiB, and half this process's memory).";
+    what = os.str();
+    return false;
+  }
+  std::string error;
+  if (!minibay::ReadInputFile(file, limit, bytes, error))
+  {
+    what = error + ".";
+    return false;
+  }
+  minibay::VDBFileSummary summary;
+  if (!minibay::CheckVDBFile(bytes.data(), bytes.size(), summary, error))
+  {
+    what = "corrupt OpenVDB file: " + error + ".";
+    return false;
+  }
+  const double treeMiB = summary.TreeBytes / (1024.0 * 1024.0);
+  if (treeMiB > budgetMiB ||
+    summary.TreeBytes + bytes.size() > static_cast<double>(minibay::MemoryLimit()))
+  {
+    os << "its grids need " << treeMiB << " MiB as sparse trees, over the MemoryBudget of "
+       << budgetMiB << " MiB or this process's memory.";
+    what = os.str();
+    return false;
+  }
+  treeBytes = summary.TreeBytes;
+  return true;
+}
+
+/// The float grid to read from the checked bytes (ChooseGrid); null with what is wrong.
+openvdb::FloatGrid::Ptr ReadFloatGrid(
+  const std::string& bytes, const std::string& requested, std::string& what)
+{
+  // A stream over the bytes checked that throws at the first short read:
+  // OpenVDB's readers do not check for the end of input.
+  MemoryBuffer buffer(bytes.data(), bytes.size());
+  std::istream in(&buffer);
+  in.exceptions(std::ios::failbit | std::ios::badbit);
+  openvdb::io::Stream stream(in, /*delayLoad=*/false);
+  openvdb::GridPtrVecPtr grids = stream.getGrids();
+  if (!grids)
+  {
+    what = "cannot read the OpenVDB file (no grids).";
+    return nullptr;
+  }
+  openvdb::GridBase::Ptr chosen = ChooseGrid(*grids, requested, what);
+  if (!chosen)
+  {
+    return nullptr;
+  }
+  if (!chosen->isType<openvdb::FloatGrid>())
+  {
+    std::ostringstream os;
+    os << "grid '" << chosen->getName() << "' holds " << chosen->valueType()
+       << " values, not float.";
+    what = os.str();
+    return nullptr;
+  }
+  return openvdb::gridPtrCast<openvdb::FloatGrid>(chosen);
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayVDBReader::Internals::SetGrid(openvdb::FloatGrid::Ptr grid, std::string& what)
+{
+  std::ostringstream os;
+  const openvdb::math::Transform& xform = grid->transform();
+  if (!xform.isLinear())
+  {
+    os << "grid '" << grid->getName() << "' has a non-linear transform (" << xform.mapType()
+       << "), which vtkImageData cannot hold.";
+    what = os.str();
+    return false;
+  }
+  if (const char* why = ImageAxes(
+        xform.baseMap()->getAffineMap()->getMat4(), this->Spacing, this->Origin, this->Direction))
+  {
+    what = "grid '" + grid->getName() + "' " + why;
+    return false;
+  }
+  this->Data = grid;
+  const openvdb::CoordBBox box = grid->evalActiveVoxelBoundingBox();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!box.empty() && (box.min()[a] < -MaxIndex || box.max()[a] > MaxIndex))
+    {
+      os << "grid '" << grid->getName() << "' has active voxels at index " << box.min() << " to "
+         << box.max() << ", outside +-2^30 (image extents "
+         << "and voxel counts must fit 32-bit integers).";
+      what = os.str();
+      this->Data = nullptr;
+      return false;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Extent[2 * a] = box.empty() ? 0 : box.min()[a];
+    this->Extent[2 * a + 1] = box.empty() ? -1 : box.max()[a];
+  }
+  this->Meta = openvdb::MetaMap(*grid);
+  this->Grid = grid->getName();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayVDBReader::Internals::ReadHeader(const std::string& file,
+  const std::string& requested, std::uint64_t size, double budgetMiB, std::string& what)
+{
+  try
+  {
+    std::string bytes;
+    if (!ReadCheckedFile(file, size, budgetMiB, bytes, this->TreeBytes, what))
+    {
+      return false;
+    }
+    openvdb::FloatGrid::Ptr grid = ReadFloatGrid(bytes, requested, what);
+    return grid && this->SetGrid(grid, what);
+  }
+  catch (const std::ios_base::failure&)
+  {
+    what = "cannot read the OpenVDB file: truncated or corrupt.";
+  }
+  catch (const std::bad_alloc&)
+  {
+    what = "cannot read the OpenVDB file: out of memory.";
+  }
+  catch (const std::exception&)
+  {
+    what = "cannot read the OpenVDB file: OpenVDB found it corrupt.";
+  }
+  this->Data = nullptr;
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -331,11 +495,7 @@ int vtkMiniBayVDBReader::RequestInformation(
     vtkErrorMacro(<< file << ": " << (error.empty() ? "cannot read" : error) << ".");
     return 0;
   }
-  // Unsigned: the shifted size of a file of gigabytes wraps, as a key may.
-  const long long key = static_cast<long long>(
-    (static_cast<unsigned long long>(st.st_mtim.tv_sec) * 1000000000ULL +
-      static_cast<unsigned long long>(st.st_mtim.tv_nsec)) ^
-    (static_cast<unsigned long long>(st.st_size) << 40));
+  const long long key = FileKey(st);
   if (!I.HeaderValid || I.File != file || I.FileKey != key || I.Requested != requested)
   {
     I.HeaderValid = false;
@@ -345,116 +505,9 @@ int vtkMiniBayVDBReader::RequestInformation(
       vtkErrorMacro(<< file << ": not an OpenVDB file (bad magic number).");
       return 0;
     }
-    try
+    if (!I.ReadHeader(file, requested, size, this->MemoryBudget, error))
     {
-      // OpenVDB trusts the sizes a file declares: walk its structure first
-      // (MiniBayVDBCheck.h), and refuse a tree larger than the budget.
-      // The file is read once, whole, within a size known before reading.
-      const std::uint64_t limit = FileLimit(this->MemoryBudget);
-      if (size > limit)
-      {
-        vtkErrorMacro(<< file << ": " << minibay::FormatBytes(size) << " file, over the "
-                      << minibay::FormatBytes(limit) << " this reader may hold (the MemoryBudget of "
-                      << this->MemoryBudget << " MiB, and half this process's memory).");
-        return 0;
-      }
-      std::string bytes;
-      if (!minibay::ReadInputFile(file, limit, bytes, error))
-      {
-        vtkErrorMacro(<< file << ": " << error << ".");
-        return 0;
-      }
-      minibay::VDBFileSummary summary;
-      if (!minibay::CheckVDBFile(bytes.data(), bytes.size(), summary, error))
-      {
-        vtkErrorMacro(<< file << ": corrupt OpenVDB file: " << error << ".");
-        return 0;
-      }
-      const double treeMiB = summary.TreeBytes / (1024.0 * 1024.0);
-      if (treeMiB > this->MemoryBudget ||
-        summary.TreeBytes + bytes.size() > static_cast<double>(minibay::MemoryLimit()))
-      {
-        vtkErrorMacro(<< file << ": its grids need " << treeMiB
-                      << " MiB as sparse trees, over the MemoryBudget of " << this->MemoryBudget
-                      << " MiB or this process's memory.");
-        return 0;
-      }
-      I.TreeBytes = summary.TreeBytes;
-      // A stream over the bytes checked that throws at the first short read:
-      // OpenVDB's readers do not check for the end of input.
-      MemoryBuffer buffer(bytes.data(), bytes.size());
-      std::istream in(&buffer);
-      in.exceptions(std::ios::failbit | std::ios::badbit);
-      openvdb::io::Stream stream(in, /*delayLoad=*/false);
-      openvdb::GridPtrVecPtr grids = stream.getGrids();
-      if (!grids)
-      {
-        vtkErrorMacro(<< file << ": cannot read the OpenVDB file (no grids).");
-        return 0;
-      }
-      openvdb::GridBase::Ptr chosen = ChooseGrid(*grids, requested, error);
-      if (!chosen)
-      {
-        vtkErrorMacro(<< file << ": " << error);
-        return 0;
-      }
-      if (!chosen->isType<openvdb::FloatGrid>())
-      {
-        vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' holds "
-                      << chosen->valueType() << " values, not float.");
-        return 0;
-      }
-      const openvdb::math::Transform& xform = chosen->transform();
-      if (!xform.isLinear())
-      {
-        vtkErrorMacro(<< file << ": grid '" << chosen->getName()
-                      << "' has a non-linear transform (" << xform.mapType()
-                      << "), which vtkImageData cannot hold.");
-        return 0;
-      }
-      if (const char* why = ImageAxes(
-            xform.baseMap()->getAffineMap()->getMat4(), I.Spacing, I.Origin, I.Direction))
-      {
-        vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' " << why);
-        return 0;
-      }
-      I.Data = openvdb::gridPtrCast<openvdb::FloatGrid>(chosen);
-      const openvdb::CoordBBox box = I.Data->evalActiveVoxelBoundingBox();
-      for (int a = 0; a < 3; ++a)
-      {
-        if (!box.empty() && (box.min()[a] < -MaxIndex || box.max()[a] > MaxIndex))
-        {
-          vtkErrorMacro(<< file << ": grid '" << chosen->getName() << "' has active voxels at index "
-                        << box.min() << " to " << box.max() << ", outside +-2^30 (image extents "
-                        << "and voxel counts must fit 32-bit integers).");
-          I.Data = nullptr;
-          return 0;
-        }
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        I.Extent[2 * a] = box.empty() ? 0 : box.min()[a];
-        I.Extent[2 * a + 1] = box.empty() ? -1 : box.max()[a];
-      }
-      I.Meta = openvdb::MetaMap(*chosen);
-      I.Grid = chosen->getName();
-    }
-    catch (const std::ios_base::failure&)
-    {
-      I.Data = nullptr;
-      vtkErrorMacro(<< file << ": cannot read the OpenVDB file: truncated or corrupt.");
-      return 0;
-    }
-    catch (const std::bad_alloc&)
-    {
-      I.Data = nullptr;
-      vtkErrorMacro(<< file << ": cannot read the OpenVDB file: out of memory.");
-      return 0;
-    }
-    catch (const std::exception&)
-    {
-      I.Data = nullptr;
-      vtkErrorMacro(<< file << ": cannot read the OpenVDB file: OpenVDB found it corrupt.");
+      vtkErrorMacro(<< file << ": " << error);
       return 0;
     }
     I.File = file;
