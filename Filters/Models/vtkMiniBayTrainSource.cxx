@@ -179,165 +179,197 @@ bool vtkMiniBayTrainSource::GetStopTimes(int train, int stop, double& arrive, do
 }
 
 //------------------------------------------------------------------------------
-int vtkMiniBayTrainSource::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMiniBayTrainSource::RouteInScene(
+  vtkMiniBayFrame* frame, std::vector<std::array<double, 3>>& xyz)
 {
-  ++this->ExecutionCount;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
   Internals& impl = *this->Impl;
-
-  double t = this->Time;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  if (impl.Route.size() < 2)
   {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  if (!std::isfinite(t))
-  {
-    vtkErrorMacro("Time: scene time must be finite.");
+    vtkErrorMacro("route: needs at least 2 points, got " << impl.Route.size() << ".");
     return 0;
   }
-  std::string originError;
-  vtkNew<vtkMiniBayFrame> frame;
-  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
+  for (size_t i = 0; i < impl.Route.size(); ++i)
   {
-    vtkErrorMacro(<< originError);
+    const auto& r = impl.Route[i];
+    std::string message;
+    if (!vtkMiniBayModelPlacement::CheckPlacement(r.Lon, r.Lat, r.Alt, 0, 0, 0, 1, &message))
+    {
+      vtkErrorMacro("route point " << i << ": " << message);
+      return 0;
+    }
+    const double lla[3] = { r.Lon, r.Lat, this->AltitudeMode == ABSOLUTE ? r.Alt : 0.0 };
+    std::array<double, 3> p;
+    frame->GeographicToScene(lla, p.data());
+    if (this->AltitudeMode == RELATIVE_TO_TERRAIN && !xyz.empty())
+    {
+      // Resample so the clamped track follows the ground between points.
+      const auto q = xyz.back();
+      const double alt0 = impl.Route[i - 1].Alt, alt1 = r.Alt;
+      const double d = std::hypot(p[0] - q[0], p[1] - q[1]);
+      const int n = std::max(1, static_cast<int>(std::ceil(d / this->ClampSpacing)));
+      xyz.back()[2] = alt0; // altitude above ground, resolved below
+      for (int k = 1; k <= n; ++k)
+      {
+        const double f = static_cast<double>(k) / n;
+        xyz.push_back({ q[0] + f * (p[0] - q[0]), q[1] + f * (p[1] - q[1]),
+          alt0 + f * (alt1 - alt0) });
+      }
+    }
+    else
+    {
+      if (this->AltitudeMode == RELATIVE_TO_TERRAIN)
+      {
+        p[2] = r.Alt;
+      }
+      xyz.push_back(p);
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::ClampToGround(
+  vtkMiniBayFrame* frame, vtkPolyData* terrain, std::vector<std::array<double, 3>>& xyz)
+{
+  Internals& impl = *this->Impl;
+  if (!terrain || terrain->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain on input port 0.");
     return 0;
   }
+  if (!impl.Probe || impl.ProbeData != terrain || impl.ProbeTime != terrain->GetMTime())
+  {
+    impl.Probe = minibay::TerrainProbe::For(terrain);
+    impl.ProbeData = terrain;
+    impl.ProbeTime = terrain->GetMTime();
+  }
+  if (!impl.Probe)
+  {
+    vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain surface (polygons) "
+                  "on input port 0.");
+    return 0;
+  }
+  const double k = frame->AltitudeScale(this->Origin[1]);
+  vtkNew<vtkGenericCell> cell;
+  for (auto& p : xyz)
+  {
+    double ground;
+    if (!impl.Probe->Height(p[0], p[1], ground, cell))
+    {
+      double s[3] = { p[0], p[1], 0 }, lla[3];
+      frame->SceneToGeographic(s, lla);
+      vtkErrorMacro("route: (" << lla[0] << ", " << lla[1]
+                               << ") is outside the terrain, cannot ground clamp.");
+      return 0;
+    }
+    p[2] = ground + p[2] * k;
+  }
+  return 1;
+}
 
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::SnapStations(vtkMiniBayFrame* frame)
+{
+  Internals& impl = *this->Impl;
+  impl.StationS.clear();
+  for (size_t i = 0; i < impl.Stations.size(); ++i)
+  {
+    const auto& st = impl.Stations[i];
+    std::string m;
+    if (!vtkMiniBayModelPlacement::CheckPlacement(st.Lon, st.Lat, 0, 0, 0, 0, 1, &m))
+    {
+      vtkErrorMacro("station " << i << " '" << st.Name << "': " << m);
+      return 0;
+    }
+    const double lla[3] = { st.Lon, st.Lat, 0.0 };
+    double p[3], dist;
+    frame->GeographicToScene(lla, p);
+    const double s = impl.Track.Project(p[0], p[1], &dist);
+    if (dist > this->StationTolerance)
+    {
+      vtkErrorMacro("station " << i << " '" << st.Name << "': " << dist
+                               << " m from the route (StationTolerance " << this->StationTolerance
+                               << " m).");
+      return 0;
+    }
+    if (!impl.StationS.empty() && s <= impl.StationS.back())
+    {
+      vtkErrorMacro("station " << i << " '" << st.Name
+                               << "': not after the previous station along the route; list "
+                                  "stations in route order.");
+      return 0;
+    }
+    impl.StationS.push_back(s);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::UpdateTrack(vtkMiniBayFrame* frame, vtkPolyData* terrain)
+{
+  Internals& impl = *this->Impl;
   // The track (route in scene coordinates), cached across time steps.
   std::ostringstream key;
   key.precision(17);
   key << this->AltitudeMode << " " << this->ClampSpacing << " " << this->StationTolerance << " "
       << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << " " << terrain
       << " " << (terrain ? terrain->GetMTime() : 0);
-  if (!impl.TrackValid || impl.TrackKey != key.str())
+  if (impl.TrackValid && impl.TrackKey == key.str())
   {
-    impl.TrackValid = false;
-    if (impl.Route.size() < 2)
-    {
-      vtkErrorMacro("route: needs at least 2 points, got " << impl.Route.size() << ".");
-      return 0;
-    }
-    std::vector<std::array<double, 3>> xyz;
-    for (size_t i = 0; i < impl.Route.size(); ++i)
-    {
-      const auto& r = impl.Route[i];
-      std::string message;
-      if (!vtkMiniBayModelPlacement::CheckPlacement(r.Lon, r.Lat, r.Alt, 0, 0, 0, 1, &message))
-      {
-        vtkErrorMacro("route point " << i << ": " << message);
-        return 0;
-      }
-      const double lla[3] = { r.Lon, r.Lat, this->AltitudeMode == ABSOLUTE ? r.Alt : 0.0 };
-      std::array<double, 3> p;
-      frame->GeographicToScene(lla, p.data());
-      if (this->AltitudeMode == RELATIVE_TO_TERRAIN && !xyz.empty())
-      {
-        // Resample so the clamped track follows the ground between points.
-        const auto q = xyz.back();
-        const double alt0 = impl.Route[i - 1].Alt, alt1 = r.Alt;
-        const double d = std::hypot(p[0] - q[0], p[1] - q[1]);
-        const int n = std::max(1, static_cast<int>(std::ceil(d / this->ClampSpacing)));
-        xyz.back()[2] = alt0; // altitude above ground, resolved below
-        for (int k = 1; k <= n; ++k)
-        {
-          const double f = static_cast<double>(k) / n;
-          xyz.push_back({ q[0] + f * (p[0] - q[0]), q[1] + f * (p[1] - q[1]),
-            alt0 + f * (alt1 - alt0) });
-        }
-      }
-      else
-      {
-        if (this->AltitudeMode == RELATIVE_TO_TERRAIN)
-        {
-          p[2] = r.Alt;
-        }
-        xyz.push_back(p);
-      }
-    }
-    if (this->AltitudeMode == RELATIVE_TO_TERRAIN)
-    {
-      if (!terrain || terrain->GetNumberOfCells() == 0)
-      {
-        vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain on input port 0.");
-        return 0;
-      }
-      if (!impl.Probe || impl.ProbeData != terrain || impl.ProbeTime != terrain->GetMTime())
-      {
-        impl.Probe = minibay::TerrainProbe::For(terrain);
-        impl.ProbeData = terrain;
-        impl.ProbeTime = terrain->GetMTime();
-      }
-      if (!impl.Probe)
-      {
-        vtkErrorMacro("AltitudeMode: a ground-clamped route needs a terrain surface (polygons) "
-                      "on input port 0.");
-        return 0;
-      }
-      const double k = frame->AltitudeScale(this->Origin[1]);
-      vtkNew<vtkGenericCell> cell;
-      for (auto& p : xyz)
-      {
-        double ground;
-        if (!impl.Probe->Height(p[0], p[1], ground, cell))
-        {
-          double s[3] = { p[0], p[1], 0 }, lla[3];
-          frame->SceneToGeographic(s, lla);
-          vtkErrorMacro("route: (" << lla[0] << ", " << lla[1]
-                                   << ") is outside the terrain, cannot ground clamp.");
-          return 0;
-        }
-        p[2] = ground + p[2] * k;
-      }
-    }
-    std::string message;
-    if (!impl.Track.Build(xyz, &message))
-    {
-      vtkErrorMacro(<< message << ".");
-      return 0;
-    }
-    impl.StationS.clear();
-    for (size_t i = 0; i < impl.Stations.size(); ++i)
-    {
-      const auto& st = impl.Stations[i];
-      std::string m;
-      if (!vtkMiniBayModelPlacement::CheckPlacement(st.Lon, st.Lat, 0, 0, 0, 0, 1, &m))
-      {
-        vtkErrorMacro("station " << i << " '" << st.Name << "': " << m);
-        return 0;
-      }
-      const double lla[3] = { st.Lon, st.Lat, 0.0 };
-      double p[3], dist;
-      frame->GeographicToScene(lla, p);
-      const double s = impl.Track.Project(p[0], p[1], &dist);
-      if (dist > this->StationTolerance)
-      {
-        vtkErrorMacro("station " << i << " '" << st.Name << "': " << dist
-                                 << " m from the route (StationTolerance " << this->StationTolerance
-                                 << " m).");
-        return 0;
-      }
-      if (!impl.StationS.empty() && s <= impl.StationS.back())
-      {
-        vtkErrorMacro("station " << i << " '" << st.Name
-                                 << "': not after the previous station along the route; list "
-                                    "stations in route order.");
-        return 0;
-      }
-      impl.StationS.push_back(s);
-    }
-    impl.TrackKey = key.str();
-    impl.TrackValid = true;
+    return 1;
   }
-
-  if (!impl.Trains.empty() && impl.StationS.size() < 2)
+  impl.TrackValid = false;
+  std::vector<std::array<double, 3>> xyz;
+  if (!this->RouteInScene(frame, xyz) ||
+    (this->AltitudeMode == RELATIVE_TO_TERRAIN && !this->ClampToGround(frame, terrain, xyz)))
   {
-    vtkErrorMacro("stations: trains need at least 2 stations, got " << impl.StationS.size() << ".");
     return 0;
   }
+  std::string message;
+  if (!impl.Track.Build(xyz, &message))
+  {
+    vtkErrorMacro(<< message << ".");
+    return 0;
+  }
+  if (!this->SnapStations(frame))
+  {
+    return 0;
+  }
+  impl.TrackKey = key.str();
+  impl.TrackValid = true;
+  return 1;
+}
 
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::UpdateTimetable(
+  int ti, const std::vector<double>& u, const minibay::train::Profile& profile)
+{
+  auto& train = this->Impl->Trains[ti];
+  if (train.Stops.empty())
+  {
+    train.Used = minibay::train::MakeTimetable(u, train.Departure, this->DwellTime, profile);
+    return 1;
+  }
+  if (train.Stops.size() != u.size())
+  {
+    vtkErrorMacro("train " << ti << ": timetable has " << train.Stops.size()
+                           << " stops, the route has " << u.size() << " stations.");
+    return 0;
+  }
+  std::string message;
+  if (!minibay::train::CheckTimetable(train.Stops, &message))
+  {
+    vtkErrorMacro("train " << ti << ": timetable " << message << ".");
+    return 0;
+  }
+  train.Used = train.Stops;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::PlaceTrains(double t, vtkMiniBayFrame* frame, vtkPolyData* output)
+{
+  Internals& impl = *this->Impl;
   const double L = impl.Track.Length();
   const minibay::train::CarGeometry geometry{ this->CarLength, this->CarGap, this->BogieSpacing };
   std::vector<minibay::train::CarPose> poses;
@@ -375,25 +407,9 @@ int vtkMiniBayTrainSource::RequestData(
       }
       std::reverse(u.begin(), u.end());
     }
-    if (train.Stops.empty())
+    if (!this->UpdateTimetable(static_cast<int>(ti), u, profile))
     {
-      train.Used = minibay::train::MakeTimetable(u, train.Departure, this->DwellTime, profile);
-    }
-    else
-    {
-      if (train.Stops.size() != u.size())
-      {
-        vtkErrorMacro("train " << ti << ": timetable has " << train.Stops.size()
-                               << " stops, the route has " << u.size() << " stations.");
-        return 0;
-      }
-      std::string message;
-      if (!minibay::train::CheckTimetable(train.Stops, &message))
-      {
-        vtkErrorMacro("train " << ti << ": timetable " << message << ".");
-        return 0;
-      }
-      train.Used = train.Stops;
+      return 0;
     }
     if (t < train.Used.front().Depart - this->DwellTime ||
       t > train.Used.back().Arrive + this->DwellTime)
@@ -432,6 +448,45 @@ int vtkMiniBayTrainSource::RequestData(
   output->GetPointData()->AddArray(carIndex);
   frame->StampFieldData(output);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayTrainSource::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  ++this->ExecutionCount;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0]);
+
+  double t = this->Time;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro("Time: scene time must be finite.");
+    return 0;
+  }
+  std::string originError;
+  vtkNew<vtkMiniBayFrame> frame;
+  if (!frame->SetCheckedOrigin(this->Origin, terrain, &originError))
+  {
+    vtkErrorMacro(<< originError);
+    return 0;
+  }
+  if (!this->UpdateTrack(frame, terrain))
+  {
+    return 0;
+  }
+  if (!this->Impl->Trains.empty() && this->Impl->StationS.size() < 2)
+  {
+    vtkErrorMacro(
+      "stations: trains need at least 2 stations, got " << this->Impl->StationS.size() << ".");
+    return 0;
+  }
+  return this->PlaceTrains(t, frame, output);
 }
 
 //------------------------------------------------------------------------------

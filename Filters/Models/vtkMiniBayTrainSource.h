@@ -47,7 +47,19 @@
 #include "MiniBayModelsParameters.h" // For the parameters' defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
+#include <array>  // For the track's points
 #include <memory> // For the implementation pointer
+#include <vector> // For the track's points
+
+class vtkMiniBayFrame;
+class vtkPolyData;
+namespace minibay
+{
+namespace train
+{
+struct Profile;
+}
+}
 
 class MINIBAYMODELS_EXPORT vtkMiniBayTrainSource : public vtkPolyDataAlgorithm
 {
@@ -206,6 +218,22 @@ protected:
 private:
   vtkMiniBayTrainSource(const vtkMiniBayTrainSource&) = delete;
   void operator=(const vtkMiniBayTrainSource&) = delete;
+
+  ///@{
+  /**
+   * RequestData's phases: the track (the route in scene coordinates,
+   * resampled and set on the ground when ground clamped, and the stations
+   * along it; cached across time steps), each train's timetable, the cars.
+   */
+  int UpdateTrack(vtkMiniBayFrame* frame, vtkPolyData* terrain);
+  int RouteInScene(vtkMiniBayFrame* frame, std::vector<std::array<double, 3>>& xyz);
+  int ClampToGround(
+    vtkMiniBayFrame* frame, vtkPolyData* terrain, std::vector<std::array<double, 3>>& xyz);
+  int SnapStations(vtkMiniBayFrame* frame);
+  int UpdateTimetable(
+    int train, const std::vector<double>& u, const minibay::train::Profile& profile);
+  int PlaceTrains(double t, vtkMiniBayFrame* frame, vtkPolyData* output);
+  ///@}
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
