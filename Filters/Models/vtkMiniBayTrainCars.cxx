@@ -97,6 +97,82 @@ vtkSmartPointer<vtkPolyData> PartInSceneAxes(vtkPolyData* part, vtkTransform* to
   out->GetFieldData()->Initialize();
   return out;
 }
+
+/// The model's polydata parts in scene axes and meters, as one polydata (nullptr if it has none).
+vtkSmartPointer<vtkPolyData> ModelInSceneAxes(vtkDataObject* model, int modelAxes, double scale)
+{
+  vtkNew<vtkTransform> toScene;
+  vtkMiniBayModelPlacement::SceneAxesTransform(modelAxes, scale, toScene);
+  vtkNew<vtkAppendPolyData> parts;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(model))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        parts->AddInputData(PartInSceneAxes(part, toScene));
+      }
+    }
+  }
+  else if (auto* part = vtkPolyData::SafeDownCast(model))
+  {
+    parts->AddInputData(PartInSceneAxes(part, toScene));
+  }
+  if (parts->GetNumberOfInputConnections(0) == 0)
+  {
+    return nullptr;
+  }
+  parts->Update();
+  auto car = vtkSmartPointer<vtkPolyData>::New();
+  car->ShallowCopy(parts->GetOutput());
+  return car;
+}
+
+/**
+ * The car model at car point i: turned by its orientation quaternion, moved
+ * to the point, with the point's TrainId and CarIndex (when present) on every cell.
+ */
+vtkSmartPointer<vtkPolyData> CarCopy(vtkPolyData* car, vtkPolyData* cars, vtkIdType i,
+  vtkDataArray* orientation, vtkDataArray* trainId, vtkDataArray* carIndex)
+{
+  double q[4], r[3][3], p[3];
+  orientation->GetTuple(i, q);
+  vtkMath::QuaternionToMatrix3x3(q, r);
+  cars->GetPoint(i, p);
+  vtkNew<vtkMatrix4x4> place;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      place->SetElement(a, b, r[a][b]);
+    }
+    place->SetElement(a, 3, p[a]);
+  }
+  vtkNew<vtkTransform> transform;
+  transform->SetMatrix(place);
+  vtkNew<vtkTransformPolyDataFilter> tf;
+  tf->SetInputData(car);
+  tf->SetTransform(transform);
+  tf->Update();
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(tf->GetOutput());
+  const vtkIdType n = copy->GetNumberOfCells();
+  for (auto [array, name] : { std::make_pair(trainId, "TrainId"), std::make_pair(carIndex, "CarIndex") })
+  {
+    if (!array)
+    {
+      continue;
+    }
+    vtkNew<vtkIntArray> ids;
+    ids->SetName(name);
+    ids->SetNumberOfTuples(n);
+    ids->FillValue(static_cast<int>(array->GetTuple1(i)));
+    copy->GetCellData()->AddArray(ids);
+  }
+  return copy;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -125,32 +201,12 @@ int vtkMiniBayTrainCars::RequestData(
   }
 
   // The model's parts in scene axes and meters.
-  vtkNew<vtkTransform> toScene;
-  vtkMiniBayModelPlacement::SceneAxesTransform(this->ModelAxes, this->Scale, toScene);
-  vtkNew<vtkAppendPolyData> parts;
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(model))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        parts->AddInputData(PartInSceneAxes(part, toScene));
-      }
-    }
-  }
-  else if (auto* part = vtkPolyData::SafeDownCast(model))
-  {
-    parts->AddInputData(PartInSceneAxes(part, toScene));
-  }
-  if (parts->GetNumberOfInputConnections(0) == 0)
+  vtkSmartPointer<vtkPolyData> car = ModelInSceneAxes(model, this->ModelAxes, this->Scale);
+  if (!car)
   {
     vtkErrorMacro("The car model has no polydata part.");
     return 0;
   }
-  parts->Update();
-  vtkPolyData* car = parts->GetOutput();
   if (car->GetNumberOfPolys() + car->GetNumberOfStrips() == 0)
   {
     vtkErrorMacro("The car model has no polygons.");
@@ -163,41 +219,7 @@ int vtkMiniBayTrainCars::RequestData(
   vtkNew<vtkAppendPolyData> all;
   for (vtkIdType i = 0; i < cars->GetNumberOfPoints(); ++i)
   {
-    double q[4], r[3][3], p[3];
-    orientation->GetTuple(i, q);
-    vtkMath::QuaternionToMatrix3x3(q, r);
-    cars->GetPoint(i, p);
-    vtkNew<vtkMatrix4x4> place;
-    for (int a = 0; a < 3; ++a)
-    {
-      for (int b = 0; b < 3; ++b)
-      {
-        place->SetElement(a, b, r[a][b]);
-      }
-      place->SetElement(a, 3, p[a]);
-    }
-    vtkNew<vtkTransform> transform;
-    transform->SetMatrix(place);
-    vtkNew<vtkTransformPolyDataFilter> tf;
-    tf->SetInputData(car);
-    tf->SetTransform(transform);
-    tf->Update();
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(tf->GetOutput());
-    const vtkIdType n = copy->GetNumberOfCells();
-    for (auto [array, name] : { std::make_pair(trainId, "TrainId"), std::make_pair(carIndex, "CarIndex") })
-    {
-      if (!array)
-      {
-        continue;
-      }
-      vtkNew<vtkIntArray> ids;
-      ids->SetName(name);
-      ids->SetNumberOfTuples(n);
-      ids->FillValue(static_cast<int>(array->GetTuple1(i)));
-      copy->GetCellData()->AddArray(ids);
-    }
-    all->AddInputData(copy);
+    all->AddInputData(CarCopy(car, cars, i, orientation, trainId, carIndex));
   }
   if (all->GetNumberOfInputConnections(0) > 0)
   {
