@@ -2,6 +2,7 @@
 #include "vtkMiniBaySceneBlock.h"
 
 #include <vtkDataObjectTypes.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiBlockDataSet.h>
@@ -59,40 +60,68 @@ int vtkMiniBaySceneBlock::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMiniBaySceneBlock::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+vtkDataObject* vtkMiniBaySceneBlock::FindBlock(vtkDataObject* data) const
 {
-  vtkDataObject* data = vtkDataObject::GetData(inputVector[0], 0);
-  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
-  output->Initialize();
+  const char* type = vtkDataObjectTypes::GetClassNameFromTypeId(this->OutputType);
   auto* input = vtkMultiBlockDataSet::SafeDownCast(data);
   if (!input)
   {
     // A reader of one object: that object is the block.
-    if (data && data->IsA(output->GetClassName()))
-    {
-      output->ShallowCopy(data);
-    }
-    this->StampRequestedTime(output, outputVector);
-    return 1;
+    return data && type && data->IsA(type) ? data : nullptr;
   }
-  for (unsigned int i = 0; input && i < input->GetNumberOfBlocks(); ++i)
+  for (unsigned int i = 0; i < input->GetNumberOfBlocks(); ++i)
   {
     vtkInformation* meta = input->HasMetaData(i) ? input->GetMetaData(i) : nullptr;
     const char* name = meta ? meta->Get(vtkCompositeDataSet::NAME()) : nullptr;
     vtkDataObject* block = input->GetBlock(i);
-    if (name && this->BlockName == name && block && block->IsA(output->GetClassName()))
+    if (name && this->BlockName == name && block && type && block->IsA(type))
     {
-      output->ShallowCopy(block);
-      break;
+      return block;
     }
   }
-  this->StampRequestedTime(output, outputVector);
+  return nullptr;
+}
+
+int vtkMiniBaySceneBlock::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  auto* image = vtkImageData::SafeDownCast(this->FindBlock(vtkDataObject::GetData(inputVector[0], 0)));
+  if (image)
+  {
+    SetImageInformation(image, outputVector->GetInformationObject(0));
+  }
   return 1;
 }
 
-void vtkMiniBaySceneBlock::StampRequestedTime(vtkDataObject* output, vtkInformationVector* outputVector)
+int vtkMiniBaySceneBlock::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  output->Initialize();
+  if (vtkDataObject* block = this->FindBlock(vtkDataObject::GetData(inputVector[0], 0)))
+  {
+    output->ShallowCopy(block);
+  }
+  this->DescribeOutput(output, outputVector);
+  return 1;
+}
+
+void vtkMiniBaySceneBlock::SetImageInformation(vtkImageData* image, vtkInformation* info)
+{
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
+  info->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
+  info->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+}
+
+void vtkMiniBaySceneBlock::DescribeOutput(vtkDataObject* output, vtkInformationVector* outputVector)
+{
+  // A multiblock has no extent to hand on at information time: an image
+  // block's extent is its whole extent, known once it is here (image
+  // representations read it at their execution, which follows).
+  if (auto* image = vtkImageData::SafeDownCast(output))
+  {
+    SetImageInformation(image, outputVector->GetInformationObject(0));
+  }
   // The data are for the time asked for (clamped upstream): say so, or the
   // pipeline would re-execute at every update.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
