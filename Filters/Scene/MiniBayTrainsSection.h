@@ -75,6 +75,17 @@ public:
   const std::vector<vtkSmartPointer<vtkActor>>& GetActors() const { return this->Actors; }
 
 private:
+  /// The car model's reader (trains.model), updated (throws SceneError naming the known ids).
+  vtkAlgorithm* CarModel(SceneContext& ctx) const;
+  /// The train source of line `li`, its trains in the catalog, updated.
+  vtkSmartPointer<vtkMiniBayTrainSource> BuildSource(
+    SceneContext& ctx, size_t li, vtkAlgorithm* carReader);
+  /// Line `li`'s trains on its source, each a catalog entry drawing the car model.
+  void AddTrains(SceneContext& ctx, size_t li, vtkMiniBayTrainSource* src, vtkAlgorithm* carReader);
+  /// A stylized style's cars: vtkMiniBayTrainCars drawn by the stylized mapper.
+  void BuildStyledCars(
+    SceneContext& ctx, const StyleSettings& style, vtkAlgorithm* carReader, double k);
+
   std::string File;
   std::string Model;
   std::optional<StyleSettings> Style;

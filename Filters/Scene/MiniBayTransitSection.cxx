@@ -84,71 +84,83 @@ void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   this->Terrain = altitude == "terrain";
   if (v.contains("lines"))
   {
-    const auto& l = v.at("lines");
-    const std::string p = "transit.lines";
-    reader.RequireObject(l, p);
-    reader.CheckKeys(l, p, { "style", "width", "height" });
-    this->LineStyle = reader.String(l, "style", p, this->LineStyle);
-    if (this->LineStyle != "ribbon" && this->LineStyle != "tube" && this->LineStyle != "none")
-    {
-      reader.Fail("transit.lines.style",
-        "expected \"ribbon\", \"tube\" or \"none\", got \"" + this->LineStyle + "\"");
-    }
-    // The lines filter's parameters (MiniBayTransitLinesParameters.h): key, default, range.
-    this->LineWidth = reader.Number(l, p, TransitLinesParameters::Width, this->LineWidth);
-    this->LineHeight = reader.Number(l, p, TransitLinesParameters::Height, this->LineHeight);
+    this->ParseLines(v.at("lines"), reader);
   }
   if (v.contains("stations"))
   {
-    const auto& s = v.at("stations");
-    const std::string p = "transit.stations";
-    reader.RequireObject(s, p);
-    reader.CheckKeys(s, p,
-      { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor", "labelSpacing" });
-    this->LabelSpacing = reader.Number(s, "labelSpacing", p, this->LabelSpacing, 0.0, 1e6);
-    this->Markers = reader.Bool(s, "markers", p, this->Markers);
-    this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
-    this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
-    // The labels' font sizes (MiniBayLabelsParameters.h).
-    this->LabelSize = reader.Integer(s, "labelSize", p, this->LabelSize,
-      LabelsParameters::FontSize.IntMin(), LabelsParameters::FontSize.IntMax());
-    this->LabelHeight = reader.Number(s, "labelHeight", p, this->LabelHeight, 0.0, 10000.0);
-    if (s.contains("labelColor"))
-    {
-      reader.Color(s, "labelColor", p, this->LabelColor);
-    }
+    this->ParseStations(v.at("stations"), reader);
   }
   if (v.contains("trains"))
   {
-    const auto& t = v.at("trains");
-    const std::string p = "transit.trains";
-    reader.RequireObject(t, p);
-    reader.CheckKeys(t, p,
-      { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
-        "acceleration", "scale", "trackOffset" });
-    this->Model = reader.String(t, "model", p, "");
-    // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
-    namespace P = GTFSReaderParameters;
-    this->Cars = reader.Integer(t, p, P::NumberOfCars, this->Cars);
-    if (t.contains("carsPerRoute"))
-    {
-      const auto& c = t.at("carsPerRoute");
-      const std::string cp = "transit.trains.carsPerRoute";
-      reader.RequireObject(c, cp);
-      for (auto it = c.begin(); it != c.end(); ++it)
-      {
-        this->RouteCars[it.key()] = reader.Integer(c, it.key().c_str(), cp, this->Cars,
-          P::NumberOfCars.IntMin(), P::NumberOfCars.IntMax());
-      }
-    }
-    this->Tint = reader.Number(t, "tint", p, this->Tint, 0.0, 1.0);
-    this->CarLength = reader.Number(t, p, P::CarLength, this->CarLength);
-    this->CarGap = reader.Number(t, p, P::CarGap, this->CarGap);
-    this->BogieSpacing = reader.Number(t, p, P::BogieSpacing, this->BogieSpacing);
-    this->Acceleration = reader.Number(t, p, P::Acceleration, this->Acceleration);
-    this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
-    this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
+    this->ParseTrains(v.at("trains"), reader);
   }
+}
+
+void TransitSection::ParseLines(const nlohmann::json& l, const JsonReader& reader)
+{
+  const std::string p = "transit.lines";
+  reader.RequireObject(l, p);
+  reader.CheckKeys(l, p, { "style", "width", "height" });
+  this->LineStyle = reader.String(l, "style", p, this->LineStyle);
+  if (this->LineStyle != "ribbon" && this->LineStyle != "tube" && this->LineStyle != "none")
+  {
+    reader.Fail("transit.lines.style",
+      "expected \"ribbon\", \"tube\" or \"none\", got \"" + this->LineStyle + "\"");
+  }
+  // The lines filter's parameters (MiniBayTransitLinesParameters.h): key, default, range.
+  this->LineWidth = reader.Number(l, p, TransitLinesParameters::Width, this->LineWidth);
+  this->LineHeight = reader.Number(l, p, TransitLinesParameters::Height, this->LineHeight);
+}
+
+void TransitSection::ParseStations(const nlohmann::json& s, const JsonReader& reader)
+{
+  const std::string p = "transit.stations";
+  reader.RequireObject(s, p);
+  reader.CheckKeys(s, p,
+    { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor", "labelSpacing" });
+  this->LabelSpacing = reader.Number(s, "labelSpacing", p, this->LabelSpacing, 0.0, 1e6);
+  this->Markers = reader.Bool(s, "markers", p, this->Markers);
+  this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
+  this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
+  // The labels' font sizes (MiniBayLabelsParameters.h).
+  this->LabelSize = reader.Integer(s, "labelSize", p, this->LabelSize,
+    LabelsParameters::FontSize.IntMin(), LabelsParameters::FontSize.IntMax());
+  this->LabelHeight = reader.Number(s, "labelHeight", p, this->LabelHeight, 0.0, 10000.0);
+  if (s.contains("labelColor"))
+  {
+    reader.Color(s, "labelColor", p, this->LabelColor);
+  }
+}
+
+void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& reader)
+{
+  const std::string p = "transit.trains";
+  reader.RequireObject(t, p);
+  reader.CheckKeys(t, p,
+    { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
+      "acceleration", "scale", "trackOffset" });
+  this->Model = reader.String(t, "model", p, "");
+  // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
+  namespace P = GTFSReaderParameters;
+  this->Cars = reader.Integer(t, p, P::NumberOfCars, this->Cars);
+  if (t.contains("carsPerRoute"))
+  {
+    const auto& c = t.at("carsPerRoute");
+    const std::string cp = "transit.trains.carsPerRoute";
+    reader.RequireObject(c, cp);
+    for (auto it = c.begin(); it != c.end(); ++it)
+    {
+      this->RouteCars[it.key()] = reader.Integer(c, it.key().c_str(), cp, this->Cars,
+        P::NumberOfCars.IntMin(), P::NumberOfCars.IntMax());
+    }
+  }
+  this->Tint = reader.Number(t, "tint", p, this->Tint, 0.0, 1.0);
+  this->CarLength = reader.Number(t, p, P::CarLength, this->CarLength);
+  this->CarGap = reader.Number(t, p, P::CarGap, this->CarGap);
+  this->BogieSpacing = reader.Number(t, p, P::BogieSpacing, this->BogieSpacing);
+  this->Acceleration = reader.Number(t, p, P::Acceleration, this->Acceleration);
+  this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
+  this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
 }
 
 void TransitSection::Build(SceneContext& ctx)
@@ -157,6 +169,39 @@ void TransitSection::Build(SceneContext& ctx)
   {
     return; // no "transit" in this scene
   }
+  const std::string feed = this->FeedPath(ctx);
+  const std::string date = !this->ServiceDate.empty() ? this->ServiceDate : ctx.Date;
+  if (date.empty())
+  {
+    throw SceneError(this->File + ": transit.serviceDate: missing (give it, or time.date)");
+  }
+
+  this->BuildReader(ctx, feed, date);
+
+  const double k = ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]);
+  // Lines in their route colors, lifted a little above the ground.
+  if (this->LineStyle != "none")
+  {
+    this->BuildLines(ctx, k);
+  }
+
+  // Stations: a white disc each, and its name on a billboard above it.
+  vtkPolyData* stations = this->Reader->GetOutput(vtkMiniBayGTFSReader::STATIONS);
+  if (this->Markers)
+  {
+    this->BuildMarkers(ctx, stations, k);
+  }
+  if (this->LabelsOn)
+  {
+    this->BuildLabels(ctx, stations, k);
+  }
+
+  this->BuildCars(ctx, k);
+  ModelsSection::KeepNearPlaneClose(ctx.Renderer);
+}
+
+std::string TransitSection::FeedPath(const SceneContext& ctx) const
+{
   // The feed: beside the scene file, else in $MINIBAY_GTFS_DIR.
   std::string feed = this->Feed;
   if (!vtksys::SystemTools::FileIsFullPath(feed))
@@ -177,13 +222,11 @@ void TransitSection::Build(SceneContext& ctx)
     }
     feed = alt;
   }
-  const std::string date = !this->ServiceDate.empty() ? this->ServiceDate : ctx.Date;
-  if (date.empty())
-  {
-    throw SceneError(this->File + ": transit.serviceDate: missing (give it, or time.date)");
-  }
+  return feed;
+}
 
-  const double k = ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]);
+void TransitSection::BuildReader(SceneContext& ctx, const std::string& feed, const std::string& date)
+{
   this->Reader = vtkSmartPointer<vtkMiniBayGTFSReader>::New();
   this->Reader->SetFileName(feed.c_str());
   this->Reader->SetServiceDate(date.c_str());
@@ -216,101 +259,96 @@ void TransitSection::Build(SceneContext& ctx)
     }
   }
   UpdateOrThrow(this->Reader, this->File + ": transit");
+  this->ReportReaderWarnings(ctx);
+}
+
+void TransitSection::ReportReaderWarnings(SceneContext& ctx) const
+{
+  vtkNew<vtkStringArray> warnings;
+  this->Reader->GetWarnings(warnings);
+  for (vtkIdType i = 0; i < warnings->GetNumberOfValues() && i < 5; ++i)
   {
-    vtkNew<vtkStringArray> warnings;
-    this->Reader->GetWarnings(warnings);
-    for (vtkIdType i = 0; i < warnings->GetNumberOfValues() && i < 5; ++i)
-    {
-      ctx.Warnings.push_back(this->File + ": transit.feed: " + warnings->GetValue(i));
-    }
-    if (warnings->GetNumberOfValues() > 5)
-    {
-      ctx.Warnings.push_back(this->File + ": transit.feed: " +
-        std::to_string(warnings->GetNumberOfValues() - 5) + " more warnings");
-    }
+    ctx.Warnings.push_back(this->File + ": transit.feed: " + warnings->GetValue(i));
+  }
+  if (warnings->GetNumberOfValues() > 5)
+  {
+    ctx.Warnings.push_back(this->File + ": transit.feed: " +
+      std::to_string(warnings->GetNumberOfValues() - 5) + " more warnings");
   }
   if (!ctx.TimeZone.empty() && ctx.TimeZone != this->Reader->GetTimeZone())
   {
     ctx.Warnings.push_back(this->File + ": transit: the feed's time zone (" +
       this->Reader->GetTimeZone() + ") differs from time.timeZone (" + ctx.TimeZone + ")");
   }
+}
 
-  // Lines in their route colors, lifted a little above the ground.
-  if (this->LineStyle != "none")
-  {
-    this->BuildLines(ctx, k);
-  }
+void TransitSection::BuildMarkers(SceneContext& ctx, vtkPolyData* stations, double k)
+{
+  // A white disc each.
+  vtkNew<vtkCylinderSource> disc;
+  disc->SetRadius(this->MarkerSize / 2.0);
+  disc->SetHeight(std::max(this->MarkerSize / 6.0, 2.0 * this->LineHeight * k + 1.0));
+  disc->SetResolution(24);
+  vtkNew<vtkTransform> axis;
+  axis->RotateX(90.0); // the cylinder's axis along +Z
+  vtkNew<vtkTransformPolyDataFilter> upright;
+  upright->SetInputConnection(disc->GetOutputPort());
+  upright->SetTransform(axis);
+  vtkNew<vtkGlyph3DMapper> mapper;
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(stations);
+  mapper->SetInputData(copy);
+  mapper->SetSourceConnection(upright->GetOutputPort());
+  mapper->ScalingOff();
+  mapper->OrientOff();
+  mapper->ScalarVisibilityOff();
+  this->StationsActor = vtkSmartPointer<vtkActor>::New();
+  this->StationsActor->SetMapper(mapper);
+  this->StationsActor->GetProperty()->SetColor(0.97, 0.97, 0.97);
+  ModelsSection::ApplyStockLighting(this->StationsActor);
+  ctx.Renderer->AddActor(this->StationsActor);
+}
 
-  // Stations: a white disc each, and its name on a billboard above it.
-  vtkPolyData* stations = this->Reader->GetOutput(vtkMiniBayGTFSReader::STATIONS);
-  if (this->Markers)
+void TransitSection::BuildLabels(SceneContext& ctx, vtkPolyData* stations, double k)
+{
+  // Each station's name on a billboard above it.
+  auto* names = vtkStringArray::SafeDownCast(stations->GetPointData()->GetAbstractArray("StopName"));
+  vtkNew<vtkPoints> anchors;
+  vtkNew<vtkStringArray> text;
+  text->SetName("Label");
+  std::vector<std::array<double, 3>> labeled;
+  for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
   {
-    vtkNew<vtkCylinderSource> disc;
-    disc->SetRadius(this->MarkerSize / 2.0);
-    disc->SetHeight(std::max(this->MarkerSize / 6.0, 2.0 * this->LineHeight * k + 1.0));
-    disc->SetResolution(24);
-    vtkNew<vtkTransform> axis;
-    axis->RotateX(90.0); // the cylinder's axis along +Z
-    vtkNew<vtkTransformPolyDataFilter> upright;
-    upright->SetInputConnection(disc->GetOutputPort());
-    upright->SetTransform(axis);
-    vtkNew<vtkGlyph3DMapper> mapper;
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(stations);
-    mapper->SetInputData(copy);
-    mapper->SetSourceConnection(upright->GetOutputPort());
-    mapper->ScalingOff();
-    mapper->OrientOff();
-    mapper->ScalarVisibilityOff();
-    this->StationsActor = vtkSmartPointer<vtkActor>::New();
-    this->StationsActor->SetMapper(mapper);
-    this->StationsActor->GetProperty()->SetColor(0.97, 0.97, 0.97);
-    ModelsSection::ApplyStockLighting(this->StationsActor);
-    ctx.Renderer->AddActor(this->StationsActor);
-  }
-  if (this->LabelsOn)
-  {
-    auto* names = vtkStringArray::SafeDownCast(stations->GetPointData()->GetAbstractArray("StopName"));
-    vtkNew<vtkPoints> anchors;
-    vtkNew<vtkStringArray> text;
-    text->SetName("Label");
-    std::vector<std::array<double, 3>> labeled;
-    for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
+    double p[3];
+    stations->GetPoint(i, p);
+    // Decluttering: no label within labelSpacing meters of one already placed.
+    bool crowded = false;
+    for (const auto& q : labeled)
     {
-      double p[3];
-      stations->GetPoint(i, p);
-      // Decluttering: no label within labelSpacing meters of one already placed.
-      bool crowded = false;
-      for (const auto& q : labeled)
-      {
-        crowded = crowded || std::hypot(p[0] - q[0], p[1] - q[1]) < this->LabelSpacing;
-      }
-      if (crowded)
-      {
-        continue;
-      }
-      labeled.push_back({ { p[0], p[1], p[2] } });
-      anchors->InsertNextPoint(p[0], p[1], p[2] + this->LabelHeight * k);
-      text->InsertNextValue(names->GetValue(i));
+      crowded = crowded || std::hypot(p[0] - q[0], p[1] - q[1]) < this->LabelSpacing;
     }
-    vtkNew<vtkPolyData> points;
-    points->SetPoints(anchors);
-    points->GetPointData()->AddArray(text);
-    this->Labels = vtkSmartPointer<vtkMiniBayLabels>::New();
-    this->Labels->SetModeToBillboard();
-    this->Labels->SetInputData(points);
-    vtkTextProperty* tp = this->Labels->GetTextProperty();
-    tp->SetFontSize(this->LabelSize);
-    tp->SetColor(this->LabelColor);
-    tp->BoldOn();
-    tp->ShadowOn();
-    tp->SetJustificationToCentered();
-    tp->SetVerticalJustificationToBottom();
-    ctx.Renderer->AddViewProp(this->Labels);
+    if (crowded)
+    {
+      continue;
+    }
+    labeled.push_back({ { p[0], p[1], p[2] } });
+    anchors->InsertNextPoint(p[0], p[1], p[2] + this->LabelHeight * k);
+    text->InsertNextValue(names->GetValue(i));
   }
-
-  this->BuildCars(ctx, k);
-  ModelsSection::KeepNearPlaneClose(ctx.Renderer);
+  vtkNew<vtkPolyData> points;
+  points->SetPoints(anchors);
+  points->GetPointData()->AddArray(text);
+  this->Labels = vtkSmartPointer<vtkMiniBayLabels>::New();
+  this->Labels->SetModeToBillboard();
+  this->Labels->SetInputData(points);
+  vtkTextProperty* tp = this->Labels->GetTextProperty();
+  tp->SetFontSize(this->LabelSize);
+  tp->SetColor(this->LabelColor);
+  tp->BoldOn();
+  tp->ShadowOn();
+  tp->SetJustificationToCentered();
+  tp->SetVerticalJustificationToBottom();
+  ctx.Renderer->AddViewProp(this->Labels);
 }
 
 double TransitSection::CarScale() const
@@ -399,6 +437,12 @@ void TransitSection::SetTime(SceneContext& ctx, double t)
   this->Reader->SetTime(t);
   UpdateOrThrow(this->Reader, this->File + ": transit");
 
+  this->UpdateCars(ctx);
+  this->UpdateCatalog(ctx);
+}
+
+void TransitSection::UpdateCars(SceneContext& ctx)
+{
   // The cars, each model part tinted toward its route color.
   vtkPolyData* cars = this->Reader->GetOutput(vtkMiniBayGTFSReader::CARS);
   auto points = vtkSmartPointer<vtkPolyData>::New();
@@ -444,7 +488,10 @@ void TransitSection::SetTime(SceneContext& ctx, double t)
   {
     mapper->SetInputData(this->CarPoints);
   }
+}
 
+void TransitSection::UpdateCatalog(SceneContext& ctx)
+{
   // Every running train is a catalog entry <prefix>-<run>, its data carrying the trip id.
   vtkPolyData* trains = this->Reader->GetOutput(vtkMiniBayGTFSReader::TRAINS);
   auto* trip = vtkStringArray::SafeDownCast(trains->GetPointData()->GetAbstractArray("TripId"));

@@ -53,6 +53,26 @@ public:
   const std::set<std::string>& GetTrainIds() const { return this->TrainIds; }
 
 private:
+  ///@{
+  /// Parse's parts: `transit.lines`, `transit.stations`, `transit.trains`.
+  void ParseLines(const nlohmann::json& lines, const JsonReader& reader);
+  void ParseStations(const nlohmann::json& stations, const JsonReader& reader);
+  void ParseTrains(const nlohmann::json& trains, const JsonReader& reader);
+  ///@}
+  /// The feed: beside the scene file, else in $MINIBAY_GTFS_DIR (throws SceneError).
+  std::string FeedPath(const SceneContext& ctx) const;
+  /// The GTFS reader on the feed with the section's settings, updated.
+  void BuildReader(SceneContext& ctx, const std::string& feed, const std::string& date);
+  /// The reader's warnings (the first five) and a time zone other than time.timeZone.
+  void ReportReaderWarnings(SceneContext& ctx) const;
+  /// A white disc at every station.
+  void BuildMarkers(SceneContext& ctx, vtkPolyData* stations, double k);
+  /// The stations' names on billboards, decluttered by stations.labelSpacing.
+  void BuildLabels(SceneContext& ctx, vtkPolyData* stations, double k);
+  /// The reader's cars lifted onto the lines, with a tint array per car part.
+  void UpdateCars(SceneContext& ctx);
+  /// One catalog entry per running train (added, moved, removed).
+  void UpdateCatalog(SceneContext& ctx);
   /// The lines (vtkMiniBayTransitLines on the reader's network) and their actor.
   void BuildLines(SceneContext& ctx, double k);
   /// The drawn cars' scale: trains.scale as far as the reader's (clamped) car length follows it.
