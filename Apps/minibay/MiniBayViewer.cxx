@@ -5,6 +5,8 @@
 #include "MiniBayImageOutput.h"
 #include "vtkMiniBayFlightStyle.h"
 
+#include <MiniBayTime.h>
+
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkAlgorithm.h>
@@ -77,40 +79,10 @@ std::string Clock(double t)
 /// Clock entry: "8", "0830", "8:30", "08:30:15" -> seconds of the day; false if malformed.
 bool ParseClock(const std::string& text, double& seconds)
 {
-  int part[3] = { 0, 0, 0 };
-  int n = 0;
-  if (text.find(':') != std::string::npos)
-  {
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ':'))
-    {
-      if (n >= 3 || item.empty() || item.size() > 2)
-      {
-        return false;
-      }
-      part[n++] = std::stoi(item);
-    }
-  }
-  else if (!text.empty() && text.size() <= 6)
-  {
-    // H, HH, HMM, HHMM, HHMMSS
-    const std::string t = text.size() % 2 ? "0" + text : text;
-    for (size_t i = 0; i < t.size(); i += 2)
-    {
-      part[n++] = std::stoi(t.substr(i, 2));
-    }
-  }
-  else
-  {
-    return false;
-  }
-  if (part[0] > 47 || part[1] > 59 || part[2] > 59)
-  {
-    return false;
-  }
-  seconds = part[0] * 3600.0 + part[1] * 60.0 + part[2];
-  return true;
+  minibay::ClockFormat entry;
+  entry.MaxHours = 47;
+  entry.AllowDigitsOnly = true;
+  return minibay::ParseClockTime(text, seconds, entry);
 }
 
 double BoxDistance(const double b[6], const double p[3])

@@ -87,7 +87,7 @@ void CheckSize(int w, int h)
 double ParseTime(const std::string& text)
 {
   double time = 0.0;
-  if (!minibay::ParseClock(text, time))
+  if (!minibay::ParseClockTime(text, time, minibay::SceneClockFormat()))
   {
     char* end = nullptr;
     time = std::strtod(text.c_str(), &end);

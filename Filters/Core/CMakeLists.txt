@@ -4,21 +4,24 @@ set(classes
   vtkMiniBayGeolocate)
 # Plain-C++ cores shared with the other modules (installed, not wrapped):
 # geodesy, Web Mercator (its latitude limit included), atomic file output,
-# checked input files, printable message text.
+# checked input files, printable message text, clock times and dates.
 set(nowrap_headers
   MiniBayAtomicFile.h
   MiniBayGeodesy.h
   MiniBayInputFile.h
   MiniBayMessage.h
   MiniBayMercator.h
-  MiniBayParameter.h)
+  MiniBayParameter.h
+  MiniBayTime.h)
 set(sources
   MiniBayAtomicFile.cxx
   MiniBayGeodesy.cxx
   MiniBayInputFile.cxx
-  MiniBayMessage.cxx)
+  MiniBayMessage.cxx
+  MiniBayTime.cxx)
 
 vtk_module_find_package(PACKAGE GeographicLib)
+vtk_module_find_package(PACKAGE date)
 
 vtk_module_add_module(MiniBay::Core
   CLASSES ${classes}
@@ -26,5 +29,5 @@ vtk_module_add_module(MiniBay::Core
   NOWRAP_HEADERS ${nowrap_headers})
 
 vtk_module_include(MiniBay::Core PRIVATE ${GeographicLib_INCLUDE_DIRS})
-vtk_module_link(MiniBay::Core PRIVATE ${GeographicLib_LIBRARIES})
+vtk_module_link(MiniBay::Core PRIVATE ${GeographicLib_LIBRARIES} date::date)
 vtk_module_compile_options(MiniBay::Core PRIVATE ${MINIBAY_WARNING_FLAGS})

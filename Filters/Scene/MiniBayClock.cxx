@@ -5,7 +5,6 @@
 #include <date/tz.h>
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace minibay
@@ -15,37 +14,21 @@ namespace
 bool ParseYMD(const std::string& text, date::year_month_day& ymd)
 {
   int y, m, d;
-  char tail;
-  if (text.size() != 10 || std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &y, &m, &d, &tail) != 3)
+  if (!ParseCalendarDate(text, y, m, d))
   {
     return false;
   }
   ymd = date::year_month_day{ date::year(y), date::month(static_cast<unsigned>(m)),
     date::day(static_cast<unsigned>(d)) };
-  return ymd.ok();
+  return true;
 }
 }
 
-bool ParseClock(const std::string& text, double& seconds)
+ClockFormat SceneClockFormat()
 {
-  int h, m, s = 0, n = 0;
-  if (std::sscanf(text.c_str(), "%d:%2d:%2d%n", &h, &m, &s, &n) == 3 && n == static_cast<int>(text.size()))
-  {
-  }
-  else if (std::sscanf(text.c_str(), "%d:%2d%n", &h, &m, &n) == 2 && n == static_cast<int>(text.size()))
-  {
-    s = 0;
-  }
-  else
-  {
-    return false;
-  }
-  if (h < 0 || h > 99 || m < 0 || m > 59 || s < 0 || s > 59 || text[0] == '-' || text[0] == '+')
-  {
-    return false;
-  }
-  seconds = h * 3600.0 + m * 60.0 + s;
-  return true;
+  ClockFormat format;
+  format.MaxHours = 99;
+  return format;
 }
 
 bool CheckSceneTime(double t, std::string& error)
@@ -68,7 +51,7 @@ double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const 
   {
     double s;
     const std::string text = obj.at(key).get<std::string>();
-    if (!ParseClock(text, s))
+    if (!ParseClockTime(text, s, SceneClockFormat()))
     {
       reader.Fail(JsonReader::Join(path, key),
         "expected seconds or a clock time \"HH:MM:SS\", got \"" + text + "\"");

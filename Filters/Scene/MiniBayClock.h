@@ -10,6 +10,8 @@
 
 #include "MiniBayJson.h"
 
+#include <MiniBayTime.h>
+
 #include <string>
 
 namespace minibay
@@ -27,14 +29,18 @@ constexpr double MaxSceneTime = 366.0 * 86400.0;
  */
 bool CheckSceneTime(double t, std::string& error);
 
-/// "H:MM", "HH:MM:SS" (hours may pass 24) to seconds; false if malformed.
-bool ParseClock(const std::string& text, double& seconds);
+/**
+ * How the scene's clock times are written (time.start, time.end, `minibay
+ * render --time`): "H:MM" or "HH:MM:SS", hours up to 99 (past midnight, as
+ * GTFS times); parsed by ParseClockTime (MiniBayTime.h).
+ */
+ClockFormat SceneClockFormat();
 
-/// A number of seconds, or a clock string (ParseClock); SceneError naming the field otherwise.
+/// A number of seconds, or a clock string (SceneClockFormat); SceneError naming the field otherwise.
 double ClockOrNumber(const JsonReader& reader, const nlohmann::json& obj, const char* key,
   const std::string& path, double def);
 
-/// Check time.date (YYYY-MM-DD, a real date) and time.timeZone (an IANA name) when given.
+/// Check time.date (YYYY-MM-DD, a real date: ParseCalendarDate) and time.timeZone (an IANA name) when given.
 void CheckDateAndZone(const JsonReader& reader, const std::string& date, const std::string& zone);
 
 /**

@@ -4,6 +4,7 @@
 #include "MiniBayCarGlyphs.h"
 #include "MiniBayModelsSection.h"
 
+#include <MiniBayTime.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
 #include <vtkCylinderSource.h>
@@ -36,8 +37,8 @@ namespace
 {
 bool LooksLikeDate(const std::string& s)
 {
-  return s.size() == 10 && s[4] == '-' && s[7] == '-' &&
-    std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || c == '-'; });
+  int year, month, day;
+  return ParseCalendarDate(s, year, month, day); // MiniBayTime.h
 }
 }
 

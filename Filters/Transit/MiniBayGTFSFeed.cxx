@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayGTFSFeed.h"
 
+#include <MiniBayTime.h>
+
 #include <csv.h>
 #include <date/date.h>
 #include <date/tz.h>
@@ -1199,25 +1201,12 @@ std::uint64_t Frequency::Count() const
 bool ParseDate(const std::string& text, Day& day)
 {
   int y, mo, d;
-  char tail;
-  if (text.size() == 8 && text.find_first_not_of("0123456789") == std::string::npos)
-  {
-    y = std::stoi(text.substr(0, 4));
-    mo = std::stoi(text.substr(4, 2));
-    d = std::stoi(text.substr(6, 2));
-  }
-  else if (text.size() != 10 ||
-    std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &y, &mo, &d, &tail) != 3 || text[4] != '-' ||
-    text[7] != '-')
+  if (!ParseCalendarDate(text, y, mo, d, /*allowCompact=*/true))
   {
     return false;
   }
   const date::year_month_day ymd{ date::year(y), date::month(static_cast<unsigned>(mo)),
     date::day(static_cast<unsigned>(d)) };
-  if (!ymd.ok())
-  {
-    return false;
-  }
   day = static_cast<Day>(date::sys_days(ymd).time_since_epoch().count());
   return true;
 }
@@ -1239,26 +1228,10 @@ int Weekday(Day day)
 
 bool ParseTime(const std::string& text, double& seconds)
 {
-  const auto c1 = text.find(':');
-  if (c1 == std::string::npos || c1 < 1 || c1 > 3 || text.size() != c1 + 6 || text[c1 + 3] != ':')
-  {
-    return false;
-  }
-  const std::string h = text.substr(0, c1), m = text.substr(c1 + 1, 2), s = text.substr(c1 + 4, 2);
-  for (const auto* part : { &h, &m, &s })
-  {
-    if (part->find_first_not_of("0123456789") != std::string::npos)
-    {
-      return false;
-    }
-  }
-  const int hh = std::stoi(h), mm = std::stoi(m), ss = std::stoi(s);
-  if (mm > 59 || ss > 59)
-  {
-    return false;
-  }
-  seconds = hh * 3600.0 + mm * 60.0 + ss;
-  return true;
+  ClockFormat format;
+  format.MaxHours = 999;
+  format.RequireSeconds = true;
+  return ParseClockTime(text, seconds, format);
 }
 
 std::string Route::DisplayName() const

@@ -3,6 +3,7 @@ minibay_add_cxx_tests(MiniBayFiltersTests
   TESTS
     TestMiniBayAtomicFile
     TestMiniBayInputFile
+    TestMiniBayTime
     TestMiniBayFrame
     TestMiniBayGeolocate
     TestMiniBayTerrainAccuracy
