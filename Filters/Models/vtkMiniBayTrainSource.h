@@ -17,7 +17,8 @@
  * stopped train is centered on its station. At Time t each car is placed by
  * arc length: its front and rear bogies (BogieSpacing apart) sit on the
  * track, the car's center is between them and it points from the rear bogie
- * to the front one, so cars follow curves rather than a straight line.
+ * to the front one, so cars follow curves rather than a straight line
+ * (MiniBayCarPlacement, shared with vtkMiniBayGTFSReader).
  *
  * The output is one vertex per visible car, train-major, in the scene frame
  * (stamped), with point data `Orientation` (quaternion w, x, y, z of the

@@ -21,8 +21,9 @@
  *   (degrees clockwise from north, along the track), `Speed` (m/s),
  *   `DistanceAlong` (m along its track), `RouteColor`, `RunIndex` (the
  *   trip's run of the day, stable while it runs).
- * - 3 **Cars**: one vertex per car of each running train, placed by the
- *   bogie logic of vtkMiniBayTrainSource (front and rear bogies on the track),
+ * - 3 **Cars**: one vertex per car of each running train, placed by
+ *   MiniBayCarPlacement, vtkMiniBayTrainSource's bogie logic (front and rear
+ *   bogies on the track), TrackOffset to the right of travel,
  *   point data `Orientation` (quaternion for a Z-up, +Y-forward model, as
  *   vtkMiniBayTrainCars and vtkGlyph3DMapper take it), `Heading`, `Pitch`,
  *   `Speed`, `TrainId` (row in Trains), `CarIndex`, `RouteColor`.

@@ -1,6 +1,7 @@
 # Models, scene catalog, trains.
 minibay_add_cxx_tests(MiniBayModelsTests
   TESTS
+    TestMiniBayCarPlacement
     TestMiniBayGLTFModelReader
     TestMiniBayGLTFModelReaderBadInput
     TestMiniBayModelPlacement
