@@ -228,6 +228,70 @@ vtkSmartPointer<vtkImageData> GatherOnFirst(
   all->GetPointData()->AddArray(values);
   return all;
 }
+
+/// The density grid of an image's array (values as float, x fastest: VTK's order).
+openvdb::FloatGrid::Ptr DensityGrid(
+  vtkImageData* image, vtkDataArray* array, const std::string& gridName)
+{
+  std::vector<float> converted;
+  const float* data = nullptr;
+  const vtkIdType n = array->GetNumberOfTuples();
+  if (array->GetDataType() == VTK_FLOAT)
+  {
+    data = static_cast<const float*>(array->GetVoidPointer(0));
+  }
+  else
+  {
+    converted.resize(static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      converted[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+    }
+    data = converted.data();
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  double direction[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction[3 * r + c] = image->GetDirectionMatrix()->GetElement(r, c);
+    }
+  }
+  return minibay::MakeDensityGrid(
+    n > 0 ? data : nullptr, extent, image->GetOrigin(), image->GetSpacing(), direction, gridName);
+}
+
+/// One-tuple field-data arrays (strings, numbers, 3-vectors) as the grid's metadata.
+void FieldDataToMeta(vtkFieldData* fd, openvdb::GridBase& grid)
+{
+  for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = fd->GetAbstractArray(i);
+    if (!a || !a->GetName() || Reserved(a->GetName()) || a->GetNumberOfTuples() != 1)
+    {
+      continue;
+    }
+    const std::string name = a->GetName();
+    if (auto* s = vtkStringArray::SafeDownCast(a))
+    {
+      grid.insertMeta(name, openvdb::StringMetadata(s->GetValue(0)));
+    }
+    else if (auto* d = vtkDataArray::SafeDownCast(a))
+    {
+      if (d->GetNumberOfComponents() == 1)
+      {
+        grid.insertMeta(name, openvdb::DoubleMetadata(d->GetComponent(0, 0)));
+      }
+      else if (d->GetNumberOfComponents() == 3)
+      {
+        const double* v = d->GetTuple3(0);
+        grid.insertMeta(name, openvdb::Vec3DMetadata(openvdb::Vec3d(v[0], v[1], v[2])));
+      }
+    }
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -299,69 +363,12 @@ void vtkMiniBayVDBWriter::WriteData()
     return;
   }
   const std::string gridName = this->GridName && *this->GridName ? this->GridName : "density";
-
   openvdb::FloatGrid::Ptr grid;
   try
   {
-    // Values as float, x fastest (VTK's order).
-    std::vector<float> converted;
-    const float* data = nullptr;
-    const vtkIdType n = array->GetNumberOfTuples();
-    if (array->GetDataType() == VTK_FLOAT)
-    {
-      data = static_cast<const float*>(array->GetVoidPointer(0));
-    }
-    else
-    {
-      converted.resize(static_cast<size_t>(n));
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        converted[static_cast<size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
-      }
-      data = converted.data();
-    }
-    int extent[6];
-    image->GetExtent(extent);
-    double direction[9];
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        direction[3 * r + c] = image->GetDirectionMatrix()->GetElement(r, c);
-      }
-    }
-    grid = minibay::MakeDensityGrid(
-      n > 0 ? data : nullptr, extent, image->GetOrigin(), image->GetSpacing(), direction, gridName);
-
-    // Field data -> metadata.
-    vtkFieldData* fd = image->GetFieldData();
-    for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* a = fd->GetAbstractArray(i);
-      if (!a || !a->GetName() || Reserved(a->GetName()) || a->GetNumberOfTuples() != 1)
-      {
-        continue;
-      }
-      const std::string name = a->GetName();
-      if (auto* s = vtkStringArray::SafeDownCast(a))
-      {
-        grid->insertMeta(name, openvdb::StringMetadata(s->GetValue(0)));
-      }
-      else if (auto* d = vtkDataArray::SafeDownCast(a))
-      {
-        if (d->GetNumberOfComponents() == 1)
-        {
-          grid->insertMeta(name, openvdb::DoubleMetadata(d->GetComponent(0, 0)));
-        }
-        else if (d->GetNumberOfComponents() == 3)
-        {
-          const double* v = d->GetTuple3(0);
-          grid->insertMeta(name, openvdb::Vec3DMetadata(openvdb::Vec3d(v[0], v[1], v[2])));
-        }
-      }
-    }
+    grid = DensityGrid(image, array, gridName);
+    FieldDataToMeta(image->GetFieldData(), *grid);
     grid->setCreator(GetCreator());
-
   }
   catch (const std::bad_alloc&)
   {
@@ -375,7 +382,6 @@ void vtkMiniBayVDBWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
     return;
   }
-
   std::string error;
   const bool written = minibay::WriteFileAtomically(
     fileName,
