@@ -60,7 +60,8 @@ const char* const TerrainSection::TerrainId = "terrain";
 const char* TerrainSection::QuadHint()
 {
   return "get the USGS 7.5-minute DEMs 'SAN FRANCISCO NORTH, CA' (sf_north.dem) and "
-         "'SAN FRANCISCO SOUTH, CA' (sf_south.dem), then pass --dem-dir or set MINIBAY_DEM_DIR";
+         "'SAN FRANCISCO SOUTH, CA' (sf_south.dem), then give their folder as the DEM folder or "
+         "set MINIBAY_DEM_DIR";
 }
 
 void TerrainSection::Parse(const nlohmann::json& v, const JsonReader& reader)

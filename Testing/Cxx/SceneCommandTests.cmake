@@ -101,5 +101,9 @@ add_test(NAME MiniBay::SceneHeaderKeys
   COMMAND "${CMAKE_COMMAND}" -DMODE=keys "-DHEADER=${PROJECT_SOURCE_DIR}/Filters/Scene/MiniBayScene.h"
     "-DMINIBAY=$<TARGET_FILE:minibay>" "-DSCENE=${_scenes}/unknown_key.json" "-DOUT=${_tmp}/keys.png"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/SceneHeaderCheck.cmake")
-set_tests_properties(MiniBay::SceneHeaderGuards MiniBay::SceneHeaderKeys PROPERTIES
+# The libraries' messages name scene keys and properties, never the command's flags.
+add_test(NAME MiniBay::LibraryMessagesNoFlags
+  COMMAND "${CMAKE_COMMAND}" -DMODE=flags "-DDIR=${PROJECT_SOURCE_DIR}/Filters"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/SceneHeaderCheck.cmake")
+set_tests_properties(MiniBay::SceneHeaderGuards MiniBay::SceneHeaderKeys MiniBay::LibraryMessagesNoFlags PROPERTIES
   LABELS "scene" ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}")

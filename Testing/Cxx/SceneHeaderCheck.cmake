@@ -1,11 +1,15 @@
 cmake_minimum_required(VERSION 3.16)
-# Checks of the scene library's headers (cmake -P).
+# Checks of the libraries' sources (cmake -P).
 #   MODE guards: every header under DIR ends with its include guard's #endif
 #                (nothing but blank lines and comments after it).
 #   MODE keys:   the top-level keys MiniBayScene.h's @file comment names (in
 #                backquotes) are exactly the keys the scene accepts, as the
 #                unknown-key error of `minibay render SCENE` lists them
 #                (plus `$schema`, accepted and not listed).
+#   MODE flags:  no message of the libraries under DIR (a string literal in a
+#                .cxx) names a command-line flag (`--size`): ParaView and
+#                pvpython users never typed one. The library names the scene
+#                key or property; the command line adds its flag.
 if (MODE STREQUAL "guards")
   file(GLOB _headers "${DIR}/*.h")
   set(_bad)
@@ -59,6 +63,24 @@ elseif (MODE STREQUAL "keys")
     message(FATAL_ERROR "${HEADER}: the list of top-level keys is wrong: ${_wrong}")
   endif ()
   message(STATUS "documented keys: ${_documented}")
+elseif (MODE STREQUAL "flags")
+  file(GLOB_RECURSE _sources "${DIR}/*.cxx")
+  set(_bad)
+  foreach (_f IN LISTS _sources)
+    file(STRINGS "${_f}" _lines REGEX "\"[^\"]*--[a-z][^\"]*\"")
+    foreach (_line IN LISTS _lines)
+      if (NOT _line MATCHES "^[ \t]*(//|\\*)")
+        string(STRIP "${_line}" _line)
+        list(APPEND _bad "${_f}: ${_line}")
+      endif ()
+    endforeach ()
+  endforeach ()
+  if (_bad)
+    string(REPLACE ";" "\n  " _bad "${_bad}")
+    message(FATAL_ERROR "messages that name a command-line flag:\n  ${_bad}")
+  endif ()
+  list(LENGTH _sources _n)
+  message(STATUS "${_n} sources name no command-line flag")
 else ()
-  message(FATAL_ERROR "MODE must be guards or keys")
+  message(FATAL_ERROR "MODE must be guards, keys or flags")
 endif ()
