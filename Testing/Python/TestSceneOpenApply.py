@@ -11,8 +11,9 @@ the limits are the requirements of the feature, given on the command line
 largest channel difference exceeds 8/255, --max-mean: mean absolute
 difference in 1/255). Also checked: the representation type, one
 sub-representation per object of the scene description, the sun as the
-view's one light (off while the scene is hidden), and the scene's camera
-after Render. Prints one
+view's one light (off while the scene is hidden), the scene's camera
+after Render, and a state file saved and loaded back drawing the same
+picture with one sun. Prints one
 OPEN-APPLY line with the figures.
 """
 import json
@@ -97,4 +98,23 @@ t.check(passed, "%s: the image differs from minibay render's beyond VTK's thresh
 t.check(differing <= max_differing, "%s: %.3f%% of pixels differ by more than 8/255 (limit %g%%)"
         % (scene_file, differing, max_differing))
 t.check(mean <= max_mean, "%s: mean difference %.3f/255 (limit %g)" % (scene_file, mean, max_mean))
+
+# A state file brings the view back as it was: the same picture, one sun.
+state = os.path.join(args.temp, "open_apply_%s.pvsm" % name)
+simple.SaveState(state)
+simple.ResetSession()
+t.load_plugin(args, globals())
+simple.LoadState(state)
+view = simple.GetActiveViewOrCreate("RenderView")
+view.ViewSize = [width, height]
+source = list(simple.GetSources().values())[0]
+t.check(simple.GetDisplayProperties(source, view).GetXMLName() == "MiniBaySceneRepresentation"
+        and len(view.AdditionalLights) == 1,
+        "%s: the state came back with %d lights" % (scene_file, len(view.AdditionalLights)))
+simple.Render(view)
+state_png = os.path.join(args.temp, "open_apply_%s_state.png" % name)
+simple.SaveScreenshot(state_png, view, ImageResolution=[width, height], TransparentBackground=0)
+_, state_differing, state_mean = t.compare_doors(pv_png, state_png, args.threshold, args.temp)
+t.check(state_differing == 0.0, "%s: the reloaded state draws %.3f%% of the pixels differently"
+        % (scene_file, state_differing))
 os._exit(0)
