@@ -329,6 +329,68 @@
         <IntRangeDomain name="range" min="1" max="64" />
         <Documentation>Physically Based: light-march steps toward the sun. Default 6.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CloudLightOffset"
+                            label="Light Offset"
+                            command="SetLightOffset"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.000001" max="1" />
+        <Documentation>
+          Density Drop: distance toward the sun of the second density sample,
+          as a fraction of the reference length. Default 0.1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudShadowDensityRange"
+                            label="Shadow Density Range"
+                            command="SetShadowDensityRange"
+                            number_of_elements="1"
+                            default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.000001" max="1" />
+        <Documentation>Density Drop: the density drop that counts as fully lit. Default 0.25.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudLightMarchLength"
+                            label="Light March Length"
+                            command="SetLightMarchLength"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0.000001" max="4" />
+        <Documentation>
+          Physically Based: length of the light march toward the sun, as a
+          fraction of the reference length. Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudForwardG"
+                            label="Forward Scattering"
+                            command="SetForwardG"
+                            number_of_elements="1"
+                            default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="0.99" />
+        <Documentation>Physically Based: Henyey-Greenstein asymmetry of the forward lobe. Default 0.7.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudBackwardG"
+                            label="Backward Scattering"
+                            command="SetBackwardG"
+                            number_of_elements="1"
+                            default_values="-0.3">
+        <DoubleRangeDomain name="range" min="-0.99" max="0" />
+        <Documentation>Physically Based: Henyey-Greenstein asymmetry of the backward lobe. Default -0.3.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudForwardWeight"
+                            label="Forward Weight"
+                            command="SetForwardWeight"
+                            number_of_elements="1"
+                            default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Physically Based: weight of the forward lobe (the backward lobe has the rest). Default 0.7.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CloudScatterOctaves"
+                         label="Scattering Octaves"
+                         command="SetScatterOctaves"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="1" max="8" />
+        <Documentation>Physically Based: octaves of multiple scattering. Default 4.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CloudDithering"
                          label="Blue-Noise Dithering"
                          command="SetDithering"
@@ -336,8 +398,9 @@
                          default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Offset each ray's start by blue noise, shifted every frame, so few
-          steps look smooth. Default on.
+          Offset each ray's start by blue noise, so few steps look smooth.
+          The pattern is the same at every render of an unchanged view.
+          Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CloudInteractiveReduction"
@@ -633,6 +696,13 @@
             <Property name="CloudAmbient" />
             <Property name="CloudLightingMode" />
             <Property name="CloudLightSteps" panel_visibility="advanced" />
+            <Property name="CloudLightOffset" panel_visibility="advanced" />
+            <Property name="CloudShadowDensityRange" panel_visibility="advanced" />
+            <Property name="CloudLightMarchLength" panel_visibility="advanced" />
+            <Property name="CloudForwardG" panel_visibility="advanced" />
+            <Property name="CloudBackwardG" panel_visibility="advanced" />
+            <Property name="CloudForwardWeight" panel_visibility="advanced" />
+            <Property name="CloudScatterOctaves" panel_visibility="advanced" />
             <Property name="CloudDithering" />
             <Property name="CloudInteractiveReduction" />
             <Property name="CloudCastShadows" />

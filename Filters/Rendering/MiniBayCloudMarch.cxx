@@ -255,9 +255,7 @@ void Dither(const CloudMarchSettings& s, CloudMarchParameters& p)
 {
   p.UseDither = s.Dithering ? 1 : 0;
   p.NoiseSize = BlueNoiseSize;
-  const double golden = 0.6180339887498949;
-  const double offset = std::fmod(static_cast<double>(s.DitherFrame) * golden, 1.0);
-  p.DitherOffset = offset < 0.0 ? offset + 1.0 : offset;
+  p.DitherOffset = CloudDitherOffset(s.DitherFrame);
   p.FragOrigin[0] = p.Viewport[0];
   p.FragOrigin[1] = p.Viewport[1];
   p.PixelScale = 1.0;
@@ -314,6 +312,16 @@ double CloudExtinctionFromOpacity(double opacity, double voxelSize)
   // One voxel at density 1 lets 1 - opacity through: exp(-sigma voxel) = 1 - opacity.
   const double o = std::min(std::max(opacity, 0.0), 0.999999);
   return -std::log(1.0 - o) / voxelSize;
+}
+
+//------------------------------------------------------------------------------
+double CloudDitherOffset(int frame)
+{
+  // The golden-ratio (additive recurrence) sequence: successive frames fill
+  // [0, 1) evenly whatever their number.
+  const double golden = 0.6180339887498949;
+  const double offset = std::fmod(static_cast<double>(frame) * golden, 1.0);
+  return offset < 0.0 ? offset + 1.0 : offset;
 }
 
 //------------------------------------------------------------------------------

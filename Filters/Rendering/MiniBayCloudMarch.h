@@ -58,7 +58,7 @@ struct CloudMarchSettings
   double ForwardWeight = CloudMapperParameters::ForwardWeight.Default;
   int ScatterOctaves = CloudMapperParameters::ScatterOctaves.IntDefault();
   bool Dithering = true;
-  int DitherFrame = 0;
+  int DitherFrame = 0; ///< the dither index of the frame (CloudDitherOffset)
 };
 
 /// What a march needs of the scene. Matrices are row-major (VTK's convention).
@@ -108,7 +108,7 @@ struct CloudMarchParameters
   int BlockSize;           ///< CloudBlockSize
   int NoiseSize;           ///< side of the blue-noise mask
   int UseDither;
-  double DitherOffset;     ///< fract(DitherFrame × golden ratio); changes every frame
+  double DitherOffset;     ///< CloudDitherOffset of the frame's dither index
   double FragOrigin[2];    ///< window pixel of gl_FragCoord (0, 0) in the target drawn
   double PixelScale;       ///< window pixels per target pixel (1: full resolution)
 };
@@ -121,6 +121,14 @@ struct CloudMarchParameters
  */
 MINIBAYRENDERING_EXPORT bool ComputeCloudMarch(const CloudMarchSettings& settings,
   const CloudMarchScene& scene, CloudMarchParameters& p, std::string& error);
+
+/**
+ * The temporal dither offset of dither frame `frame`, in [0, 1):
+ * fract(frame × 0.618…), the golden-ratio sequence (frame 0: 0). A function
+ * of the index alone: a frame's dither depends only on the index its caller
+ * gives, never on how many frames were drawn before.
+ */
+MINIBAYRENDERING_EXPORT double CloudDitherOffset(int frame);
 
 /// Extinction per world unit that gives a voxel of `voxelSize` world units the
 /// opacity `opacity` at density 1 (−ln(1 − opacity) / voxelSize, opacity ≤ 0.999999).

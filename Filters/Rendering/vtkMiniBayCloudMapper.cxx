@@ -60,6 +60,8 @@ struct vtkMiniBayCloudMapper::Internals
   vtkOpenGLQuadHelper* Upsample = nullptr;
   int LayerSize[2] = { 0, 0 };
   int Accumulated = 0;             // frames averaged in Layer
+  int Sequence = 0;                // frames drawn since the average started (uncapped)
+  int DrawnDitherFrame = 0;        // the dither index of the last frame drawn
   std::vector<unsigned char> LastKey; // what the accumulated rays depended on
 
   void Release(vtkWindow* win)
@@ -84,6 +86,7 @@ struct vtkMiniBayCloudMapper::Internals
     }
     this->LayerSize[0] = this->LayerSize[1] = 0;
     this->Accumulated = 0;
+    this->Sequence = 0;
     this->LastKey.clear();
     for (vtkTextureObject** t :
       { &this->Density, &this->Depth, &this->Noise, &this->Occupancy, &this->Layer })
@@ -732,28 +735,33 @@ void vtkMiniBayCloudMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   const bool layered =
     (this->ReductionFactor > 1 || this->Accumulate) && this->FragmentShaderCode.empty();
+  // The frame's dither index: DitherFrame, plus its place in a still average.
+  int step = 0;
   if (layered)
   {
     p.FragOrigin[0] = p.FragOrigin[1] = 0.0;
     p.PixelScale = this->ReductionFactor;
+    step = this->StartLayerFrame(ren, vol, &p);
   }
+  else
+  {
+    in.Accumulated = 1;
+    in.Sequence = 1;
+    in.LastKey.clear();
+  }
+  in.DrawnDitherFrame = this->DitherFrame + (this->AutoAdvanceDither ? step : 0);
+  p.DitherOffset = minibay::CloudDitherOffset(in.DrawnDitherFrame);
   in.BindMarch(renWin, ren, p);
   if (layered)
   {
-    this->RenderLayered(ren, vol, &p);
+    this->RenderLayered(ren, &p);
   }
   else
   {
     // Premultiplied color over what is drawn; the cloud writes no depth.
     DrawPremultipliedOver(renWin->GetState(), [&in]() { in.Quad->Render(); });
-    in.Accumulated = 1;
-    in.LastKey.clear();
   }
   in.UnbindMarch();
-  if (this->AutoAdvanceDither)
-  {
-    ++this->DitherFrame;
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -767,18 +775,23 @@ int vtkMiniBayCloudMapper::GetAccumulatedFrames() const
   return this->Internal->Accumulated;
 }
 
-void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, const void* params)
+int vtkMiniBayCloudMapper::GetDrawnDitherFrame() const
+{
+  return this->Internal->DrawnDitherFrame;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayCloudMapper::StartLayerFrame(vtkRenderer* ren, vtkVolume* vol, const void* params)
 {
   const MarchParameters& p = *static_cast<const MarchParameters*>(params);
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   Internals& in = *this->Internal;
   const int f = this->ReductionFactor;
-  const int size[2] = { p.Viewport[2], p.Viewport[3] };
-  const int low[2] = { (size[0] + f - 1) / f, (size[1] + f - 1) / f };
+  const int low[2] = { (p.Viewport[2] + f - 1) / f, (p.Viewport[3] + f - 1) / f };
   const bool fresh = in.ReadyLayer(renWin, low[0], low[1]);
 
   // What this frame's rays depend on; the same key as the last frame lets it
-  // join the average. The dither frame is left out on purpose.
+  // join the average. The dither offset is left out on purpose.
   std::vector<unsigned char> key;
   if (this->Accumulate)
   {
@@ -789,7 +802,22 @@ void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, vtkVolume* vol, cons
   }
   const bool join = this->Accumulate && !fresh && in.Accumulated > 0 && key == in.LastKey;
   in.Accumulated = join ? std::min(in.Accumulated + 1, this->MaximumAccumulatedFrames) : 1;
+  // Frames since the average started (the running mean keeps going past the
+  // maximum): the next dither step.
+  in.Sequence = join ? in.Sequence + 1 : 1;
   in.LastKey = key;
+  return in.Sequence - 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCloudMapper::RenderLayered(vtkRenderer* ren, const void* params)
+{
+  const MarchParameters& p = *static_cast<const MarchParameters*>(params);
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  Internals& in = *this->Internal;
+  const int f = this->ReductionFactor;
+  const int size[2] = { p.Viewport[2], p.Viewport[3] };
+  const int low[2] = { (size[0] + f - 1) / f, (size[1] + f - 1) / f };
   in.MarchIntoLayer(renWin, low[0], low[1]);
 
   // Composite the layer over the frame, upsampled with the opaque depth.
@@ -842,6 +870,7 @@ void vtkMiniBayCloudMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Dithering: " << this->Dithering << "\n";
   os << indent << "DitherFrame: " << this->DitherFrame << "\n";
   os << indent << "AutoAdvanceDither: " << this->AutoAdvanceDither << "\n";
+  os << indent << "DrawnDitherFrame: " << this->Internal->DrawnDitherFrame << "\n";
   os << indent << "ReductionFactor: " << this->ReductionFactor << "\n";
   os << indent << "Accumulate: " << this->Accumulate << "\n";
   os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";

@@ -30,9 +30,13 @@
  *   ScatterOctaves octaves of multiple scattering (a = b = c = 1/2) and a sky
  *   ambient brighter at the top of the grid;
  * - dithering: the first sample of each ray is offset by a blue-noise value
- *   (MiniBayBlueNoise, void-and-cluster) per pixel, shifted every frame by the
- *   golden-ratio sequence of DitherFrame; without dithering samples sit at
- *   the middle of each step.
+ *   (MiniBayBlueNoise, void-and-cluster) per pixel, shifted by the
+ *   golden-ratio sequence of the frame's dither index; without dithering
+ *   samples sit at the middle of each step. The index is DitherFrame (default
+ *   0), plus, with Accumulate, the frame's place in a still average: a frame
+ *   depends only on what is drawn, never on how many times the view was
+ *   rendered before (an application or ParaView rendering a view twice gets
+ *   the same pixels twice).
  *
  * The sun is the renderer's first switched-on directional light (direction
  * from vtkMiniBaySun::GetDirectionToLight, diffuse color, intensity); without
@@ -70,10 +74,11 @@
  * texel of nearest depth across an opaque edge); about f² fewer rays. With
  * Accumulate on, frames whose rays are unchanged (same camera, volume,
  * input, parameters, viewport and factor) are averaged in that layer (the
- * dither offset moves every frame, so the average converges to the
- * undithered integral); any change, or ResetAccumulation() (call it when the
- * opaque scene moves), starts again. Both default off: the frame is then
- * drawn exactly as before, straight into the frame buffer.
+ * n-th frame of an average takes dither index DitherFrame + n − 1, so the
+ * average converges to the undithered integral: the progressive refinement
+ * of `minibay view`); any change, or ResetAccumulation() (call it when the
+ * opaque scene moves), starts again at DitherFrame. Both default off: the
+ * frame is then drawn exactly as before, straight into the frame buffer.
  *
  * Every numeric parameter's unit, default and range is one entry of
  * MiniBayCloudMapperParameters.h, which the scene file's checks and the
@@ -318,14 +323,33 @@ public:
   ///@}
 
   ///@{
-  /// Frame index of the temporal dither offset (fract(DitherFrame × 0.618...)).
-  /// Default 0; with AutoAdvanceDither (default on) it grows by one per render.
+  /**
+   * Dither index of the temporal offset, fract(index × 0.618…)
+   * (minibay::CloudDitherOffset). Default 0. Every frame drawn without
+   * Accumulate takes this index, however many frames were drawn before: an
+   * application that wants a new pattern per picture (the frames of an
+   * animation, say) sets it itself. The mapper never changes it.
+   */
   vtkSetMacro(DitherFrame, int);
   vtkGetMacro(DitherFrame, int);
+  ///@}
+
+  ///@{
+  /**
+   * With Accumulate on, advance the dither index through a still average:
+   * its n-th frame takes DitherFrame + n − 1, so that the average converges
+   * (an average that starts again, because anything changed, starts again at
+   * DitherFrame). Default on. Off, every accumulated frame takes DitherFrame.
+   * Frames drawn without Accumulate always take DitherFrame.
+   */
   vtkSetMacro(AutoAdvanceDither, bool);
   vtkGetMacro(AutoAdvanceDither, bool);
   vtkBooleanMacro(AutoAdvanceDither, bool);
   ///@}
+
+  /// The dither index the last frame was drawn with (DitherFrame, plus its
+  /// place in the average with Accumulate and AutoAdvanceDither).
+  int GetDrawnDitherFrame() const;
 
   ///@{
   /// March at 1/ReductionFactor of the viewport's resolution and upsample
@@ -398,8 +422,12 @@ protected:
 
   vtkImageData* ValidateInput();
   bool UploadDensity(vtkRenderer* ren, vtkImageData* image);
-  /// The march into the offscreen layer and its composite (ReductionFactor, Accumulate).
-  void RenderLayered(vtkRenderer* ren, vtkVolume* vol, const void* marchParameters);
+  /// The offscreen layer readied for this frame, which joins the average or
+  /// starts a new one (ReductionFactor, Accumulate); returns the frame's place
+  /// in the average, from 0.
+  int StartLayerFrame(vtkRenderer* ren, vtkVolume* vol, const void* marchParameters);
+  /// The march into the offscreen layer and its composite.
+  void RenderLayered(vtkRenderer* ren, const void* marchParameters);
 
   std::string DensityArrayName = "density";
   int BoundsShape = Sphere;

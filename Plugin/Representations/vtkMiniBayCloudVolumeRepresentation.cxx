@@ -366,6 +366,53 @@ void vtkMiniBayCloudVolumeRepresentation::SetLightSteps(int steps)
   this->CloudMapper->SetLightSteps(steps);
 }
 
+void vtkMiniBayCloudVolumeRepresentation::SetLightOffset(double offset)
+{
+  const double before = this->CloudMapper->GetLightOffset();
+  this->CloudMapper->SetLightOffset(offset);
+  // The density-drop light's reach: in parallel, ghost layers as deep.
+  if (this->NumberOfPieces > 1 && this->CloudMapper->GetLightOffset() != before)
+  {
+    this->MarkModified();
+  }
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetShadowDensityRange(double range)
+{
+  this->CloudMapper->SetShadowDensityRange(range);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetLightMarchLength(double length)
+{
+  const double before = this->CloudMapper->GetLightMarchLength();
+  this->CloudMapper->SetLightMarchLength(length);
+  // The physically based light's reach: in parallel, ghost layers as deep.
+  if (this->NumberOfPieces > 1 && this->CloudMapper->GetLightMarchLength() != before)
+  {
+    this->MarkModified();
+  }
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetForwardG(double g)
+{
+  this->CloudMapper->SetForwardG(g);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetBackwardG(double g)
+{
+  this->CloudMapper->SetBackwardG(g);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetForwardWeight(double weight)
+{
+  this->CloudMapper->SetForwardWeight(weight);
+}
+
+void vtkMiniBayCloudVolumeRepresentation::SetScatterOctaves(int octaves)
+{
+  this->CloudMapper->SetScatterOctaves(octaves);
+}
+
 void vtkMiniBayCloudVolumeRepresentation::SetDithering(bool dithering)
 {
   this->CloudMapper->SetDithering(dithering);

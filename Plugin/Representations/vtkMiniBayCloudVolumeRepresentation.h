@@ -101,6 +101,27 @@ public:
   ///@}
 
   ///@{
+  /// Density drop: distance of the second sample toward the sun (fraction of
+  /// the reference length, default 0.1) and the drop that counts as fully lit
+  /// (default 0.25). In parallel, a longer reach asks upstream for deeper
+  /// ghost layers.
+  void SetLightOffset(double offset);
+  void SetShadowDensityRange(double range);
+  ///@}
+
+  ///@{
+  /// Physically based: light-march length (fraction of the reference length,
+  /// default 1; in parallel, deeper ghost layers), the Henyey–Greenstein
+  /// lobes' asymmetries (forward 0.7, backward -0.3) and forward weight (0.7),
+  /// and the multiple-scattering octaves (4).
+  void SetLightMarchLength(double length);
+  void SetForwardG(double g);
+  void SetBackwardG(double g);
+  void SetForwardWeight(double weight);
+  void SetScatterOctaves(int octaves);
+  ///@}
+
+  ///@{
   /// Blue-noise dithering of the ray starts. Default on.
   void SetDithering(bool dithering);
 

@@ -4,6 +4,7 @@ minibay_add_cxx_tests(MiniBayCloudMapperTests
     TestMiniBayBlueNoise
     TestMiniBayCloudMapperBadInput
     TestMiniBayCloudMapperReference
+    TestMiniBayCloudMapperSameFrame
     TestMiniBayCloudMapperSeveral
     TestMiniBayCloudMapperUpdate
   RENDER_TESTS

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The mapper follows its input (a changed density array is uploaded again, as
-// when a cloud source bakes a new time step), advances the dither offset per
-// frame when asked, and survives ReleaseGraphicsResources (everything is
+// when a cloud source bakes a new time step), moves the dither pattern when
+// its index changes and never by itself, and survives ReleaseGraphicsResources (everything is
 // recreated on the next render, with the same image and no GL error).
 #include "MiniBayCloudTestGrid.h"
 #include "MiniBayTestUtilities.h"
@@ -60,16 +60,19 @@ int TestMiniBayCloudMapperUpdate(int, char*[])
             << int(thinner[3 * center]) << "\n";
   MINIBAY_CHECK(thinner != first);
 
-  // Temporal dither: each frame differs when the offset advances, not otherwise.
+  // Temporal dither: a frame differs when its index changes, not otherwise
+  // (AutoAdvanceDither only advances it through an accumulated average).
   win->Render();
   MINIBAY_CHECK(minibay_test::ReadPixels(win) == thinner);
   mapper->AutoAdvanceDitherOn();
   const int frame = mapper->GetDitherFrame();
   win->Render();
   const std::vector<unsigned char> a = minibay_test::ReadPixels(win);
+  MINIBAY_CHECK(a == thinner);
+  mapper->SetDitherFrame(frame + 1);
   win->Render();
   const std::vector<unsigned char> b = minibay_test::ReadPixels(win);
-  MINIBAY_CHECK(mapper->GetDitherFrame() == frame + 2);
+  MINIBAY_CHECK(mapper->GetDitherFrame() == frame + 1 && mapper->GetDrawnDitherFrame() == frame + 1);
   MINIBAY_CHECK(a != b);
   MINIBAY_CHECK(glGetError() == GL_NO_ERROR);
   return EXIT_SUCCESS;
