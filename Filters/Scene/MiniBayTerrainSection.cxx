@@ -100,6 +100,19 @@ void TerrainSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 
 void TerrainSection::Build(SceneContext& ctx)
 {
+  const std::vector<std::string> found = this->FindDems(ctx);
+  if (!found.empty() && found.size() == this->Dems.size()) // none missing
+  {
+    this->BuildTerrain(ctx, found);
+  }
+  if (this->WaterPlane)
+  {
+    this->BuildWater(ctx);
+  }
+}
+
+std::vector<std::string> TerrainSection::FindDems(SceneContext& ctx) const
+{
   std::vector<std::string> found, missing;
   for (const std::string& name : this->Dems)
   {
@@ -122,82 +135,83 @@ void TerrainSection::Build(SceneContext& ctx)
     ctx.Warnings.push_back("terrain: DEM not found: " + m + " (looked in " + ctx.DemDir +
       "); " + QuadHint() + ". Rendering the rest of the scene.");
   }
+  return found;
+}
 
-  if (!found.empty() && missing.empty())
+void TerrainSection::BuildTerrain(SceneContext& ctx, const std::vector<std::string>& found)
+{
+  this->Source = vtkSmartPointer<vtkMiniBayTerrainSource>::New();
+  for (const std::string& f : found)
   {
-    this->Source = vtkSmartPointer<vtkMiniBayTerrainSource>::New();
-    for (const std::string& f : found)
-    {
-      this->Source->AddFileName(f.c_str());
-    }
-    this->Source->SetOrigin(ctx.Frame->GetOrigin());
-    this->Source->SetTargetTriangleCount(this->Triangles);
-    this->Source->SetSeaLevel(this->SeaLevel);
-    UpdateOrThrow(this->Source, this->File + ": terrain");
-    vtkPolyData* mesh = this->Source->GetOutput(); // with its TerrainColors
-
-    // The terrain is the catalog entry "terrain" (already in the scene frame:
-    // Z-up axes at the frame's origin, an identity placement); it is drawn
-    // from the entry's output, so updating the entry updates the drawing.
-    vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
-    catalog->SetOrigin(ctx.Frame->GetOrigin());
-    if (!catalog->AddEntry(TerrainId, mesh))
-    {
-      throw SceneError(this->File + ": terrain: the id '" + std::string(TerrainId) +
-        "' is already used in the scene catalog");
-    }
-    const double* origin = ctx.Frame->GetOrigin();
-    catalog->SetModelAxes(TerrainId, vtkMiniBayModelPlacement::Z_UP);
-    catalog->SetPosition(TerrainId, origin[0], origin[1], 0.0);
-    catalog->SetShading(TerrainId, ResolveStyle(this->Style, ctx).Name);
-    UpdateOrThrow(catalog->GetPlacement(TerrainId), this->File + ": terrain");
-
-    vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
-    mapper->SetInputConnection(catalog->GetOutputPort(TerrainId));
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("TerrainColors");
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-    this->Actor = vtkSmartPointer<vtkActor>::New();
-    this->Actor->SetMapper(mapper);
-    this->Actor->GetProperty()->SetAmbient(1.0);
-    this->Actor->GetProperty()->SetDiffuse(TerrainDiffuse);
-    this->Actor->GetProperty()->SetSpecular(this->Specular);
-    ctx.Renderer->AddActor(this->Actor);
-
-    // The ground lookup of the labels and the viewer's clearance: the probe
-    // of the catalog entry, which the filters that clamp to the ground share
-    // through their terrain ports.
-    this->Probe = TerrainProbe::For(
-      vtkPolyData::SafeDownCast(catalog->GetPlacement(TerrainId)->GetOutputDataObject(0)));
-    std::shared_ptr<const TerrainProbe> probe = this->Probe;
-    ctx.TerrainHeight = [probe](double x, double y, double& z) {
-      return probe && probe->Height(x, y, z);
-    };
+    this->Source->AddFileName(f.c_str());
   }
+  this->Source->SetOrigin(ctx.Frame->GetOrigin());
+  this->Source->SetTargetTriangleCount(this->Triangles);
+  this->Source->SetSeaLevel(this->SeaLevel);
+  UpdateOrThrow(this->Source, this->File + ": terrain");
+  vtkPolyData* mesh = this->Source->GetOutput(); // with its TerrainColors
 
-  if (this->WaterPlane)
+  // The terrain is the catalog entry "terrain" (already in the scene frame:
+  // Z-up axes at the frame's origin, an identity placement); it is drawn
+  // from the entry's output, so updating the entry updates the drawing.
+  vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
+  catalog->SetOrigin(ctx.Frame->GetOrigin());
+  if (!catalog->AddEntry(TerrainId, mesh))
   {
-    // The sea beyond the DEMs, a hair below sea level so the coast wins.
-    double lla[3] = { ctx.Frame->GetOrigin()[0], ctx.Frame->GetOrigin()[1], this->SeaLevel - 0.5 };
-    double c[3];
-    ctx.Frame->GeographicToScene(lla, c);
-    const double h = this->WaterExtent / 2.0;
-    vtkNew<vtkPlaneSource> plane;
-    plane->SetOrigin(c[0] - h, c[1] - h, c[2]);
-    plane->SetPoint1(c[0] + h, c[1] - h, c[2]);
-    plane->SetPoint2(c[0] - h, c[1] + h, c[2]);
-    vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(std::nullopt, ctx);
-    mapper->SetInputConnection(plane->GetOutputPort());
-    this->Water = vtkSmartPointer<vtkActor>::New();
-    this->Water->SetMapper(mapper);
-    double water[3];
-    vtkMiniBayTerrainSource::GetWaterColor(water);
-    this->Water->GetProperty()->SetColor(water);
-    // Same lighting as the terrain's own water posts, so the coast has no seam.
-    this->Water->GetProperty()->SetAmbient(1.0);
-    this->Water->GetProperty()->SetDiffuse(TerrainDiffuse);
-    ctx.Renderer->AddActor(this->Water);
+    throw SceneError(this->File + ": terrain: the id '" + std::string(TerrainId) +
+      "' is already used in the scene catalog");
   }
+  const double* origin = ctx.Frame->GetOrigin();
+  catalog->SetModelAxes(TerrainId, vtkMiniBayModelPlacement::Z_UP);
+  catalog->SetPosition(TerrainId, origin[0], origin[1], 0.0);
+  catalog->SetShading(TerrainId, ResolveStyle(this->Style, ctx).Name);
+  UpdateOrThrow(catalog->GetPlacement(TerrainId), this->File + ": terrain");
+
+  vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
+  mapper->SetInputConnection(catalog->GetOutputPort(TerrainId));
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("TerrainColors");
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  this->Actor = vtkSmartPointer<vtkActor>::New();
+  this->Actor->SetMapper(mapper);
+  this->Actor->GetProperty()->SetAmbient(1.0);
+  this->Actor->GetProperty()->SetDiffuse(TerrainDiffuse);
+  this->Actor->GetProperty()->SetSpecular(this->Specular);
+  ctx.Renderer->AddActor(this->Actor);
+
+  // The ground lookup of the labels and the viewer's clearance: the probe
+  // of the catalog entry, which the filters that clamp to the ground share
+  // through their terrain ports.
+  this->Probe = TerrainProbe::For(
+    vtkPolyData::SafeDownCast(catalog->GetPlacement(TerrainId)->GetOutputDataObject(0)));
+  std::shared_ptr<const TerrainProbe> probe = this->Probe;
+  ctx.TerrainHeight = [probe](double x, double y, double& z) {
+    return probe && probe->Height(x, y, z);
+  };
+}
+
+void TerrainSection::BuildWater(SceneContext& ctx)
+{
+  // The sea beyond the DEMs, a hair below sea level so the coast wins.
+  double lla[3] = { ctx.Frame->GetOrigin()[0], ctx.Frame->GetOrigin()[1], this->SeaLevel - 0.5 };
+  double c[3];
+  ctx.Frame->GeographicToScene(lla, c);
+  const double h = this->WaterExtent / 2.0;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(c[0] - h, c[1] - h, c[2]);
+  plane->SetPoint1(c[0] + h, c[1] - h, c[2]);
+  plane->SetPoint2(c[0] - h, c[1] + h, c[2]);
+  vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(std::nullopt, ctx);
+  mapper->SetInputConnection(plane->GetOutputPort());
+  this->Water = vtkSmartPointer<vtkActor>::New();
+  this->Water->SetMapper(mapper);
+  double water[3];
+  vtkMiniBayTerrainSource::GetWaterColor(water);
+  this->Water->GetProperty()->SetColor(water);
+  // Same lighting as the terrain's own water posts, so the coast has no seam.
+  this->Water->GetProperty()->SetAmbient(1.0);
+  this->Water->GetProperty()->SetDiffuse(TerrainDiffuse);
+  ctx.Renderer->AddActor(this->Water);
 }
 }

@@ -63,6 +63,12 @@ private:
   std::shared_ptr<const TerrainProbe> Probe;
   vtkSmartPointer<vtkActor> CoarseActor;
   long long InteractiveTriangles = TerrainLODParameters::TargetTriangleCount.IntDefault();
+
+  /// Build's phases: the DEMs' paths (a warning for each missing one), the
+  /// terrain (source, catalog entry, actor, ground lookup), the water plane.
+  std::vector<std::string> FindDems(SceneContext& context) const;
+  void BuildTerrain(SceneContext& context, const std::vector<std::string>& dems);
+  void BuildWater(SceneContext& context);
 };
 }
 
