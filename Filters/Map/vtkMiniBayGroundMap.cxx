@@ -110,6 +110,104 @@ void vtkMiniBayGroundMap::GetClassColor(int mapClass, double rgb[3]) const
   std::copy(c, c + 3, rgb);
 }
 
+namespace
+{
+/// Whether the inputs present share one scene frame (message says why not).
+bool SameFrame(vtkPolyData* terrain, vtkPolyData* land, vtkPolyData* cover, std::string& message)
+{
+  vtkDataObject* all[3] = { terrain, land, cover };
+  vtkDataObject* present[3];
+  int n = 0;
+  for (vtkDataObject* d : all)
+  {
+    if (d)
+    {
+      present[n++] = d;
+    }
+  }
+  return vtkMiniBayFrame::CheckCompatible(present, n, &message);
+}
+
+/**
+ * Paints terrain posts: inside the land polygons' box the land mask decides
+ * water (flattened to the sea) and land (lifted above it where the DEM says
+ * water), land cover tints land, beyond the box the DEM's water and colors
+ * stay. Writes Points, Water, Colors and MapClass of each post.
+ */
+struct PostPainter
+{
+  const minibay::PolygonMask& LandMask;
+  const minibay::PolygonMask& CoverMask;
+  const double* LandBox;
+  double Sea, Lift;
+  double Rgb[8][3];
+  vtkDataArray* OldWater;
+  vtkDataArray* OldColors;
+  vtkPoints* Points;
+  vtkUnsignedCharArray* Water;
+  vtkUnsignedCharArray* Colors;
+  vtkUnsignedCharArray* MapClass;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      this->Paint(i);
+    }
+  }
+
+  void Paint(vtkIdType i) const
+  {
+    using G = vtkMiniBayGroundMap;
+    double p[3];
+    this->Points->GetPoint(i, p);
+    const bool inLandBox = !this->LandMask.Empty() && p[0] >= this->LandBox[0] &&
+      p[0] <= this->LandBox[1] && p[1] >= this->LandBox[2] && p[1] <= this->LandBox[3];
+    int cls = G::BEYOND_MAP;
+    bool isWater = this->OldWater ? this->OldWater->GetTuple1(i) > 0 : p[2] <= this->Sea;
+    if (inLandBox)
+    {
+      isWater = !this->LandMask.Inside(p[0], p[1]);
+      cls = isWater ? G::WATER : G::LAND;
+      if (isWater && p[2] != this->Sea)
+      {
+        p[2] = this->Sea;
+        this->Points->SetPoint(i, p);
+      }
+      else if (!isWater && p[2] <= this->Sea)
+      {
+        p[2] = this->Sea + this->Lift;
+        this->Points->SetPoint(i, p);
+      }
+    }
+    int g = -1;
+    if (!isWater && !this->CoverMask.Empty() && this->CoverMask.Inside(p[0], p[1], &g))
+    {
+      cls = g;
+    }
+    unsigned char c[3];
+    if (cls == G::BEYOND_MAP && this->OldColors)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = static_cast<unsigned char>(this->OldColors->GetComponent(i, k));
+      }
+    }
+    else
+    {
+      const double* col = this->Rgb[cls == G::BEYOND_MAP ? (isWater ? G::WATER : G::LAND) : cls];
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = static_cast<unsigned char>(col[k] * 255.0 + 0.5);
+      }
+    }
+    this->Colors->SetTypedTuple(i, c);
+    this->Water->SetValue(i, isWater ? 1 : 0);
+    this->MapClass->SetValue(i, static_cast<unsigned char>(cls));
+  }
+};
+}
+
 //------------------------------------------------------------------------------
 int vtkMiniBayGroundMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -125,23 +223,11 @@ int vtkMiniBayGroundMap::RequestData(
     vtkErrorMacro("no terrain on input 0");
     return 0;
   }
+  std::string message;
+  if (!SameFrame(terrain, land, cover, message))
   {
-    vtkDataObject* all[3] = { terrain, land, cover };
-    vtkDataObject* present[3];
-    int n = 0;
-    for (vtkDataObject* d : all)
-    {
-      if (d)
-      {
-        present[n++] = d;
-      }
-    }
-    std::string message;
-    if (!vtkMiniBayFrame::CheckCompatible(present, n, &message))
-    {
-      vtkErrorMacro("terrain and map layers: " << message);
-      return 0;
-    }
+    vtkErrorMacro("terrain and map layers: " << message);
+    return 0;
   }
 
   // Masks: land (one group), land cover (one group per class).
@@ -170,8 +256,6 @@ int vtkMiniBayGroundMap::RequestData(
   const vtkIdType n = terrain->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
   points->DeepCopy(terrain->GetPoints());
-  vtkDataArray* oldWater = terrain->GetPointData()->GetArray("Water");
-  vtkDataArray* oldColors = terrain->GetPointData()->GetArray("TerrainColors");
   vtkNew<vtkUnsignedCharArray> water, colors, mapClass;
   water->SetName("Water");
   water->SetNumberOfValues(n);
@@ -180,62 +264,14 @@ int vtkMiniBayGroundMap::RequestData(
   colors->SetNumberOfTuples(n);
   mapClass->SetName("MapClass");
   mapClass->SetNumberOfValues(n);
-  double rgb[8][3];
+  PostPainter painter{ landMask, coverMask, landBox, this->SeaLevel, this->LandLift, {},
+    terrain->GetPointData()->GetArray("Water"), terrain->GetPointData()->GetArray("TerrainColors"),
+    points, water, colors, mapClass };
   for (int c = 0; c < 8; ++c)
   {
-    this->GetClassColor(c, rgb[c]);
+    this->GetClassColor(c, painter.Rgb[c]);
   }
-  const double sea = this->SeaLevel, lift = this->LandLift;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      double p[3];
-      points->GetPoint(i, p);
-      const bool inLandBox = !landMask.Empty() && p[0] >= landBox[0] && p[0] <= landBox[1] &&
-        p[1] >= landBox[2] && p[1] <= landBox[3];
-      int cls = BEYOND_MAP;
-      bool isWater = oldWater ? oldWater->GetTuple1(i) > 0 : p[2] <= sea;
-      if (inLandBox)
-      {
-        isWater = !landMask.Inside(p[0], p[1]);
-        cls = isWater ? WATER : LAND;
-        if (isWater && p[2] != sea)
-        {
-          p[2] = sea;
-          points->SetPoint(i, p);
-        }
-        else if (!isWater && p[2] <= sea)
-        {
-          p[2] = sea + lift;
-          points->SetPoint(i, p);
-        }
-      }
-      int g = -1;
-      if (!isWater && !coverMask.Empty() && coverMask.Inside(p[0], p[1], &g))
-      {
-        cls = g;
-      }
-      unsigned char c[3];
-      if (cls == BEYOND_MAP && oldColors)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          c[k] = static_cast<unsigned char>(oldColors->GetComponent(i, k));
-        }
-      }
-      else
-      {
-        const double* col = rgb[cls == BEYOND_MAP ? (isWater ? WATER : LAND) : cls];
-        for (int k = 0; k < 3; ++k)
-        {
-          c[k] = static_cast<unsigned char>(col[k] * 255.0 + 0.5);
-        }
-      }
-      colors->SetTypedTuple(i, c);
-      water->SetValue(i, isWater ? 1 : 0);
-      mapClass->SetValue(i, static_cast<unsigned char>(cls));
-    }
-  });
+  vtkSMPTools::For(0, n, painter);
   output->SetPoints(points);
   output->GetPointData()->AddArray(water);
   output->GetPointData()->AddArray(colors);
