@@ -35,6 +35,75 @@ minibay::geodesy::Datum ToDatum(int d)
       return minibay::geodesy::Datum::WGS84;
   }
 }
+
+constexpr vtkIdType NoBadPoint = std::numeric_limits<vtkIdType>::max();
+
+/// One point: lon/lat/alt on `datum` to the scene frame at `origin`
+/// (toScene), or back; false when it has no image (latitude, non-finite).
+bool Transform(const double origin[3], minibay::geodesy::Datum datum, bool toScene,
+  const double p[3], double q[3])
+{
+  if (toScene)
+  {
+    // The datum shift is horizontal: heights stay as given (above sea level).
+    double w[3] = { p[0], p[1], p[2] };
+    minibay::geodesy::HorizontalToWGS84(datum, p[1], p[0], w[1], w[0]);
+    return vtkMiniBayFrame::GeographicToScene(origin, w, q);
+  }
+  double w[3];
+  if (!vtkMiniBayFrame::SceneToGeographic(origin, p, w))
+  {
+    return false;
+  }
+  minibay::geodesy::HorizontalFromWGS84(datum, w[1], w[0], q[1], q[0]);
+  q[2] = w[2];
+  return true;
+}
+
+/// Every point of `in` into `out` (in parallel); a point without an image
+/// becomes (0, 0, 0). Returns the first such point, or NoBadPoint.
+vtkIdType TransformAll(vtkDataArray* in, vtkDoubleArray* out, const double origin[3],
+  minibay::geodesy::Datum datum, bool toScene)
+{
+  std::atomic<vtkIdType> firstBad(NoBadPoint);
+  vtkSMPTools::For(0, in->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+    double p[3], q[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      in->GetTuple(i, p);
+      if (!Transform(origin, datum, toScene, p, q))
+      {
+        vtkIdType cur = firstBad.load();
+        while (i < cur && !firstBad.compare_exchange_weak(cur, i))
+        {
+        }
+        q[0] = q[1] = q[2] = 0.0;
+      }
+      out->SetTypedTuple(i, q);
+    }
+  });
+  return firstBad.load();
+}
+
+/// The output's own field data (never the input's): the input's arrays with
+/// the frame stamped (toScene) or removed (back to geographic).
+void SetFrameFieldData(vtkPointSet* input, vtkPointSet* output, const double origin[3], bool toScene)
+{
+  vtkNew<vtkFieldData> fd;
+  if (input->GetFieldData())
+  {
+    fd->ShallowCopy(input->GetFieldData());
+  }
+  output->SetFieldData(fd);
+  if (toScene)
+  {
+    vtkMiniBayFrame::StampFieldData(output, origin);
+  }
+  else
+  {
+    fd->RemoveArray(vtkMiniBayFrame::FieldDataName());
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -81,56 +150,18 @@ int vtkMiniBayGeolocate::RequestData(
     }
   }
 
-  const vtkIdType n = inPoints->GetNumberOfPoints();
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToDouble();
-  outPoints->SetNumberOfPoints(n);
+  outPoints->SetNumberOfPoints(inPoints->GetNumberOfPoints());
   vtkDataArray* inArray = inPoints->GetData();
-  vtkDoubleArray* outArray = vtkDoubleArray::SafeDownCast(outPoints->GetData());
-  const minibay::geodesy::Datum datum = ToDatum(this->InputDatum);
   const bool toScene = this->Direction == TO_SCENE;
-  std::atomic<vtkIdType> firstBad(std::numeric_limits<vtkIdType>::max());
-
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double p[3], q[3];
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      inArray->GetTuple(i, p);
-      bool ok;
-      if (toScene)
-      {
-        // The datum shift is horizontal: heights stay as given (above sea level).
-        double w[3] = { p[0], p[1], p[2] };
-        minibay::geodesy::HorizontalToWGS84(datum, p[1], p[0], w[1], w[0]);
-        ok = vtkMiniBayFrame::GeographicToScene(origin, w, q);
-      }
-      else
-      {
-        double w[3];
-        ok = vtkMiniBayFrame::SceneToGeographic(origin, p, w);
-        if (ok)
-        {
-          minibay::geodesy::HorizontalFromWGS84(datum, w[1], w[0], q[1], q[0]);
-          q[2] = w[2];
-        }
-      }
-      if (!ok)
-      {
-        vtkIdType cur = firstBad.load();
-        while (i < cur && !firstBad.compare_exchange_weak(cur, i))
-        {
-        }
-        q[0] = q[1] = q[2] = 0.0;
-      }
-      outArray->SetTypedTuple(i, q);
-    }
-  });
-
-  if (firstBad.load() != std::numeric_limits<vtkIdType>::max())
+  const vtkIdType firstBad = TransformAll(inArray,
+    vtkDoubleArray::SafeDownCast(outPoints->GetData()), origin, ToDatum(this->InputDatum), toScene);
+  if (firstBad != NoBadPoint)
   {
     double p[3];
-    inArray->GetTuple(firstBad.load(), p);
-    vtkErrorMacro("Points: point " << firstBad.load() << " ("
+    inArray->GetTuple(firstBad, p);
+    vtkErrorMacro("Points: point " << firstBad << " ("
                                    << p[0] << ", " << p[1] << ", " << p[2]
                                    << ") has a latitude outside Web Mercator's +/-"
                                    << minibay::mercator::MaxLatitudeText()
@@ -138,23 +169,8 @@ int vtkMiniBayGeolocate::RequestData(
     output->Initialize();
     return 0;
   }
-
   output->SetPoints(outPoints);
-  // Never touch the input's field data: give the output its own.
-  vtkNew<vtkFieldData> fd;
-  if (input->GetFieldData())
-  {
-    fd->ShallowCopy(input->GetFieldData());
-  }
-  output->SetFieldData(fd);
-  if (toScene)
-  {
-    vtkMiniBayFrame::StampFieldData(output, origin);
-  }
-  else
-  {
-    fd->RemoveArray(vtkMiniBayFrame::FieldDataName());
-  }
+  SetFrameFieldData(input, output, origin, toScene);
   return 1;
 }
 
