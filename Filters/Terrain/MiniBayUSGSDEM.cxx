@@ -148,34 +148,17 @@ bool InRange(double v, double lo, double hi)
   return v >= lo && v <= hi;
 }
 
-bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
+namespace
 {
-  dem = USGSDEM();
-  dem.FileName = fileName;
-  // A regular file of at most MaxDEMFileSize, read whole (never a FIFO or a device).
-  std::string data, why;
-  if (!ReadInputFile(fileName, MaxDEMFileSize, data, why))
-  {
-    error = fileName + ": cannot open DEM file (" + why + ")";
-    return false;
-  }
-  if (data.size() < BlockSize)
-  {
-    error = fileName + ": not a USGS DEM: " + std::to_string(data.size()) +
-      " bytes, shorter than the 1024-byte Record A (truncated?)";
-    return false;
-  }
-  if (data.find('\n') < BlockSize)
-  {
-    error = fileName + ": Record A contains a line break: only the fixed 1024-byte-block USGS DEM "
-                       "layout is supported";
-    return false;
-  }
-  Cursor c(data, fileName);
-  std::string name;
-  c.Field(0, 40, name);
-  dem.Name = name;
+/// Meters per elevation unit of the file.
+double ElevationToMeters(const USGSDEM& dem)
+{
+  return dem.ElevationUnits == 1 ? FeetToMeters : 1.0;
+}
 
+/// Record A's codes: level, UTM zone, units, sides (only UTM in meters).
+bool ReadRecordACodes(const Cursor& c, const std::string& fileName, USGSDEM& dem, std::string& error)
+{
   int sides = 0;
   if (!c.Int(144, 6, dem.Level, "Record A DEM level code", error) ||
     !c.Int(156, 6, dem.GroundSystem, "Record A ground planimetric reference system", error) ||
@@ -218,6 +201,12 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     error = fileName + ": Record A has " + std::to_string(sides) + " sides, expected 4";
     return false;
   }
+  return true;
+}
+
+/// Record A's geometry: corners, elevation range, resolution, profiles, datum.
+bool ReadRecordAGeometry(const Cursor& c, const std::string& fileName, USGSDEM& dem, std::string& error)
+{
   for (int k = 0; k < 4; ++k)
   {
     if (!c.Real(546 + 48 * k, 24, dem.Corners[k][0], "Record A corner easting", error) ||
@@ -236,7 +225,7 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
       return false;
     }
   }
-  const double zToMeters = dem.ElevationUnits == 1 ? FeetToMeters : 1.0;
+  const double zToMeters = ElevationToMeters(dem);
   if (!c.Real(738, 24, dem.MinElevation, "Record A minimum elevation", error) ||
     !c.Real(762, 24, dem.MaxElevation, "Record A maximum elevation", error))
   {
@@ -288,8 +277,110 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     return false;
   }
 
-  // Record B: each profile starts on a fresh 1024-byte block. Profiles are
-  // allocated as they are read, so the file's own size bounds the memory.
+  return true;
+}
+
+/// A Record B profile's header (at byte `base`), checked.
+bool ReadProfileHeader(const Cursor& c, std::size_t base, const std::string& w, USGSDEMProfile& prof,
+  int& m, double& datum, std::string& error)
+{
+  int n = 0;
+  double pmin = 0.0, pmax = 0.0;
+  if (!c.Int(base, 6, prof.Row, (w + " row").c_str(), error) ||
+    !c.Int(base + 6, 6, prof.Column, (w + " column").c_str(), error) ||
+    !c.Int(base + 12, 6, m, (w + " number of elevations").c_str(), error) ||
+    !c.Int(base + 18, 6, n, (w + " number of columns").c_str(), error) ||
+    !c.Real(base + 24, 24, prof.X, (w + " first-post easting").c_str(), error) ||
+    !c.Real(base + 48, 24, prof.Y, (w + " first-post northing").c_str(), error) ||
+    !c.Real(base + 72, 24, datum, (w + " local datum elevation").c_str(), error) ||
+    !c.Real(base + 96, 24, pmin, (w + " minimum elevation").c_str(), error) ||
+    !c.Real(base + 120, 24, pmax, (w + " maximum elevation").c_str(), error))
+  {
+    return false;
+  }
+  if (n != 1 || m < 1 || m > 100000)
+  {
+    error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) + " x " +
+      std::to_string(n) + " posts: expected a single column of 1 to 100000";
+    return false;
+  }
+  if (!InRange(prof.X, 0.0, MaxEasting) || !InRange(prof.Y, 0.0, MaxNorthing))
+  {
+    std::ostringstream s;
+    s << c.Where(base + 24, (w + " first post").c_str()) << " (" << prof.X << ", " << prof.Y
+      << ") lies outside UTM's easting 0-" << MaxEasting << " m, northing 0-" << MaxNorthing
+      << " m";
+    error = s.str();
+    return false;
+  }
+  return true;
+}
+
+/// Whether the m elevations of the profile starting in `block` lie inside
+/// the file (146 values in the profile's first block, 170 in each further one).
+bool ElevationsInFile(const Cursor& c, const std::string& data, std::size_t block, int m,
+  const std::string& w, std::string& error)
+{
+  const std::size_t base = block * BlockSize;
+  std::size_t lastEnd = base + 144 + 6 * static_cast<std::size_t>(std::min(m, 146));
+  if (m > 146)
+  {
+    const std::size_t extra = static_cast<std::size_t>(m) - 146;
+    const std::size_t more = (extra + 169) / 170;
+    lastEnd = (block + more) * BlockSize + 6 * (extra - 170 * (more - 1));
+  }
+  if (lastEnd > data.size())
+  {
+    error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) +
+      " elevations need " + std::to_string(lastEnd) + " bytes, the file ends at byte " +
+      std::to_string(data.size()) + " (truncated)";
+    return false;
+  }
+  return true;
+}
+
+/// The m elevations of a profile from byte 144 of `block` on, continuing
+/// into the next blocks (`block` is left at the profile's last block).
+bool ReadElevations(const Cursor& c, std::size_t& block, int m, double datum, const std::string& w,
+  USGSDEM& dem, USGSDEMProfile& prof, std::string& error)
+{
+  const double zToMeters = ElevationToMeters(dem);
+  prof.Elevations.resize(m);
+  std::size_t off = block * BlockSize + 144;
+  std::size_t inBlock = 146; // values left in the current block
+  for (int k = 0; k < m; ++k)
+  {
+    if (inBlock == 0)
+    {
+      ++block;
+      off = block * BlockSize;
+      inBlock = 170;
+    }
+    int raw = 0;
+    if (!c.Int(off, 6, raw, (w + " elevation").c_str(), error))
+    {
+      return false;
+    }
+    if (raw <= -32767)
+    {
+      prof.Elevations[k] = std::numeric_limits<double>::quiet_NaN();
+      ++dem.VoidPosts;
+    }
+    else
+    {
+      prof.Elevations[k] = (datum + raw * dem.Resolution[2]) * zToMeters;
+    }
+    off += 6;
+    --inBlock;
+  }
+  return true;
+}
+
+/// Record B: each profile starts on a fresh 1024-byte block. Profiles are
+/// allocated as they are read, so the file's own size bounds the memory.
+bool ReadProfiles(const Cursor& c, const std::string& data, const std::string& fileName,
+  USGSDEM& dem, std::string& error)
+{
   std::size_t block = 1;
   dem.Profiles.reserve(std::min<std::size_t>(dem.NumberOfProfiles, data.size() / BlockSize));
   for (int p = 0; p < dem.NumberOfProfiles; ++p)
@@ -306,83 +397,49 @@ bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
     }
     dem.Profiles.emplace_back();
     USGSDEMProfile& prof = dem.Profiles.back();
-    int m = 0, n = 0;
-    double datum = 0.0, pmin = 0.0, pmax = 0.0;
-    if (!c.Int(base, 6, prof.Row, (w + " row").c_str(), error) ||
-      !c.Int(base + 6, 6, prof.Column, (w + " column").c_str(), error) ||
-      !c.Int(base + 12, 6, m, (w + " number of elevations").c_str(), error) ||
-      !c.Int(base + 18, 6, n, (w + " number of columns").c_str(), error) ||
-      !c.Real(base + 24, 24, prof.X, (w + " first-post easting").c_str(), error) ||
-      !c.Real(base + 48, 24, prof.Y, (w + " first-post northing").c_str(), error) ||
-      !c.Real(base + 72, 24, datum, (w + " local datum elevation").c_str(), error) ||
-      !c.Real(base + 96, 24, pmin, (w + " minimum elevation").c_str(), error) ||
-      !c.Real(base + 120, 24, pmax, (w + " maximum elevation").c_str(), error))
+    int m = 0;
+    double datum = 0.0;
+    if (!ReadProfileHeader(c, base, w, prof, m, datum, error) ||
+      !ElevationsInFile(c, data, block, m, w, error) ||
+      !ReadElevations(c, block, m, datum, w, dem, prof, error))
     {
       return false;
-    }
-    if (n != 1 || m < 1 || m > 100000)
-    {
-      error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) + " x " +
-        std::to_string(n) + " posts: expected a single column of 1 to 100000";
-      return false;
-    }
-    if (!InRange(prof.X, 0.0, MaxEasting) || !InRange(prof.Y, 0.0, MaxNorthing))
-    {
-      std::ostringstream s;
-      s << c.Where(base + 24, (w + " first post").c_str()) << " (" << prof.X << ", " << prof.Y
-        << ") lies outside UTM's easting 0-" << MaxEasting << " m, northing 0-" << MaxNorthing
-        << " m";
-      error = s.str();
-      return false;
-    }
-    // The profile's last elevation must lie inside the file (146 values in
-    // the profile's first block, 170 in each further one).
-    {
-      std::size_t lastEnd = base + 144 + 6 * static_cast<std::size_t>(std::min(m, 146));
-      if (m > 146)
-      {
-        const std::size_t extra = static_cast<std::size_t>(m) - 146;
-        const std::size_t more = (extra + 169) / 170;
-        lastEnd = (block + more) * BlockSize + 6 * (extra - 170 * (more - 1));
-      }
-      if (lastEnd > data.size())
-      {
-        error = c.Where(base + 12, w.c_str()) + ": " + std::to_string(m) +
-          " elevations need " + std::to_string(lastEnd) + " bytes, the file ends at byte " +
-          std::to_string(data.size()) + " (truncated)";
-        return false;
-      }
-    }
-    prof.Elevations.resize(m);
-    std::size_t off = base + 144;
-    std::size_t inBlock = 146; // values left in the current block
-    for (int k = 0; k < m; ++k)
-    {
-      if (inBlock == 0)
-      {
-        ++block;
-        off = block * BlockSize;
-        inBlock = 170;
-      }
-      int raw = 0;
-      if (!c.Int(off, 6, raw, (w + " elevation").c_str(), error))
-      {
-        return false;
-      }
-      if (raw <= -32767)
-      {
-        prof.Elevations[k] = std::numeric_limits<double>::quiet_NaN();
-        ++dem.VoidPosts;
-      }
-      else
-      {
-        prof.Elevations[k] = (datum + raw * dem.Resolution[2]) * zToMeters;
-      }
-      off += 6;
-      --inBlock;
     }
     ++block;
   }
   return true;
+}
+}
+
+bool ReadUSGSDEM(const std::string& fileName, USGSDEM& dem, std::string& error)
+{
+  dem = USGSDEM();
+  dem.FileName = fileName;
+  // A regular file of at most MaxDEMFileSize, read whole (never a FIFO or a device).
+  std::string data, why;
+  if (!ReadInputFile(fileName, MaxDEMFileSize, data, why))
+  {
+    error = fileName + ": cannot open DEM file (" + why + ")";
+    return false;
+  }
+  if (data.size() < BlockSize)
+  {
+    error = fileName + ": not a USGS DEM: " + std::to_string(data.size()) +
+      " bytes, shorter than the 1024-byte Record A (truncated?)";
+    return false;
+  }
+  if (data.find('\n') < BlockSize)
+  {
+    error = fileName + ": Record A contains a line break: only the fixed 1024-byte-block USGS DEM "
+                       "layout is supported";
+    return false;
+  }
+  Cursor c(data, fileName);
+  std::string name;
+  c.Field(0, 40, name);
+  dem.Name = name;
+
+  return ReadRecordACodes(c, fileName, dem, error) &&
+    ReadRecordAGeometry(c, fileName, dem, error) && ReadProfiles(c, data, fileName, dem, error);
 }
 }
