@@ -28,19 +28,14 @@ bool DEMDatum(int code, geodesy::Datum& datum)
   }
 }
 
-bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, std::string& error)
+namespace
 {
-  mosaic = DEMMosaic();
-  if (dems.empty())
-  {
-    error = "FileNames: no DEM file given.";
-    return false;
-  }
+/// All DEMs share the first's UTM zone, datum and post spacing.
+bool SameGrid(const std::vector<const USGSDEM*>& dems, geodesy::Datum& datum, std::string& error)
+{
   std::ostringstream msg;
-
-  // All files must share one post grid.
   const USGSDEM& ref = *dems[0];
-  geodesy::Datum datum = geodesy::Datum::NAD27;
+  datum = geodesy::Datum::NAD27;
   DEMDatum(ref.HorizontalDatum, datum);
   for (const USGSDEM* d : dems)
   {
@@ -63,10 +58,17 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
       return false;
     }
   }
-  const double dx = ref.Resolution[0], dy = ref.Resolution[1];
+  return true;
+}
 
-  long long imin = std::numeric_limits<long long>::max(), imax = std::numeric_limits<long long>::min();
-  long long jmin = imin, jmax = imax;
+/// The grid indices the profiles' posts span (each first post on the grid).
+bool PostExtent(const std::vector<const USGSDEM*>& dems, double dx, double dy, long long& imin,
+  long long& imax, long long& jmin, long long& jmax, std::string& error)
+{
+  imin = std::numeric_limits<long long>::max();
+  imax = std::numeric_limits<long long>::min();
+  jmin = imin;
+  jmax = imax;
   for (const USGSDEM* d : dems)
   {
     for (const auto& p : d->Profiles)
@@ -74,6 +76,7 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
       const double fi = p.X / dx, fj = p.Y / dy;
       if (std::abs(fi - std::round(fi)) > 1e-3 || std::abs(fj - std::round(fj)) > 1e-3)
       {
+        std::ostringstream msg;
         msg << d->FileName << ": Record B profile " << p.Column << " first post (" << p.X << ", "
             << p.Y << ") is not on the " << dx << " m post grid: cannot mosaic.";
         error = msg.str();
@@ -86,11 +89,19 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
       jmax = std::max(jmax, j + static_cast<long long>(p.Elevations.size()) - 1);
     }
   }
-  // The mosaic is bounded by the posts actually present: quads are nearly
-  // rectangles in UTM, so their bounding grid holds little more than their
-  // posts. Profiles scattered far apart (a corrupt file) would otherwise ask
-  // for gigabytes of empty grid. The arithmetic is overflow-checked, although
-  // the parser's coordinate ranges keep indices below 1e9.
+  return true;
+}
+
+/**
+ * The mosaic's size, bounded by the posts actually present: quads are nearly
+ * rectangles in UTM, so their bounding grid holds little more than their
+ * posts. Profiles scattered far apart (a corrupt file) would otherwise ask
+ * for gigabytes of empty grid. The arithmetic is overflow-checked, although
+ * the parser's coordinate ranges keep indices below 1e9.
+ */
+bool MosaicSize(const std::vector<const USGSDEM*>& dems, long long imin, long long imax,
+  long long jmin, long long jmax, long long& nx, long long& ny, std::string& error)
+{
   long long posts = 0;
   for (const USGSDEM* d : dems)
   {
@@ -99,13 +110,15 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
       posts += static_cast<long long>(p.Elevations.size());
     }
   }
-  long long nx = 0, ny = 0, cells = 0;
+  long long cells = 0;
+  nx = ny = 0;
   if (__builtin_sub_overflow(imax, imin, &nx) || __builtin_add_overflow(nx, 1LL, &nx) ||
     __builtin_sub_overflow(jmax, jmin, &ny) || __builtin_add_overflow(ny, 1LL, &ny) ||
     __builtin_mul_overflow(nx, ny, &cells) || nx < 1 || ny < 1 ||
     cells > MosaicPostsPerPost * std::max(posts, 1024LL) || cells > MaxMosaicPosts)
   {
-    msg << ref.FileName << (dems.size() > 1 ? " (and the other DEMs)" : "")
+    std::ostringstream msg;
+    msg << dems[0]->FileName << (dems.size() > 1 ? " (and the other DEMs)" : "")
         << ": Record B profile positions span a mosaic of " << nx << " x " << ny
         << " posts for the " << posts << " posts present (at most " << MosaicPostsPerPost
         << " times as many, and " << MaxMosaicPosts
@@ -113,25 +126,22 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
     error = msg.str();
     return false;
   }
+  return true;
+}
 
-  mosaic.Zone = ref.Zone;
-  mosaic.Datum = datum;
-  mosaic.Spacing[0] = dx;
-  mosaic.Spacing[1] = dy;
-  mosaic.IMin = imin;
-  mosaic.JMin = jmin;
-  mosaic.NX = nx;
-  mosaic.NY = ny;
-  mosaic.Elevation.assign(static_cast<size_t>(nx * ny), 0.0f);
-  mosaic.State.assign(static_cast<size_t>(nx * ny), DEMMosaic::NO_POST);
+/// Every profile's posts into the grid: the first valid copy of a post
+/// wins, a second is counted (SharedPosts, SharedPostMaxDifference).
+void PlaceProfiles(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic)
+{
+  const double dx = mosaic.Spacing[0], dy = mosaic.Spacing[1];
   std::vector<float>& z = mosaic.Elevation;
   std::vector<unsigned char>& state = mosaic.State;
   for (const USGSDEM* d : dems)
   {
     for (const auto& p : d->Profiles)
     {
-      const long long i = std::llround(p.X / dx) - imin;
-      const long long j0 = std::llround(p.Y / dy) - jmin;
+      const long long i = std::llround(p.X / dx) - mosaic.IMin;
+      const long long j0 = std::llround(p.Y / dy) - mosaic.JMin;
       for (size_t k = 0; k < p.Elevations.size(); ++k)
       {
         const size_t idx = mosaic.Index(i, j0 + static_cast<long long>(k));
@@ -159,6 +169,38 @@ bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, 
       }
     }
   }
+}
+}
+
+bool BuildDEMMosaic(const std::vector<const USGSDEM*>& dems, DEMMosaic& mosaic, std::string& error)
+{
+  mosaic = DEMMosaic();
+  if (dems.empty())
+  {
+    error = "FileNames: no DEM file given.";
+    return false;
+  }
+  // All files must share one post grid.
+  geodesy::Datum datum;
+  long long imin, imax, jmin, jmax, nx, ny;
+  const USGSDEM& ref = *dems[0];
+  const double dx = ref.Resolution[0], dy = ref.Resolution[1];
+  if (!SameGrid(dems, datum, error) || !PostExtent(dems, dx, dy, imin, imax, jmin, jmax, error) ||
+    !MosaicSize(dems, imin, imax, jmin, jmax, nx, ny, error))
+  {
+    return false;
+  }
+  mosaic.Zone = ref.Zone;
+  mosaic.Datum = datum;
+  mosaic.Spacing[0] = dx;
+  mosaic.Spacing[1] = dy;
+  mosaic.IMin = imin;
+  mosaic.JMin = jmin;
+  mosaic.NX = nx;
+  mosaic.NY = ny;
+  mosaic.Elevation.assign(static_cast<size_t>(nx * ny), 0.0f);
+  mosaic.State.assign(static_cast<size_t>(nx * ny), DEMMosaic::NO_POST);
+  PlaceProfiles(dems, mosaic);
   return true;
 }
 
