@@ -164,7 +164,10 @@ public:
   ///@{
   /**
    * Speed profile: top speed (default 22 m/s), acceleration and braking
-   * (default 1 m/s^2), dwell at each station (default 30 s).
+   * (default 1 m/s^2), dwell at each station (default 30 s). Generated
+   * timetables cruise at MaxSpeed; a leg of a stop-by-stop timetable that
+   * would cruise faster cruises at MaxSpeed with the harder acceleration
+   * that keeps its times (unless it averages more than MaxSpeed).
    */
   vtkSetClampMacro(MaxSpeed, double, minibay::TrainSourceParameters::MaxSpeed.Min,
     minibay::TrainSourceParameters::MaxSpeed.Max);
