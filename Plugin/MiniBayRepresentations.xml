@@ -601,8 +601,10 @@
         cloud settings, labels as MiniBay Labels, and the map's attribution
         text. The first time it is shown in a render view it sets the view's
         camera, its one light (the sun) and gradient background from the
-        scene, and turns the orientation axes and depth peeling off.
-        File > Open a scene .json and Apply shows it (the reader's hint).
+        scene, and turns the orientation axes and depth peeling off; the sun
+        shines while the scene is visible, and Reset Camera returns to the
+        scene's camera. File > Open a scene .json and Apply shows it (the
+        reader's hint).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
