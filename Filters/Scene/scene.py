@@ -14,7 +14,9 @@ settings, or as MiniBay Labels (station names, map labels: the class the
 command line draws them with); the sun as the view's one light; the camera,
 the gradient background and the haze; and the animation's time range from
 the file's "time". Only the mapping onto ParaView's proxies lives here: what each value
-means is decided by the reader and the representations.
+means is decided by the reader and the representations, and every value comes
+from the description (no defaults of this module's own: a value the
+description lacks is an error, not a guess).
 """
 
 import json
@@ -60,12 +62,12 @@ def _description(source):
 
 
 def _surface(simple, rep, obj, haze):
-    style = obj.get("style", {})
-    prop = obj.get("property", {})
-    kind = prop.get("representation", "surface")
+    style = obj["style"]
+    prop = obj["property"]
+    kind = prop["representation"]
     if kind == "surface":
         rep.SetRepresentationType("Stylized Surface")
-        rep.SurfaceStyle = _STYLES.get(style.get("name", "stock"), "Stock")
+        rep.SurfaceStyle = _STYLES[style["name"]]
         if "celThresholds" in style:
             rep.CelThresholds = style["celThresholds"]
             rep.CelFactors = style["celFactors"]
@@ -75,34 +77,34 @@ def _surface(simple, rep, obj, haze):
             rep.OutlineRange = style["outlineRange"]
             rep.StyleOutlineColor = style["outlineColor"]
             rep.PixelSize = style["pixelSize"]
-        rep.StyleHaze = 1 if haze.get("enabled") else 0
-        rep.StyleHazeDensity = haze.get("density", 2e-5)
-        rep.StyleHazeColor = haze.get("color", [0.78, 0.84, 0.91])
-        rep.StyleHazeHeightFalloff = haze.get("heightFalloff", 2000.0)
+        rep.StyleHaze = 1 if haze["enabled"] else 0
+        rep.StyleHazeDensity = haze["density"]
+        rep.StyleHazeColor = haze["color"]
+        rep.StyleHazeHeightFalloff = haze["heightFalloff"]
     else:
         rep.SetRepresentationType("Wireframe" if kind == "wireframe" else "Points")
-    rep.DiffuseColor = prop.get("color", [1, 1, 1])
-    rep.AmbientColor = prop.get("ambientColor", prop.get("color", [1, 1, 1]))
-    rep.SpecularColor = prop.get("specularColor", [1, 1, 1])
-    rep.Ambient = prop.get("ambient", 0.0)
-    rep.Diffuse = prop.get("diffuse", 1.0)
-    rep.Specular = prop.get("specular", 0.0)
-    rep.SpecularPower = prop.get("specularPower", 1.0)
-    rep.Opacity = prop.get("opacity", 1.0)
-    rep.LineWidth = prop.get("lineWidth", 1.0)
-    rep.PointSize = prop.get("pointSize", 1.0)
-    rep.RenderLinesAsTubes = 1 if prop.get("renderLinesAsTubes") else 0
-    rep.Interpolation = "Flat" if prop.get("interpolation") == "flat" else "Gouraud"
-    offset = prop.get("coincidentOffset", [0.0, 0.0])
+    rep.DiffuseColor = prop["color"]
+    rep.AmbientColor = prop["ambientColor"]
+    rep.SpecularColor = prop["specularColor"]
+    rep.Ambient = prop["ambient"]
+    rep.Diffuse = prop["diffuse"]
+    rep.Specular = prop["specular"]
+    rep.SpecularPower = prop["specularPower"]
+    rep.Opacity = prop["opacity"]
+    rep.LineWidth = prop["lineWidth"]
+    rep.PointSize = prop["pointSize"]
+    rep.RenderLinesAsTubes = 1 if prop["renderLinesAsTubes"] else 0
+    rep.Interpolation = "Flat" if prop["interpolation"] == "flat" else "Gouraud"
+    offset = prop["coincidentOffset"]
     if kind == "surface" and (offset[0] or offset[1]):
         rep.StyleCoincidentOffset = offset
-    if prop.get("backfaceCulling"):
+    if prop["backfaceCulling"]:
         rep.BackfaceRepresentation = "Cull Backface"
-    coloring = obj.get("coloring")
+    coloring = obj["coloring"]
     if coloring:
-        assoc = "CELLS" if coloring.get("association") == "cells" else "POINTS"
+        assoc = "CELLS" if coloring["association"] == "cells" else "POINTS"
         simple.ColorBy(rep, (assoc, coloring["array"]))
-        rep.MapScalars = 1 if coloring.get("mapScalars") else 0
+        rep.MapScalars = 1 if coloring["mapScalars"] else 0
     else:
         rep.ColorArrayName = ["POINTS", ""]
 
@@ -110,7 +112,7 @@ def _surface(simple, rep, obj, haze):
 def _cloud(simple, rep, obj):
     c = obj["cloud"]
     rep.SetRepresentationType("Cloud Volume")
-    if c.get("densityArray"):
+    if c["densityArray"]:
         simple.ColorBy(rep, ("POINTS", c["densityArray"]))
     rep.CloudSteps = c["steps"]
     rep.CloudMaximumNumberOfSteps = c["maximumNumberOfSteps"]
@@ -119,7 +121,7 @@ def _cloud(simple, rep, obj):
     rep.CloudExtinction = c["extinction"]
     rep.CloudUseOpacityPerVoxel = 1 if c["useOpacityPerVoxel"] else 0
     rep.CloudOpacityPerVoxel = c["opacityPerVoxel"]
-    rep.CloudReferenceLength = c.get("referenceLength", 0.0)
+    rep.CloudReferenceLength = c["referenceLength"]
     rep.CloudColor = c["color"]
     rep.CloudSkyColor = c["skyColor"]
     rep.CloudAmbient = c["ambient"]
@@ -129,7 +131,7 @@ def _cloud(simple, rep, obj):
     rep.CloudDithering = 1 if c["dithering"] else 0
     rep.CloudCastShadows = 1 if c["castShadows"] else 0
     rep.CloudShadowStrength = c["shadowStrength"]
-    if c.get("shadowResolution"):
+    if c["shadowResolution"]:
         rep.CloudShadowResolution = c["shadowResolution"]
 
 
@@ -150,8 +152,8 @@ def _labels(rep, obj):
     rep.Shadow = 1 if lab["shadow"] else 0
     rep.BackgroundColor = lab["backgroundColor"]
     rep.BackgroundOpacity = lab["backgroundOpacity"]
-    rep.Justification = _JUSTIFICATION.get(lab["justification"], "Center")
-    rep.VerticalJustification = _VERTICAL.get(lab["verticalJustification"], "Bottom")
+    rep.Justification = _JUSTIFICATION[lab["justification"]]
+    rep.VerticalJustification = _VERTICAL[lab["verticalJustification"]]
 
 
 def _view(simple, view, desc, result):
@@ -189,16 +191,16 @@ def _view(simple, view, desc, result):
 
 
 def _decorations(simple, view, desc, result):
-    for deco in desc.get("decorations", []):
-        if deco.get("type") != "text" or not deco.get("text"):
+    for deco in desc["decorations"]:
+        if deco["type"] != "text" or not deco["text"]:
             continue
         text = simple.Text(registrationName=deco["id"], Text=deco["text"])
         rep = simple.Show(text, view)
         rep.WindowLocation = (
-            "Lower Right Corner" if deco.get("justification") == "right" else "Lower Left Corner")
-        rep.FontSize = deco.get("fontSize", 12)
-        rep.Color = deco.get("color", [1, 1, 1])
-        rep.Opacity = deco.get("opacity", 1.0)
+            "Lower Right Corner" if deco["justification"] == "right" else "Lower Left Corner")
+        rep.FontSize = deco["fontSize"]
+        rep.Color = deco["color"]
+        rep.Opacity = deco["opacity"]
         result.Decorations.append(text)
 
 
@@ -235,7 +237,7 @@ def OpenScene(fileName, view=None, demDirectory=None, size=None):
         simple.Delete(scene)
         raise
     result = SceneObjects(view, scene, desc)
-    haze = desc.get("haze", {})
+    haze = desc["haze"]
     for obj in desc["objects"]:
         src = simple.MiniBayScene(registrationName=obj["id"], FileName=fileName,
                                   DEMDirectory=dem, ObjectName=obj["id"], ViewSize=size)
@@ -248,7 +250,7 @@ def OpenScene(fileName, view=None, demDirectory=None, size=None):
         else:
             rep = simple.Show(src, view, "GeometryRepresentation")
             _surface(simple, rep, obj, haze)
-        rep.Visibility = 1 if obj.get("visible", True) else 0
+        rep.Visibility = 1 if obj["visible"] else 0
         result.Sources[obj["id"]] = src
         result.Representations[obj["id"]] = rep
     _view(simple, view, desc, result)

@@ -107,3 +107,13 @@ add_test(NAME MiniBay::LibraryMessagesNoFlags
     -P "${CMAKE_CURRENT_SOURCE_DIR}/SceneHeaderCheck.cmake")
 set_tests_properties(MiniBay::SceneHeaderGuards MiniBay::SceneHeaderKeys MiniBay::LibraryMessagesNoFlags PROPERTIES
   LABELS "scene" ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}")
+
+# minibay.scene takes every display value from the reader's description, no
+# defaults of its own (plain Python, no ParaView).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if (Python3_Interpreter_FOUND)
+  add_test(NAME MiniBay::SceneDescriptionDefaults
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/Python/TestSceneDescriptionDefaults.py"
+      "${PROJECT_SOURCE_DIR}/Filters/Scene/scene.py")
+  set_tests_properties(MiniBay::SceneDescriptionDefaults PROPERTIES LABELS "scene;plugin")
+endif ()

@@ -57,7 +57,7 @@ T.check(opened_file is not None and opened_file.GetXMLName() == "MiniBaySceneRea
         "OpenDataFile(%s) gave %s" % (scene_file, opened_file and opened_file.GetXMLName()))
 SetActiveSource(opened_file)
 SetActiveView(view)
-macro = os.path.join(here, "..", "..", "Plugin", "Scene", "MiniBayOpenScene.py")
+macro = os.path.join(here, "..", "..", "Filters", "Scene", "MiniBayOpenScene.py")
 exec(compile(open(macro).read(), macro, "exec"), {})
 names = sorted(k[0] for k in GetSources())
 T.check(all(i in names for i in ids), "the macro made %s" % names)
