@@ -19,12 +19,13 @@
  * command line draws neither). Nothing is set again afterwards: the user's
  * changes stay, but the sun shines only while the scene is visible (its
  * light's Enable follows the representation's Visibility, and it goes out
- * when the representation leaves the view). Reset Camera in a view where the scene is visible returns
- * to the scene's camera, the scene's home view (fitting the scene's bounds,
- * whose sea plane reaches far beyond the picture, is no view of it): so the
- * resets ParaView does right after Apply (GUI) and at pvpython's first
- * Render keep the scene's camera. A representation loaded from a state file
- * leaves its views as the state has them.
+ * when the representation leaves the view). Reset Camera in a view where
+ * the scene is visible returns to the scene's camera, the scene's home view
+ * (fitting the scene's bounds, whose sea plane reaches far beyond the
+ * picture, is no view of it): so the resets ParaView does right after Apply
+ * (GUI) and at pvpython's first Render keep the scene's camera. A
+ * representation loaded from a state file leaves its views as the state
+ * has them (and their camera resets as ParaView's).
  *
  * The proxy reserves one global id per possible scene object (MaximumObjects)
  * so each sub-representation has its own identifier (see
