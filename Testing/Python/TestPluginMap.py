@@ -86,6 +86,10 @@ if osm and os.path.isfile(os.path.join(osm, "sf", "land.geojson")):
     T.check(anchors.GetNumberOfPoints() == 30, "labels: %d" % anchors.GetNumberOfPoints())
     for name in ("Name", "Priority", "Size"):
         T.check(anchors.GetPointData().GetAbstractArray(name) is not None, "labels: no %s" % name)
+    shown = Show(labels, view, "MiniBayLabelsRepresentation")
+    shown.LabelMode = "Placed"
+    shown.LabelArray = "Name"
+    Render(view)
     major = MiniBayRoadsLOD(Input=roads, MinimumWidth=9)
     major.UpdatePipeline()
     n = major.GetDataInformation().GetNumberOfCells()
