@@ -128,6 +128,22 @@ if (MINIBAY_PVPYTHON AND TARGET minibay)
   endforeach ()
 endif ()
 
+# bart-gtfs.json from the filter menu: the picture built from the plugin's
+# proxies alone (no scene file, no MiniBay Scene reader; the view's light,
+# camera and background typed from the file's values) against minibay
+# render's (TestBartGtfsFromFilters.py, the metric of TestSceneSameness.py).
+# It does not meet the requirements yet (VTK's image metric 0.15, at most 1 %
+# of pixels off by more than 8/255, mean difference at most 1/255;
+# docs/paraview.md says why): registered report-only, it prints the figures
+# and the scene keys no proxy property takes, and fails only on errors.
+if (MINIBAY_PVPYTHON AND TARGET minibay AND TARGET MiniBay::Transit)
+  minibay_add_plugin_test("BartGtfsFromFilters.ReportOnly" SCRIPT TestBartGtfsFromFilters.py TIMEOUT 600
+    ARGS --scene "${PROJECT_SOURCE_DIR}/Data/scenes/bart-gtfs.json"
+      --minibay "$<TARGET_FILE:minibay>" --size 480x270
+      --threshold 0.15 --max-differing 1.0 --max-mean 1.0 --report-only)
+  set_property(TEST "MiniBay::BartGtfsFromFilters.ReportOnly" APPEND PROPERTY LABELS "sameness;transit")
+endif ()
+
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
 if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   minibay_add_plugin_test(PluginParallelTerrain SCRIPT TestPluginParallelTerrain.py
