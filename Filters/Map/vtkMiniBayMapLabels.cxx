@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMiniBayFrame.h"
 #include "vtkMiniBayMapLayerReader.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -100,45 +101,73 @@ int vtkMiniBayMapLabels::ComputePriority(
   return (layer == "mountain_peak" ? 60 : 40) - r;
 }
 
+namespace
+{
+/// The labels of one layer (named vertices, by the layer's rules), `lift` above the terrain.
+void AddLayerLabels(vtkPolyData* pd, const std::string& textArray, double lift,
+  const minibay::TerrainProbe* probe, std::vector<Label>& labels)
+{
+  vtkCellData* cd = pd->GetCellData();
+  auto* text = vtkStringArray::SafeDownCast(cd->GetAbstractArray(textArray.c_str()));
+  if (!text)
+  {
+    return;
+  }
+  const std::string layer = LayerNameOf(pd);
+  auto* cls = vtkStringArray::SafeDownCast(cd->GetAbstractArray("class"));
+  vtkDataArray* rank = cd->GetArray("rank");
+  for (vtkIdType c = 0; c < pd->GetNumberOfVerts(); ++c)
+  {
+    const std::string k = cls ? cls->GetValue(c) : std::string();
+    if (text->GetValue(c).empty() || (layer == "poi" && !IsLandmark(k)))
+    {
+      continue;
+    }
+    double p[3];
+    pd->GetPoint(pd->GetCell(c)->GetPointId(0), p);
+    double z = 0.0;
+    if (probe)
+    {
+      probe->Height(p[0], p[1], z);
+    }
+    const double r = rank ? rank->GetTuple1(c) : std::nan("");
+    labels.push_back(
+      { p[0], p[1], z + lift, text->GetValue(c), vtkMiniBayMapLabels::ComputePriority(layer, k, r) });
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkMiniBayMapLabels::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* terrain = vtkPolyData::GetData(inputVector[1], 0);
-  const std::shared_ptr<const minibay::TerrainProbe> probe = minibay::TerrainProbe::For(terrain);
-  std::vector<Label> labels;
+  std::vector<vtkDataObject*> all;
   for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
   {
-    vtkPolyData* pd = vtkPolyData::GetData(inputVector[0], i);
-    vtkCellData* cd = pd ? pd->GetCellData() : nullptr;
-    auto* text = cd ? vtkStringArray::SafeDownCast(cd->GetAbstractArray(this->TextArrayName.c_str()))
-                    : nullptr;
-    if (!text)
+    if (vtkPolyData* layer = vtkPolyData::GetData(inputVector[0], i))
     {
-      continue;
+      all.push_back(layer);
     }
-    const std::string layer = LayerNameOf(pd);
-    auto* cls = vtkStringArray::SafeDownCast(cd->GetAbstractArray("class"));
-    vtkDataArray* rank = cd->GetArray("rank");
-    for (vtkIdType c = 0; c < pd->GetNumberOfVerts(); ++c)
-    {
-      const std::string k = cls ? cls->GetValue(c) : std::string();
-      if (text->GetValue(c).empty() || (layer == "poi" && !IsLandmark(k)))
-      {
-        continue;
-      }
-      double p[3];
-      pd->GetPoint(pd->GetCell(c)->GetPointId(0), p);
-      double z = 0.0;
-      if (probe)
-      {
-        probe->Height(p[0], p[1], z);
-      }
-      const double r = rank ? rank->GetTuple1(c) : std::nan("");
-      labels.push_back({ p[0], p[1], z + this->Lift, text->GetValue(c),
-        vtkMiniBayMapLabels::ComputePriority(layer, k, r) });
-    }
+  }
+  const size_t layers = all.size();
+  if (terrain)
+  {
+    all.push_back(terrain);
+  }
+  std::string message;
+  if (!vtkMiniBayFrame::CheckCompatible(all.data(), static_cast<int>(all.size()), &message))
+  {
+    vtkErrorMacro("layers and terrain: " << message);
+    return 0;
+  }
+  const std::shared_ptr<const minibay::TerrainProbe> probe = minibay::TerrainProbe::For(terrain);
+  std::vector<Label> labels;
+  for (size_t i = 0; i < layers; ++i)
+  {
+    AddLayerLabels(vtkPolyData::SafeDownCast(all[i]), this->TextArrayName, this->Lift, probe.get(),
+      labels);
   }
   std::stable_sort(labels.begin(), labels.end(),
     [](const Label& a, const Label& b) { return a.Priority > b.Priority; });
@@ -164,6 +193,15 @@ int vtkMiniBayMapLabels::RequestData(
   output->GetPointData()->AddArray(names);
   output->GetPointData()->AddArray(priorities);
   output->GetPointData()->AddArray(sizes);
+  double origin[3];
+  for (vtkDataObject* d : all)
+  {
+    if (vtkMiniBayFrame::ReadFieldData(d, origin))
+    {
+      vtkMiniBayFrame::StampFieldData(output, origin);
+      break;
+    }
+  }
   return 1;
 }
 

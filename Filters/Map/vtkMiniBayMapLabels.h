@@ -25,7 +25,9 @@
  * Output: one point per label, no cells, sorted by priority (highest first;
  * equal priorities keep the layers' and the points' order), at most
  * MaximumNumberOfLabels, with the point arrays `Name` (text), `Priority`
- * (int) and `Size` (int, FontSize for every label). Draw it with
+ * (int) and `Size` (int, FontSize for every label), and the inputs' frame
+ * (vtkMiniBayFrame field data). Layers and terrain of different frames
+ * fail the request. Draw it with
  * vtkMiniBayLabels in its Placed mode (label array `Name`), which drops a
  * label that overlaps one of higher priority.
  *

@@ -2,12 +2,16 @@
 // vtkMiniBayMapLabels on three small layers read from GeoJSON: each layer's
 // priority rule (by its name), the points of interest kept to landmarks,
 // the order by priority (ties in input order), the cap, the anchors' lift
-// above the terrain and the output arrays.
+// above the terrain, the output arrays and frame; a terrain of another
+// frame fails the request.
 #include "MiniBayMapTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkMiniBayFrame.h"
 #include "vtkMiniBayMapLabels.h"
 #include "vtkMiniBayMapLayerReader.h"
 #include "vtkNew.h"
@@ -15,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTestErrorObserver.h"
 
 #include <string>
 #include <vector>
@@ -118,6 +123,19 @@ int TestMiniBayMapLabels(int, char*[])
   MINIBAY_CHECK_NEAR(out->GetPoint(4)[2], 15.0, 1e-6);
   size = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("Size"));
   MINIBAY_CHECK(size && size->GetValue(4) == 20);
+
+  // The frame travels; a terrain of another frame fails the request with one error.
+  double origin[3];
+  MINIBAY_CHECK(vtkMiniBayFrame::ReadFieldData(out, origin));
+  auto elsewhere = Terrain();
+  const double far[3] = { -73.98, 40.75, 0.0 };
+  vtkMiniBayFrame::StampFieldData(elsewhere, far);
+  labels->SetInputData(1, elsewhere);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  labels->AddObserver(vtkCommand::ErrorEvent, errors);
+  labels->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  MINIBAY_CHECK(!labels->GetExecutive()->Update());
+  MINIBAY_CHECK(errors->GetErrorMessage().find("layers and terrain:") != std::string::npos);
 
   // The table's clamps; the landmark classes.
   labels->SetMaximumNumberOfLabels(-1);
