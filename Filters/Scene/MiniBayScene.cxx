@@ -137,88 +137,10 @@ void Scene::LoadSections(const std::string& fileName, std::string& current)
   this->Sections = MakeSceneSections();
   for (auto it = doc.begin(); it != doc.end(); ++it)
   {
-    const std::string& key = it.key();
-    const nlohmann::json& v = it.value();
-    current = key;
-    if (key == "origin")
+    current = it.key();
+    if (!this->LoadBuiltIn(it.key(), doc, reader))
     {
-      double o[3];
-      reader.LonLatAlt(doc, "origin", "", o);
-      this->Frame->SetOrigin(o);
-    }
-    else if (key == "sun")
-    {
-      reader.CheckKeys(
-        v, key, { "azimuth", "elevation", "color", "intensity", "ambient", "fromTime" });
-      this->SunFromTime = reader.Bool(v, "fromTime", key, false);
-      this->SunAzimuth = reader.Number(v, "azimuth", key, this->SunAzimuth, -360.0, 360.0);
-      this->SunElevation = reader.Number(v, "elevation", key, this->SunElevation, -90.0, 90.0);
-      this->SunIntensity = reader.Number(v, "intensity", key, this->SunIntensity, 0.0, 100.0);
-      this->Ambient = reader.Number(v, "ambient", key, this->Ambient, 0.0, 1.0);
-      reader.Color(v, "color", key, this->SunColor);
-    }
-    else if (key == "camera")
-    {
-      reader.CheckKeys(v, key, { "eye", "lookAt", "fov", "parallel", "parallelScale" });
-      reader.LonLatAlt(v, "eye", key, this->Eye);
-      reader.LonLatAlt(v, "lookAt", key, this->LookAt);
-      this->ViewAngle = reader.Number(v, "fov", key, this->ViewAngle, 1.0, 170.0);
-      this->Parallel = reader.Bool(v, "parallel", key, this->Parallel);
-      this->ParallelScale = reader.Number(v, "parallelScale", key, this->ParallelScale, 1e-3, 1e8);
-    }
-    else if (key == "background")
-    {
-      if (v.is_array())
-      {
-        reader.Color(doc, "background", "", this->BackgroundTop);
-        std::copy(this->BackgroundTop, this->BackgroundTop + 3, this->BackgroundBottom);
-      }
-      else
-      {
-        reader.CheckKeys(v, key, { "top", "bottom" });
-        reader.Color(v, "top", key, this->BackgroundTop);
-        reader.Color(v, "bottom", key, this->BackgroundBottom);
-      }
-    }
-    else if (key == "time")
-    {
-      reader.CheckKeys(v, key, { "start", "end", "date", "timeZone" });
-      // Seconds, or clock times ("07:30:00", seconds since midnight of time.date).
-      this->TimeStart = ClockOrNumber(reader, v, "start", key, 0.0);
-      this->TimeEnd = ClockOrNumber(reader, v, "end", key, this->TimeStart);
-      this->Context.Date = reader.String(v, "date", key, "");
-      this->Context.TimeZone = reader.String(v, "timeZone", key, "");
-      CheckDateAndZone(reader, this->Context.Date, this->Context.TimeZone);
-      if (this->TimeEnd < this->TimeStart)
-      {
-        reader.Fail("time.end", "must not be before time.start");
-      }
-    }
-    else if (key == "$schema" || key == "description")
-    {
-      // Documentation only.
-    }
-    else
-    {
-      bool handled = false;
-      for (auto& section : this->Sections)
-      {
-        if (key == section->Key())
-        {
-          section->Parse(v, reader);
-          handled = true;
-          break;
-        }
-      }
-      if (!handled)
-      {
-        std::string list = "origin, sun, camera, background, time, description";
-        for (auto& section : this->Sections)
-        {
-          list += std::string(", ") + section->Key();
-        }
-        reader.Fail(key, "unknown key (expected one of: " + list + ")");
-      }
+      this->LoadSection(it.key(), it.value(), reader);
     }
   }
   current = "(top level)";
@@ -235,6 +157,94 @@ void Scene::LoadSections(const std::string& fileName, std::string& current)
       return a->Order() < b->Order();
     });
   this->Loaded = true;
+}
+
+bool Scene::LoadBuiltIn(const std::string& key, const nlohmann::json& doc, const JsonReader& reader)
+{
+  const nlohmann::json& v = doc.at(key);
+  if (key == "origin")
+  {
+    double o[3];
+    reader.LonLatAlt(doc, "origin", "", o);
+    this->Frame->SetOrigin(o);
+  }
+  else if (key == "sun")
+  {
+    reader.CheckKeys(
+      v, key, { "azimuth", "elevation", "color", "intensity", "ambient", "fromTime" });
+    this->SunFromTime = reader.Bool(v, "fromTime", key, false);
+    this->SunAzimuth = reader.Number(v, "azimuth", key, this->SunAzimuth, -360.0, 360.0);
+    this->SunElevation = reader.Number(v, "elevation", key, this->SunElevation, -90.0, 90.0);
+    this->SunIntensity = reader.Number(v, "intensity", key, this->SunIntensity, 0.0, 100.0);
+    this->Ambient = reader.Number(v, "ambient", key, this->Ambient, 0.0, 1.0);
+    reader.Color(v, "color", key, this->SunColor);
+  }
+  else if (key == "camera")
+  {
+    reader.CheckKeys(v, key, { "eye", "lookAt", "fov", "parallel", "parallelScale" });
+    reader.LonLatAlt(v, "eye", key, this->Eye);
+    reader.LonLatAlt(v, "lookAt", key, this->LookAt);
+    this->ViewAngle = reader.Number(v, "fov", key, this->ViewAngle, 1.0, 170.0);
+    this->Parallel = reader.Bool(v, "parallel", key, this->Parallel);
+    this->ParallelScale = reader.Number(v, "parallelScale", key, this->ParallelScale, 1e-3, 1e8);
+  }
+  else if (key == "background")
+  {
+    if (v.is_array())
+    {
+      reader.Color(doc, "background", "", this->BackgroundTop);
+      std::copy(this->BackgroundTop, this->BackgroundTop + 3, this->BackgroundBottom);
+    }
+    else
+    {
+      reader.CheckKeys(v, key, { "top", "bottom" });
+      reader.Color(v, "top", key, this->BackgroundTop);
+      reader.Color(v, "bottom", key, this->BackgroundBottom);
+    }
+  }
+  else if (key == "time")
+  {
+    this->LoadTime(v, reader);
+  }
+  else if (key != "$schema" && key != "description") // documentation only
+  {
+    return false;
+  }
+  return true;
+}
+
+void Scene::LoadTime(const nlohmann::json& v, const JsonReader& reader)
+{
+  const std::string key = "time";
+  reader.CheckKeys(v, key, { "start", "end", "date", "timeZone" });
+  // Seconds, or clock times ("07:30:00", seconds since midnight of time.date).
+  this->TimeStart = ClockOrNumber(reader, v, "start", key, 0.0);
+  this->TimeEnd = ClockOrNumber(reader, v, "end", key, this->TimeStart);
+  this->Context.Date = reader.String(v, "date", key, "");
+  this->Context.TimeZone = reader.String(v, "timeZone", key, "");
+  CheckDateAndZone(reader, this->Context.Date, this->Context.TimeZone);
+  if (this->TimeEnd < this->TimeStart)
+  {
+    reader.Fail("time.end", "must not be before time.start");
+  }
+}
+
+void Scene::LoadSection(const std::string& key, const nlohmann::json& value, const JsonReader& reader)
+{
+  for (auto& section : this->Sections)
+  {
+    if (key == section->Key())
+    {
+      section->Parse(value, reader);
+      return;
+    }
+  }
+  std::string list = "origin, sun, camera, background, time, description";
+  for (auto& section : this->Sections)
+  {
+    list += std::string(", ") + section->Key();
+  }
+  reader.Fail(key, "unknown key (expected one of: " + list + ")");
 }
 
 void Scene::CheckImageSize(int width, int height)
@@ -290,7 +300,15 @@ void Scene::BuildObjects(const std::string& demDir)
   this->Renderer->GradientBackgroundOn();
   this->Renderer->SetBackground(this->BackgroundBottom);
   this->Renderer->SetBackground2(this->BackgroundTop);
+  this->BuildLight();
+  this->BuildSections();
+  this->PlaceCamera();
+  this->Built = true;
+  this->SetTime(this->TimeStart);
+}
 
+void Scene::BuildLight()
+{
   // The sun: vtkMiniBaySun, a directional scene light from azimuth (clockwise
   // from north) and elevation; +X east, +Y north, +Z up. With sun.fromTime,
   // the real sun at the scene's date and time over the origin.
@@ -303,7 +321,10 @@ void Scene::BuildObjects(const std::string& demDir)
   this->Renderer->AddLight(this->Sun);
   this->Renderer->SetAmbient(this->Ambient, this->Ambient, this->Ambient);
   vtkMiniBayAtmosphere::SetOnRenderer(this->Renderer, this->Context.Atmosphere);
+}
 
+void Scene::BuildSections()
+{
   // Each section's new props are its objects, named by their catalog id when
   // they draw a catalog entry, else by the section's key.
   this->Objects.clear();
@@ -342,7 +363,10 @@ void Scene::BuildObjects(const std::string& demDir)
       this->Objects.push_back(object);
     }
   }
+}
 
+void Scene::PlaceCamera()
+{
   double eye[3], at[3];
   if (!this->Frame->GeographicToScene(this->Eye, eye) ||
     !this->Frame->GeographicToScene(this->LookAt, at))
@@ -375,8 +399,6 @@ void Scene::BuildObjects(const std::string& demDir)
   cam->SetParallelScale(this->ParallelScale);
   cam->OrthogonalizeViewUp();
   this->Renderer->ResetCameraClippingRange();
-  this->Built = true;
-  this->SetTime(this->TimeStart);
 }
 
 void Scene::SetInteracting(bool interacting)

@@ -191,6 +191,18 @@ public:
 private:
   /// Load()'s work; `current` names the section being read (for errors).
   void LoadSections(const std::string& fileName, std::string& current);
+  /// A built-in top-level key of `doc` (origin, sun, camera, background, time, documentation); false if `key` is none.
+  bool LoadBuiltIn(const std::string& key, const nlohmann::json& doc, const JsonReader& reader);
+  /// The `time` key: start, end, date and time zone.
+  void LoadTime(const nlohmann::json& value, const JsonReader& reader);
+  /// A section's key, parsed by its section; an unknown key is an error.
+  void LoadSection(const std::string& key, const nlohmann::json& value, const JsonReader& reader);
+  ///@{
+  /// BuildObjects()'s steps: the sun and ambient light, each section's objects, the camera.
+  void BuildLight();
+  void BuildSections();
+  void PlaceCamera();
+  ///@}
 
   SceneContext Context;
   std::vector<std::unique_ptr<SceneSection>> Sections;

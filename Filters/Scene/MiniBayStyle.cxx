@@ -10,30 +10,138 @@
 
 namespace minibay
 {
+namespace
+{
+const std::string StyleNames = "stock, blinn-phong, cel, edge, outline, pixel";
+
+/// The style's name: the value itself, or its "name".
+std::string StyleName(const nlohmann::json& value, const std::string& path, const JsonReader& reader)
+{
+  if (value.is_string())
+  {
+    return value.get<std::string>();
+  }
+  if (!value.is_object())
+  {
+    reader.Fail(path, "expected a style name (" + StyleNames + ") or an object with \"name\"");
+  }
+  if (!value.contains("name") || !value.at("name").is_string())
+  {
+    reader.Fail(JsonReader::Join(path, "name"), "required: the style's name (" + StyleNames + ")");
+  }
+  return value.at("name").get<std::string>();
+}
+
+void ParseCel(const nlohmann::json& value, const std::string& path, const JsonReader& reader,
+  vtkMiniBayStylizedShading* s)
+{
+  reader.CheckKeys(value, path, { "name", "thresholds", "factors" });
+  if (value.contains("thresholds"))
+  {
+    double t[3];
+    reader.Vector(value, "thresholds", path, t, 3);
+    const std::string field = JsonReader::Join(path, "thresholds");
+    for (double v : t)
+    {
+      if (!(v >= 0.0 && v <= 1.0))
+      {
+        reader.Fail(field, "each threshold must be within [0, 1]");
+      }
+    }
+    if (!(t[0] > t[1] && t[1] > t[2]))
+    {
+      reader.Fail(field, "thresholds out of order: they must decrease strictly, brightest "
+                         "band first (e.g. [0.8, 0.5, 0.2])");
+    }
+    s->SetCelThresholds(t);
+  }
+  if (value.contains("factors"))
+  {
+    double f[4];
+    reader.Vector(value, "factors", path, f, 4);
+    for (double v : f)
+    {
+      if (!(v >= 0.0 && v <= 2.0))
+      {
+        reader.Fail(JsonReader::Join(path, "factors"), "each factor must be within [0, 2]");
+      }
+    }
+    s->SetCelFactors(f);
+  }
+}
+
+void ParseEdge(const nlohmann::json& value, const std::string& path, const JsonReader& reader,
+  vtkMiniBayStylizedShading* s)
+{
+  reader.CheckKeys(value, path, { "name", "threshold", "width", "color" });
+  s->SetEdgeThreshold(
+    reader.Number(value, path, StylizedShadingParameters::EdgeThreshold, s->GetEdgeThreshold()));
+  s->SetEdgeWidth(
+    reader.Integer(value, path, StylizedShadingParameters::EdgeWidth, s->GetEdgeWidth()));
+  double c[3] = { 0.0, 0.0, 0.0 };
+  reader.Color(value, "color", path, c);
+  s->SetEdgeColor(c);
+}
+
+void ParseOutline(const nlohmann::json& value, const std::string& path, const JsonReader& reader,
+  vtkMiniBayStylizedShading* s)
+{
+  reader.CheckKeys(value, path, { "name", "range", "color" });
+  if (value.contains("range"))
+  {
+    double r[2];
+    reader.Vector(value, "range", path, r, 2);
+    const std::string field = JsonReader::Join(path, "range");
+    if (!(r[0] >= 0.0 && r[1] <= 1.0))
+    {
+      reader.Fail(field, "both edges must be within [0, 1]");
+    }
+    if (!(r[0] < r[1]))
+    {
+      reader.Fail(field, "range out of order: edge0 must be below edge1 (e.g. [0.2, 0.4])");
+    }
+    s->SetOutlineRange(r[0], r[1]);
+  }
+  double c[3] = { 0.0, 0.0, 0.0 };
+  reader.Color(value, "color", path, c);
+  s->SetOutlineColor(c);
+}
+
+/// A style object's parameters, by style.
+void ParseParameters(const nlohmann::json& value, const std::string& path,
+  const JsonReader& reader, vtkMiniBayStylizedShading* s)
+{
+  switch (s->GetStyle())
+  {
+    case vtkMiniBayStylizedShading::BLINN_PHONG:
+      reader.CheckKeys(value, path, { "name" });
+      break;
+    case vtkMiniBayStylizedShading::CEL:
+      ParseCel(value, path, reader, s);
+      break;
+    case vtkMiniBayStylizedShading::EDGE:
+      ParseEdge(value, path, reader, s);
+      break;
+    case vtkMiniBayStylizedShading::OUTLINE:
+      ParseOutline(value, path, reader, s);
+      break;
+    case vtkMiniBayStylizedShading::PIXEL:
+      reader.CheckKeys(value, path, { "name", "size" });
+      s->SetPixelSize(
+        reader.Integer(value, path, StylizedShadingParameters::PixelSize, s->GetPixelSize()));
+      break;
+    default:
+      break;
+  }
+}
+}
+
 StyleSettings ParseStyle(const nlohmann::json& value, const std::string& path,
   const JsonReader& reader)
 {
-  static const std::string names = "stock, blinn-phong, cel, edge, outline, pixel";
-  std::string name;
-  if (value.is_string())
-  {
-    name = value.get<std::string>();
-  }
-  else if (value.is_object())
-  {
-    if (!value.contains("name") || !value.at("name").is_string())
-    {
-      reader.Fail(JsonReader::Join(path, "name"), "required: the style's name (" + names + ")");
-    }
-    name = value.at("name").get<std::string>();
-  }
-  else
-  {
-    reader.Fail(path, "expected a style name (" + names + ") or an object with \"name\"");
-  }
-
   StyleSettings style;
-  style.Name = name;
+  style.Name = StyleName(value, path, reader);
+  const std::string& name = style.Name;
   const int id = vtkMiniBayStylizedShading::GetStyleFromName(name);
   if (name == "stock")
   {
@@ -46,100 +154,13 @@ StyleSettings ParseStyle(const nlohmann::json& value, const std::string& path,
   if (id < 0)
   {
     reader.Fail(value.is_object() ? JsonReader::Join(path, "name") : path,
-      "unknown style '" + name + "' (expected one of: " + names + ")");
+      "unknown style '" + name + "' (expected one of: " + StyleNames + ")");
   }
   style.Shading = vtkSmartPointer<vtkMiniBayStylizedShading>::New();
   style.Shading->SetStyle(id);
-  if (!value.is_object())
+  if (value.is_object())
   {
-    return style;
-  }
-
-  vtkMiniBayStylizedShading* s = style.Shading;
-  switch (id)
-  {
-    case vtkMiniBayStylizedShading::BLINN_PHONG:
-      reader.CheckKeys(value, path, { "name" });
-      break;
-    case vtkMiniBayStylizedShading::CEL:
-    {
-      reader.CheckKeys(value, path, { "name", "thresholds", "factors" });
-      if (value.contains("thresholds"))
-      {
-        double t[3];
-        reader.Vector(value, "thresholds", path, t, 3);
-        const std::string field = JsonReader::Join(path, "thresholds");
-        for (double v : t)
-        {
-          if (!(v >= 0.0 && v <= 1.0))
-          {
-            reader.Fail(field, "each threshold must be within [0, 1]");
-          }
-        }
-        if (!(t[0] > t[1] && t[1] > t[2]))
-        {
-          reader.Fail(field, "thresholds out of order: they must decrease strictly, brightest "
-                             "band first (e.g. [0.8, 0.5, 0.2])");
-        }
-        s->SetCelThresholds(t);
-      }
-      if (value.contains("factors"))
-      {
-        double f[4];
-        reader.Vector(value, "factors", path, f, 4);
-        for (double v : f)
-        {
-          if (!(v >= 0.0 && v <= 2.0))
-          {
-            reader.Fail(JsonReader::Join(path, "factors"), "each factor must be within [0, 2]");
-          }
-        }
-        s->SetCelFactors(f);
-      }
-      break;
-    }
-    case vtkMiniBayStylizedShading::EDGE:
-    {
-      reader.CheckKeys(value, path, { "name", "threshold", "width", "color" });
-      s->SetEdgeThreshold(
-        reader.Number(value, path, StylizedShadingParameters::EdgeThreshold, s->GetEdgeThreshold()));
-      s->SetEdgeWidth(
-        reader.Integer(value, path, StylizedShadingParameters::EdgeWidth, s->GetEdgeWidth()));
-      double c[3] = { 0.0, 0.0, 0.0 };
-      reader.Color(value, "color", path, c);
-      s->SetEdgeColor(c);
-      break;
-    }
-    case vtkMiniBayStylizedShading::OUTLINE:
-    {
-      reader.CheckKeys(value, path, { "name", "range", "color" });
-      if (value.contains("range"))
-      {
-        double r[2];
-        reader.Vector(value, "range", path, r, 2);
-        const std::string field = JsonReader::Join(path, "range");
-        if (!(r[0] >= 0.0 && r[1] <= 1.0))
-        {
-          reader.Fail(field, "both edges must be within [0, 1]");
-        }
-        if (!(r[0] < r[1]))
-        {
-          reader.Fail(field, "range out of order: edge0 must be below edge1 (e.g. [0.2, 0.4])");
-        }
-        s->SetOutlineRange(r[0], r[1]);
-      }
-      double c[3] = { 0.0, 0.0, 0.0 };
-      reader.Color(value, "color", path, c);
-      s->SetOutlineColor(c);
-      break;
-    }
-    case vtkMiniBayStylizedShading::PIXEL:
-      reader.CheckKeys(value, path, { "name", "size" });
-      s->SetPixelSize(
-        reader.Integer(value, path, StylizedShadingParameters::PixelSize, s->GetPixelSize()));
-      break;
-    default:
-      break;
+    ParseParameters(value, path, reader, style.Shading);
   }
   return style;
 }
