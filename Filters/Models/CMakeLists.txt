@@ -8,9 +8,11 @@ set(classes
   vtkMiniBayTrainCars
   vtkMiniBayTrainSource)
 # The train motion and car placement cores are shared with MiniBay::Transit;
+# a model's parts in scene axes (the trains' cars, the scene's glyph cars);
 # the parameter table (installed, not wrapped).
 set(nowrap_headers
   MiniBayCarPlacement.h
+  MiniBayModelParts.h
   MiniBayModelsParameters.h
   MiniBayTrainMotion.h)
 set(private_headers
@@ -20,6 +22,7 @@ set(sources
   MiniBayCarPlacement.cxx
   MiniBayGLTFCheck.cxx
   MiniBayImageCheck.cxx
+  MiniBayModelParts.cxx
   MiniBayTrainMotion.cxx)
 
 vtk_module_add_module(MiniBay::Models

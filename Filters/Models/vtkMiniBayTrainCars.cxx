@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayTrainCars.h"
 
-#include "vtkMiniBayModelPlacement.h"
+#include "MiniBayModelParts.h"
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellData.h>
-#include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -51,22 +50,16 @@ int vtkMiniBayTrainCars::FillInputPortInformation(int port, vtkInformation* info
 
 namespace
 {
-/// One model part in scene axes and meters, with its color as cell data.
-vtkSmartPointer<vtkPolyData> PartInSceneAxes(vtkPolyData* part, vtkTransform* toScene)
+/// A model part already in scene axes, with only its geometry, normals and colors.
+vtkSmartPointer<vtkPolyData> ColoredPart(vtkPolyData* out)
 {
-  vtkNew<vtkTransformPolyDataFilter> tf;
-  tf->SetInputData(part);
-  tf->SetTransform(toScene);
-  tf->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(tf->GetOutput());
   // The part's colors: its own point Colors (vtkMiniBayGLTFModelReader's),
   // else its BaseColor on every point.
   vtkSmartPointer<vtkDataArray> colors = out->GetPointData()->GetArray("Colors");
   if (!colors || colors->GetNumberOfComponents() < 3)
   {
     double rgba[4] = { 0.8, 0.8, 0.8, 1.0 };
-    if (vtkDataArray* bc = part->GetFieldData()->GetArray("BaseColor"))
+    if (vtkDataArray* bc = out->GetFieldData()->GetArray("BaseColor"))
     {
       bc->GetTuple(0, rgba);
     }
@@ -101,24 +94,10 @@ vtkSmartPointer<vtkPolyData> PartInSceneAxes(vtkPolyData* part, vtkTransform* to
 /// The model's polydata parts in scene axes and meters, as one polydata (nullptr if it has none).
 vtkSmartPointer<vtkPolyData> ModelInSceneAxes(vtkDataObject* model, int modelAxes, double scale)
 {
-  vtkNew<vtkTransform> toScene;
-  vtkMiniBayModelPlacement::SceneAxesTransform(modelAxes, scale, toScene);
   vtkNew<vtkAppendPolyData> parts;
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(model))
+  for (const auto& part : minibay::ModelPartsInSceneAxes(model, modelAxes, scale))
   {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        parts->AddInputData(PartInSceneAxes(part, toScene));
-      }
-    }
-  }
-  else if (auto* part = vtkPolyData::SafeDownCast(model))
-  {
-    parts->AddInputData(PartInSceneAxes(part, toScene));
+    parts->AddInputData(ColoredPart(part));
   }
   if (parts->GetNumberOfInputConnections(0) == 0)
   {

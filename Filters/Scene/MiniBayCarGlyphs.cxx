@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayCarGlyphs.h"
 
+#include "MiniBayModelParts.h"
 #include "MiniBayModelsSection.h"
 
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
 #include <vtkCubeSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -12,51 +11,31 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkRenderer.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
 
 namespace minibay
 {
 namespace
 {
-CarPart PartInSceneAxes(vtkPolyData* part, vtkTransform* toScene)
+/// A model part in scene axes as a car part: its geometry without scalars, and its base color.
+CarPart ToCarPart(vtkPolyData* part)
 {
-  vtkNew<vtkTransformPolyDataFilter> tf;
-  tf->SetInputData(part);
-  tf->SetTransform(toScene);
-  tf->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(tf->GetOutput());
-  out->GetPointData()->SetScalars(nullptr);
+  part->GetPointData()->SetScalars(nullptr);
   double rgba[4] = { 0.8, 0.8, 0.8, 1.0 };
   if (vtkDataArray* bc = part->GetFieldData()->GetArray("BaseColor"))
   {
     bc->GetTuple(0, rgba);
   }
-  return { out, { { rgba[0], rgba[1], rgba[2] } } };
+  return { part, { { rgba[0], rgba[1], rgba[2] } } };
 }
 }
 
 std::vector<CarPart> CarModelParts(vtkDataObject* model, double scale)
 {
-  vtkNew<vtkTransform> toScene;
-  vtkMiniBayModelPlacement::SceneAxesTransform(vtkMiniBayModelPlacement::GLTF_Y_UP, scale, toScene);
   std::vector<CarPart> parts;
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(model))
+  for (const auto& part :
+    ModelPartsInSceneAxes(model, vtkMiniBayModelPlacement::GLTF_Y_UP, scale))
   {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* part = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        parts.push_back(PartInSceneAxes(part, toScene));
-      }
-    }
-  }
-  else if (auto* part = vtkPolyData::SafeDownCast(model))
-  {
-    parts.push_back(PartInSceneAxes(part, toScene));
+    parts.push_back(ToCarPart(part));
   }
   return parts;
 }
