@@ -139,7 +139,7 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   reader.RequireObject(t, p);
   reader.CheckKeys(t, p,
     { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
-      "acceleration", "scale", "trackOffset" });
+      "acceleration", "maxSpeed", "scale", "trackOffset" });
   this->Model = reader.String(t, "model", p, "");
   // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
   namespace P = GTFSReaderParameters;
@@ -160,6 +160,7 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   this->CarGap = reader.Number(t, p, P::CarGap, this->CarGap);
   this->BogieSpacing = reader.Number(t, p, P::BogieSpacing, this->BogieSpacing);
   this->Acceleration = reader.Number(t, p, P::Acceleration, this->Acceleration);
+  this->MaxSpeed = reader.Number(t, p, P::MaxSpeed, this->MaxSpeed);
   this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
   this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
 }
@@ -247,6 +248,7 @@ void TransitSection::BuildReader(SceneContext& ctx, const std::string& feed, con
   this->Reader->SetCarGap(this->CarGap * this->Scale);
   this->Reader->SetBogieSpacing(this->BogieSpacing * this->Scale);
   this->Reader->SetAcceleration(this->Acceleration);
+  this->Reader->SetMaxSpeed(this->MaxSpeed);
   this->Reader->SetTrackOffset(this->TrackOffset * this->Scale);
   if (this->Terrain)
   {

@@ -103,6 +103,7 @@ private:
   double CarGap = GTFSReaderParameters::CarGap.Default;
   double BogieSpacing = GTFSReaderParameters::BogieSpacing.Default;
   double Acceleration = GTFSReaderParameters::Acceleration.Default;
+  double MaxSpeed = GTFSReaderParameters::MaxSpeed.Default;
 
   vtkSmartPointer<vtkMiniBayGTFSReader> Reader;
   vtkSmartPointer<vtkActor> LinesActor, StationsActor;

@@ -30,7 +30,7 @@ inline constexpr const Parameter& BogieSpacing = TrainParameters::BogieSpacing;
 constexpr Parameter TrackOffset{ "TrackOffset", "trackOffset", "m", 2.0, -10.0, 10.0, false,
   false };
 inline constexpr const Parameter& Acceleration = TrainParameters::Acceleration;
-constexpr Parameter MaxSpeed{ "MaxSpeed", nullptr, "m/s", 150.0, 0.1, 150.0, false, false };
+constexpr Parameter MaxSpeed{ "MaxSpeed", "maxSpeed", "m/s", 150.0, 0.1, 150.0, false, false };
 constexpr Parameter TimeStep{ "TimeStep", nullptr, "s", 60.0, 1.0, 3600.0, false, false };
 
 constexpr const Parameter* All[] = { &NumberOfCars, &CarLength, &CarGap, &BogieSpacing,

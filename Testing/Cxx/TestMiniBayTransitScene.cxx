@@ -79,6 +79,19 @@ int CheckLabelSizes()
   return EXIT_SUCCESS;
 }
 
+/// transit.trains.maxSpeed reaches the GTFS reader; values beyond its table's range fail.
+int CheckMaxSpeed()
+{
+  minibay::Scene scene;
+  scene.Load(WriteScene("TransitMaxSpeed", "\"trains\": {\"maxSpeed\": 12.5}"));
+  scene.BuildObjects();
+  auto* transit = scene.FindSection<minibay::TransitSection>();
+  MINIBAY_CHECK(transit && transit->GetReader()->GetMaxSpeed() == 12.5);
+  MINIBAY_CHECK(LoadFails(WriteScene("TransitMaxSpeedHuge", "\"trains\": {\"maxSpeed\": 200}"),
+    "transit.trains.maxSpeed: 200 is outside [0.1, 150]"));
+  return EXIT_SUCCESS;
+}
+
 /// The drawn cars' extent along the track (+Y of the glyphs), the union of the parts'.
 void DrawnExtent(minibay::TransitSection* transit, double& lo, double& hi)
 {
@@ -130,6 +143,7 @@ int CheckCarsApart(const std::string& name, const std::string& model)
 int TestMiniBayTransitScene(int, char*[])
 {
   MINIBAY_CHECK(CheckLabelSizes() == EXIT_SUCCESS);
+  MINIBAY_CHECK(CheckMaxSpeed() == EXIT_SUCCESS);
   MINIBAY_CHECK(CheckCarsApart("TransitScaledModel", "\"model\": \"car\", ") == EXIT_SUCCESS);
   MINIBAY_CHECK(CheckCarsApart("TransitScaledBox", "") == EXIT_SUCCESS);
   return EXIT_SUCCESS;
