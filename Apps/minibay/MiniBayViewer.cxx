@@ -3,6 +3,7 @@
 
 #include "MiniBayCloudsSection.h"
 #include "MiniBayImageOutput.h"
+#include "MiniBayTerrainSection.h"
 #include "vtkMiniBayFlightStyle.h"
 
 #include <MiniBayTime.h>
@@ -462,7 +463,7 @@ std::string Viewer::IdAt(int x, int y, std::string* description)
   for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
   {
     const std::string id = ids->GetValue(i);
-    if (id == "terrain")
+    if (id == minibay::TerrainSection::TerrainId)
     {
       continue;
     }
@@ -506,7 +507,7 @@ std::string Viewer::IdAt(int x, int y, std::string* description)
     }
     return best;
   }
-  const std::string ground = catalog->HasEntry("terrain") ? "terrain" : "";
+  const std::string ground = catalog->HasEntry(minibay::TerrainSection::TerrainId) ? "terrain" : "";
   if (description)
   {
     std::snprintf(buf, sizeof(buf), "%s %.0f m", ground.empty() ? "ground" : "terrain", p[2]);

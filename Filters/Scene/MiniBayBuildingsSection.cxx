@@ -2,6 +2,7 @@
 #include "MiniBayBuildingsSection.h"
 
 #include "MiniBayMapSection.h"
+#include "MiniBayTerrainSection.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -58,9 +59,9 @@ void BuildingsSection::Build(SceneContext& ctx)
   reader->SetLonLatBox(this->Box[0], this->Box[1], this->Box[2], this->Box[3]);
   this->Filter = vtkSmartPointer<vtkMiniBayBuildings>::New();
   this->Filter->SetInputConnection(reader->GetOutputPort());
-  if (ctx.Catalog->HasEntry("terrain"))
+  if (ctx.Catalog->HasEntry(TerrainSection::TerrainId))
   {
-    this->Filter->SetTerrainConnection(ctx.Catalog->GetOutputPort("terrain"));
+    this->Filter->SetTerrainConnection(ctx.Catalog->GetOutputPort(TerrainSection::TerrainId));
   }
   UpdateOrThrow(this->Filter, this->File + ": buildings: " + file);
   // Heights ignored, footprints simplified or skipped: the user hears of it.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayMapSection.h"
+#include "MiniBayTerrainSection.h"
 
 #include <MiniBayLabelsParameters.h>
 #include <MiniBayMercator.h>
@@ -33,7 +34,6 @@ namespace minibay
 namespace
 {
 const char* const Attribution = "\xC2\xA9 OpenStreetMap contributors";
-const char* const TerrainId = "terrain";
 
 bool HasOsm(const std::string& dir)
 {
@@ -209,13 +209,13 @@ void MapSection::Build(SceneContext& ctx)
     return;
   }
   vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
-  const bool terrain = catalog->HasEntry(TerrainId);
+  const bool terrain = catalog->HasEntry(TerrainSection::TerrainId);
   // The labels stand on the terrain as the terrain section made it (the
   // ground lookup of the scene), not on the map's painted copy.
   vtkNew<vtkPolyData> unpainted;
   if (terrain)
   {
-    unpainted->ShallowCopy(catalog->GetPlacement(TerrainId)->GetOutputDataObject(0));
+    unpainted->ShallowCopy(catalog->GetPlacement(TerrainSection::TerrainId)->GetOutputDataObject(0));
   }
   if (this->Ground && terrain)
   {
@@ -245,14 +245,14 @@ void MapSection::BuildGround(SceneContext& ctx, const std::string& dir)
   // The terrain entry's data becomes the painted terrain (same mesh, map colors).
   vtkMiniBaySceneCatalog* catalog = ctx.Catalog;
   vtkNew<vtkMiniBayGroundMap> ground;
-  ground->SetInputConnection(catalog->GetOutputPort(TerrainId));
+  ground->SetInputConnection(catalog->GetOutputPort(TerrainSection::TerrainId));
   ground->SetLandConnection(this->ReadLayer(ctx, dir, "sf/land.geojson", "")->GetOutputPort());
   ground->SetLandCoverConnection(
     this->ReadLayer(ctx, dir, "sf/landcover.geojson", "")->GetOutputPort());
   UpdateOrThrow(ground, this->File + ": map.ground");
   vtkNew<vtkPolyData> painted;
   painted->DeepCopy(ground->GetOutput());
-  catalog->SetData(TerrainId, painted);
+  catalog->SetData(TerrainSection::TerrainId, painted);
 }
 
 void MapSection::BuildRoads(SceneContext& ctx, const std::string& dir)
@@ -266,7 +266,7 @@ void MapSection::BuildRoads(SceneContext& ctx, const std::string& dir)
   auto roads = this->ReadLayer(ctx, dir, "sf/transportation.geojson.gz", filter);
   vtkNew<vtkMiniBayDrape> drape;
   drape->SetInputConnection(roads->GetOutputPort());
-  drape->SetTerrainConnection(ctx.Catalog->GetOutputPort(TerrainId));
+  drape->SetTerrainConnection(ctx.Catalog->GetOutputPort(TerrainSection::TerrainId));
   drape->SetWidthScale(this->WidthScale);
   UpdateOrThrow(drape, this->File + ": map.roads");
   vtkNew<vtkPolyData> ribbons;

@@ -3,6 +3,7 @@
 
 #include "MiniBayCarGlyphs.h"
 #include "MiniBayModelsSection.h"
+#include "MiniBayTerrainSection.h"
 
 #include <MiniBayTime.h>
 #include <vtkAlgorithmOutput.h>
@@ -252,9 +253,9 @@ void TransitSection::BuildReader(SceneContext& ctx, const std::string& feed, con
   this->Reader->SetTrackOffset(this->TrackOffset * this->Scale);
   if (this->Terrain)
   {
-    if (ctx.Catalog->HasEntry("terrain"))
+    if (ctx.Catalog->HasEntry(TerrainSection::TerrainId))
     {
-      this->Reader->SetInputConnection(0, ctx.Catalog->GetOutputPort("terrain"));
+      this->Reader->SetInputConnection(0, ctx.Catalog->GetOutputPort(TerrainSection::TerrainId));
     }
     else
     {
