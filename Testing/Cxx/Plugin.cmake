@@ -142,6 +142,14 @@ if (MINIBAY_PVPYTHON AND TARGET minibay AND TARGET MiniBay::Transit)
       --minibay "$<TARGET_FILE:minibay>" --size 480x270
       --threshold 0.15 --max-differing 1.0 --max-mean 1.0 --report-only)
   set_property(TEST "MiniBay::BartGtfsFromFilters.ReportOnly" APPEND PROPERTY LABELS "sameness;transit")
+  # The same picture against OpenScene's of the file (the scene reader's door
+  # in ParaView) within the requirements: the filter menu draws what the
+  # scene section draws in ParaView.
+  minibay_add_plugin_test("BartGtfsFromFilters.VsOpenScene" SCRIPT TestBartGtfsFromFilters.py TIMEOUT 600
+    ARGS --scene "${PROJECT_SOURCE_DIR}/Data/scenes/bart-gtfs.json"
+      --minibay "$<TARGET_FILE:minibay>" --size 480x270
+      --threshold 0.15 --max-differing 1.0 --max-mean 1.0 --against-openscene)
+  set_property(TEST "MiniBay::BartGtfsFromFilters.VsOpenScene" APPEND PROPERTY LABELS "sameness;transit")
 endif ()
 
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).

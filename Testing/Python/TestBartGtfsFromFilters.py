@@ -19,7 +19,10 @@ The screenshot is compared with `minibay render --size` by the metric of
 TestSceneSameness.py (minibay_pvtesting.compare_doors): --threshold (VTK's
 image metric), --max-differing (percent of pixels whose largest channel
 difference exceeds 8/255), --max-mean (mean absolute difference in 1/255).
-With --report-only the figures are printed and only errors fail (a broken
+With --against-openscene the picture is also compared with the same file
+through minibay.scene.OpenScene (in a view of its own, after the filter-menu
+screenshot) and the limits apply to that comparison: the filter menu against
+the scene section's door in ParaView. With --report-only the figures are printed and only errors fail (a broken
 pipeline, an empty picture, a key of the file not accounted for). A second
 FROM-FILTERS line gives the figures without the station labels (both doors
 without them), for the rest of the picture alone.
@@ -46,6 +49,9 @@ max_differing = float(opt("--max-differing", "1.0"))
 max_mean = float(opt("--max-mean", "1.0"))
 report_only = "--report-only" in extra
 t.dems(args)
+# Each mode its own folder: the two registered tests may run at once.
+args.temp = os.path.join(args.temp, "from-filters-openscene" if "--against-openscene" in extra
+                         else "from-filters")
 os.makedirs(args.temp, exist_ok=True)
 scene_dir = os.path.dirname(scene_file)
 with open(scene_file) as f:
@@ -369,12 +375,30 @@ print("FROM-FILTERS scene=%s (no labels) differing=%.3f%% mean=%.3f/255"
 # An empty or black picture is an error even in report-only mode.
 _, _, pixels = t.png_stats(pv_png)
 t.check(float(pixels.std()) > 5.0, "the picture is flat (std %.2f)" % float(pixels.std()))
+if "--against-openscene" in extra:
+    # The same file through minibay.scene.OpenScene (the scene reader's
+    # door), in a view of its own: what the filter menu lacks against what
+    # the scene section gives ParaView. Enforced at the limits given.
+    from minibay.scene import OpenScene  # noqa: E402
+    os_view = simple.CreateRenderView()
+    os_view.ViewSize = [width, height]
+    OpenScene(scene_file, view=os_view, demDirectory=args.dem_dir, size=[width, height])
+    simple.Render(os_view)
+    os_png = os.path.join(args.temp, "from_filters_openscene.png")
+    simple.SaveScreenshot(os_png, os_view, ImageResolution=[width, height], TransparentBackground=0)
+    passed, differing, mean = t.compare_doors(os_png, pv_png, args.threshold, args.temp)
+    print("FROM-FILTERS-VS-OPENSCENE scene=%s vtk=%s differing=%.3f%% mean=%.3f/255"
+          % (os.path.basename(scene_file), "pass" if passed else "FAIL", differing, mean))
+    report_only = False
+    what = "OpenScene's"
+else:
+    what = "minibay render's"
 if report_only:
     print("FROM-FILTERS report only: limits VTK %g, %g%% of pixels, mean %g/255 not enforced"
           % (args.threshold, max_differing, max_mean))
     os._exit(0)
-t.check(passed, "%s: the image differs from minibay render's beyond VTK's threshold %g"
-        % (scene_file, args.threshold))
+t.check(passed, "%s: the image differs from %s beyond VTK's threshold %g"
+        % (scene_file, what, args.threshold))
 t.check(differing <= max_differing, "%s: %.3f%% of pixels differ by more than 8/255 (limit %g%%)"
         % (scene_file, differing, max_differing))
 t.check(mean <= max_mean, "%s: mean difference %.3f/255 (limit %g)" % (scene_file, mean, max_mean))
