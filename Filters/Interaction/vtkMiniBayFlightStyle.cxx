@@ -209,12 +209,9 @@ void vtkMiniBayFlightStyle::ResetClippingRange()
 {
   if (this->AutoAdjustCameraClippingRange && this->CurrentRenderer)
   {
+    // The near plane follows the renderer's near clipping plane tolerance
+    // (a scene with models sets it: minibay::ModelsSection::KeepNearPlaneClose).
     this->CurrentRenderer->ResetCameraClippingRange();
-    double range[2];
-    vtkCamera* cam = this->CurrentRenderer->GetActiveCamera();
-    cam->GetClippingRange(range);
-    range[0] = std::max(range[0], range[1] * 1e-5);
-    cam->SetClippingRange(range);
   }
 }
 

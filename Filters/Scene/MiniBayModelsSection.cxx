@@ -53,7 +53,7 @@ void ModelsSection::KeepNearPlaneClose(vtkRenderer* renderer)
 {
   // Scenes span hundreds of km (the water plane); models are meters across and
   // often seen from close by: keep the near plane at 1e-5 of the far one.
-  renderer->SetNearClippingPlaneTolerance(1e-5);
+  renderer->SetNearClippingPlaneTolerance(NearPlaneTolerance);
 }
 
 void ModelsSection::ApplyStockLighting(vtkActor* actor)

@@ -46,8 +46,14 @@ public:
   };
   const std::vector<Entry>& GetEntries() const { return this->Entries; }
 
-  /// Let the camera come close to models in scenes hundreds of km wide.
+  /**
+   * Let the camera come close to models in scenes hundreds of km wide: the
+   * renderer's near clipping plane tolerance, NearPlaneTolerance of the far
+   * plane. The one near-plane rule: every clipping-range reset of the scene's
+   * renderer (the command line's frames, the viewer's flight style) follows it.
+   */
   static void KeepNearPlaneClose(vtkRenderer* renderer);
+  static constexpr double NearPlaneTolerance = 1e-5;
   /// Material-like lighting for stock-shaded models (the glTF colors come from point data).
   static void ApplyStockLighting(vtkActor* actor);
 

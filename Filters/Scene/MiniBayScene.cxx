@@ -489,12 +489,8 @@ void Scene::RenderToPNG(const std::string& fileName)
     throw SceneError("Scene::RenderToPNG: scene not built");
   }
   CheckWritable(fileName, "output image");
+  // The near plane follows the renderer's tolerance (ModelsSection::KeepNearPlaneClose).
   this->Renderer->ResetCameraClippingRange();
-  // Keep the near plane from clipping the camera's own surroundings on long views.
-  double range[2];
-  this->Renderer->GetActiveCamera()->GetClippingRange(range);
-  range[0] = std::max(range[0], range[1] * 1e-5);
-  this->Renderer->GetActiveCamera()->SetClippingRange(range);
   this->Window->Render();
   WriteWindowPNG(this->Window, fileName);
 }
