@@ -217,6 +217,20 @@ if (MINIBAY_PARAVIEW AND TARGET minibay)
     LABELS "plugin;render;sameness")
 endif ()
 
+# bart-gtfs.json from the filter menu in the GUI: TestBartGtfsFromFilters.py
+# run by paraview --script in the GUI's own view (TestBartGtfsFromFiltersGui.py),
+# report-only as BartGtfsFromFilters.ReportOnly (docs/paraview.md says why).
+if (MINIBAY_PARAVIEW AND TARGET minibay AND TARGET MiniBay::Transit)
+  add_test(NAME "MiniBay::BartGtfsFromFiltersGui.ReportOnly"
+    COMMAND "${MINIBAY_PARAVIEW}" --dr "--script=${_plugin_py_dir}/TestBartGtfsFromFiltersGui.py")
+  set_tests_properties("MiniBay::BartGtfsFromFiltersGui.ReportOnly" PROPERTIES
+    ENVIRONMENT "${_gui_env};MINIBAY_PY_DIR=${_plugin_py_dir};MINIBAY_SCENE=${PROJECT_SOURCE_DIR}/Data/scenes/bart-gtfs.json;MINIBAY_COMMAND=$<TARGET_FILE:minibay>;MINIBAY_DEM_DIR=${MINIBAY_DEM_DIR};MINIBAY_TEST_TEMP_DIR=${MINIBAY_TEST_TEMP_DIR}/from-filters-gui;MINIBAY_FROM_FILTERS_ARGS=--report-only --threshold 0.15 --max-differing 1.0 --max-mean 1.0"
+    TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "MINIBAY-GUI-OK"
+    FAIL_REGULAR_EXPRESSION "MINIBAY-GUI-FAILED;ERR\\|;Traceback;Segmentation"
+    LABELS "plugin;render;sameness;transit")
+endif ()
+
 # File > Open + Apply in the GUI: paraview opens bart.json with the reader
 # factory and applies it as pqApplyBehavior does (the controller's Show, camera
 # reset, animation time steps); its screenshot is compared with minibay

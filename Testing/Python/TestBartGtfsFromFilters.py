@@ -169,7 +169,9 @@ start = clock(time_cfg["start"])
 # The frame's altitude scale at the origin (vtkMiniBayFrame::AltitudeScale): 1.
 k = 1.0
 
-view = simple.CreateRenderView()
+# In the paraview GUI (TestBartGtfsFromFiltersGui.py) the GUI's own view.
+gui = bool(os.environ.get("MINIBAY_GUI_MARKER"))
+view = simple.GetActiveViewOrCreate("RenderView") if gui else simple.CreateRenderView()
 view.ViewSize = [width, height]
 view.OrientationAxesVisibility = 0
 view.DepthPeeling = 0  # the command line blends the labels' text in draw order
@@ -396,10 +398,16 @@ else:
 if report_only:
     print("FROM-FILTERS report only: limits VTK %g, %g%% of pixels, mean %g/255 not enforced"
           % (args.threshold, max_differing, max_mean))
+    sys.stdout.flush()
+    if gui:
+        sys.exit(0)  # the GUI wrapper writes its marker and quits
     os._exit(0)
 t.check(passed, "%s: the image differs from %s beyond VTK's threshold %g"
         % (scene_file, what, args.threshold))
 t.check(differing <= max_differing, "%s: %.3f%% of pixels differ by more than 8/255 (limit %g%%)"
         % (scene_file, differing, max_differing))
 t.check(mean <= max_mean, "%s: mean difference %.3f/255 (limit %g)" % (scene_file, mean, max_mean))
+sys.stdout.flush()
+if gui:
+    sys.exit(0)
 os._exit(0)
