@@ -461,7 +461,10 @@
         text faces the viewer at the point and is hidden by what stands in
         front of it; Placed labels are an overlay, decluttered by the
         Priority Array (a label overlapping a higher one is left out).
-        minibay.scene.OpenScene shows a scene's labels with it.
+        Both first drop the lower-priority label of two closer on the
+        ground than the Declutter Distance, as minibay render declutters a
+        transit scene's station names. minibay.scene.OpenScene shows a
+        scene's labels with it.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
@@ -502,8 +505,22 @@
                             command="SetPriorityArrayName"
                             number_of_elements="1"
                             default_values="Priority">
-        <Documentation>Placed: the numeric point array ordering overlapping labels (higher wins). Default Priority.</Documentation>
+        <Documentation>The numeric point array ordering labels that overlap (Placed) or lie closer than the Declutter Distance (higher wins; without it every label is equal). Default Priority.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="LabelDeclutterDistance"
+                            label="Declutter Distance"
+                            command="SetDeclutterDistance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>
+          Ground distance in metres (X and Y; Z does not count): of two
+          labels closer than it, the one of lower priority is dropped, of
+          equal priorities the later point (so without a Priority Array the
+          points' order decides). A transit scene's stations.labelSpacing.
+          Default 0: no label is dropped so.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LabelFontSize"
                          label="Font Size"
                          command="SetFontSize"

@@ -7,11 +7,13 @@
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkLabelPlacementMapper.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSetToLabelHierarchy.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
@@ -19,6 +21,11 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
 
 vtkStandardNewMacro(vtkMiniBayLabels);
 
@@ -51,6 +58,61 @@ bool AnchorInView(vtkBillboardTextActor3D* label, vtkViewport* viewport)
   }
   return true;
 }
+
+/**
+ * The kept labels' ground points in square cells of a side a little over the
+ * declutter distance, so that a point closer than the distance to a kept one
+ * finds it in its own cell or one of the eight around it.
+ */
+class KeptGrid
+{
+public:
+  /// `extent`: the largest |x| or |y| of the points (the cells keep their indices small).
+  KeptGrid(double distance, double extent)
+    : Distance(distance)
+    , Cell(std::max(distance * (1.0 + 1e-6), extent * 1e-6))
+  {
+  }
+
+  /// Whether a kept point lies closer than the distance to `p` (in X and Y).
+  bool Crowded(const double p[3]) const
+  {
+    const Key c = this->CellOf(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+    {
+      for (long long dy = -1; dy <= 1; ++dy)
+      {
+        auto it = this->Cells.find({ c.first + dx, c.second + dy });
+        if (it == this->Cells.end())
+        {
+          continue;
+        }
+        for (const auto& q : it->second)
+        {
+          if (std::hypot(p[0] - q[0], p[1] - q[1]) < this->Distance)
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  void Add(const double p[3]) { this->Cells[this->CellOf(p)].push_back({ { p[0], p[1] } }); }
+
+private:
+  using Key = std::pair<long long, long long>;
+  Key CellOf(const double p[3]) const
+  {
+    return { static_cast<long long>(std::floor(p[0] / this->Cell)),
+      static_cast<long long>(std::floor(p[1] / this->Cell)) };
+  }
+
+  double Distance;
+  double Cell;
+  std::map<Key, std::vector<std::array<double, 2>>> Cells;
+};
 }
 
 //------------------------------------------------------------------------------
@@ -64,7 +126,7 @@ bool vtkMiniBayLabels::Settings::operator==(const Settings& o) const
 {
   return this->Mode == o.Mode && this->Input == o.Input && this->InputTime == o.InputTime &&
     this->LabelArray == o.LabelArray && this->PriorityArray == o.PriorityArray &&
-    this->TextTime == o.TextTime;
+    this->DeclutterDistance == o.DeclutterDistance && this->TextTime == o.TextTime;
 }
 
 //------------------------------------------------------------------------------
@@ -75,6 +137,7 @@ void vtkMiniBayLabels::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Input: " << this->Input.Get() << "\n";
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
   os << indent << "PriorityArrayName: " << this->PriorityArrayName << "\n";
+  os << indent << "DeclutterDistance: " << this->DeclutterDistance << "\n";
   os << indent << "TextProperty:\n";
   this->TextProperty->PrintSelf(os, indent.GetNextIndent());
 }
@@ -108,7 +171,7 @@ void vtkMiniBayLabels::Update()
   // What the props are made from (not this prop's MTime: render passes touch
   // it, setting their keys, and the labels' text must survive a frame).
   const Settings now{ this->Mode, this->Input.Get(), this->Input ? this->Input->GetMTime() : 0,
-    this->LabelArrayName, this->PriorityArrayName, this->TextProperty->GetMTime() };
+    this->LabelArrayName, this->PriorityArrayName, this->Distance(), this->TextProperty->GetMTime() };
   if (this->Built && now == *this->Built)
   {
     return;
@@ -117,6 +180,7 @@ void vtkMiniBayLabels::Update()
   this->Billboards.clear();
   this->Overlay = nullptr;
   this->Candidates = 0;
+  this->Kept.clear();
   auto* text = this->Input
     ? vtkStringArray::SafeDownCast(
         this->Input->GetPointData()->GetAbstractArray(this->LabelArrayName.c_str()))
@@ -126,32 +190,123 @@ void vtkMiniBayLabels::Update()
     return;
   }
   const vtkIdType n = std::min(this->Input->GetNumberOfPoints(), text->GetNumberOfValues());
+  this->Kept = this->Declutter(text, n);
   if (this->Mode == Placed)
   {
-    this->Candidates = static_cast<int>(n);
-    vtkNew<vtkPointSetToLabelHierarchy> hierarchy;
-    hierarchy->SetInputData(this->Input);
-    hierarchy->SetLabelArrayName(this->LabelArrayName.c_str());
-    if (this->Input->GetPointData()->GetArray(this->PriorityArrayName.c_str()))
-    {
-      hierarchy->SetPriorityArrayName(this->PriorityArrayName.c_str());
-    }
-    hierarchy->SetTextProperty(this->TextProperty);
-    vtkNew<vtkLabelPlacementMapper> placement;
-    placement->SetInputConnection(hierarchy->GetOutputPort());
-    placement->SetPlaceAllLabels(false); // declutter: a label overlapping a higher-priority one is dropped
-    placement->SetMaximumLabelFraction(1.0);
-    placement->UseDepthBufferOff();
-    this->Overlay = vtkSmartPointer<vtkActor2D>::New();
-    this->Overlay->SetMapper(placement);
-    return;
+    this->BuildPlaced(n);
   }
+  else
+  {
+    this->BuildBillboards(text);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkIdType> vtkMiniBayLabels::Declutter(vtkStringArray* text, vtkIdType n) const
+{
+  std::vector<vtkIdType> order;
+  double extent = 0.0;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    if (text->GetValue(i).empty())
+    if (!text->GetValue(i).empty())
     {
-      continue;
+      order.push_back(i);
+      const double* p = this->Input->GetPoint(i);
+      for (int c = 0; c < 2; ++c)
+      {
+        extent = std::isfinite(p[c]) ? std::max(extent, std::abs(p[c])) : extent;
+      }
     }
+  }
+  const double distance = this->Distance();
+  if (distance <= 0.0)
+  {
+    return order;
+  }
+  // From the highest priority down, equal ones (and all without the array) in input order.
+  if (vtkDataArray* priority = this->Input->GetPointData()->GetArray(this->PriorityArrayName.c_str()))
+  {
+    std::vector<double> rank(static_cast<size_t>(n), 0.0);
+    for (vtkIdType i : order)
+    {
+      const double v = priority->GetComponent(i, 0);
+      rank[i] = std::isnan(v) ? -std::numeric_limits<double>::infinity() : v;
+    }
+    std::stable_sort(
+      order.begin(), order.end(), [&rank](vtkIdType a, vtkIdType b) { return rank[a] > rank[b]; });
+  }
+  // A label is kept unless a kept one lies closer on the ground (a point off
+  // the finite plane is never crowded and crowds none).
+  KeptGrid grid(distance, extent);
+  std::vector<vtkIdType> kept;
+  for (vtkIdType i : order)
+  {
+    const double* p = this->Input->GetPoint(i);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+    {
+      kept.push_back(i);
+    }
+    else if (!grid.Crowded(p))
+    {
+      grid.Add(p);
+      kept.push_back(i);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> vtkMiniBayLabels::PlacedInput() const
+{
+  if (this->Distance() <= 0.0 || !this->Input->GetPoints())
+  {
+    return this->Input;
+  }
+  auto kept = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(this->Input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(static_cast<vtkIdType>(this->Kept.size()));
+  vtkPointData* from = this->Input->GetPointData();
+  vtkPointData* to = kept->GetPointData();
+  to->CopyAllocate(from, static_cast<vtkIdType>(this->Kept.size()));
+  for (size_t i = 0; i < this->Kept.size(); ++i)
+  {
+    const auto k = static_cast<vtkIdType>(i);
+    points->SetPoint(k, this->Input->GetPoint(this->Kept[i]));
+    to->CopyData(from, this->Kept[i], k);
+  }
+  kept->SetPoints(points);
+  return kept;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayLabels::BuildPlaced(vtkIdType n)
+{
+  vtkSmartPointer<vtkPolyData> input = this->PlacedInput();
+  this->Candidates = static_cast<int>(this->Distance() <= 0.0 ? n : input->GetNumberOfPoints());
+  vtkNew<vtkPointSetToLabelHierarchy> hierarchy;
+  hierarchy->SetInputData(input);
+  hierarchy->SetLabelArrayName(this->LabelArrayName.c_str());
+  if (input->GetPointData()->GetArray(this->PriorityArrayName.c_str()))
+  {
+    hierarchy->SetPriorityArrayName(this->PriorityArrayName.c_str());
+  }
+  hierarchy->SetTextProperty(this->TextProperty);
+  vtkNew<vtkLabelPlacementMapper> placement;
+  placement->SetInputConnection(hierarchy->GetOutputPort());
+  placement->SetPlaceAllLabels(false); // declutter: a label overlapping a higher-priority one is dropped
+  placement->SetMaximumLabelFraction(1.0);
+  placement->UseDepthBufferOff();
+  this->Overlay = vtkSmartPointer<vtkActor2D>::New();
+  this->Overlay->SetMapper(placement);
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayLabels::BuildBillboards(vtkStringArray* text)
+{
+  for (vtkIdType i : this->Kept)
+  {
     auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
     label->SetInput(text->GetValue(i).c_str());
     label->SetPosition(this->Input->GetPoint(i));
@@ -177,6 +332,21 @@ int vtkMiniBayLabels::GetNumberOfLabels()
 {
   this->Update();
   return this->Candidates;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayLabels::GetKeptLabels(vtkIdList* ids)
+{
+  this->Update();
+  if (!ids)
+  {
+    return;
+  }
+  ids->SetNumberOfIds(static_cast<vtkIdType>(this->Kept.size()));
+  for (size_t i = 0; i < this->Kept.size(); ++i)
+  {
+    ids->SetId(static_cast<vtkIdType>(i), this->Kept[i]);
+  }
 }
 
 //------------------------------------------------------------------------------

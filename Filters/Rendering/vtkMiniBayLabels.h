@@ -16,17 +16,28 @@
  *   of higher PriorityArrayName, default `Priority`, is left out; without the
  *   array every label is equal). Map labels are drawn so.
  *
+ * Both kinds first declutter on the ground when DeclutterDistance is above
+ * 0 (default 0: no label is dropped so). The labels are taken from the
+ * highest PriorityArrayName down, equal priorities in input order (without
+ * the array: all in input order), and a label is kept unless one kept before
+ * it lies closer than DeclutterDistance in X and Y (metres in a MiniBay
+ * scene frame; Z does not count). So of two labels closer than the distance
+ * the lower-priority one is dropped, of two equal ones the later point; the
+ * kept labels stay in input order. The transit section declutters its
+ * station names so (its `stations.labelSpacing`).
+ *
  * The command line's scene sections and ParaView's "MiniBay Labels"
  * representation both draw their labels with this class, so both show the
  * same picture. Text sizes are in pixels: whoever sets them scales them with
- * the picture's size. Points without text (an empty string) are skipped; an
- * input without the label array draws nothing.
+ * the picture's size. Points without text (an empty string) are skipped (and
+ * crowd no other label out); an input without the label array draws nothing.
  *
  * @sa vtkBillboardTextActor3D, vtkLabelPlacementMapper
  */
 #ifndef vtkMiniBayLabels_h
 #define vtkMiniBayLabels_h
 
+#include "MiniBayLabelsParameters.h" // For the DeclutterDistance's default and range
 #include "MiniBayRenderingModule.h" // For export macro
 #include "vtkNew.h"                 // For vtkNew
 #include "vtkProp.h"
@@ -39,7 +50,9 @@
 
 class vtkActor2D;
 class vtkBillboardTextActor3D;
+class vtkIdList;
 class vtkPolyData;
+class vtkStringArray;
 
 class MINIBAYRENDERING_EXPORT vtkMiniBayLabels : public vtkProp
 {
@@ -75,16 +88,38 @@ public:
   ///@}
 
   ///@{
-  /// Placed: the numeric point array ordering labels that overlap (higher wins). Default `Priority`.
+  /**
+   * The numeric point array ordering labels (its first component, higher
+   * wins): of two that overlap on screen (Placed) or lie closer than
+   * DeclutterDistance. Default `Priority`; without it every label is equal.
+   */
   vtkSetStdStringFromCharMacro(PriorityArrayName);
   vtkGetCharFromStdStringMacro(PriorityArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Ground distance (X and Y, metres in a MiniBay scene frame) below which
+   * the lower-priority label of two is dropped, before either kind draws;
+   * see the class description. Default 0: no label is dropped so.
+   * Range MiniBayLabelsParameters.h.
+   */
+  vtkSetClampMacro(DeclutterDistance, double, minibay::LabelsParameters::DeclutterDistance.Min,
+    minibay::LabelsParameters::DeclutterDistance.Max);
+  vtkGetMacro(DeclutterDistance, double);
   ///@}
 
   /// The text's font, size (pixels), color, justification, shadow and background, shared by every label.
   vtkTextProperty* GetTextProperty() const { return this->TextProperty; }
 
-  /// The number of labels drawn in Billboard mode (points with text); Placed: the candidates.
+  /// The number of labels drawn in Billboard mode (points with text, decluttered); Placed: the candidates.
   int GetNumberOfLabels();
+
+  /**
+   * Fill `ids` with the input's points whose labels DeclutterDistance keeps
+   * (points with text, in input order): the labels both kinds start from.
+   */
+  void GetKeptLabels(vtkIdList* ids);
 
   ///@{
   /// Billboard: the text actors, one per label, in input order (for tests and C++ users).
@@ -108,8 +143,18 @@ protected:
   vtkMiniBayLabels();
   ~vtkMiniBayLabels() override;
 
-  /// Rebuild the props when the input, the arrays, the mode or the text changed.
+  /// Rebuild the props when the input, the arrays, the mode, the distance or the text changed.
   void Update();
+  /// DeclutterDistance as the labels use it: 0 for NaN (set-clamps keep NaN).
+  double Distance() const { return this->DeclutterDistance > 0.0 ? this->DeclutterDistance : 0.0; }
+  /// The points with text among the first `n`, decluttered by DeclutterDistance (input order).
+  std::vector<vtkIdType> Declutter(vtkStringArray* text, vtkIdType n) const;
+  /// Placed: the input (DeclutterDistance 0), else the kept points with their point data.
+  vtkSmartPointer<vtkPolyData> PlacedInput() const;
+  /// Placed: the label hierarchy and placement mapper in the overlay actor.
+  void BuildPlaced(vtkIdType n);
+  /// Billboard: one text actor per kept label.
+  void BuildBillboards(vtkStringArray* text);
   /// One render pass over the labels' props (billboards whose anchor is in view, the overlay).
   int Forward(vtkViewport* viewport, int (vtkProp::*render)(vtkViewport*));
 
@@ -117,17 +162,20 @@ protected:
   vtkSmartPointer<vtkPolyData> Input;
   std::string LabelArrayName = "Label";
   std::string PriorityArrayName = "Priority";
+  double DeclutterDistance = minibay::LabelsParameters::DeclutterDistance.Default;
   vtkNew<vtkTextProperty> TextProperty;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> Billboards;
   vtkSmartPointer<vtkActor2D> Overlay;
   int Candidates = 0;
-  /// What the props were built from (the input, its MTime, the arrays, the text's MTime).
+  std::vector<vtkIdType> Kept; ///< the points whose labels are drawn (Declutter's result)
+  /// What the props were built from (the input, its MTime, the arrays, the distance, the text's MTime).
   struct Settings
   {
     int Mode;
     vtkPolyData* Input;
     vtkMTimeType InputTime;
     std::string LabelArray, PriorityArray;
+    double DeclutterDistance;
     vtkMTimeType TextTime;
     bool operator==(const Settings& other) const;
   };

@@ -120,7 +120,9 @@ void TransitSection::ParseStations(const nlohmann::json& s, const JsonReader& re
   reader.RequireObject(s, p);
   reader.CheckKeys(s, p,
     { "markers", "labels", "size", "labelSize", "labelHeight", "labelColor", "labelSpacing" });
-  this->LabelSpacing = reader.Number(s, "labelSpacing", p, this->LabelSpacing, 0.0, 1e6);
+  // The labels' declutter distance (MiniBayLabelsParameters.h).
+  this->LabelSpacing = reader.Number(s, "labelSpacing", p, this->LabelSpacing,
+    LabelsParameters::DeclutterDistance.Min, LabelsParameters::DeclutterDistance.Max);
   this->Markers = reader.Bool(s, "markers", p, this->Markers);
   this->LabelsOn = reader.Bool(s, "labels", p, this->LabelsOn);
   this->MarkerSize = reader.Number(s, "size", p, this->MarkerSize, 0.1, 10000.0);
@@ -320,22 +322,10 @@ void TransitSection::BuildLabels(SceneContext& ctx, vtkPolyData* stations, doubl
   vtkNew<vtkPoints> anchors;
   vtkNew<vtkStringArray> text;
   text->SetName("Label");
-  std::vector<std::array<double, 3>> labeled;
   for (vtkIdType i = 0; names && i < stations->GetNumberOfPoints(); ++i)
   {
     double p[3];
     stations->GetPoint(i, p);
-    // Decluttering: no label within labelSpacing meters of one already placed.
-    bool crowded = false;
-    for (const auto& q : labeled)
-    {
-      crowded = crowded || std::hypot(p[0] - q[0], p[1] - q[1]) < this->LabelSpacing;
-    }
-    if (crowded)
-    {
-      continue;
-    }
-    labeled.push_back({ { p[0], p[1], p[2] } });
     anchors->InsertNextPoint(p[0], p[1], p[2] + this->LabelHeight * k);
     text->InsertNextValue(names->GetValue(i));
   }
@@ -345,6 +335,9 @@ void TransitSection::BuildLabels(SceneContext& ctx, vtkPolyData* stations, doubl
   this->Labels = vtkSmartPointer<vtkMiniBayLabels>::New();
   this->Labels->SetModeToBillboard();
   this->Labels->SetInputData(points);
+  // Decluttered by the labels themselves (no priority array: feed order):
+  // no label within labelSpacing meters of one kept before it.
+  this->Labels->SetDeclutterDistance(this->LabelSpacing);
   vtkTextProperty* tp = this->Labels->GetTextProperty();
   tp->SetFontSize(this->LabelSize);
   tp->SetColor(this->LabelColor);

@@ -144,6 +144,7 @@ def _labels(rep, obj):
     rep.LabelMode = "Placed" if lab["mode"] == "placed" else "Billboard"
     rep.LabelArray = lab["labelArray"]
     rep.PriorityArray = lab["priorityArray"]
+    rep.DeclutterDistance = lab["declutterDistance"]
     rep.FontSize = lab["fontSize"]
     rep.Color = lab["color"]
     rep.Opacity = lab["opacity"]

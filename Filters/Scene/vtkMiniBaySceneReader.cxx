@@ -227,6 +227,7 @@ json DescribeLabels(vtkMiniBayLabels* labels)
   return { { "mode", labels->GetMode() == vtkMiniBayLabels::Placed ? "placed" : "billboard" },
     { "labelArray", labels->GetLabelArrayName() },
     { "priorityArray", labels->GetPriorityArrayName() }, { "count", labels->GetNumberOfLabels() },
+    { "declutterDistance", labels->GetDeclutterDistance() },
     { "fontSize", tp->GetFontSize() }, { "color", Vec(tp->GetColor(), 3) },
     { "opacity", tp->GetOpacity() }, { "bold", tp->GetBold() != 0 },
     { "italic", tp->GetItalic() != 0 }, { "shadow", tp->GetShadow() != 0 },

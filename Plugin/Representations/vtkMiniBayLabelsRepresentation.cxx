@@ -136,6 +136,12 @@ void vtkMiniBayLabelsRepresentation::SetPriorityArrayName(const char* name)
   this->Labels->SetPriorityArrayName(name ? name : "");
 }
 
+void vtkMiniBayLabelsRepresentation::SetDeclutterDistance(double distance)
+{
+  const minibay::Parameter& p = minibay::LabelsParameters::DeclutterDistance;
+  this->Labels->SetDeclutterDistance(std::max(p.Min, std::min(distance, p.Max)));
+}
+
 void vtkMiniBayLabelsRepresentation::SetFontSize(int size)
 {
   const minibay::Parameter& p = minibay::LabelsParameters::FontSize;

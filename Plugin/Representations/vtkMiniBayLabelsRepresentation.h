@@ -7,7 +7,10 @@
  * class `minibay render` draws a scene's labels with: the text of each point
  * is its LabelArrayName string array (default `Label`); Mode Billboard (0,
  * default) faces the viewer at the point, Placed (1) is an overlay
- * decluttered by PriorityArrayName. The text settings are those of a
+ * decluttered by PriorityArrayName. Both first drop the lower-priority
+ * label of two closer on the ground than DeclutterDistance (metres, default
+ * 0: none; vtkMiniBayLabels' rule, as `minibay render` declutters a
+ * transit scene's station names). The text settings are those of a
  * vtkTextProperty (font size in pixels, color, opacity, bold, italic,
  * shadow, background, justification). minibay.scene.OpenScene shows a
  * scene's `labels` objects with it, set as the scene description says.
@@ -39,10 +42,12 @@ public:
   void SetVisibility(bool visible) override;
 
   ///@{
-  /// Forwarded to vtkMiniBayLabels (mode, arrays) and its text property.
+  /// Forwarded to vtkMiniBayLabels (mode, arrays, declutter distance) and its text property.
   void SetMode(int mode);
   void SetLabelArrayName(const char* name);
   void SetPriorityArrayName(const char* name);
+  /// Clamped to MiniBayLabelsParameters.h's range.
+  void SetDeclutterDistance(double distance);
   void SetFontSize(int size);
   void SetColor(double r, double g, double b);
   void SetOpacity(double opacity);

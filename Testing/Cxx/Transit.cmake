@@ -25,9 +25,11 @@ foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFS
 endforeach ()
 
 # The transit scene section on BART's feed over the DEMs: regression images;
-# the sun at the scene's date and time.
+# the sun at the scene's date and time. The station labels' decluttering
+# (vtkMiniBayLabels' DeclutterDistance) on synthetic points.
 minibay_add_cxx_tests(MiniBayTransitSceneTests
   TESTS
+    TestMiniBayLabelsDeclutter
     TestMiniBaySolarPosition
     TestMiniBayTransitScene
   RENDER_TESTS
