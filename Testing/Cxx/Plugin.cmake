@@ -153,6 +153,18 @@ if (MINIBAY_PVPYTHON AND TARGET minibay AND TARGET MiniBay::Transit)
 endif ()
 
 # Distributed: pvbatch on 2 MPI ranks (Debian's Open MPI).
+# A script run on 1 rank (Plugin<name>Serial, writing the serial images) and on
+# 2 ranks (PluginParallel<name>, comparing with them); ARGN goes to both.
+function (minibay_add_serial_parallel_pair name script)
+  minibay_add_plugin_test(Plugin${name}Serial SCRIPT ${script} PROGRAM pvbatch ARGS ${ARGN})
+  set_property(TEST "MiniBay::Plugin${name}Serial" PROPERTY FIXTURES_SETUP MiniBay${name}Serial)
+  minibay_add_plugin_test(PluginParallel${name} SCRIPT ${script}
+    PROGRAM pvbatch RANKS 2 TIMEOUT 180 ARGS ${ARGN})
+  set_property(TEST "MiniBay::PluginParallel${name}" APPEND PROPERTY LABELS mpi)
+  set_property(TEST "MiniBay::PluginParallel${name}" PROPERTY PROCESSORS 2)
+  set_property(TEST "MiniBay::PluginParallel${name}" PROPERTY FIXTURES_REQUIRED MiniBay${name}Serial)
+endfunction ()
+
 if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   minibay_add_plugin_test(PluginParallelTerrain SCRIPT TestPluginParallelTerrain.py
     PROGRAM pvbatch RANKS 2 TIMEOUT 180)
@@ -161,30 +173,16 @@ if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
 
   # Cloud Volume: the same script on 1 rank (writes the serial images) and on
   # 2 ranks (compares with them and with the same baselines).
-  set(_clouds_serial "--serial-dir" "${MINIBAY_TEST_TEMP_DIR}/clouds-serial")
-  minibay_add_plugin_test(PluginCloudsSerial SCRIPT TestPluginParallelClouds.py
-    PROGRAM pvbatch ARGS ${_clouds_serial})
-  set_property(TEST "MiniBay::PluginCloudsSerial" PROPERTY FIXTURES_SETUP MiniBayCloudsSerial)
-  minibay_add_plugin_test(PluginParallelClouds SCRIPT TestPluginParallelClouds.py
-    PROGRAM pvbatch RANKS 2 TIMEOUT 180 ARGS ${_clouds_serial})
-  set_property(TEST "MiniBay::PluginParallelClouds" APPEND PROPERTY LABELS mpi)
-  set_property(TEST "MiniBay::PluginParallelClouds" PROPERTY PROCESSORS 2)
-  set_property(TEST "MiniBay::PluginParallelClouds" PROPERTY FIXTURES_REQUIRED MiniBayCloudsSerial)
+  minibay_add_serial_parallel_pair(Clouds TestPluginParallelClouds.py
+    "--serial-dir" "${MINIBAY_TEST_TEMP_DIR}/clouds-serial")
 
   # A scene file through minibay.scene.OpenScene: the 2-rank picture is the
   # serial one (every cloud of the field drawn, every cloud shadow cast).
   # downtown.json's clouds, camera and sun without its city (which takes
   # minutes to build on each rank).
-  set(_scene_serial "--serial-dir" "${MINIBAY_TEST_TEMP_DIR}/scene-serial"
+  minibay_add_serial_parallel_pair(Scene TestPluginParallelScene.py
+    "--serial-dir" "${MINIBAY_TEST_TEMP_DIR}/scene-serial"
     "--scene" "${MINIBAY_TEST_INPUT_DIR}/scenes/downtown_clouds.json")
-  minibay_add_plugin_test(PluginSceneSerial SCRIPT TestPluginParallelScene.py
-    PROGRAM pvbatch ARGS ${_scene_serial})
-  set_property(TEST "MiniBay::PluginSceneSerial" PROPERTY FIXTURES_SETUP MiniBaySceneSerial)
-  minibay_add_plugin_test(PluginParallelScene SCRIPT TestPluginParallelScene.py
-    PROGRAM pvbatch RANKS 2 TIMEOUT 180 ARGS ${_scene_serial})
-  set_property(TEST "MiniBay::PluginParallelScene" APPEND PROPERTY LABELS mpi)
-  set_property(TEST "MiniBay::PluginParallelScene" PROPERTY PROCESSORS 2)
-  set_property(TEST "MiniBay::PluginParallelScene" PROPERTY FIXTURES_REQUIRED MiniBaySceneSerial)
 endif ()
 
 # The plugin in the paraview GUI (under Xvfb): the script quits the
