@@ -33,12 +33,16 @@ namespace
 // Pixels whose largest channel difference is not 0.
 size_t Differing(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
+  if (a.size() != b.size())
+  {
+    return a.size() / 3;
+  }
   size_t n = 0;
   for (size_t i = 0; i < a.size() / 3; ++i)
   {
     n += minibay_test::PixelDiff(a, b, i) > 0 ? 1 : 0;
   }
-  return a.size() == b.size() ? n : a.size() / 3;
+  return n;
 }
 
 struct Scene

@@ -122,6 +122,8 @@ int CheckCarsApart(const std::string& name, const std::string& model)
   DrawnExtent(transit, lo, hi);
   std::cout << name << ": cars drawn " << hi - lo << " m long, the reader's "
             << transit->GetReader()->GetCarLength() << " m\n";
+  // 21.3 m x 10 is clamped to the reader's largest car, 100 m.
+  MINIBAY_CHECK(transit->GetReader()->GetCarLength() == 100.0);
   for (vtkIdType i = 1; i < cars->GetNumberOfPoints(); ++i)
   {
     MINIBAY_CHECK(index->GetTuple1(i) == index->GetTuple1(i - 1) + 1);
