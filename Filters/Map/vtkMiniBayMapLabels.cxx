@@ -97,7 +97,8 @@ int vtkMiniBayMapLabels::ComputePriority(
       : cls == "neighbourhood"             ? 70
                                            : 30;
   }
-  const int r = static_cast<int>(std::isnan(rank) ? 10.0 : rank);
+  // A rank from the file: NaN as 10, and within +-1e6 so that it converts to an int.
+  const int r = static_cast<int>(std::isnan(rank) ? 10.0 : std::clamp(rank, -1e6, 1e6));
   return (layer == "mountain_peak" ? 60 : 40) - r;
 }
 

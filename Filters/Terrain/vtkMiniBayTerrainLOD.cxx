@@ -43,9 +43,12 @@ int vtkMiniBayTerrainLOD::RequestData(
 {
   vtkPolyData* full = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (full->GetNumberOfPoints() == 0 || full->GetNumberOfPolys() == 0)
+  // No surface to cluster, or no fewer triangles to reach: the input as it is
+  // (the bins, one quadric each, are never more than the input's triangles).
+  if (full->GetNumberOfPoints() == 0 || full->GetNumberOfPolys() == 0 ||
+    this->TargetTriangleCount >= full->GetNumberOfPolys())
   {
-    output->ShallowCopy(full); // no surface to cluster
+    output->ShallowCopy(full);
     return 1;
   }
   vtkSmartPointer<vtkPolyData> coarse = Cluster(full, this->TargetTriangleCount);

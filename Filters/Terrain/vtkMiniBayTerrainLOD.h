@@ -9,6 +9,8 @@
  * time), sized so that the grid gives about TargetTriangleCount triangles;
  * each output vertex takes the point data of the nearest input vertex
  * (colors, water, elevation) and the normals are recomputed (no splitting).
+ * A target at or above the input's triangle count passes the input through,
+ * so the memory the bins take is bounded by the input, not by the parameter.
  * An interactive view draws it in place of the full mesh while the camera
  * moves.
  *

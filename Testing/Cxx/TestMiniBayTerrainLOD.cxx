@@ -73,6 +73,12 @@ int TestMiniBayTerrainLOD(int, char*[])
     MINIBAY_CHECK_NEAR(z->GetTuple1(i), Hill(p[0], p[1]), 10.0);
   }
 
+  // The largest target (1e9) asks for no more than the input has: the input
+  // itself, without 5e8 clustering bins.
+  lod->SetTargetTriangleCount(static_cast<vtkIdType>(1e9));
+  lod->Update();
+  MINIBAY_CHECK(lod->GetOutput()->GetNumberOfPolys() == terrain->GetNumberOfPolys());
+
   vtkNew<vtkPolyData> empty;
   lod->SetInputData(empty);
   lod->Update();
