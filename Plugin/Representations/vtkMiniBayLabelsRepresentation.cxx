@@ -138,8 +138,7 @@ void vtkMiniBayLabelsRepresentation::SetPriorityArrayName(const char* name)
 
 void vtkMiniBayLabelsRepresentation::SetDeclutterDistance(double distance)
 {
-  const minibay::Parameter& p = minibay::LabelsParameters::DeclutterDistance;
-  this->Labels->SetDeclutterDistance(std::max(p.Min, std::min(distance, p.Max)));
+  this->Labels->SetDeclutterDistance(distance); // clamped there, to the labels' table
 }
 
 void vtkMiniBayLabelsRepresentation::SetFontSize(int size)

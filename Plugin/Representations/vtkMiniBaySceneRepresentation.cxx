@@ -5,6 +5,7 @@
 #include "vtkMiniBayLabelsRepresentation.h"
 #include "vtkMiniBaySceneBlock.h"
 #include "vtkMiniBayStylizedRepresentation.h"
+#include "vtkMiniBayStylizedShading.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCallbackCommand.h>
@@ -29,18 +30,15 @@ using json = nlohmann::json;
 
 namespace
 {
-/// The Stylized Surface's style index of a scene style name (vtkMiniBayStylizedShading::Styles).
+/// The Stylized Surface's style index of a scene style name.
 int StyleIndex(const std::string& name)
 {
-  static const char* const names[] = { "blinn-phong", "cel", "edge", "outline", "pixel", "stock" };
-  for (int i = 0; i < 6; ++i)
+  const int style = vtkMiniBayStylizedShading::GetStyleFromName(name);
+  if (style < 0)
   {
-    if (name == names[i])
-    {
-      return i;
-    }
+    throw std::runtime_error("unknown style '" + name + "'");
   }
-  throw std::runtime_error("unknown style '" + name + "'");
+  return style;
 }
 
 void SetStyle(vtkMiniBayStylizedRepresentation* rep, const json& style)
@@ -150,7 +148,8 @@ void SetCloud(vtkMiniBayCloudVolumeRepresentation* rep, const json& c)
   rep->SetDithering(c.at("dithering").get<bool>());
   rep->SetCastShadows(c.at("castShadows").get<bool>());
   rep->SetShadowStrength(c.at("shadowStrength"));
-  if (c.contains("shadowResolution"))
+  // 0: the scene has no shadow map; the view's resolution stays (as minibay.scene does).
+  if (c.at("shadowResolution").get<int>() > 0)
   {
     rep->SetShadowResolution(c.at("shadowResolution"));
   }
