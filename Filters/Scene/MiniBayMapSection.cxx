@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <vector>
 
 namespace minibay
 {
@@ -38,6 +39,17 @@ const char* const Attribution = "\xC2\xA9 OpenStreetMap contributors";
 bool HasOsm(const std::string& dir)
 {
   return vtksys::SystemTools::FileExists(dir + "/sf/land.geojson", true);
+}
+
+/// The layer reader's attribute filter for these classes ("class IN ('a', 'b')"); empty: every class.
+std::string ClassFilter(const std::vector<std::string>& classes)
+{
+  std::string filter;
+  for (const std::string& c : classes)
+  {
+    filter += (filter.empty() ? "class IN ('" : "', '") + c;
+  }
+  return filter.empty() ? filter : filter + "')";
 }
 }
 
@@ -257,13 +269,8 @@ void MapSection::BuildGround(SceneContext& ctx, const std::string& dir)
 
 void MapSection::BuildRoads(SceneContext& ctx, const std::string& dir)
 {
-  std::string filter;
-  for (const std::string& c : this->RoadClasses)
-  {
-    filter += (filter.empty() ? "class IN ('" : "', '") + c;
-  }
-  filter += filter.empty() ? "" : "')";
-  auto roads = this->ReadLayer(ctx, dir, "sf/transportation.geojson.gz", filter);
+  auto roads =
+    this->ReadLayer(ctx, dir, "sf/transportation.geojson.gz", ClassFilter(this->RoadClasses));
   vtkNew<vtkMiniBayDrape> drape;
   drape->SetInputConnection(roads->GetOutputPort());
   drape->SetTerrainConnection(ctx.Catalog->GetOutputPort(TerrainSection::TerrainId));
@@ -288,9 +295,17 @@ void MapSection::BuildLabels(SceneContext& ctx, const std::string& dir, vtkPolyD
 {
   // vtkMiniBayMapLabels picks, ranks and caps the labels (its rules by layer name).
   vtkNew<vtkMiniBayMapLabels> labels;
+  // Of the points of interest only the landmarks are read (the filter keeps only them).
+  std::vector<std::string> landmarks;
+  for (int i = 0; i < vtkMiniBayMapLabels::GetNumberOfLandmarkClasses(); ++i)
+  {
+    landmarks.emplace_back(vtkMiniBayMapLabels::GetLandmarkClass(i));
+  }
   for (const std::string& name : this->LabelLayers)
   {
-    labels->AddInputConnection(this->ReadLayer(ctx, dir, "sf/" + name + ".geojson", "")->GetOutputPort());
+    const std::string filter = name == "poi" ? ClassFilter(landmarks) : "";
+    labels->AddInputConnection(
+      this->ReadLayer(ctx, dir, "sf/" + name + ".geojson", filter)->GetOutputPort());
   }
   if (terrain)
   {
