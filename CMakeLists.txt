@@ -20,6 +20,12 @@ set(MINIBAY_DEM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/usgs" CACHE PATH
 set(MINIBAY_OSM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/osm" CACHE PATH
   "Folder holding the OpenStreetMap data (sf/*.geojson, tiles/); MINIBAY_OSM_DIR in the environment overrides it at run time")
 
+set(MINIBAY_SRTM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/srtm3" CACHE PATH
+  "Folder holding the Bay's 3-arc-second terrain (N37W123.hgt ...); MINIBAY_SRTM_DIR in the environment overrides it at run time")
+
+set(MINIBAY_COAST_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/coast" CACHE PATH
+  "Folder holding the Bay's shoreline (gshhg_land_bayarea.geojson); MINIBAY_COAST_DIR in the environment overrides it at run time")
+
 find_program(CCACHE_PROGRAM ccache)
 if (CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -70,6 +76,7 @@ endif ()
 #   Filters/Clouds    the cloud model, cloud sources, OpenVDB I/O
 #   Filters/Transit   GTFS feeds
 #   Filters/Map       the city from OpenStreetMap
+#   Filters/World     the whole Bay as streamed tiles (quadtree, selection, cache)
 #   Filters/Rendering  the sun, the atmosphere, the stylized and cloud mappers
 #   Filters/Interaction  the interactor style (orbit and flight over the terrain)
 #   Filters/Scene      scene files: parser, sections, vtkMiniBaySceneReader
@@ -82,6 +89,7 @@ set(minibay_module_dirs
   Filters/Transit
   Filters/Map
   Filters/Rendering
+  Filters/World
   Filters/Interaction
   Filters/Scene)
 set(minibay_module_files)
