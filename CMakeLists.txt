@@ -26,6 +26,9 @@ set(MINIBAY_SRTM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/srtm3" CACHE PA
 set(MINIBAY_COAST_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/coast" CACHE PATH
   "Folder holding the Bay's shoreline (gshhg_land_bayarea.geojson); MINIBAY_COAST_DIR in the environment overrides it at run time")
 
+set(MINIBAY_WEATHER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/weather" CACHE PATH
+  "Folder holding the weather grids (nbm-multilevel-tcdc.grib2 ...); MINIBAY_WEATHER_DIR in the environment overrides it at run time")
+
 find_program(CCACHE_PROGRAM ccache)
 if (CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -76,6 +79,7 @@ endif ()
 #   Filters/Clouds    the cloud model, cloud sources, OpenVDB I/O
 #   Filters/Transit   GTFS feeds
 #   Filters/Map       the city from OpenStreetMap
+#   Filters/Weather   weather grids (GRIB, netCDF) read into the scene frame, clouds from them
 #   Filters/World     the whole Bay as streamed tiles (quadtree, selection, cache)
 #   Filters/Rendering  the sun, the atmosphere, the stylized and cloud mappers
 #   Filters/Interaction  the interactor style (orbit and flight over the terrain)
@@ -89,6 +93,7 @@ set(minibay_module_dirs
   Filters/Transit
   Filters/Map
   Filters/Rendering
+  Filters/Weather
   Filters/World
   Filters/Interaction
   Filters/Scene)
