@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMiniBayWorld
+ * @brief   the whole Bay as streamed tiles: keeps a renderer's tile actors
+ *          at the level of detail its view asks for
+ *
+ * The world is a Web Mercator quadtree (MiniBayTileKey.h) over LonLatBox.
+ * Each tile holds the terrain (vtkMiniBayTerrainTileSource over the
+ * elevation model of the terrain files, MiniBayElevationModel.h) painted
+ * with the map's land, water and land cover, the buildings and the roads
+ * (vtkMiniBayCityTileSource over TileFolder); a layer is empty where the
+ * world has no data for it.
+ *
+ * Update(renderer) selects the tiles the renderer's active camera needs
+ * (MiniBayTileSelection.h: every drawn tile at most MaxScreenError pixels
+ * off, at the viewport's size), asks the tile cache (MiniBayTileCache.h:
+ * worker threads, MemoryBudget, least recently used dropped first) for
+ * them and shows one actor per layer of each tile ChooseDrawn picks: a tile
+ * still being built is stood in for by its parent, so an interactive frame
+ * never waits. With WaitForTiles on, Update() first waits for every tile the
+ * view needs, so a still frame is complete and the same on every run
+ * (`minibay render`, test images). AttachTo() calls Update() at the start
+ * of every render of a renderer.
+ *
+ * GetGround() is a coarse mesh of the whole world carrying the elevation
+ * model (ElevationModel::StampFieldData): connected to the terrain ports of
+ * the ground-clamping filters, it makes them clamp to the full-detail
+ * terrain everywhere (MiniBayTerrainProbe).
+ *
+ * @sa vtkMiniBayTerrainTileSource, vtkMiniBayCityTileSource,
+ * MiniBayTileSelection.h, MiniBayTileCache.h
+ */
+#ifndef vtkMiniBayWorld_h
+#define vtkMiniBayWorld_h
+
+#include "MiniBayWorldModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For the actor factory
+
+#include <functional> // For the actor factory
+#include <memory>     // For std::unique_ptr
+#include <string>     // For warnings
+#include <vector>     // For warnings
+
+class vtkActor;
+class vtkPolyData;
+class vtkPropCollection;
+class vtkRenderer;
+
+namespace minibay
+{
+class ElevationModel;
+}
+
+class MINIBAYWORLD_EXPORT vtkMiniBayWorld : public vtkObject
+{
+public:
+  static vtkMiniBayWorld* New();
+  vtkTypeMacro(vtkMiniBayWorld, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The layers of a tile.
+  enum Layer
+  {
+    GroundLayer = 0,
+    BuildingsLayer = 1,
+    RoadsLayer = 2,
+    NumberOfLayers = 3
+  };
+
+  ///@{
+  /// Elevation sources (any raster GDAL reads, or USGS .dem), finest wins.
+  void AddTerrainFile(const char* fileName);
+  void RemoveAllTerrainFiles();
+  int GetNumberOfTerrainFiles() const;
+  const char* GetTerrainFile(int i) const;
+  ///@}
+
+  ///@{
+  /// The z14 vector-tile folder of the city (z/x/y.pbf); empty (default): terrain only.
+  vtkSetStringMacro(TileFolder);
+  vtkGetStringMacro(TileFolder);
+  ///@}
+
+  ///@{
+  /// Land polygons (e.g. the GSHHG shoreline) deciding water inside their extent; empty (default): the terrain's own.
+  vtkSetStringMacro(LandFile);
+  vtkGetStringMacro(LandFile);
+  ///@}
+
+  ///@{
+  /// Scene frame origin (lon, lat, alt). Default vtkMiniBayFrame's default.
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  ///@}
+
+  ///@{
+  /// The world's extent (west, south, east, north, degrees); all zero (default): the terrain files' union.
+  vtkSetVector4Macro(LonLatBox, double);
+  vtkGetVector4Macro(LonLatBox, double);
+  ///@}
+
+  ///@{
+  /// Largest screen-space error of a drawn tile, pixels at the viewport's size. Default 2, clamped to [0.25, 1000].
+  vtkSetClampMacro(MaxScreenError, double, 0.25, 1000.0);
+  vtkGetMacro(MaxScreenError, double);
+  ///@}
+
+  ///@{
+  /// Tile cache budget, MiB. Default 768, clamped to [16, 1048576].
+  vtkSetClampMacro(MemoryBudget, double, 16.0, 1048576.0);
+  vtkGetMacro(MemoryBudget, double);
+  ///@}
+
+  ///@{
+  /// Worker threads building tiles; 0 (default): the machine's cores. Clamped to [0, 64].
+  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Still frames: Update() waits for every tile the view needs. Default off.
+  vtkSetMacro(WaitForTiles, bool);
+  vtkGetMacro(WaitForTiles, bool);
+  vtkBooleanMacro(WaitForTiles, bool);
+  ///@}
+
+  /**
+   * Makes a tile layer's actor (C++ only): the scene's styles and materials.
+   * Default: a plain actor, the ground in its TerrainColors.
+   */
+  using ActorFactory = std::function<vtkSmartPointer<vtkActor>(int layer, vtkPolyData* data)>;
+  void SetActorFactory(ActorFactory factory);
+
+  /// Open the sources; false with a one-line message naming the file when one cannot be used.
+  bool Initialize(std::string* error);
+
+  /// Select, load and show the tiles for `renderer`'s active camera (see the class description).
+  void Update(vtkRenderer* renderer);
+  /// Call Update() at the start of every render of `renderer` (one renderer at a time).
+  void AttachTo(vtkRenderer* renderer);
+  void Detach();
+
+  /// Tiles built since the last call (a viewer renders again when true).
+  bool TakeNewTiles();
+  /// Warnings (a broken tile or file, one line each) not taken yet.
+  std::vector<std::string> TakeWarnings();
+
+  /// A coarse mesh of the world carrying the elevation model (see the class description); null before Initialize().
+  vtkPolyData* GetGround();
+  /// The elevation model (C++ only); null before Initialize().
+  std::shared_ptr<const minibay::ElevationModel> GetElevationModel() const;
+
+  /// The tile actors shown by the last Update(), appended to `props`.
+  void GetShownActors(vtkPropCollection* props) const;
+
+  ///@{
+  /// Statistics of the last Update().
+  int GetNumberOfSelectedTiles() const;
+  int GetNumberOfDrawnTiles() const;
+  long long GetNumberOfDrawnTriangles() const;
+  double GetCacheMiB() const;
+  double GetPeakCacheMiB() const;
+  int GetNumberOfQueuedTiles() const;
+  ///@}
+
+protected:
+  vtkMiniBayWorld();
+  ~vtkMiniBayWorld() override;
+
+private:
+  vtkMiniBayWorld(const vtkMiniBayWorld&) = delete;
+  void operator=(const vtkMiniBayWorld&) = delete;
+
+  char* TileFolder = nullptr;
+  char* LandFile = nullptr;
+  double Origin[3];
+  double LonLatBox[4] = { 0, 0, 0, 0 };
+  double MaxScreenError = 2.0;
+  double MemoryBudget = 768.0;
+  int NumberOfThreads = 0;
+  bool WaitForTiles = false;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
