@@ -328,9 +328,11 @@ public:
    * (minibay::CloudDitherOffset). Default 0. Every frame drawn without
    * Accumulate takes this index, however many frames were drawn before: an
    * application that wants a new pattern per picture (the frames of an
-   * animation, say) sets it itself. The mapper never changes it.
+   * animation, say) sets it itself. The mapper never changes it. Clamped to
+   * [0, 2^30], so that DitherFrame plus a still average's place never
+   * overflows an int.
    */
-  vtkSetMacro(DitherFrame, int);
+  vtkSetClampMacro(DitherFrame, int, 0, 1 << 30);
   vtkGetMacro(DitherFrame, int);
   ///@}
 

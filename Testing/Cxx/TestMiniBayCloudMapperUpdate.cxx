@@ -15,6 +15,7 @@
 #include <vtk_glew.h>
 
 #include <iostream>
+#include <limits>
 
 int TestMiniBayCloudMapperUpdate(int, char*[])
 {
@@ -74,6 +75,11 @@ int TestMiniBayCloudMapperUpdate(int, char*[])
   const std::vector<unsigned char> b = minibay_test::ReadPixels(win);
   MINIBAY_CHECK(mapper->GetDitherFrame() == frame + 1 && mapper->GetDrawnDitherFrame() == frame + 1);
   MINIBAY_CHECK(a != b);
+  // The index is clamped, so DitherFrame plus a still average's place is an int.
+  mapper->SetDitherFrame(std::numeric_limits<int>::max());
+  MINIBAY_CHECK(mapper->GetDitherFrame() == (1 << 30));
+  mapper->SetDitherFrame(-5);
+  MINIBAY_CHECK(mapper->GetDitherFrame() == 0);
   MINIBAY_CHECK(glGetError() == GL_NO_ERROR);
   return EXIT_SUCCESS;
 }
