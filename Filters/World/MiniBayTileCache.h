@@ -78,6 +78,7 @@ public:
   std::size_t GetNumberOfQueued() const;
   std::size_t GetNumberOfBuilt() const;   ///< since construction
   std::size_t GetNumberOfDropped() const; ///< since construction (budget evictions)
+  std::size_t GetNumberOfCancelled() const; ///< since construction (queued requests no frame asked for again)
   std::size_t GetPeakBytes() const;       ///< largest GetBytes() seen at an EndFrame
   ///@}
   /// Warnings of broken tiles not taken yet, one line each.
