@@ -2,7 +2,7 @@
 # screen-space error, the tile cache and its workers, the world object that
 # keeps a renderer's tile actors).
 set(classes
-  )
+  vtkMiniBayWorld)
 # Plain-C++ cores (installed, not wrapped).
 set(nowrap_headers
   MiniBayTileCache.h
@@ -10,7 +10,8 @@ set(nowrap_headers
   MiniBayTileSelection.h)
 set(sources
   MiniBayTileCache.cxx
-  MiniBayTileSelection.cxx)
+  MiniBayTileSelection.cxx
+  MiniBayWorldLayout.cxx MiniBayWorldTileBuilder.cxx)
 
 find_package(Threads REQUIRED)
 

@@ -50,6 +50,8 @@ class vtkRenderer;
 namespace minibay
 {
 class ElevationModel;
+struct TileKey;
+struct TileView;
 }
 
 class MINIBAYWORLD_EXPORT vtkMiniBayWorld : public vtkObject
@@ -180,6 +182,12 @@ private:
   double MemoryBudget = 768.0;
   int NumberOfThreads = 0;
   bool WaitForTiles = false;
+
+  bool Open(std::string& message);
+  void OpenTiles(const std::shared_ptr<minibay::ElevationModel>& model, const double box[4]);
+  minibay::TileView MakeView(vtkRenderer* renderer) const;
+  double Priority(const minibay::TileView& view, const minibay::TileKey& key) const;
+  void ShowTiles(const std::vector<minibay::TileKey>& drawn);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
