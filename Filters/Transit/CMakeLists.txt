@@ -9,10 +9,12 @@ set(nowrap_headers
   MiniBayTransitParameters.h)
 set(private_headers
   MiniBayGTFSFeed.h
-  MiniBayGTFSSchedule.h)
+  MiniBayGTFSSchedule.h
+  MiniBayGTFSServiceDay.h)
 set(sources
   MiniBayGTFSFeed.cxx
-  MiniBayGTFSSchedule.cxx)
+  MiniBayGTFSSchedule.cxx
+  MiniBayGTFSServiceDay.cxx)
 
 vtk_module_add_module(MiniBay::Transit
   CLASSES ${classes}

@@ -1066,7 +1066,13 @@ void ReadFrequencies(const Table& t, Feed& feed, const Limits& limits)
           std::to_string(limits.FrequencyTrips) + " trips (" + std::to_string(trips) +
           " with this row's " + std::to_string(f.Count()) + ")");
     }
-    f.ExactTimes = t.Get(r, cx) == "1";
+    // GTFS's enum: 0 or empty frequency-based, 1 schedule-based; anything else is not a choice.
+    const std::string exact = t.Get(r, cx);
+    if (!exact.empty() && exact != "0" && exact != "1")
+    {
+      t.Fail(r, cx, "'" + exact + "' is not 0 or 1 (0 or empty: frequency-based, 1: exact times)");
+    }
+    f.ExactTimes = exact == "1";
     feed.Frequencies.push_back(f);
   }
 }

@@ -337,6 +337,11 @@ bool Schedule::SetServiceDate(Day day, const std::vector<bool>& routes, std::str
     }
     return false;
   }
+  if (!ServiceDayClock(day, this->Zone.empty() ? feed.TimeZone() : this->Zone, this->Day_, message))
+  {
+    return false;
+  }
+  const double midnight = this->Day_.MidnightTime();
   std::vector<std::vector<const Frequency*>> freq(feed.Trips.size());
   for (const auto& f : feed.Frequencies)
   {
@@ -349,7 +354,7 @@ bool Schedule::SetServiceDate(Day day, const std::vector<bool>& routes, std::str
     {
       runs[s] = feed.Services[s].RunsOn(day + shift);
     }
-    const double dayOffset = shift * 86400.0;
+    const double dayOffset = shift < 0 ? this->Day_.PreviousDayShift() : 0.0;
     for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
     {
       const Trip& trip = feed.Trips[ti];
@@ -362,7 +367,7 @@ bool Schedule::SetServiceDate(Day day, const std::vector<bool>& routes, std::str
       const double d0 = stops.front().Depart, a1 = stops.back().Arrive;
       auto add = [&](double offset) {
         const double start = d0 + offset, end = a1 + offset;
-        if (end >= 0.0) // the previous day's trips only where they pass midnight
+        if (shift == 0 || end >= midnight) // the previous day's trips only where they pass midnight
         {
           this->Runs_.push_back({ static_cast<int>(ti), offset, start, end });
         }
@@ -393,7 +398,7 @@ bool Schedule::SetServiceDate(Day day, const std::vector<bool>& routes, std::str
     this->First = i == 0 ? r.Start : std::min(this->First, r.Start);
     this->Last = i == 0 ? r.End : std::max(this->Last, r.End);
   }
-  this->First = std::max(this->First, 0.0);
+  this->First = std::max(this->First, this->Runs_.empty() ? 0.0 : midnight);
   return true;
 }
 

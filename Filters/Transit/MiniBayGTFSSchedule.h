@@ -14,11 +14,14 @@
  *
  * SetServiceDate() picks the trips that run: those whose service runs on the
  * date (calendar days and range, calendar_dates additions and removals), and
- * those of the previous date whose times pass 24:00:00 (shifted by -24 h).
+ * those of the previous date that still run after local midnight (shifted by
+ * the previous day's length: -24 h, -23 h on the day clocks spring forward,
+ * -25 h on the day they fall back; MiniBayGTFSServiceDay).
  * A trip listed in frequencies.txt runs once per headway from each start_time
- * until end_time, its stop times shifted so that it leaves its first stop then.
- * Times are seconds since the start of the service date ("noon minus 12 h",
- * local midnight except on daylight-saving change days).
+ * while before end_time (start_time + k * headway_secs, with exact_times 1 or
+ * 0 alike), its stop times shifted so that it leaves its first stop then.
+ * Times are seconds since the start of the service date ("noon minus 12 h"
+ * in the time zone, local midnight except on daylight-saving change days).
  *
  * A trip runs from its first departure to its last arrival. Between stops it
  * follows minibay::train's trapezoidal speed profile (accelerate, cruise,
@@ -38,6 +41,7 @@
 #define MiniBayGTFSSchedule_h
 
 #include "MiniBayGTFSFeed.h"
+#include "MiniBayGTFSServiceDay.h"
 #include "MiniBayTrainMotion.h"
 
 #include <array>
@@ -101,17 +105,23 @@ public:
   bool Build(const Projection& project, std::vector<std::string>* warnings,
     std::string* message);
 
+  /// The time zone service days are counted in (IANA name); empty (default): the feed's agency's.
+  void SetTimeZone(const std::string& zone) { this->Zone = zone; }
+
   /**
    * Select the runs of a service date; `routes` (by route index, empty for all)
    * filters them. False, with the feed's service span in the message, for a
-   * date outside the feed's service.
+   * date outside the feed's service (or a time zone the tzdata lacks).
    */
   bool SetServiceDate(Day day, const std::vector<bool>& routes, std::string* message);
+
+  /// The instants of the selected service date (its start, local midnight).
+  const ServiceDayTimes& DayTimes() const { return this->Day_; }
 
   void SetProfile(const train::Profile& p) { this->Profile = p; }
   const train::Profile& GetProfile() const { return this->Profile; }
 
-  /// Earliest departure and latest arrival of the selected runs (0, 0 if none).
+  /// Earliest departure (not before local midnight) and latest arrival of the selected runs (0, 0 if none).
   double StartTime() const { return this->First; }
   double EndTime() const { return this->Last; }
 
@@ -130,6 +140,8 @@ public:
 
 private:
   const Feed* F = nullptr;
+  std::string Zone;
+  ServiceDayTimes Day_;
   train::Profile Profile;
   std::vector<TrackInfo> Tracks_;
   std::vector<Pattern> Patterns;

@@ -70,6 +70,13 @@ vtkMiniBayGTFSReader::~vtkMiniBayGTFSReader()
 {
   this->SetFileName(nullptr);
   this->SetServiceDate(nullptr);
+  this->SetServiceTimeZone(nullptr);
+}
+
+double vtkMiniBayGTFSReader::ServiceTimeShift() const
+{
+  return this->TimeReference == LOCAL_MIDNIGHT ? this->Impl->Schedule.DayTimes().MidnightTime()
+                                               : 0.0;
 }
 
 int vtkMiniBayGTFSReader::FillInputPortInformation(int, vtkInformation* info)
@@ -189,7 +196,8 @@ int vtkMiniBayGTFSReader::SetUpServiceDate()
   Internals& impl = *this->Impl;
   // The runs of the service date, recomputed only when the date or the routes change.
   std::ostringstream dkey;
-  dkey << (this->ServiceDate ? this->ServiceDate : "") << "|";
+  const std::string zone = this->ServiceTimeZone ? this->ServiceTimeZone : "";
+  dkey << (this->ServiceDate ? this->ServiceDate : "") << "|" << zone << "|";
   for (const auto& r : impl.Routes)
   {
     dkey << r << ",";
@@ -223,6 +231,7 @@ int vtkMiniBayGTFSReader::SetUpServiceDate()
     }
   }
   std::string message;
+  impl.Schedule.SetTimeZone(zone);
   if (!impl.Schedule.SetServiceDate(day, routes, &message))
   {
     vtkErrorMacro(<< path << ": " << message << ".");
@@ -237,8 +246,9 @@ int vtkMiniBayGTFSReader::SetUpServiceDate()
 void vtkMiniBayGTFSReader::AdvertiseTime(vtkInformationVector* outputVector)
 {
   const gtfs::Schedule& schedule = this->Impl->Schedule;
-  this->TimeRange[0] = schedule.StartTime();
-  this->TimeRange[1] = std::max(schedule.EndTime(), this->TimeRange[0]);
+  const double shift = this->ServiceTimeShift();
+  this->TimeRange[0] = schedule.StartTime() - shift;
+  this->TimeRange[1] = std::max(schedule.EndTime() - shift, this->TimeRange[0]);
   std::vector<double> steps;
   for (double t = std::floor(this->TimeRange[0] / this->TimeStep) * this->TimeStep;
        t <= this->TimeRange[1]; t += this->TimeStep)
@@ -628,7 +638,7 @@ int vtkMiniBayGTFSReader::RequestData(
     return 0;
   }
   impl.Schedule.SetProfile({ this->MaxSpeed, this->Acceleration });
-  impl.Schedule.Running(t, impl.Running);
+  impl.Schedule.Running(t + this->ServiceTimeShift(), impl.Running);
   this->LastExamined = static_cast<vtkIdType>(impl.Schedule.LastExamined());
   if (impl.Running.size() > MaxRunningTrains)
   {
@@ -654,6 +664,10 @@ void vtkMiniBayGTFSReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "ServiceDate: " << (this->ServiceDate ? this->ServiceDate : "(first)") << "\n";
+  os << indent << "ServiceTimeZone: "
+     << (this->ServiceTimeZone && *this->ServiceTimeZone ? this->ServiceTimeZone : "(agency's)")
+     << ", TimeReference: " << (this->TimeReference == SERVICE_DAY ? "SERVICE_DAY" : "LOCAL_MIDNIGHT")
+     << "\n";
   os << indent << "Origin: (" << this->Origin[0] << ", " << this->Origin[1] << ", "
      << this->Origin[2] << ")\n";
   os << indent << "Routes: " << this->Impl->Routes.size() << " selected (0: all)\n";

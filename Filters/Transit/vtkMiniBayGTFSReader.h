@@ -5,8 +5,11 @@
  *
  * Reads a GTFS Schedule feed from a `.zip` or a folder (FileName) and runs
  * its timetable on a service date (ServiceDate, `YYYY-MM-DD` in the agency's
- * time zone). Pipeline time is seconds since the start of that date; trips
- * of the previous date that pass 24:00:00 run after midnight. The reader
+ * time zone). Pipeline time is seconds elapsed since local midnight of that
+ * date (TimeReference LOCAL_MIDNIGHT, the scene clock's count, default) or
+ * GTFS's own seconds since noon minus 12 h of it (SERVICE_DAY); the two
+ * differ by an hour on the days clocks change (MiniBayGTFSServiceDay.h).
+ * Trips of the previous date that pass 24:00:00 run after midnight. The reader
  * advertises TIME_RANGE (first departure to last arrival of the date) and
  * TIMESTEPS every TimeStep seconds, so ParaView's Animation View plays the day.
  *
@@ -105,6 +108,37 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The time zone service dates and the clock count in (IANA name). Default
+   * empty: the agency's (GetTimeZone()). A name the tzdata lacks fails the request.
+   */
+  vtkSetStringMacro(ServiceTimeZone);
+  vtkGetStringMacro(ServiceTimeZone);
+  ///@}
+
+  /// What pipeline time (and Time) counts.
+  enum TimeReferences
+  {
+    LOCAL_MIDNIGHT = 0, ///< seconds elapsed since local midnight of ServiceDate (default)
+    SERVICE_DAY = 1     ///< GTFS's seconds since noon minus 12 h of ServiceDate
+  };
+
+  ///@{
+  /**
+   * LOCAL_MIDNIGHT (default): time is seconds elapsed since local midnight of
+   * the service date, as the scene's clock (and the sun's `fromTime`) counts
+   * it; on 2019-03-10 in America/Los_Angeles the 08:00:00 trip leaves at
+   * 7 h elapsed (08:00 PDT). SERVICE_DAY: time is GTFS's own, seconds since
+   * noon minus 12 h of the date (the 08:00:00 trip leaves at 8 h). The same on
+   * every day without a clock change.
+   */
+  vtkSetClampMacro(TimeReference, int, LOCAL_MIDNIGHT, SERVICE_DAY);
+  vtkGetMacro(TimeReference, int);
+  void SetTimeReferenceToLocalMidnight() { this->SetTimeReference(LOCAL_MIDNIGHT); }
+  void SetTimeReferenceToServiceDay() { this->SetTimeReference(SERVICE_DAY); }
+  ///@}
+
+  ///@{
   /// Frame origin (lon, lat degrees; alt meters). Default vtkMiniBayFrame's.
   vtkSetVector3Macro(Origin, double);
   vtkGetVector3Macro(Origin, double);
@@ -184,8 +218,8 @@ public:
 
   ///@{
   /**
-   * Time, seconds since the start of the service date, used when the
-   * pipeline requests none. Default 8 h (08:00:00).
+   * Time (as TimeReference counts it) used when the pipeline requests none.
+   * Default 8 h (08:00:00).
    */
   vtkSetMacro(Time, double);
   vtkGetMacro(Time, double);
@@ -222,6 +256,8 @@ protected:
 
   char* FileName = nullptr;
   char* ServiceDate = nullptr;
+  char* ServiceTimeZone = nullptr;
+  int TimeReference = LOCAL_MIDNIGHT;
   double Origin[3];
   int NumberOfCars = minibay::GTFSReaderParameters::NumberOfCars.IntDefault();
   double CarLength = minibay::GTFSReaderParameters::CarLength.Default;
@@ -246,6 +282,9 @@ private:
   int SetUpServiceDate();
   void AdvertiseTime(vtkInformationVector* outputVector);
   ///@}
+
+  /// Seconds to add to pipeline time for the schedule's (service-day) time.
+  double ServiceTimeShift() const;
 
   ///@{
   /**

@@ -13,6 +13,8 @@ minibay_add_cxx_tests(MiniBayTransitTests
     TestMiniBayGTFSHostileInput
     TestMiniBayGTFSReaderBART
     TestMiniBayGTFSReaderMaxSpeed
+    TestMiniBayGTFSDaylightSaving
+    TestMiniBayGTFSFrequencies
     TestMiniBayTransitLines
   LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
