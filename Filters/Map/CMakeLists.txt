@@ -7,7 +7,8 @@ set(map_classes
   vtkMiniBayDrape
   vtkMiniBayGroundMap
   vtkMiniBayMapLabels
-  vtkMiniBayRoadsLOD)
+  vtkMiniBayRoadsLOD
+  vtkMiniBayCityTileSource)
 # The parameter table (installed, not wrapped).
 set(map_nowrap_headers
   MiniBayMapParameters.h)

@@ -5,7 +5,7 @@
  *
  * Each parameter of vtkMiniBayMapLayerReader, vtkMiniBayBuildings,
  * vtkMiniBayBuildingsLOD, vtkMiniBayDrape, vtkMiniBayGroundMap,
- * vtkMiniBayMapLabels and vtkMiniBayRoadsLOD is one
+ * vtkMiniBayMapLabels, vtkMiniBayRoadsLOD and vtkMiniBayCityTileSource is one
  * fact here, read by every place that needs it: the classes' defaults and
  * set-clamps (vtkSetClampMacro with the table's Min and Max), the scene
  * file's `map` and `buildings` checks (`key`, default, range) and the
@@ -78,6 +78,19 @@ constexpr Parameter Lift{ "Lift", nullptr, "m", 25.0, 0.0, 10000.0, false, false
 constexpr Parameter FontSize{ "FontSize", "size", "px", 16, 1, 512, true, false };
 
 constexpr const Parameter* All[] = { &MaximumNumberOfLabels, &Lift, &FontSize };
+}
+
+/// vtkMiniBayCityTileSource's parameters (TileX and TileY must also be below 2^TileZ).
+namespace CityTileParameters
+{
+constexpr Parameter TileZ{ "TileZ", nullptr, "", 14, 0, 24, true, false };
+constexpr Parameter TileX{ "TileX", nullptr, "", 0, 0, 16777215, true, false };
+constexpr Parameter TileY{ "TileY", nullptr, "", 0, 0, 16777215, true, false };
+constexpr Parameter DataZoom{ "DataZoom", nullptr, "", 14, 0, 19, true, false };
+constexpr Parameter MinimumBuildingHeight{ "MinimumBuildingHeight", nullptr, "m", 0.0, 0.0, 1000.0,
+  false, false };
+
+constexpr const Parameter* All[] = { &TileZ, &TileX, &TileY, &DataZoom, &MinimumBuildingHeight };
 }
 
 /// vtkMiniBayRoadsLOD's parameters.

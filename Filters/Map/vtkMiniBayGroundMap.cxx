@@ -87,7 +87,7 @@ void AddPolygons(vtkPolyData* pd, minibay::PolygonMask& mask, const std::functio
 //------------------------------------------------------------------------------
 vtkMiniBayGroundMap::vtkMiniBayGroundMap()
 {
-  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfInputPorts(4);
 }
 
 vtkMiniBayGroundMap::~vtkMiniBayGroundMap() = default;
@@ -113,10 +113,11 @@ void vtkMiniBayGroundMap::GetClassColor(int mapClass, double rgb[3]) const
 namespace
 {
 /// Whether the inputs present share one scene frame (message says why not).
-bool SameFrame(vtkPolyData* terrain, vtkPolyData* land, vtkPolyData* cover, std::string& message)
+bool SameFrame(
+  vtkPolyData* terrain, vtkPolyData* land, vtkPolyData* cover, vtkPolyData* lakes, std::string& message)
 {
-  vtkDataObject* all[3] = { terrain, land, cover };
-  vtkDataObject* present[3];
+  vtkDataObject* all[4] = { terrain, land, cover, lakes };
+  vtkDataObject* present[4];
   int n = 0;
   for (vtkDataObject* d : all)
   {
@@ -138,6 +139,7 @@ struct PostPainter
 {
   const minibay::PolygonMask& LandMask;
   const minibay::PolygonMask& CoverMask;
+  const minibay::PolygonMask& WaterMask;
   const double* LandBox;
   double Sea, Lift;
   double Rgb[8][3];
@@ -180,6 +182,11 @@ struct PostPainter
         this->Points->SetPoint(i, p);
       }
     }
+    if (!isWater && !this->WaterMask.Empty() && this->WaterMask.Inside(p[0], p[1]))
+    {
+      isWater = true;
+      cls = G::WATER;
+    }
     int g = -1;
     if (!isWater && !this->CoverMask.Empty() && this->CoverMask.Inside(p[0], p[1], &g))
     {
@@ -217,6 +224,8 @@ int vtkMiniBayGroundMap::RequestData(
     inputVector[1]->GetNumberOfInformationObjects() ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   vtkPolyData* cover =
     inputVector[2]->GetNumberOfInformationObjects() ? vtkPolyData::GetData(inputVector[2], 0) : nullptr;
+  vtkPolyData* lakes =
+    inputVector[3]->GetNumberOfInformationObjects() ? vtkPolyData::GetData(inputVector[3], 0) : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!terrain || terrain->GetNumberOfPoints() == 0)
   {
@@ -224,7 +233,7 @@ int vtkMiniBayGroundMap::RequestData(
     return 0;
   }
   std::string message;
-  if (!SameFrame(terrain, land, cover, message))
+  if (!SameFrame(terrain, land, cover, lakes, message))
   {
     vtkErrorMacro("terrain and map layers: " << message);
     return 0;
@@ -233,7 +242,13 @@ int vtkMiniBayGroundMap::RequestData(
   // Masks: land (one group), land cover (one group per class).
   double landBox[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   double coverBox[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  minibay::PolygonMask landMask, coverMask;
+  minibay::PolygonMask landMask, coverMask, waterMask;
+  if (lakes)
+  {
+    double waterBox[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    AddPolygons(lakes, waterMask, [](vtkIdType) { return 0; }, waterBox);
+    waterMask.Build(10.0);
+  }
   if (land)
   {
     AddPolygons(land, landMask, [](vtkIdType) { return 0; }, landBox);
@@ -264,7 +279,7 @@ int vtkMiniBayGroundMap::RequestData(
   colors->SetNumberOfTuples(n);
   mapClass->SetName("MapClass");
   mapClass->SetNumberOfValues(n);
-  PostPainter painter{ landMask, coverMask, landBox, this->SeaLevel, this->LandLift, {},
+  PostPainter painter{ landMask, coverMask, waterMask, landBox, this->SeaLevel, this->LandLift, {},
     terrain->GetPointData()->GetArray("Water"), terrain->GetPointData()->GetArray("TerrainColors"),
     points, water, colors, mapClass };
   for (int c = 0; c < 8; ++c)

@@ -7,7 +7,9 @@
  * polygons (vtkMiniBayMapLayerReader of OSM's land polygon, `land.geojson`).
  * Input 2 (optional): land cover polygons (`landcover.geojson`, with a
  * `class` attribute: grass, wood, sand, wetland, farmland, rock; parks are
- * grass).
+ * grass). Input 3 (optional): water polygons (OpenMapTiles `water`: lakes,
+ * rivers, bays): a post inside one is water, at its own height (a lake is
+ * not at sea level), wherever it is.
  *
  * Inside the land polygons' extent the map, not the DEM, says where the
  * water is: a post outside every land polygon is water and is set to
@@ -60,6 +62,9 @@ public:
   void SetLandConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
   void SetLandCoverConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(2, port); }
   ///@}
+
+  /// The water polygons (port 3, optional).
+  void SetWaterConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(3, port); }
 
   ///@{
   /// Sea level (m). Default 0.

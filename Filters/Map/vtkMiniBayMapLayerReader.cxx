@@ -361,6 +361,9 @@ public:
   vtkIdType Skipped = 0;
   std::map<std::string, vtkIdType> SkipReasons;
   std::string LayerName; ///< the OGR layer read (the last one, for tiles)
+  bool WithSources = false;  ///< fill Sources (AddSourceIds)
+  vtkIdType SourceBase = -1; ///< the tile's SourceId base; -1: the FID itself
+  std::vector<vtkIdType> Sources;
 
   /// Validates and adds one feature (lon/lat geometry); counts a bad one.
   void AddFeature(OGRFeature* feature, const OGRGeometry* geometry)
@@ -397,6 +400,10 @@ public:
       return;
     }
     const vtkIdType id = this->Features++;
+    if (this->WithSources)
+    {
+      this->Sources.push_back(this->SourceOf(feature));
+    }
     vtkIdType next = static_cast<vtkIdType>(this->Points.size() / 3);
     this->Points.insert(this->Points.end(), xyz.begin(), xyz.end());
     for (const Piece& p : flat.Pieces)
@@ -468,6 +475,21 @@ public:
     idArray("FeatureId", &Cells::Feature);
     idArray("PartId", &Cells::Part);
     idArray("RingId", &Cells::Ring);
+    if (this->WithSources)
+    {
+      vtkNew<vtkIdTypeArray> a;
+      a->SetName("SourceId");
+      a->SetNumberOfValues(total);
+      vtkIdType k = 0;
+      for (const Cells& c : this->Kinds)
+      {
+        for (vtkIdType f : c.Feature)
+        {
+          a->SetValue(k++, this->Sources[static_cast<size_t>(f)]);
+        }
+      }
+      out->GetCellData()->AddArray(a);
+    }
     for (const Column& col : this->Columns)
     {
       if (out->GetCellData()->HasArray(col.Name.c_str()))
@@ -507,6 +529,17 @@ public:
   }
 
 private:
+  /// The feature's SourceId (see the class description).
+  vtkIdType SourceOf(OGRFeature* feature) const
+  {
+    const GIntBig fid = feature ? feature->GetFID() : OGRNullFID;
+    if (this->SourceBase < 0 || fid == OGRNullFID)
+    {
+      return fid == OGRNullFID ? -1 : static_cast<vtkIdType>(fid);
+    }
+    return (fid >= 0 && fid < (GIntBig(1) << 24)) ? this->SourceBase + static_cast<vtkIdType>(fid) : -1;
+  }
+
   void AddAttributes(OGRFeature* feature)
   {
     const vtkIdType row = this->Features - 1;
@@ -562,8 +595,51 @@ private:
   }
 };
 
-/// Reads one OGR layer (already filtered) into the collector, in lon/lat.
-void ReadLayer(OGRLayer* layer, Collector& out)
+/// The parts of g of dimension `dim` (a clip's touching points and lines dropped); null when none.
+std::unique_ptr<OGRGeometry> KeepDimension(std::unique_ptr<OGRGeometry> g, int dim)
+{
+  if (!g || g->IsEmpty())
+  {
+    return nullptr;
+  }
+  if (wkbFlatten(g->getGeometryType()) != wkbGeometryCollection)
+  {
+    return g->getDimension() == dim ? std::move(g) : nullptr;
+  }
+  std::unique_ptr<OGRGeometryCollection> kept(new OGRGeometryCollection);
+  for (const OGRGeometry* part : *g->toGeometryCollection())
+  {
+    if (part && !part->IsEmpty() && part->getDimension() == dim)
+    {
+      kept->addGeometry(part);
+    }
+  }
+  return kept->IsEmpty() ? nullptr : std::unique_ptr<OGRGeometry>(kept.release());
+}
+
+/// g cut to box (lon/lat): null when nothing of its dimension is left.
+std::unique_ptr<OGRGeometry> ClipGeometry(const OGRGeometry* g, const double box[4])
+{
+  OGRLinearRing ring;
+  ring.addPoint(box[0], box[1]);
+  ring.addPoint(box[2], box[1]);
+  ring.addPoint(box[2], box[3]);
+  ring.addPoint(box[0], box[3]);
+  ring.closeRings();
+  OGRPolygon rect;
+  rect.addRing(&ring);
+  OGREnvelope e;
+  g->getEnvelope(&e);
+  if (e.MinX >= box[0] && e.MaxX <= box[2] && e.MinY >= box[1] && e.MaxY <= box[3])
+  {
+    return std::unique_ptr<OGRGeometry>(g->clone());
+  }
+  return KeepDimension(std::unique_ptr<OGRGeometry>(g->Intersection(&rect)), g->getDimension());
+}
+
+/// Reads one OGR layer (already filtered) into the collector, in lon/lat;
+/// each feature cut to clipBox when there is one.
+void ReadLayer(OGRLayer* layer, Collector& out, const double* clipBox = nullptr)
 {
   out.LayerName = layer->GetName();
   OGRSpatialReference wgs84;
@@ -583,6 +659,16 @@ void ReadLayer(OGRLayer* layer, Collector& out)
     if (g && toLonLat && g->transform(toLonLat.get()) != OGRERR_NONE)
     {
       g = nullptr; // counted as bad below
+    }
+    if (g && clipBox)
+    {
+      std::unique_ptr<OGRGeometry> clipped = ClipGeometry(g, clipBox);
+      if (!clipped)
+      {
+        continue; // outside the box but for its edge
+      }
+      feature->SetGeometryDirectly(clipped.release());
+      g = feature->GetGeometryRef();
     }
     out.AddFeature(feature.get(), g);
   }
@@ -623,6 +709,9 @@ struct LayerRequest
   std::string LayerText; ///< " layer 'name'", or empty
   const double* Box;
   int Zoom;
+  bool SkipBadTiles;
+  bool ClipToBox;
+  std::vector<std::string>* BadTiles; ///< the tiles left out (SkipBadTiles)
 };
 
 /// The tile folder's TileJSON (metadata.json), checked and copied into
@@ -665,8 +754,9 @@ bool ReadTileMetadata(const LayerRequest& r, std::unique_ptr<MemoryFile>& copy, 
 /// One tile (checked, read into memory) through GDAL's MVT driver into out;
 /// a tile without the layer adds nothing.
 bool ReadOneTile(const LayerRequest& r, int x, int y, const std::string& metadataOption,
-  Collector& out, std::string& error)
+  Collector& out, std::string& error, bool& badTile)
 {
+  badTile = true;
   const std::string tile = r.File + "/" + std::to_string(r.Zoom) + "/" + std::to_string(x) + "/" +
     std::to_string(y) + ".pbf";
   std::string bytes;
@@ -688,6 +778,7 @@ bool ReadOneTile(const LayerRequest& r, int x, int y, const std::string& metadat
     error = tile + ": cannot open as a vector tile (GDAL: " + QuietGDAL::Last() + ")";
     return false;
   }
+  badTile = false;
   OGRLayer* layer = ds->GetLayerByName(r.LayerName.c_str());
   if (!layer)
   {
@@ -700,7 +791,8 @@ bool ReadOneTile(const LayerRequest& r, int x, int y, const std::string& metadat
       "': " + QuietGDAL::Last();
     return false;
   }
-  ReadLayer(layer, out);
+  out.SourceBase = r.Zoom <= 19 ? (vtkIdType(x) * (vtkIdType(1) << r.Zoom) + y) << 24 : -1;
+  ReadLayer(layer, out, r.ClipToBox ? r.Box : nullptr);
   return true;
 }
 
@@ -749,9 +841,16 @@ bool ReadTileFolder(const LayerRequest& r, Collector& out, int& tilesRead, std::
       {
         continue; // open water
       }
-      if (!ReadOneTile(r, x, y, metadataOption, out, error))
+      bool badTile = false;
+      if (!ReadOneTile(r, x, y, metadataOption, out, error, badTile))
       {
-        return false;
+        if (!(badTile && r.SkipBadTiles))
+        {
+          return false;
+        }
+        r.BadTiles->push_back(error);
+        error.clear();
+        continue;
       }
       ++tilesRead;
     }
@@ -811,7 +910,7 @@ bool ReadVectorFile(const LayerRequest& r, Collector& out, std::string& error)
       "': " + QuietGDAL::Last();
     return false;
   }
-  ReadLayer(layer, out);
+  ReadLayer(layer, out, r.ClipToBox && HasBox(r.Box) ? r.Box : nullptr);
   if (CPLGetLastErrorType() >= CE_Failure && out.Features == 0 && out.Skipped == 0)
   {
     error = r.File + ": layer '" + layer->GetName() + "': " + QuietGDAL::Last();
@@ -838,6 +937,8 @@ int vtkMiniBayMapLayerReader::RequestData(
   this->NumberOfFeatures = 0;
   this->NumberOfSkippedFeatures = 0;
   this->NumberOfTiles = 0;
+  this->NumberOfBadTiles = 0;
+  this->BadTiles.clear();
   const std::string& file = this->FileName;
   const std::string layerText = this->LayerName.empty() ? std::string() : " layer '" + this->LayerName + "'";
   if (file.empty())
@@ -861,7 +962,9 @@ int vtkMiniBayMapLayerReader::RequestData(
 
   QuietGDAL quiet;
   Collector collector(this->Origin);
-  const LayerRequest request{ file, this->LayerName, this->AttributeFilter, layerText, box, this->Zoom };
+  collector.WithSources = this->AddSourceIds;
+  const LayerRequest request{ file, this->LayerName, this->AttributeFilter, layerText, box, this->Zoom,
+    this->SkipBadTiles, this->ClipToBox, &this->BadTiles };
   std::string error;
   try
   {
@@ -893,6 +996,11 @@ int vtkMiniBayMapLayerReader::RequestData(
   output->GetFieldData()->AddArray(layerName);
   this->NumberOfFeatures = collector.Features;
   this->NumberOfSkippedFeatures = collector.Skipped;
+  this->NumberOfBadTiles = static_cast<int>(this->BadTiles.size());
+  for (const std::string& bad : this->BadTiles)
+  {
+    vtkWarningMacro(<< bad << " (tile left out)");
+  }
   if (collector.Skipped > 0)
   {
     std::ostringstream reasons;
@@ -923,4 +1031,21 @@ void vtkMiniBayMapLayerReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFeatures: " << this->NumberOfFeatures << "\n";
   os << indent << "NumberOfSkippedFeatures: " << this->NumberOfSkippedFeatures << "\n";
   os << indent << "NumberOfTiles: " << this->NumberOfTiles << "\n";
+  os << indent << "SkipBadTiles: " << this->SkipBadTiles << "\n";
+  os << indent << "AddSourceIds: " << this->AddSourceIds << "\n";
+  os << indent << "ClipToBox: " << this->ClipToBox << "\n";
+  os << indent << "NumberOfBadTiles: " << this->NumberOfBadTiles << "\n";
+}
+
+void vtkMiniBayMapLayerReader::GetBadTiles(vtkStringArray* lines) const
+{
+  if (!lines)
+  {
+    return;
+  }
+  lines->Reset();
+  for (const std::string& bad : this->BadTiles)
+  {
+    lines->InsertNextValue(bad);
+  }
 }

@@ -57,6 +57,18 @@
  * or intersects itself) are skipped, counted in NumberOfSkippedFeatures and
  * reported in one warning.
  *
+ * Options for tiled worlds, all off by default:
+ * - SkipBadTiles: a tile that cannot be read or opened is left out with one
+ *   warning per read naming it (GetBadTiles()) instead of failing the read;
+ * - AddSourceIds: cell array `SourceId` (vtkIdType), the same for a feature
+ *   whichever box or filter read it: for a tile folder of Zoom <= 19,
+ *   (x * 2^Zoom + y) * 2^24 + the feature's index in its tile (GDAL's FID,
+ *   counted before any filter), else the feature's FID (-1 where it is
+ *   2^24 or more in a tile);
+ * - ClipToBox: each feature is cut to LonLatBox (GEOS through OGR), keeping
+ *   the parts of its own dimension (a polygon touching the box's edge adds
+ *   no line), so that features cut by adjacent boxes never overlap.
+ *
  * Map data © OpenStreetMap contributors (ODbL): render it with that credit.
  *
  * @sa vtkMiniBayBuildings, vtkMiniBayDrape, vtkMiniBayGroundMap
@@ -69,6 +81,9 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // For std::string
+#include <vector> // For std::vector
+
+class vtkStringArray;
 
 class MINIBAYMAP_EXPORT vtkMiniBayMapLayerReader : public vtkPolyDataAlgorithm
 {
@@ -115,12 +130,37 @@ public:
   ///@}
 
   ///@{
+  /// Leave out tiles that cannot be read (with a warning) instead of failing. Default off.
+  vtkSetMacro(SkipBadTiles, bool);
+  vtkGetMacro(SkipBadTiles, bool);
+  vtkBooleanMacro(SkipBadTiles, bool);
+  ///@}
+
+  ///@{
+  /// Add the cell array `SourceId` (see the class description). Default off.
+  vtkSetMacro(AddSourceIds, bool);
+  vtkGetMacro(AddSourceIds, bool);
+  vtkBooleanMacro(AddSourceIds, bool);
+  ///@}
+
+  ///@{
+  /// Cut every feature to LonLatBox. Default off.
+  vtkSetMacro(ClipToBox, bool);
+  vtkGetMacro(ClipToBox, bool);
+  vtkBooleanMacro(ClipToBox, bool);
+  ///@}
+
+  ///@{
   /// Counts of the last read: features output, features skipped as invalid,
-  /// tiles opened.
+  /// tiles opened, tiles left out as unreadable (SkipBadTiles).
   vtkGetMacro(NumberOfFeatures, vtkIdType);
   vtkGetMacro(NumberOfSkippedFeatures, vtkIdType);
   vtkGetMacro(NumberOfTiles, int);
+  vtkGetMacro(NumberOfBadTiles, int);
   ///@}
+
+  /// The tiles left out by the last read, one line each: "path: reason".
+  void GetBadTiles(vtkStringArray* lines) const;
 
   /// The output's field array (one string) naming the layer read, e.g.
   /// `place`: vtkMiniBayMapLabels picks its rules by it.
@@ -141,6 +181,11 @@ protected:
   vtkIdType NumberOfFeatures = 0;
   vtkIdType NumberOfSkippedFeatures = 0;
   int NumberOfTiles = 0;
+  bool SkipBadTiles = false;
+  bool AddSourceIds = false;
+  bool ClipToBox = false;
+  int NumberOfBadTiles = 0;
+  std::vector<std::string> BadTiles;
 
 private:
   vtkMiniBayMapLayerReader(const vtkMiniBayMapLayerReader&) = delete;

@@ -1,0 +1,556 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMiniBayCityTileSource.h"
+
+#include "MiniBayMercator.h"
+#include "MiniBayTiles.h"
+#include "vtkMiniBayBuildings.h"
+#include "vtkMiniBayDrape.h"
+#include "vtkMiniBayFrame.h"
+#include "vtkMiniBayGroundMap.h"
+#include "vtkMiniBayMapLayerReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+vtkStandardNewMacro(vtkMiniBayCityTileSource);
+
+namespace
+{
+/// How much the read box is shrunk (degrees) so that no neighbour data tile is opened.
+constexpr double Hair = 1e-9;
+/// A wall is on a cut line when its corners are this close to it (m).
+constexpr double CutTolerance = 1e-3;
+/// The reader's limit of data tiles per read (vtkMiniBayMapLayerReader).
+constexpr int MaximumDataTiles = 4096;
+/// vtkMiniBayBuildings's height limit: a rule above it keeps nothing.
+constexpr double TallestBuilding = 1000.0;
+
+/// The message of a VTK error or warning event, without its "In file, line" preamble.
+std::string EventText(void* callData)
+{
+  std::string text = callData ? static_cast<const char*>(callData) : "";
+  const size_t cut = text.find("): ");
+  if (cut != std::string::npos)
+  {
+    text = text.substr(cut + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
+/// Collects the errors and warnings of the sub-filters (and their
+/// executives) instead of printing them.
+struct Messages
+{
+  std::vector<std::string> Errors, Warnings;
+  vtkNew<vtkCallbackCommand> Command;
+
+  Messages()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long event, void* client, void* data) {
+      auto* self = static_cast<Messages*>(client);
+      (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(EventText(data));
+    });
+  }
+  void Watch(vtkAlgorithm* a)
+  {
+    for (vtkObject* o : { static_cast<vtkObject*>(a), static_cast<vtkObject*>(a->GetExecutive()) })
+    {
+      o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+      o->AddObserver(vtkCommand::WarningEvent, this->Command);
+    }
+  }
+};
+
+/// The comma-separated list as an OGR SQL `class IN (...)` clause (empty for an empty list).
+std::string ClassFilter(const std::string& list)
+{
+  std::stringstream in(list);
+  std::string item, clause;
+  while (std::getline(in, item, ','))
+  {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (item.empty())
+    {
+      continue;
+    }
+    std::string quoted;
+    for (char c : item)
+    {
+      quoted += (c == '\'') ? std::string("''") : std::string(1, c);
+    }
+    clause += (clause.empty() ? "" : ",") + ("'" + quoted + "'");
+  }
+  return clause.empty() ? clause : "class IN (" + clause + ")";
+}
+
+/// The cut lines of a tile in scene coordinates: x of its data-tile
+/// columns' edges, y of its rows' edges (both sides of the tile included).
+struct CutLines
+{
+  std::vector<double> X, Y;
+
+  bool On(double v, const std::vector<double>& lines) const
+  {
+    auto it = std::lower_bound(lines.begin(), lines.end(), v - CutTolerance);
+    return it != lines.end() && *it <= v + CutTolerance;
+  }
+};
+
+CutLines MakeCutLines(const double origin[3], int z, int x, int y, int level)
+{
+  CutLines lines;
+  const int shift = std::max(0, level - z);
+  const double n = std::ldexp(1.0, level);
+  double box[4];
+  minibay::TileBounds(x, y, z, box);
+  const double midLon = 0.5 * (box[0] + box[2]), midLat = 0.5 * (box[1] + box[3]);
+  for (long long i = 0; i <= (1LL << shift); ++i)
+  {
+    const double col = static_cast<double>((static_cast<long long>(x) << shift) + i);
+    const double row = static_cast<double>((static_cast<long long>(y) << shift) + i);
+    const double lon = col / n * 360.0 - 180.0;
+    const double lat = std::atan(std::sinh(minibay::mercator::Pi * (1.0 - 2.0 * row / n))) * 180.0 /
+      minibay::mercator::Pi;
+    const double p[3] = { lon, midLat, 0.0 }, q[3] = { midLon, lat, 0.0 };
+    double s[3];
+    vtkMiniBayFrame::GeographicToScene(origin, p, s);
+    lines.X.push_back(s[0]);
+    vtkMiniBayFrame::GeographicToScene(origin, q, s);
+    lines.Y.push_back(s[1]);
+  }
+  std::sort(lines.X.begin(), lines.X.end());
+  std::sort(lines.Y.begin(), lines.Y.end());
+  return lines;
+}
+
+/// Whether a face's points all lie on one cut line.
+bool OnCutLine(vtkPolyData* pd, const vtkIdType* pts, vtkIdType npts, const CutLines& lines)
+{
+  if (npts < 3)
+  {
+    return false;
+  }
+  double p0[3];
+  pd->GetPoint(pts[0], p0);
+  bool onX = lines.On(p0[0], lines.X), onY = lines.On(p0[1], lines.Y);
+  for (vtkIdType k = 1; k < npts && (onX || onY); ++k)
+  {
+    double p[3];
+    pd->GetPoint(pts[k], p);
+    onX = onX && std::abs(p[0] - p0[0]) <= 2 * CutTolerance;
+    onY = onY && std::abs(p[1] - p0[1]) <= 2 * CutTolerance;
+  }
+  return onX || onY;
+}
+
+/// The buildings without their faces on cut lines; BuildingId from FeatureId to SourceId.
+vtkIdType RemoveCutWalls(vtkPolyData* in, vtkPolyData* footprints, const CutLines& lines, vtkPolyData* out)
+{
+  vtkNew<vtkCellArray> polys;
+  vtkCellData* inCD = in->GetCellData();
+  vtkCellData* outCD = out->GetCellData();
+  const vtkIdType first = in->GetNumberOfVerts() + in->GetNumberOfLines();
+  outCD->CopyAllocate(inCD, in->GetNumberOfPolys());
+  vtkIdType removed = 0, kept = 0, cell = first;
+  const vtkIdType* pts = nullptr;
+  vtkIdType npts = 0;
+  vtkCellArray* inPolys = in->GetPolys();
+  for (inPolys->InitTraversal(); inPolys->GetNextCell(npts, pts); ++cell)
+  {
+    if (OnCutLine(in, pts, npts, lines))
+    {
+      ++removed;
+      continue;
+    }
+    polys->InsertNextCell(npts, pts);
+    outCD->CopyData(inCD, cell, kept++);
+  }
+  out->SetPoints(in->GetPoints());
+  out->GetPointData()->ShallowCopy(in->GetPointData());
+  out->SetPolys(polys);
+  outCD->Squeeze();
+
+  // BuildingId: the footprint's FeatureId in the reader's output, to its SourceId.
+  auto* ids = vtkIdTypeArray::SafeDownCast(outCD->GetArray("BuildingId"));
+  vtkDataArray* feature = footprints->GetCellData()->GetArray("FeatureId");
+  vtkDataArray* source = footprints->GetCellData()->GetArray("SourceId");
+  if (ids && feature && source)
+  {
+    std::unordered_map<vtkIdType, vtkIdType> toSource;
+    for (vtkIdType c = 0; c < feature->GetNumberOfTuples(); ++c)
+    {
+      toSource.emplace(static_cast<vtkIdType>(feature->GetTuple1(c)),
+        static_cast<vtkIdType>(source->GetTuple1(c)));
+    }
+    for (vtkIdType c = 0; c < ids->GetNumberOfValues(); ++c)
+    {
+      auto it = toSource.find(ids->GetValue(c));
+      ids->SetValue(c, it == toSource.end() ? -1 : it->second);
+    }
+  }
+  return removed;
+}
+}
+
+/// The sub-filters, kept between runs so that a layer is read again only
+/// when its request changes.
+struct vtkMiniBayCityTileSource::Internals
+{
+  vtkNew<vtkMiniBayMapLayerReader> Buildings, Roads, Cover, Water, Land;
+  vtkNew<vtkMiniBayBuildings> Extrude;
+  vtkNew<vtkMiniBayDrape> Drape;
+  vtkNew<vtkMiniBayGroundMap> Ground;
+  Messages Notes;
+  std::vector<std::string> Warnings;
+
+  Internals()
+  {
+    for (vtkMiniBayMapLayerReader* r : { this->Buildings.Get(), this->Roads.Get(), this->Cover.Get(),
+           this->Water.Get() })
+    {
+      r->SkipBadTilesOn();
+    }
+    this->Buildings->SetLayerName("building");
+    this->Buildings->AddSourceIdsOn();
+    this->Roads->SetLayerName("transportation");
+    this->Cover->SetLayerName("landcover");
+    this->Water->SetLayerName("water");
+    for (vtkAlgorithm* a : std::initializer_list<vtkAlgorithm*>{ this->Buildings, this->Roads,
+           this->Cover, this->Water, this->Land, this->Extrude, this->Drape, this->Ground })
+    {
+      this->Notes.Watch(a);
+    }
+  }
+
+  /// Runs a: false with the first error it reported in `error`.
+  bool Run(vtkAlgorithm* a, std::string& error)
+  {
+    this->Notes.Errors.clear();
+    a->Update();
+    this->Warnings.insert(this->Warnings.end(), this->Notes.Warnings.begin(), this->Notes.Warnings.end());
+    this->Notes.Warnings.clear();
+    if (!this->Notes.Errors.empty())
+    {
+      error = this->Notes.Errors.front();
+      return false;
+    }
+    return true;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkMiniBayCityTileSource::vtkMiniBayCityTileSource()
+  : Impl(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(3);
+  vtkMiniBayFrame::GetDefaultOrigin(this->Origin);
+}
+
+vtkMiniBayCityTileSource::~vtkMiniBayCityTileSource() = default;
+
+int vtkMiniBayCityTileSource::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+double vtkMiniBayCityTileSource::AutomaticMinimumBuildingHeight(int z, int y, int dataZoom)
+{
+  if (z >= dataZoom)
+  {
+    return 0.0;
+  }
+  double box[4];
+  minibay::TileBounds(0, y, z, box);
+  const double lat = 0.5 * (box[1] + box[3]) * minibay::mercator::Pi / 180.0;
+  return minibay::mercator::EarthCircumference * std::cos(lat) / std::ldexp(1.0, z) / 64.0;
+}
+
+std::string vtkMiniBayCityTileSource::AutomaticRoadClasses(int z, int dataZoom)
+{
+  const int coarser = dataZoom - z;
+  if (coarser <= 0)
+  {
+    return std::string();
+  }
+  std::string classes = "motorway,trunk";
+  classes += coarser <= 3 ? ",primary" : "";
+  classes += coarser <= 2 ? ",secondary" : "";
+  classes += coarser <= 1 ? ",tertiary,rail" : "";
+  return classes;
+}
+
+void vtkMiniBayCityTileSource::GetWarnings(vtkStringArray* warnings) const
+{
+  if (!warnings)
+  {
+    return;
+  }
+  warnings->Reset();
+  for (const std::string& w : this->Impl->Warnings)
+  {
+    warnings->InsertNextValue(w);
+  }
+}
+
+/// What one run reads: the box, the rules of the level, the cut lines.
+struct vtkMiniBayCityTileSource::TileRequest
+{
+  double Origin[3];
+  double ReadBox[4];
+  bool Clip = false;     ///< deeper than the data: cut features to the tile
+  bool ReadMap = false;  ///< at most MaximumDataTiles data tiles
+  bool ReadBuildings = false;
+  double MinHeight = 0.0;
+  std::string BuildingFilter, RoadFilter;
+  CutLines Lines;
+};
+
+namespace
+{
+/// The building rule as an OGR SQL clause (empty for 0: every building).
+std::string HeightFilter(double minHeight)
+{
+  if (minHeight <= 0.0)
+  {
+    return std::string();
+  }
+  std::ostringstream f;
+  f.precision(12);
+  f << "render_height >= " << minHeight;
+  return f.str();
+}
+
+/// The bad tiles of the readers, one line per file.
+std::vector<std::string> BadTiles(std::initializer_list<vtkMiniBayMapLayerReader*> readers)
+{
+  std::vector<std::string> lines;
+  std::set<std::string> files;
+  vtkNew<vtkStringArray> bad;
+  for (vtkMiniBayMapLayerReader* r : readers)
+  {
+    r->GetBadTiles(bad);
+    for (vtkIdType i = 0; i < bad->GetNumberOfValues(); ++i)
+    {
+      const std::string line = bad->GetValue(i);
+      const size_t end = line.find(".pbf");
+      if (files.insert(line.substr(0, end == std::string::npos ? line.size() : end)).second)
+      {
+        lines.push_back(line);
+      }
+    }
+  }
+  return lines;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayCityTileSource::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* terrain = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* ground = vtkPolyData::GetData(outputVector, GroundPort);
+  vtkPolyData* buildings = vtkPolyData::GetData(outputVector, BuildingsPort);
+  vtkPolyData* roads = vtkPolyData::GetData(outputVector, RoadsPort);
+  this->NumberOfDataTiles = this->NumberOfBadTiles = 0;
+  this->NumberOfBuildings = this->NumberOfRoads = this->NumberOfCutWalls = 0;
+  this->Impl->Warnings.clear();
+  TileRequest request;
+  std::string error;
+  if (!this->PlanRequest(terrain, request, error) || !this->ReadLayers(request, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  vtkNew<vtkPolyData> ground0;
+  ground0->ShallowCopy(terrain);
+  if (!this->BuildLayers(request, ground0, ground, buildings, roads, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  for (vtkPolyData* out : { ground, buildings, roads })
+  {
+    vtkMiniBayFrame::StampFieldData(out, request.Origin);
+  }
+  return 1;
+}
+
+bool vtkMiniBayCityTileSource::PlanRequest(vtkPolyData* terrain, TileRequest& r, std::string& error)
+{
+  const int z = this->TileZ, n = 1 << std::min(z, 30);
+  if (!terrain || terrain->GetNumberOfPoints() == 0)
+  {
+    error = "no terrain on input 0";
+    return false;
+  }
+  if (this->TileX >= n || this->TileY >= n)
+  {
+    error = "tile " + std::to_string(z) + "/" + std::to_string(this->TileX) + "/" +
+      std::to_string(this->TileY) + ": TileX and TileY must be below 2^TileZ = " + std::to_string(n);
+    return false;
+  }
+  if (this->TileFolder.empty())
+  {
+    error = "TileFolder is not set";
+    return false;
+  }
+  if (!vtksys::SystemTools::FileIsDirectory(this->TileFolder))
+  {
+    error = this->TileFolder + ": tile folder not found (TileFolder)";
+    return false;
+  }
+  if (!vtkMiniBayFrame::ReadFieldData(terrain, r.Origin))
+  {
+    std::copy(this->Origin, this->Origin + 3, r.Origin);
+  }
+  if (!vtkMiniBayFrame::CheckValidOrigin(r.Origin, &error))
+  {
+    return false;
+  }
+  double box[4];
+  minibay::TileBounds(this->TileX, this->TileY, z, box);
+  r.ReadBox[0] = box[0] + Hair;
+  r.ReadBox[1] = box[1] + Hair;
+  r.ReadBox[2] = box[2] - Hair;
+  r.ReadBox[3] = box[3] - Hair;
+  r.Clip = z > this->DataZoom;
+  r.ReadMap = z > this->DataZoom || (this->DataZoom - z) <= 6; // 4^6 = 4096 data tiles
+  r.MinHeight = this->MinimumBuildingHeight > 0.0
+    ? this->MinimumBuildingHeight
+    : AutomaticMinimumBuildingHeight(z, this->TileY, this->DataZoom);
+  r.ReadBuildings = r.ReadMap && r.MinHeight <= TallestBuilding;
+  r.BuildingFilter = HeightFilter(r.MinHeight);
+  r.RoadFilter =
+    ClassFilter(this->RoadClasses.empty() ? AutomaticRoadClasses(z, this->DataZoom) : this->RoadClasses);
+  r.Lines = MakeCutLines(r.Origin, z, this->TileX, this->TileY, std::max(z, this->DataZoom));
+  this->UsedMinimumBuildingHeight = r.MinHeight;
+  return true;
+}
+
+bool vtkMiniBayCityTileSource::ReadLayers(const TileRequest& r, std::string& error)
+{
+  Internals& in = *this->Impl;
+  in.Buildings->SetAttributeFilter(r.BuildingFilter.c_str());
+  in.Roads->SetAttributeFilter(r.RoadFilter.c_str());
+  for (vtkMiniBayMapLayerReader* reader : { in.Buildings.Get(), in.Roads.Get(), in.Cover.Get(), in.Water.Get() })
+  {
+    reader->SetFileName(this->TileFolder.c_str());
+    reader->SetZoom(this->DataZoom);
+    reader->SetLonLatBox(r.ReadBox[0], r.ReadBox[1], r.ReadBox[2], r.ReadBox[3]);
+    reader->SetOrigin(r.Origin[0], r.Origin[1], r.Origin[2]);
+    reader->SetClipToBox(r.Clip);
+    const bool wanted = r.ReadMap && (reader != in.Buildings.Get() || r.ReadBuildings);
+    if (wanted && !in.Run(reader, error))
+    {
+      return false;
+    }
+  }
+  if (!this->LandFile.empty())
+  {
+    in.Land->SetFileName(this->LandFile.c_str());
+    in.Land->SetOrigin(r.Origin[0], r.Origin[1], r.Origin[2]);
+    if (!in.Run(in.Land, error))
+    {
+      error = "LandFile: " + error;
+      return false;
+    }
+  }
+  for (const std::string& bad : BadTiles({ in.Buildings, in.Roads, in.Cover, in.Water }))
+  {
+    vtkWarningMacro(<< bad << " (left out; the rest of tile " << this->TileZ << "/" << this->TileX
+                    << "/" << this->TileY << " is built)");
+    ++this->NumberOfBadTiles;
+  }
+  auto& w = in.Warnings;
+  w.erase(std::remove_if(w.begin(), w.end(),
+            [](const std::string& s) { return s.find("(tile left out)") != std::string::npos; }),
+    w.end());
+  this->NumberOfDataTiles = r.ReadMap ? in.Cover->GetNumberOfTiles() : 0;
+  return true;
+}
+
+bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* terrain, vtkPolyData* ground,
+  vtkPolyData* buildings, vtkPolyData* roads, std::string& error)
+{
+  Internals& in = *this->Impl;
+  in.Ground->SetInputData(0, terrain);
+  in.Ground->SetInputConnection(1, this->LandFile.empty() ? nullptr : in.Land->GetOutputPort());
+  in.Ground->SetInputConnection(2, r.ReadMap ? in.Cover->GetOutputPort() : nullptr);
+  in.Ground->SetInputConnection(3, r.ReadMap ? in.Water->GetOutputPort() : nullptr);
+  if (!in.Run(in.Ground, error))
+  {
+    return false;
+  }
+  ground->ShallowCopy(in.Ground->GetOutput());
+  if (r.ReadBuildings)
+  {
+    in.Extrude->SetInputConnection(in.Buildings->GetOutputPort());
+    in.Extrude->SetTerrainData(terrain);
+    if (!in.Run(in.Extrude, error))
+    {
+      return false;
+    }
+    this->NumberOfCutWalls = RemoveCutWalls(in.Extrude->GetOutput(), in.Buildings->GetOutput(), r.Lines, buildings);
+    this->NumberOfBuildings = in.Extrude->GetNumberOfBuildings();
+  }
+  if (r.ReadMap)
+  {
+    in.Drape->SetInputConnection(0, in.Roads->GetOutputPort());
+    in.Drape->SetInputData(1, terrain);
+    if (!in.Run(in.Drape, error))
+    {
+      return false;
+    }
+    roads->ShallowCopy(in.Drape->GetOutput());
+    this->NumberOfRoads = in.Drape->GetNumberOfRibbons();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayCityTileSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tile: " << this->TileZ << "/" << this->TileX << "/" << this->TileY << "\n";
+  os << indent << "TileFolder: " << this->TileFolder << "\n";
+  os << indent << "DataZoom: " << this->DataZoom << "\n";
+  os << indent << "LandFile: " << this->LandFile << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << "\n";
+  os << indent << "MinimumBuildingHeight: " << this->MinimumBuildingHeight << "\n";
+  os << indent << "RoadClasses: " << this->RoadClasses << "\n";
+  os << indent << "UsedMinimumBuildingHeight: " << this->UsedMinimumBuildingHeight << "\n";
+  os << indent << "NumberOfDataTiles: " << this->NumberOfDataTiles << "\n";
+  os << indent << "NumberOfBadTiles: " << this->NumberOfBadTiles << "\n";
+  os << indent << "NumberOfBuildings: " << this->NumberOfBuildings << "\n";
+  os << indent << "NumberOfRoads: " << this->NumberOfRoads << "\n";
+  os << indent << "NumberOfCutWalls: " << this->NumberOfCutWalls << "\n";
+}

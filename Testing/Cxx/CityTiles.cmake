@@ -1,0 +1,8 @@
+# The city as Web Mercator tiles (vtkMiniBayCityTileSource): one tile's
+# ground map, buildings and roads from the zoom-14 vector tiles. Tests that
+# need the OSM data skip (125) without it.
+minibay_add_cxx_tests(MiniBayCityTileTests
+  TESTS
+    TestMiniBayCityTileDowntown
+  LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  LABELS map)
