@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -102,126 +101,56 @@ void CheckModel(const TileErrorModel& model, double maxScreenError)
   }
 }
 
-/// The node tree of ChooseDrawn: the selected tiles and all their ancestors up to zoom 0.
-class DrawTree
+/// isReady, asked once per key.
+class ReadyMemo
 {
 public:
-  DrawTree(const std::vector<TileKey>& selected, const std::function<bool(const TileKey&)>& isReady)
+  explicit ReadyMemo(const std::function<bool(const TileKey&)>& isReady)
     : IsReady(isReady)
   {
-    for (std::size_t i = 0; i < selected.size(); ++i)
-    {
-      this->Insert(selected[i], i);
-    }
   }
-
-  /// What to draw for the subtree of `key`, appended to `drawn`.
-  void Draw(const TileKey& key, std::vector<TileKey>& drawn)
+  bool operator()(const TileKey& key)
   {
-    if (this->Complete(key))
+    auto found = this->Memo.find(key);
+    if (found == this->Memo.end())
     {
-      // Every selected tile below is ready: draw them (or this tile when it is a selected leaf).
-      this->DrawComplete(key, drawn);
+      found = this->Memo.emplace(key, this->IsReady(key)).first;
     }
-    else if (this->Ready(key))
-    {
-      drawn.push_back(key); // stands in for the whole subtree
-    }
-    else
-    {
-      for (const TileKey& child : this->Children[key])
-      {
-        this->Draw(child, drawn);
-      }
-    }
+    return found->second;
   }
-
-  /// The index of the first selected tile within `key` (the order of the result).
-  std::size_t Rank(const TileKey& key) const { return this->FirstIndex.at(key); }
 
 private:
-  void Insert(const TileKey& key, std::size_t index)
-  {
-    if (!key.IsValid())
-    {
-      return;
-    }
-    TileKey node = key;
-    while (true)
-    {
-      auto found = this->FirstIndex.find(node);
-      const bool isNew = found == this->FirstIndex.end();
-      if (isNew)
-      {
-        this->FirstIndex.emplace(node, index);
-        this->Children.emplace(node, std::vector<TileKey>());
-      }
-      if (!isNew || node.Z == 0)
-      {
-        return;
-      }
-      const TileKey parent = node.Parent();
-      this->Children[parent].push_back(node);
-      node = parent;
-    }
-  }
-
-  bool Ready(const TileKey& key)
-  {
-    auto found = this->ReadyMemo.find(key);
-    if (found != this->ReadyMemo.end())
-    {
-      return found->second;
-    }
-    const bool ready = this->IsReady(key);
-    this->ReadyMemo.emplace(key, ready);
-    return ready;
-  }
-
-  /// A leaf (a selected tile) is complete when ready; a node when all its children are.
-  bool Complete(const TileKey& key)
-  {
-    auto found = this->CompleteMemo.find(key);
-    if (found != this->CompleteMemo.end())
-    {
-      return found->second;
-    }
-    const std::vector<TileKey>& children = this->Children[key];
-    bool complete = true;
-    if (children.empty())
-    {
-      complete = this->Ready(key);
-    }
-    else
-    {
-      for (const TileKey& child : children)
-      {
-        complete = this->Complete(child) && complete;
-      }
-    }
-    this->CompleteMemo.emplace(key, complete);
-    return complete;
-  }
-
-  void DrawComplete(const TileKey& key, std::vector<TileKey>& drawn)
-  {
-    const std::vector<TileKey>& children = this->Children[key];
-    if (children.empty())
-    {
-      drawn.push_back(key);
-    }
-    for (const TileKey& child : children)
-    {
-      this->DrawComplete(child, drawn);
-    }
-  }
-
   const std::function<bool(const TileKey&)>& IsReady;
-  std::unordered_map<TileKey, std::size_t, TileKeyHash> FirstIndex;
-  std::unordered_map<TileKey, std::vector<TileKey>, TileKeyHash> Children;
-  std::unordered_map<TileKey, bool, TileKeyHash> ReadyMemo;
-  std::unordered_map<TileKey, bool, TileKeyHash> CompleteMemo;
+  std::unordered_map<TileKey, bool, TileKeyHash> Memo;
 };
+
+/// The tile itself when ready, else its nearest ready ancestor; false when neither exists.
+bool StandIn(const TileKey& key, ReadyMemo& ready, TileKey& out)
+{
+  for (TileKey node = key; node.Z >= 0; node = node.Parent())
+  {
+    if (ready(node))
+    {
+      out = node;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Whether a proper ancestor of `key` is in `keys`.
+bool HasAncestorIn(const TileKey& key, const std::unordered_map<TileKey, std::size_t, TileKeyHash>& keys)
+{
+  for (TileKey node = key; node.Z > 0;)
+  {
+    node = node.Parent();
+    if (keys.count(node))
+    {
+      return true;
+    }
+  }
+  return false;
+}
 }
 
 double ScreenSpaceError(const TileView& view, double error, double distance)
@@ -345,24 +274,36 @@ std::vector<TileKey> ChooseDrawn(
   const std::vector<TileKey>& selected, const std::function<bool(const TileKey&)>& isReady)
 {
   std::vector<TileKey> drawn;
-  if (selected.empty() || !isReady)
+  if (!isReady)
   {
     return drawn;
   }
-  DrawTree tree(selected, isReady);
-  const TileKey world{ 0, 0, 0 };
-  bool any = false;
-  for (const TileKey& key : selected)
+  // Each selected tile's stand-in (itself when ready), ranked by its first selected tile.
+  ReadyMemo ready(isReady);
+  std::unordered_map<TileKey, std::size_t, TileKeyHash> rank;
+  for (std::size_t i = 0; i < selected.size(); ++i)
   {
-    any = any || key.IsValid();
+    TileKey standIn;
+    if (selected[i].IsValid() && StandIn(selected[i], ready, standIn))
+    {
+      rank.emplace(standIn, i);
+    }
   }
-  if (!any)
+  // A stand-in inside another is drawn by that one (which replaces all it covers).
+  std::vector<std::pair<std::size_t, TileKey>> ordered;
+  for (const auto& item : rank)
   {
-    return drawn;
+    if (!HasAncestorIn(item.first, rank))
+    {
+      ordered.emplace_back(item.second, item.first);
+    }
   }
-  tree.Draw(world, drawn);
-  std::stable_sort(drawn.begin(), drawn.end(),
-    [&tree](const TileKey& a, const TileKey& b) { return tree.Rank(a) < tree.Rank(b); });
+  std::sort(ordered.begin(), ordered.end());
+  drawn.reserve(ordered.size());
+  for (const auto& item : ordered)
+  {
+    drawn.push_back(item.second);
+  }
   return drawn;
 }
 

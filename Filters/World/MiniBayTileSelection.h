@@ -17,11 +17,24 @@
  * a leaf. The result depends only on the view, never on what is loaded, so
  * a still frame is the same on every run.
  *
+ * Refinement goes largest sse first (a priority queue; a child errs at most
+ * half as much as its parent on screen, since its box lies inside the
+ * parent's), so when the maxTiles cap stops it the tiles left coarse are the
+ * ones that erred least. Ties break on the tile code: the result is
+ * deterministic. The result is sorted by distance, nearest first.
+ *
  * ChooseDrawn then replaces what is not ready: a selected tile that is not
- * built yet is stood in for by its nearest built ancestor, and an ancestor
- * is drawn instead of its selected descendants unless all of them are ready,
- * so nothing is drawn twice (no tile together with one of its descendants)
- * and no hole opens while children load.
+ * built yet is stood in for by its nearest built ancestor, and such an
+ * ancestor is drawn instead of all its selected descendants (a subtree is
+ * drawn at its selected level only when every selected tile in it is
+ * ready), so nothing is drawn twice (no tile together with one of its
+ * descendants) and no hole opens while children load. Where a tile has no
+ * built ancestor only the ready selected tiles are drawn.
+ *
+ * Cost: SelectTiles evaluates Bounds and GeometricError once per tile met
+ * (the selected tiles, their ancestors and their culled siblings), CanRefine
+ * once per tile whose sse exceeds the maximum; ChooseDrawn asks isReady at
+ * most once per key (selected tiles and ancestors).
  */
 #ifndef MiniBayTileSelection_h
 #define MiniBayTileSelection_h
@@ -59,20 +72,26 @@ struct TileErrorModel
   std::function<bool(const TileKey&)> CanRefine;
 };
 
-/// Screen-space error of `error` meters at distance `distance` (meters) in `view`.
+/// Screen-space error of `error` meters at distance `distance` (meters) in `view`; infinite at distance 0 (perspective), 0 for no error.
 MINIBAYWORLD_EXPORT double ScreenSpaceError(const TileView& view, double error, double distance);
 
 /// Distance from the eye to the nearest point of a box (0 inside it).
 MINIBAYWORLD_EXPORT double DistanceToBox(const double eye[3], const double bounds[6]);
 
-/// Whether a box is at least partly inside the frustum (conservative: may keep a box just outside).
+/**
+ * Whether a box is at least partly inside the frustum: false only when all 8
+ * corners are outside one plane (conservative: may keep a box just outside,
+ * near the frustum's edges).
+ */
 MINIBAYWORLD_EXPORT bool BoxInFrustum(const double planes[24], const double bounds[6]);
 
 /**
  * The tiles the view needs (each at most maxScreenError pixels off, unless a
  * leaf), nearest first; no tile of the result lies inside another. At most
- * maxTiles tiles (refinement stops, coarsest first, when more would be
- * needed).
+ * maxTiles tiles: refinement, largest error first, stops at the first tile
+ * whose visible children would exceed the cap (the rest stay as they are).
+ * Throws std::invalid_argument naming what is wrong when maxScreenError is
+ * not positive, a root key is invalid or a model function is missing.
  */
 MINIBAYWORLD_EXPORT std::vector<TileKey> SelectTiles(const TileView& view,
   const TileErrorModel& model, double maxScreenError, std::size_t maxTiles = 4096);
