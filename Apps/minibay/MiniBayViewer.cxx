@@ -4,6 +4,7 @@
 #include "MiniBayCloudsSection.h"
 #include "MiniBayImageOutput.h"
 #include "MiniBayTerrainSection.h"
+#include "MiniBayWorldSection.h"
 #include "vtkMiniBayFlightStyle.h"
 
 #include <MiniBayTime.h>
@@ -180,8 +181,21 @@ void Viewer::MarkMoving(bool camera)
   }
 }
 
+vtkMiniBayWorld* Viewer::World() const
+{
+  auto* world = this->TheScene.FindSection<WorldSection>();
+  return world ? world->GetWorld() : nullptr;
+}
+
 void Viewer::Idle(double now)
 {
+  // Tiles that arrived since the last frame are drawn, moving or not.
+  vtkMiniBayWorld* world = this->World();
+  if (world && world->TakeNewTiles())
+  {
+    this->Style->ResetClippingRange();
+    this->Interactor->Render();
+  }
   // A quarter second after the last move: full quality, then accumulate.
   if (this->Style->IsMoving())
   {
@@ -645,6 +659,13 @@ std::string Viewer::GetStatusText() const
   char fps[32];
   std::snprintf(fps, sizeof(fps), "%.1f fps", this->Frames.GetRate());
   s << "  |  " << fps;
+  if (vtkMiniBayWorld* world = this->World())
+  {
+    char tiles[96];
+    std::snprintf(tiles, sizeof(tiles), "tiles %d drawn / %d queued, %.0f MiB",
+      world->GetNumberOfDrawnTiles(), world->GetNumberOfQueuedTiles(), world->GetCacheMiB());
+    s << "  |  " << tiles;
+  }
   if (!this->CloudsVisible)
   {
     s << "  |  clouds off";

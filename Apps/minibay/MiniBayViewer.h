@@ -36,6 +36,13 @@
  * (Scene::SetInteracting: a coarse terrain, the major roads, the buildings'
  * culling frozen and raised); a quarter second after the last camera move the
  * full scene is back. Screenshots are full-quality frames.
+ *
+ * A scene with a `world` (MiniBayWorldSection.h) is viewed without waiting
+ * for its tiles (the section's WaitForTiles off, set before the build): a
+ * tile still loading is drawn by its parent, and the timer renders again as
+ * soon as new tiles are built, moving or not; the status line adds the
+ * tiles drawn and queued and the tile cache's MiB. The world needs no
+ * interaction stand-ins: it selects the same way moving and still.
  */
 #ifndef MiniBayViewer_h
 #define MiniBayViewer_h
@@ -58,6 +65,7 @@ class vtkTextActor;
 class vtkMiniBayFlightStyle;
 class vtkMiniBayCloudMapper;
 class vtkMiniBayStylizedMapper;
+class vtkMiniBayWorld;
 
 namespace minibay
 {
@@ -127,6 +135,8 @@ private:
   void ShowCloudsVisible(bool visible);
   void SetCloudReduction(int f);
   void MarkMoving(bool camera);
+  /// The scene's world (null without a `world` section).
+  vtkMiniBayWorld* World() const;
 
   Scene& TheScene;
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor;

@@ -7,6 +7,7 @@
 #include "MiniBayImageOutput.h"
 #include "MiniBayScene.h"
 #include "MiniBayViewer.h"
+#include "MiniBayWorldSection.h"
 
 #include <CLI/CLI.hpp>
 
@@ -222,6 +223,10 @@ int RunView(const ViewOptions& o)
     minibay::Scene scene;
     scene.Load(o.Scene);
     scene.SetInteractive(true);
+    if (auto* world = scene.FindSection<minibay::WorldSection>())
+    {
+      world->SetWaitForTiles(false); // tiles refine as they arrive
+    }
     if (auto* clouds = scene.FindSection<minibay::CloudsSection>())
     {
       clouds->SetDriftMode(o.Drift == "move" ? minibay::CloudsSection::MoveGrid
@@ -253,6 +258,20 @@ int RunView(const ViewOptions& o)
   {
     std::cerr << "minibay: error: " << e.what() << "\n";
     return 1;
+  }
+}
+
+/// The world's tiles in the last frame (scenes with a `world`), one line.
+void ReportWorld(minibay::Scene& scene)
+{
+  auto* section = scene.FindSection<minibay::WorldSection>();
+  vtkMiniBayWorld* world = section ? section->GetWorld() : nullptr;
+  if (world)
+  {
+    std::cerr << "minibay: world: " << world->GetNumberOfDrawnTiles() << " tiles, "
+              << world->GetNumberOfDrawnTriangles() << " triangles drawn; tile cache "
+              << static_cast<long long>(world->GetCacheMiB() + 0.5) << " MiB (peak "
+              << static_cast<long long>(world->GetPeakCacheMiB() + 0.5) << " MiB)\n";
   }
 }
 
@@ -368,6 +387,7 @@ int main(int argc, char* argv[])
       scene.RenderToPNG(output);
       if (!quiet)
       {
+        ReportWorld(scene);
         std::cerr << "minibay: wrote " << output << "\n";
       }
       return 0;

@@ -20,7 +20,8 @@ set(nowrap_headers
   MiniBayStyleSection.h
   MiniBayTerrainSection.h
   MiniBayTrainsSection.h
-  MiniBayTransitSection.h)
+  MiniBayTransitSection.h
+  MiniBayWorldSection.h)
 set(sources
   MiniBayBuildingsSection.cxx
   MiniBayCarGlyphs.cxx
@@ -39,7 +40,8 @@ set(sources
   MiniBayTerrainSection.cxx
   MiniBayTrainsSection.cxx
   MiniBayTransitSection.cxx
-  MiniBayUpdate.cxx)
+  MiniBayUpdate.cxx
+  MiniBayWorldSection.cxx)
 
 vtk_module_find_package(PACKAGE nlohmann_json)
 vtk_module_find_package(PACKAGE date)
@@ -57,6 +59,8 @@ vtk_module_definitions(MiniBay::Scene
   PRIVATE
     "MINIBAY_DEFAULT_DEM_DIR=\"${MINIBAY_DEM_DIR}\""
     "MINIBAY_DEFAULT_OSM_DIR=\"${MINIBAY_OSM_DIR}\""
+    "MINIBAY_DEFAULT_SRTM_DIR=\"${MINIBAY_SRTM_DIR}\""
+    "MINIBAY_DEFAULT_COAST_DIR=\"${MINIBAY_COAST_DIR}\""
     "MINIBAY_VERSION=\"${PROJECT_VERSION}\""
   PUBLIC
     "MINIBAY_VERSION_STRING=\"${PROJECT_VERSION}\"")

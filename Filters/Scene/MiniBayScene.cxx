@@ -144,6 +144,11 @@ void Scene::LoadSections(const std::string& fileName, std::string& current)
     }
   }
   current = "(top level)";
+  if (doc.contains("world") && doc.contains("terrain"))
+  {
+    reader.Fail("world", "cannot be used with terrain: the world draws its own terrain (move "
+                         "terrain.dems into world.terrain and drop the terrain key)");
+  }
   if (!this->Frame->IsValid())
   {
     reader.Fail("origin", "invalid scene origin");
@@ -283,6 +288,7 @@ void Scene::Build(int width, int height, const std::string& demDir)
   this->Window->AddRenderer(this->Renderer);
   this->Context.WindowSize[0] = width;
   this->Context.WindowSize[1] = height;
+  this->Context.Windowed = true;
   this->BuildObjects(demDir);
 }
 
@@ -303,6 +309,10 @@ void Scene::BuildObjects(const std::string& demDir)
   this->BuildLight();
   this->BuildSections();
   this->PlaceCamera();
+  for (auto& section : this->Sections)
+  {
+    section->CameraPlaced(this->Context);
+  }
   this->Built = true;
   this->SetTime(this->TimeStart);
 }

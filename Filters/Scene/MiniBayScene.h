@@ -6,7 +6,7 @@
  * A scene is a JSON object whose top-level keys are sections. The built-in
  * keys are `origin`, `sun`, `camera`, `background`, `time` and, for
  * documentation only, `description` and `$schema`; every other key is
- * handled by a SceneSection (`style`, `terrain`, `models`, `trains`,
+ * handled by a SceneSection (`style`, `world`, `terrain`, `models`, `trains`,
  * `clouds`, `haze`, `transit`, `map`, `buildings`), listed in
  * MiniBaySceneSections.cxx. An unknown key is an error.
  * docs/scene-format.md documents every field.
@@ -53,6 +53,10 @@ struct SceneContext
   vtkLight* Sun = nullptr;
   /// The size the scene is drawn at (Build's size; 1280x720 when built without a window).
   int WindowSize[2] = { 1280, 720 };
+  /// Built by Scene::Build into its window (false: BuildObjects alone, vtkMiniBaySceneReader's path).
+  bool Windowed = false;
+  /// The scene has a `world` (set by its section): the terrain section builds nothing.
+  bool HasWorld = false;
   double SunDirection[3] = { 0, 0, 1 }; ///< unit vector toward the sun, scene frame
   std::vector<std::string> Warnings;    ///< printed by the caller, one line each
   /// Every object of the scene by id (models, trains); see vtkMiniBaySceneCatalog.
@@ -86,6 +90,8 @@ public:
    * the full drawing again. Default: nothing changes.
    */
   virtual void SetInteracting(SceneContext&, bool /*interacting*/) {}
+  /// After every section is built and the scene's camera placed (the world loads its first view). Default: nothing.
+  virtual void CameraPlaced(SceneContext&) {}
   /// Sections built earlier come first (terrain before models).
   virtual int Order() const { return 100; }
 };

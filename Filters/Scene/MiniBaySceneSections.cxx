@@ -11,6 +11,7 @@
 #include "MiniBayTerrainSection.h"
 #include "MiniBayTrainsSection.h"
 #include "MiniBayTransitSection.h"
+#include "MiniBayWorldSection.h"
 
 namespace minibay
 {
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<SceneSection>> MakeSceneSections()
 {
   std::vector<std::unique_ptr<SceneSection>> sections;
   sections.emplace_back(new StyleSection);
+  sections.emplace_back(new WorldSection);
   sections.emplace_back(new TerrainSection);
   sections.emplace_back(new ModelsSection);
   sections.emplace_back(new TrainsSection);

@@ -100,6 +100,10 @@ void TerrainSection::Parse(const nlohmann::json& v, const JsonReader& reader)
 
 void TerrainSection::Build(SceneContext& ctx)
 {
+  if (ctx.HasWorld)
+  {
+    return; // the world draws the terrain (and the two sections together fail at load)
+  }
   const std::vector<std::string> found = this->FindDems(ctx);
   if (!found.empty() && found.size() == this->Dems.size()) // none missing
   {

@@ -584,7 +584,8 @@ bool vtkMiniBaySceneReader::CanReadFile(const char* fileName)
   std::string head(4096, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(in.gcount()));
-  for (const char* key : { "\"terrain\"", "\"camera\"", "\"clouds\"", "\"models\"", "\"origin\"" })
+  for (const char* key :
+    { "\"terrain\"", "\"world\"", "\"camera\"", "\"clouds\"", "\"models\"", "\"origin\"" })
   {
     if (head.find(key) != std::string::npos)
     {

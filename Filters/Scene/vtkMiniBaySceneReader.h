@@ -36,6 +36,13 @@
  * failed request; a scene whose DEMs are missing opens without the terrain
  * and warns naming the missing quads.
  *
+ * A scene with a `world` (streamed tiles, MiniBayWorldSection.h) is a
+ * snapshot here: the tiles of the scene's own camera at ViewSize, all
+ * loaded, merged into one object per layer (`world` the ground,
+ * `world-1` the buildings, `world-2` the roads). It is the picture of
+ * `minibay render` from the scene's camera; it does not refine when a
+ * view's camera moves away from it.
+ *
  * @sa minibay::Scene
  */
 #ifndef vtkMiniBaySceneReader_h
