@@ -104,7 +104,11 @@ MINIBAYWORLD_EXPORT std::vector<TileKey> SelectTiles(const TileView& view,
 MINIBAYWORLD_EXPORT std::vector<TileKey> ChooseDrawn(const std::vector<TileKey>& selected,
   const std::function<bool(const TileKey&)>& isReady);
 
-/// `selected` and every ancestor of its tiles up to the roots, coarsest first (what to load so a stand-in exists).
+/**
+ * `selected` and every ancestor of its tiles up to zoom rootZoom, each once,
+ * coarsest first, within a zoom in the order of `selected` (what to load so
+ * a stand-in exists).
+ */
 MINIBAYWORLD_EXPORT std::vector<TileKey> WithAncestors(const std::vector<TileKey>& selected, int rootZoom);
 }
 
