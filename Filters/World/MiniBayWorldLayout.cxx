@@ -138,12 +138,12 @@ bool WorldLayout::CanRefine(const TileKey& key) const
 //------------------------------------------------------------------------------
 double WorldLayout::GeometricError(const TileKey& key) const
 {
-  double error = TerrainErrorFactor * this->PostSpacing(key);
+  const double terrain = TerrainErrorFactor * this->PostSpacing(key);
   if (key.Z < CityZoom && this->HasCity(key))
   {
-    error = std::max(error, CityErrorAtZ13 * std::ldexp(1.0, CityZoom - 1 - key.Z));
+    return std::max(terrain, TileWidth(key) / CityErrorDivisor);
   }
-  return error;
+  return terrain;
 }
 
 //------------------------------------------------------------------------------

@@ -15,11 +15,12 @@
  * Geometric error (meters; depends on the tile and its sources, never on
  * what is loaded, so a still frame is the same on every run):
  *
- *     error = max(0.25 * spacing, city ? 4 m * 2^(14 - z) : 0)
+ *     error = city and z < 14 ? width / 64 : 0.25 * spacing
  *
- * The first term is Cesium's estimate for heightmap terrain (a quarter of
- * the post spacing); the second stands for the buildings a tile coarser
- * than the city's z14 tiles simplifies (4 m at z13, doubling each level up).
+ * The terrain's is Cesium's estimate for heightmap terrain (a quarter of the
+ * post spacing); a city tile coarser than z14 leaves out the buildings lower
+ * than its ground width / 64 (vtkMiniBayCityTileSource's automatic
+ * MinimumBuildingHeight), which it then errs by.
  *
  * Boxes: the model's heights on a 17 x 17 sample of the tile, widened by
  * 0.75 of the sample spacing (a slope up to 1:1 between samples), sea level
@@ -50,7 +51,8 @@ public:
   static constexpr int MaxLeafZoom = 16;
   static constexpr int MaxRootsPerSide = 4;
   static constexpr double TerrainErrorFactor = 0.25;
-  static constexpr double CityErrorAtZ13 = 4.0;
+  /// A coarse city tile's error: its ground width over this.
+  static constexpr double CityErrorDivisor = 64.0;
   static constexpr double BuildingHeightBound = 400.0;
 
   /**

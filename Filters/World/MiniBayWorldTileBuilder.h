@@ -17,6 +17,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -32,6 +33,8 @@ struct WorldTileSources
   int GridSize = 64;      ///< cells per tile side
   std::string TileFolder; ///< empty: terrain only
   std::string LandFile;   ///< empty: the terrain's own water
+  /// Whether the tile folder has data for a tile (the city is built only there; thread-safe).
+  std::function<bool(const TileKey&)> HasCity;
 };
 
 /// One tile's terrain mesh in the scene frame, stamped with the frame. Throws std::runtime_error.

@@ -150,9 +150,10 @@ struct vtkMiniBayWorld::Internals
   unsigned long ObserverTag = 0;
   bool Updating = false;
 
-  int Selected = 0;
-  int Drawn = 0;
+  std::vector<TileKey> SelectedKeys;
+  std::vector<TileKey> DrawnKeys;
   long long Triangles = 0;
+  std::size_t FrameBytes = 0;
 
   /// Last: destroyed first, so no worker outlives what it builds from.
   std::unique_ptr<minibay::TileCache> Cache;
@@ -301,6 +302,8 @@ bool vtkMiniBayWorld::Open(std::string& message)
   Internals& impl = *this->Impl;
   impl.Cache.reset();
   impl.RemoveAllActors();
+  impl.SelectedKeys.clear();
+  impl.DrawnKeys.clear();
   impl.Layout.reset();
   impl.Ground = nullptr;
   impl.Model.reset();
@@ -376,6 +379,8 @@ void vtkMiniBayWorld::OpenTiles(const std::shared_ptr<minibay::ElevationModel>& 
   impl.Sources.GridSize = TileGridSize;
   impl.Layout.reset(new minibay::WorldLayout(model, box, this->Origin, city, TileGridSize));
   impl.ErrorModel = impl.Layout->ErrorModel();
+  const minibay::WorldLayout* layout = impl.Layout.get();
+  impl.Sources.HasCity = [layout](const TileKey& key) { return layout->HasCity(key); };
   const minibay::WorldTileSources sources = impl.Sources;
   auto builder = [sources](const TileKey& key) { return minibay::BuildWorldTile(sources, key); };
   int threads = this->NumberOfThreads;
@@ -385,6 +390,9 @@ void vtkMiniBayWorld::OpenTiles(const std::shared_ptr<minibay::ElevationModel>& 
   }
   impl.Cache.reset(new minibay::TileCache(builder, threads));
   impl.Cache->SetBudget(static_cast<std::size_t>(this->MemoryBudget * 1048576.0));
+  // The roots are built now: every later frame has a stand-in everywhere.
+  impl.Cache->Wait(impl.Layout->GetRoots());
+  impl.Cache->EndFrame();
 }
 
 //------------------------------------------------------------------------------
@@ -408,10 +416,15 @@ void vtkMiniBayWorld::Update(vtkRenderer* renderer)
   }
   impl.Cache->SetBudget(static_cast<std::size_t>(this->MemoryBudget * 1048576.0));
   const minibay::TileView view = this->MakeView(renderer);
-  const std::vector<TileKey> selected =
-    minibay::SelectTiles(view, impl.ErrorModel, this->MaxScreenError);
-  const int rootZoom = impl.Layout->GetRootZoom();
-  for (const TileKey& key : minibay::WithAncestors(selected, rootZoom))
+  impl.SelectedKeys = minibay::SelectTiles(view, impl.ErrorModel, this->MaxScreenError);
+  const std::vector<TileKey>& selected = impl.SelectedKeys;
+  // A still frame waits for the selected tiles and needs no stand-ins; an
+  // interactive one asks for every ancestor too (coarsest first), so a
+  // stand-in is on its way wherever a tile is missing.
+  const std::vector<TileKey> asked = this->WaitForTiles
+    ? selected
+    : minibay::WithAncestors(selected, impl.Layout->GetRootZoom());
+  for (const TileKey& key : asked)
   {
     impl.Cache->Get(key, this->Priority(view, key));
   }
@@ -420,17 +433,23 @@ void vtkMiniBayWorld::Update(vtkRenderer* renderer)
     impl.Cache->Wait(selected);
   }
   minibay::TileCache* cache = impl.Cache.get();
-  const std::vector<TileKey> drawn =
+  impl.DrawnKeys =
     minibay::ChooseDrawn(selected, [cache](const TileKey& k) { return cache->IsReady(k); });
-  this->ShowTiles(drawn);
+  this->ShowTiles(impl.DrawnKeys);
+  impl.FrameBytes = 0;
+  for (const TileKey& key : asked)
+  {
+    if (auto content = impl.Cache->Get(key, this->Priority(view, key)))
+    {
+      impl.FrameBytes += content->Bytes;
+    }
+  }
   impl.Cache->EndFrame();
   impl.PruneDroppedActors();
   for (std::string& w : impl.Cache->TakeWarnings())
   {
     impl.Warnings.push_back(std::move(w));
   }
-  impl.Selected = static_cast<int>(selected.size());
-  impl.Drawn = static_cast<int>(drawn.size());
   impl.Updating = false;
 }
 
@@ -613,12 +632,42 @@ void vtkMiniBayWorld::GetShownActors(vtkPropCollection* props) const
 
 int vtkMiniBayWorld::GetNumberOfSelectedTiles() const
 {
-  return this->Impl->Selected;
+  return static_cast<int>(this->Impl->SelectedKeys.size());
 }
 
 int vtkMiniBayWorld::GetNumberOfDrawnTiles() const
 {
-  return this->Impl->Drawn;
+  return static_cast<int>(this->Impl->DrawnKeys.size());
+}
+
+long long vtkMiniBayWorld::GetNumberOfBuiltTiles() const
+{
+  return this->Impl->Cache ? static_cast<long long>(this->Impl->Cache->GetNumberOfBuilt()) : 0;
+}
+
+long long vtkMiniBayWorld::GetNumberOfDroppedTiles() const
+{
+  return this->Impl->Cache ? static_cast<long long>(this->Impl->Cache->GetNumberOfDropped()) : 0;
+}
+
+double vtkMiniBayWorld::GetFrameMiB() const
+{
+  return this->Impl->FrameBytes / 1048576.0;
+}
+
+std::vector<minibay::TileKey> vtkMiniBayWorld::GetSelectedTiles() const
+{
+  return this->Impl->SelectedKeys;
+}
+
+std::vector<minibay::TileKey> vtkMiniBayWorld::GetDrawnTiles() const
+{
+  return this->Impl->DrawnKeys;
+}
+
+const minibay::TileErrorModel* vtkMiniBayWorld::GetErrorModel() const
+{
+  return this->Impl->Layout ? &this->Impl->ErrorModel : nullptr;
 }
 
 long long vtkMiniBayWorld::GetNumberOfDrawnTriangles() const
@@ -656,5 +705,5 @@ void vtkMiniBayWorld::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "WaitForTiles: " << this->WaitForTiles << "\n";
-  os << indent << "DrawnTiles: " << this->Impl->Drawn << "\n";
+  os << indent << "DrawnTiles: " << this->Impl->DrawnKeys.size() << "\n";
 }

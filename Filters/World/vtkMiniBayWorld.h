@@ -33,6 +33,7 @@
 #ifndef vtkMiniBayWorld_h
 #define vtkMiniBayWorld_h
 
+#include "MiniBayTileKey.h"     // For the drawn tiles
 #include "MiniBayWorldModule.h" // For export macro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For the actor factory
@@ -50,7 +51,7 @@ class vtkRenderer;
 namespace minibay
 {
 class ElevationModel;
-struct TileKey;
+struct TileErrorModel;
 struct TileView;
 }
 
@@ -164,6 +165,18 @@ public:
   double GetCacheMiB() const;
   double GetPeakCacheMiB() const;
   int GetNumberOfQueuedTiles() const;
+  /// Tiles built, and dropped for the budget, since Initialize().
+  long long GetNumberOfBuiltTiles() const;
+  long long GetNumberOfDroppedTiles() const;
+  /// Memory of the built tiles the last Update() asked for (the cache may exceed its budget by it), MiB.
+  double GetFrameMiB() const;
+  ///@}
+
+  ///@{
+  /// The tiles the last Update() selected and drew, and the selection's error model (C++ only; null before Initialize()).
+  std::vector<minibay::TileKey> GetSelectedTiles() const;
+  std::vector<minibay::TileKey> GetDrawnTiles() const;
+  const minibay::TileErrorModel* GetErrorModel() const;
   ///@}
 
 protected:
