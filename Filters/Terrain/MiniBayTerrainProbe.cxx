@@ -1,8 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayTerrainProbe.h"
 
+#include "MiniBayElevationModel.h"
+#include "vtkMiniBayFrame.h"
+
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPoints.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <map>
 #include <mutex>
@@ -70,6 +78,47 @@ bool TerrainProbe::SetTerrain(vtkPolyData* terrain)
   this->Cells->BuildLocator();
   this->PointsBuilt = std::make_unique<std::once_flag>();
   this->Z = std::move(z);
+  // A stamped model answers the heights (with the frame to place them).
+  this->Model = ElevationModel::FromFieldData(terrain);
+  if (this->Model && !vtkMiniBayFrame::ReadFieldData(terrain, this->Origin))
+  {
+    this->Model.reset();
+  }
+  vtkDataArray* sea = terrain->GetFieldData()->GetArray("SeaLevel");
+  this->HasSeaLevel = this->Model && sea && sea->GetNumberOfTuples() == 1 &&
+    sea->GetNumberOfComponents() == 1 && std::isfinite(sea->GetTuple1(0));
+  this->SeaLevel = this->HasSeaLevel ? sea->GetTuple1(0) : 0.0;
+  return true;
+}
+
+bool TerrainProbe::ModelHeight(double x, double y, double& z) const
+{
+  const double xyz[3] = { x, y, 0.0 };
+  double lla[3];
+  if (!vtkMiniBayFrame::SceneToGeographic(this->Origin, xyz, lla))
+  {
+    return false;
+  }
+  double h = 0.0;
+  if (!this->Model->Height(lla[0], lla[1], h) || !std::isfinite(h))
+  {
+    if (!this->HasSeaLevel)
+    {
+      return false;
+    }
+    h = this->SeaLevel;
+  }
+  if (this->HasSeaLevel)
+  {
+    h = std::max(h, this->SeaLevel);
+  }
+  lla[2] = h;
+  double placed[3];
+  if (!vtkMiniBayFrame::GeographicToScene(this->Origin, lla, placed))
+  {
+    return false;
+  }
+  z = placed[2];
   return true;
 }
 
@@ -78,6 +127,10 @@ bool TerrainProbe::Height(double x, double y, double& z, vtkGenericCell* cell) c
   if (this->Z.empty())
   {
     return false;
+  }
+  if (this->Model && this->ModelHeight(x, y, z))
+  {
+    return true;
   }
   double p[3] = { x, y, 0.0 }, pcoords[3], weights[8];
   int subId = 0;

@@ -20,6 +20,15 @@
  *
  * Also lists the terrain's own vertices near a point (the mesh's minimum
  * over a polygon is at one of them or on the polygon's boundary).
+ *
+ * A terrain stamped with an elevation model (MiniBayElevationModel.h:
+ * vtkMiniBayTerrainTileSource's tiles) and a frame is answered from the
+ * model instead, anywhere the model reaches: (x, y) to lon/lat through the
+ * terrain's frame, the model's height clamped to the stamped `SeaLevel`
+ * (sea level where no source has data), then to scene z by the frame's
+ * altitude scale, exactly as the tiles place their posts. Without a
+ * `SeaLevel` array the height is not clamped and points without data fall
+ * back to the mesh. VerticesNear and Vertex keep using the mesh's points.
  */
 #ifndef MiniBayTerrainProbe_h
 #define MiniBayTerrainProbe_h
@@ -38,6 +47,8 @@
 
 namespace minibay
 {
+class ElevationModel;
+
 class MINIBAYTERRAIN_EXPORT TerrainProbe
 {
 public:
@@ -62,7 +73,16 @@ public:
   /// A terrain vertex's position.
   void Vertex(vtkIdType id, double xyz[3]) const;
 
+  /// Whether heights come from a stamped elevation model.
+  bool UsesElevationModel() const { return this->Model != nullptr; }
+
 private:
+  bool ModelHeight(double x, double y, double& z) const;
+
+  std::shared_ptr<const ElevationModel> Model; ///< the stamped model, or null
+  double Origin[3] = { 0.0, 0.0, 0.0 };        ///< the terrain's frame (with Model)
+  bool HasSeaLevel = false;
+  double SeaLevel = 0.0;
   std::vector<double> Z; ///< the terrain's heights, per vertex
   vtkNew<vtkPolyData> Flat;
   vtkNew<vtkStaticCellLocator> Cells;
