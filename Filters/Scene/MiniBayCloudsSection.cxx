@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayCloudsSection.h"
 
+#include <MiniBayInputFile.h>
 #include <vtkMiniBayCloudFieldSource.h>
+#include <vtkMiniBayWeatherCloudSource.h>
+#include <vtkMiniBayWeatherReader.h>
+#include <vtksys/SystemTools.hxx>
 #include <MiniBayCloudMapperParameters.h>
 #include <MiniBayCloudParameters.h>
 #include <vtkMiniBayCloudMapper.h>
@@ -11,6 +15,7 @@
 #include <MiniBayMercator.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace minibay
@@ -48,7 +53,7 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   reader.CheckKeys(v, key, { "voxelSize", "octaves", "persistence", "lacunarity", "frequency",
                              "noiseStrength", "falloffStart", "falloffEnd", "densityScale",
                              "wind", "windSpeed", "seed", "memoryBudget", "opacity", "color",
-                             "rendering", "cloud", "field", "shadows" });
+                             "rendering", "cloud", "field", "weather", "shadows" });
   namespace P = CloudSourceParameters;
   this->Noise.VoxelSize = reader.Number(v, key, P::VoxelSize, this->Noise.VoxelSize);
   this->Noise.Octaves = reader.Integer(v, key, P::Octaves, this->Noise.Octaves);
@@ -101,12 +106,28 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   }
 
   const bool hasCloud = v.contains("cloud"), hasField = v.contains("field");
-  if (hasCloud == hasField)
+  const bool hasWeather = v.contains("weather");
+  if (int(hasCloud) + int(hasField) + int(hasWeather) != 1)
   {
-    reader.Fail(key, "expected exactly one of 'cloud' (one cloud) or 'field' (a cloud field)");
+    reader.Fail(key, "expected exactly one of 'cloud' (one cloud), 'field' (a cloud field) or "
+                     "'weather' (a layer from a forecast's cloud cover)");
   }
   this->IsField = hasField;
-  if (hasCloud)
+  this->IsWeather = hasWeather;
+  if (hasWeather)
+  {
+    // A layer tens of kilometers wide: its own defaults unless the file sets them.
+    if (!v.contains("voxelSize"))
+    {
+      this->Noise.VoxelSize = 100.0;
+    }
+    if (!v.contains("frequency"))
+    {
+      this->Noise.Frequency = 1.0 / 1500.0;
+    }
+    this->ParseWeather(v.at("weather"), reader);
+  }
+  else if (hasCloud)
   {
     const nlohmann::json& c = v.at("cloud");
     const std::string path = "clouds.cloud";
@@ -127,10 +148,85 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
   }
 }
 
+void CloudsSection::ParseWeather(const nlohmann::json& w, const JsonReader& reader)
+{
+  const std::string path = "clouds.weather";
+  reader.RequireObject(w, path);
+  reader.CheckKeys(w, path, { "file", "variable", "level", "base", "top", "box", "spacing",
+                              "verticalVoxelSize", "edgeWidth", "baseDensity", "coverScale",
+                              "terrain" });
+  WeatherSettings& s = this->Weather;
+  if (!w.contains("file"))
+  {
+    reader.Fail(JsonReader::Join(path, "file"), "required: the weather file (GRIB2, netCDF)");
+  }
+  const std::string name = reader.String(w, "file", path, "");
+  if (name.empty())
+  {
+    reader.Fail(JsonReader::Join(path, "file"), "must not be empty");
+  }
+  // Relative names resolve in $MINIBAY_WEATHER_DIR, else beside the scene file.
+  const char* env = std::getenv("MINIBAY_WEATHER_DIR");
+  const std::string dir = env && *env ? env : vtksys::SystemTools::GetFilenamePath(reader.GetFile());
+  s.File = vtksys::SystemTools::FileIsFullPath(name) || dir.empty() ? name : dir + "/" + name;
+  s.Variable = reader.String(w, "variable", path, s.Variable);
+  s.Level = reader.Integer(w, "level", path, s.Level, 0, 100000);
+  s.Base = reader.Number(w, "base", path, s.Base, -500.0, 20000.0);
+  s.Top = reader.Number(w, "top", path, s.Top, -500.0, 20000.0);
+  if (!(s.Base < s.Top))
+  {
+    reader.Fail(JsonReader::Join(path, "top"), "must be above clouds.weather.base (" +
+        std::to_string(s.Base) + " m)");
+  }
+  if (w.contains("box"))
+  {
+    reader.Vector(w, "box", path, s.Box, 4);
+    if (!(s.Box[0] < s.Box[2] && s.Box[1] < s.Box[3] && s.Box[0] >= -180.0 && s.Box[2] <= 180.0 &&
+          s.Box[1] >= -mercator::MaxLatitude && s.Box[3] <= mercator::MaxLatitude))
+    {
+      reader.Fail(JsonReader::Join(path, "box"),
+        "expected [west, south, east, north] with west < east, south < north, in degrees");
+    }
+  }
+  s.Spacing = reader.Number(w, "spacing", path, s.Spacing, 10.0, 1.0e6);
+  s.VerticalVoxelSize = reader.Number(w, "verticalVoxelSize", path, s.VerticalVoxelSize, 1.0, 1000.0);
+  s.EdgeWidth = reader.Number(w, "edgeWidth", path, s.EdgeWidth, 0.001, 1.0);
+  s.BaseDensity = reader.Number(w, "baseDensity", path, s.BaseDensity, 0.0, 1.0);
+  s.CoverScale = reader.Number(w, "coverScale", path, s.CoverScale, 0.0, 1.0e6);
+  s.Terrain = reader.Bool(w, "terrain", path, s.Terrain);
+}
+
+vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeWeatherSource(const double origin[3]) const
+{
+  const WeatherSettings& w = this->Weather;
+  vtkNew<vtkMiniBayWeatherReader> reader;
+  reader->SetFileName(w.File.c_str());
+  reader->SetVariable(w.Variable.c_str());
+  reader->SetLevel(w.Level);
+  reader->SetOrigin(origin[0], origin[1], origin[2]);
+  reader->SetLonLatBox(w.Box[0], w.Box[1], w.Box[2], w.Box[3]);
+  reader->SetSpacing(w.Spacing);
+  auto layer = vtkSmartPointer<vtkMiniBayWeatherCloudSource>::New();
+  layer->SetInputConnection(reader->GetOutputPort());
+  layer->SetBaseAltitude(w.Base);
+  layer->SetTopAltitude(w.Top);
+  layer->SetVerticalVoxelSize(w.VerticalVoxelSize);
+  layer->SetEdgeWidth(w.EdgeWidth);
+  layer->SetBaseDensity(w.BaseDensity);
+  layer->SetCoverScale(w.CoverScale);
+  return layer;
+}
+
 vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeSource(vtkMiniBayFrame* frame) const
 {
   vtkSmartPointer<vtkMiniBayCloudSource> s;
-  if (this->IsField)
+  double frameOrigin[3];
+  frame->GetOrigin(frameOrigin);
+  if (this->IsWeather)
+  {
+    s = this->MakeWeatherSource(frameOrigin);
+  }
+  else if (this->IsField)
   {
     auto field = vtkSmartPointer<vtkMiniBayCloudFieldSource>::New();
     field->SetNumberOfClouds(this->Count);
@@ -146,9 +242,7 @@ vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeSource(vtkMiniBayFrame
     s->SetCenter(this->Center[0], this->Center[1], this->Center[2]);
     s->SetRadius(this->Radius);
   }
-  double origin[3];
-  frame->GetOrigin(origin);
-  s->SetOrigin(origin);
+  s->SetOrigin(frameOrigin);
   this->Noise.ApplyTo(s.Get());
   return s;
 }
@@ -160,14 +254,34 @@ void CloudsSection::Build(SceneContext& ctx)
     return;
   }
   this->Source = this->MakeSource(ctx.Frame);
-  UpdateOrThrow(this->Source, this->File + ": clouds");
+  if (this->IsWeather)
+  {
+    std::string error;
+    if (!CheckInputFile(this->Weather.File, 4 * GiB, error))
+    {
+      throw SceneError(this->File + ": clouds.weather.file: " + this->Weather.File + ": " + error);
+    }
+    auto* layer = vtkMiniBayWeatherCloudSource::SafeDownCast(this->Source);
+    if (layer && this->Weather.Terrain && ctx.TerrainHeight)
+    {
+      layer->SetGroundFunction(ctx.TerrainHeight);
+    }
+  }
+  UpdateOrThrow(this->Source, this->File + (this->IsWeather ? ": clouds.weather" : ": clouds"));
 
   vtkNew<vtkMiniBayCloudMapper> mapper;
   mapper->SetInputConnection(this->Source->GetOutputPort());
   mapper->SetCloudColor(this->Color);
   // Lengths follow a typical cloud, so a field is marched like one cloud.
-  const double radius = this->IsField ? 0.5 * (this->Radii[0] + this->Radii[1]) : this->Radius;
+  // A weather layer is marched like a cloud as thick as the layer, inside its box.
+  const double radius = this->IsWeather ? this->Weather.Top - this->Weather.Base
+    : this->IsField                     ? 0.5 * (this->Radii[0] + this->Radii[1])
+                                        : this->Radius;
   this->Render.Apply(mapper, radius);
+  if (this->IsWeather)
+  {
+    mapper->SetBoundsShapeToBox();
+  }
   // `opacity` is per voxel at density 1 (the mapper's OpacityPerVoxel).
   mapper->UseOpacityPerVoxelOn();
   mapper->SetOpacityPerVoxel(this->Opacity);
@@ -218,6 +332,6 @@ void CloudsSection::SetTime(SceneContext&, double t)
     this->BuildTime = t;
     this->Baked = true;
   }
-  UpdateOrThrow(this->Source, this->File + ": clouds");
+  UpdateOrThrow(this->Source, this->File + (this->IsWeather ? ": clouds.weather" : ": clouds"));
 }
 }

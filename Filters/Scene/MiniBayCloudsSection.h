@@ -3,8 +3,11 @@
  * @file MiniBayCloudsSection.h
  * @brief The scene file's `clouds` section: one cloud or a cloud field, baked and volume rendered.
  *
- * Holds exactly one of `cloud` (a single vtkMiniBayCloudSource) or `field` (a
- * vtkMiniBayCloudFieldSource), with the shared noise parameters beside them.
+ * Holds exactly one of `cloud` (a single vtkMiniBayCloudSource), `field` (a
+ * vtkMiniBayCloudFieldSource) or `weather` (a marine layer baked from a
+ * forecast's cloud cover: vtkMiniBayWeatherReader into
+ * vtkMiniBayWeatherCloudSource, clipped by the terrain; docs/weather.md),
+ * with the shared noise parameters beside them.
  * Build() bakes it and adds a volume drawn by vtkMiniBayCloudMapper (settings
  * from the `rendering` object); SetTime() re-bakes for the scene time, or,
  * with SetDriftMode(MoveGrid) (`minibay view`), moves the baked grid with the
@@ -60,8 +63,13 @@ public:
   vtkVolume* GetVolume() const { return this->Volume; }
 
 private:
+  /// The weather form's source: the reader of `file` into the layer.
+  vtkSmartPointer<vtkMiniBayCloudSource> MakeWeatherSource(const double origin[3]) const;
+  void ParseWeather(const nlohmann::json& w, const JsonReader& reader);
+
   bool Present = false;
   bool IsField = false;
+  bool IsWeather = false;
   std::string File;
   // Shared noise and shape parameters (vtkMiniBayCloudSource's defaults).
   CloudNoiseSettings Noise;
@@ -72,6 +80,17 @@ private:
   int Count = CloudFieldParameters::NumberOfClouds.IntDefault();
   double Lon[2] = { -122.52, -122.36 }, Lat[2] = { 37.70, 37.82 };
   double Alt[2] = { 1200.0, 1800.0 }, Radii[2] = { 300.0, 700.0 };
+  // Weather (clouds.weather): the file (resolved), the field and the layer.
+  struct WeatherSettings
+  {
+    std::string File, Variable = "TCDC";
+    int Level = 0;
+    double Base = 50.0, Top = 450.0;
+    double Box[4] = { -123.0, 37.0, -121.5, 38.5 };
+    double Spacing = 500.0, VerticalVoxelSize = 25.0, EdgeWidth = 0.15, BaseDensity = 0.3;
+    double CoverScale = 0.01;
+    bool Terrain = true;
+  } Weather;
   // Rendering: opacity per voxel (vtkMiniBayCloudMapper's OpacityPerVoxel).
   double Opacity = CloudMapperParameters::OpacityPerVoxel.Default;
   double Color[3] = { 1.0, 1.0, 1.0 };
