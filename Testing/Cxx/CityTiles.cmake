@@ -4,5 +4,7 @@
 minibay_add_cxx_tests(MiniBayCityTileTests
   TESTS
     TestMiniBayCityTileDowntown
+    TestMiniBayCityTileChildren
+    TestMiniBayCityTileCut
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
