@@ -64,6 +64,10 @@ public:
     }
     out.Key = key;
     out.Distance = DistanceToBox(this->View.Eye, bounds);
+    if (std::isnan(out.Distance))
+    {
+      out.Distance = std::numeric_limits<double>::infinity(); // a box with NaN: kept coarse, last
+    }
     out.Sse = ScreenSpaceError(this->View, this->Model.GeometricError(key), out.Distance);
     return true;
   }

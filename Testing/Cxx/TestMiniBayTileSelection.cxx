@@ -288,6 +288,22 @@ int CheckBadInput()
       MINIBAY_CHECK(std::string(e.what()).find("maxScreenError") != std::string::npos);
     }
   }
+  // A model that answers NaN (boxes from z3, errors at z2): a selection all the same.
+  {
+    minibay::TileErrorModel broken = FlatWorld();
+    broken.Bounds = [](const minibay::TileKey& key, double b[6]) {
+      Box(key, b);
+      if (key.Z >= 3)
+      {
+        std::fill(b, b + 6, std::nan(""));
+      }
+    };
+    broken.GeometricError = [](const minibay::TileKey& key) { return key.Z == 2 && key.X == 1 ? std::nan("") : Error(key); };
+    vtkNew<vtkCamera> camera;
+    Camera({ 1000.0, 90.0 }, camera, view);
+    const std::vector<minibay::TileKey> tiles = minibay::SelectTiles(view, broken, 2.0);
+    MINIBAY_CHECK(!tiles.empty() && !Nested(tiles));
+  }
   model.Roots = { minibay::TileKey{ 2, 4, 0 } };
   try
   {
