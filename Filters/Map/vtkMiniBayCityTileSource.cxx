@@ -504,14 +504,17 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
   Internals& in = *this->Impl;
   in.Ground->SetInputData(0, terrain);
   in.Ground->SetInputConnection(1, this->LandFile.empty() ? nullptr : in.Land->GetOutputPort());
-  in.Ground->SetInputConnection(2, r.ReadMap ? in.Cover->GetOutputPort() : nullptr);
-  in.Ground->SetInputConnection(3, r.ReadMap ? in.Water->GetOutputPort() : nullptr);
+  // An empty layer (no data tile, or none of it) has no attribute arrays: left out.
+  const bool cover = r.ReadMap && in.Cover->GetOutput()->GetNumberOfPolys() > 0;
+  const bool water = r.ReadMap && in.Water->GetOutput()->GetNumberOfPolys() > 0;
+  in.Ground->SetInputConnection(2, cover ? in.Cover->GetOutputPort() : nullptr);
+  in.Ground->SetInputConnection(3, water ? in.Water->GetOutputPort() : nullptr);
   if (!in.Run(in.Ground, error))
   {
     return false;
   }
   ground->ShallowCopy(in.Ground->GetOutput());
-  if (r.ReadBuildings)
+  if (r.ReadBuildings && in.Buildings->GetOutput()->GetNumberOfPolys() > 0)
   {
     in.Extrude->SetInputConnection(in.Buildings->GetOutputPort());
     in.Extrude->SetTerrainData(terrain);
@@ -522,7 +525,7 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
     this->NumberOfCutWalls = RemoveCutWalls(in.Extrude->GetOutput(), in.Buildings->GetOutput(), r.Lines, buildings);
     this->NumberOfBuildings = in.Extrude->GetNumberOfBuildings();
   }
-  if (r.ReadMap)
+  if (r.ReadMap && in.Roads->GetOutput()->GetNumberOfLines() > 0)
   {
     in.Drape->SetInputConnection(0, in.Roads->GetOutputPort());
     in.Drape->SetInputData(1, terrain);

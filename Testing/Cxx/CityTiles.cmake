@@ -6,5 +6,6 @@ minibay_add_cxx_tests(MiniBayCityTileTests
     TestMiniBayCityTileDowntown
     TestMiniBayCityTileChildren
     TestMiniBayCityTileCut
+    TestMiniBayCityTileBadData
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
