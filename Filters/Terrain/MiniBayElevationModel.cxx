@@ -96,8 +96,14 @@ bool MarkVoids(std::vector<float>& z, bool hasNoData, double noData)
   return any;
 }
 
-/// Chamfer distance (1, sqrt 2) in posts to the nearest void or outside
-/// post, times the post spacing: the feather's distance to the edge.
+/**
+ * Chamfer distance (1, sqrt 2) in posts to the valid area's edge, times the
+ * post spacing: the feather's distance. The edge is at the voids, and one
+ * post beyond the raster's border (Sample extends the border posts that
+ * far), so two rasters that share their border posts (SRTM tiles) overlap
+ * by a post on either side and blend there instead of meeting in a step
+ * where their copies of the shared posts differ.
+ */
 void EdgeDistance(Source& s, double metersPerPost)
 {
   const long long nx = s.NX, ny = s.NY;
@@ -109,9 +115,13 @@ void EdgeDistance(Source& s, double metersPerPost)
     for (long long c = 0; c < nx; ++c)
     {
       const size_t k = static_cast<size_t>(r * nx + c);
-      if (std::isnan(s.Z[k]) || r == 0 || c == 0 || r == ny - 1 || c == nx - 1)
+      if (std::isnan(s.Z[k]))
       {
         d[k] = 0.0f;
+      }
+      else if (r == 0 || c == 0 || r == ny - 1 || c == nx - 1)
+      {
+        d[k] = 1.0f; // the raster's border: its edge is one post further out (see Sample)
       }
     }
   }
@@ -424,8 +434,9 @@ bool PostCoordinates(const Source& s, double lon, double lat, double& col, doubl
 }
 
 /// Bilinear height over the valid corners of the post cell, and the
-/// bilinear distance to the valid area's edge; false off the grid or voids only.
-bool Sample(const Source& s, double lon, double lat, double& height, double& edge)
+/// bilinear distance to the valid area's edge; false off the grid (more than
+/// a post beyond its border) or over voids only.
+bool Sample(const Source& s, double lon, double lat, double& height, double& edge, bool& beyond)
 {
   // Cheap reject on the box first (a margin of a post, in degrees).
   const double m = 2.0 * s.Spacing / DegreeLength / std::max(0.1, std::cos(lat * mercator::Pi / 180.0));
@@ -434,12 +445,16 @@ bool Sample(const Source& s, double lon, double lat, double& height, double& edg
     return false;
   }
   double col, row;
-  const double eps = 1e-9;
-  if (!PostCoordinates(s, lon, lat, col, row) || col < -eps || row < -eps ||
-    col > s.NX - 1 + eps || row > s.NY - 1 + eps)
+  if (!PostCoordinates(s, lon, lat, col, row) || col < -1.0 || row < -1.0 || col > s.NX ||
+    row > s.NY)
   {
     return false;
   }
+  // Up to one post beyond the border: the border posts' values, the weight
+  // falling to zero at the end (see EdgeDistance).
+  const double out = std::max({ 0.0, -col, -row, col - (s.NX - 1), row - (s.NY - 1) });
+  col = std::min(std::max(col, 0.0), double(s.NX - 1));
+  row = std::min(std::max(row, 0.0), double(s.NY - 1));
   const long long c0 = std::min(std::max(0LL, static_cast<long long>(col)), s.NX - 2);
   const long long r0 = std::min(std::max(0LL, static_cast<long long>(row)), s.NY - 2);
   const double fx = std::min(1.0, std::max(0.0, col - c0)), fy = std::min(1.0, std::max(0.0, row - r0));
@@ -462,6 +477,8 @@ bool Sample(const Source& s, double lon, double lat, double& height, double& edg
     return false;
   }
   height = sum / weight;
+  edge *= 1.0 - out;
+  beyond = out > 0.0;
   return true;
 }
 
@@ -494,11 +511,11 @@ struct ElevationModel::Internals
         return a->Spacing < b->Spacing;
       });
   }
-  double Weight(double edge) const
+  double Weight(double edge, bool beyond) const
   {
     if (this->FeatherWidth <= 0.0)
     {
-      return 1.0;
+      return beyond ? EdgeWeight : 1.0; // no feather: a hard switch at the border
     }
     return EdgeWeight + (1.0 - EdgeWeight) * Smoothstep(edge / this->FeatherWidth);
   }
@@ -601,11 +618,12 @@ bool ElevationModel::Height(double lon, double lat, double& height) const
   for (const auto& s : this->Impl->Sources)
   {
     double h, edge;
-    if (!Sample(*s, lon, lat, h, edge))
+    bool beyond;
+    if (!Sample(*s, lon, lat, h, edge, beyond))
     {
       continue;
     }
-    const double w = this->Impl->Weight(edge);
+    const double w = this->Impl->Weight(edge, beyond);
     acc += rest * w * h;
     rest *= 1.0 - w;
     if (rest <= 0.0)
@@ -626,7 +644,8 @@ double ElevationModel::Resolution(double lon, double lat) const
   for (const auto& s : this->Impl->Sources)
   {
     double h, edge;
-    if (Sample(*s, lon, lat, h, edge))
+    bool beyond;
+    if (Sample(*s, lon, lat, h, edge, beyond) && !beyond)
     {
       return s->Spacing;
     }

@@ -5,24 +5,38 @@
  * finer one winning where they overlap and blended across its edge.
  *
  * A source is any raster GDAL opens with a coordinate system (SRTM `.hgt`,
- * GeoTIFF, VRT, ...) or a USGS native ASCII DEM (`.dem`, read with
+ * GeoTIFF, VRT, ...; band 1) or a USGS native ASCII DEM (`.dem`, read with
  * MiniBayUSGSDEM.h's parser and georeferenced as vtkMiniBayTerrainSource
- * does, so the quads keep their measured accuracy). Each source is read
- * whole into memory once (at most MaxPostsPerSource posts) and sampled
- * bilinearly on its own post grid, after mapping WGS84 lon/lat into the
- * source's coordinate system (PROJ through GDAL/OGR for rasters,
- * GeographicLib for the DEMs).
+ * does, so the quads keep their measured accuracy). DEMs that share a UTM
+ * grid (zone, datum, spacing) join one mosaic source (MiniBayDEMMosaic.h),
+ * so the quads' common edge is seamless and not feathered. Each source is
+ * read whole into memory once (at most MaxPostsPerSource posts, checked
+ * before reading) and sampled bilinearly on its own post grid (posts at the
+ * pixels' centres), after mapping WGS84 lon/lat into the source's
+ * coordinate system: none for geographic WGS84 rasters (SRTM), an
+ * OGRCoordinateTransformation (PROJ, traditional GIS axis order, one per
+ * source behind a mutex) for other rasters, MiniBayGeodesy (datum shift,
+ * UTM) for the DEMs.
  *
- * Where several sources cover a point, the finest (smallest post spacing)
- * wins; within FeatherWidth of its edge (its valid area's edge: the raster's
- * border or the start of its voids) its weight falls smoothly to zero, so
- * the coarser source takes over without a step. No-data posts, NaN and
- * heights outside [-500, 9000] m are voids: they take no weight.
+ * Blend: sources are ordered finest (smallest post spacing) first. A
+ * source's weight at a point is smoothstep(d / FeatherWidth), d the
+ * distance in meters from its valid area's edge (a chamfer distance over
+ * its posts, interpolated bilinearly), and
+ * h = w1 h1 + (1 - w1) (w2 h2 + (1 - w2) (...)), divided by the total weight
+ * 1 - (1 - w1)(1 - w2)... so that where only one source reaches, it answers
+ * alone up to its edge. The valid area ends at voids and one post beyond
+ * the raster's border (the border posts are extended that far, their
+ * weight falling to zero): two rasters that share their border posts (the
+ * SRTM tiles, whose copies of the shared posts differ by up to 1 m) overlap
+ * by a post either side and blend there without a step. No-data posts, NaN
+ * and heights outside [-500, 9000] m are voids: they take no weight. A
+ * FeatherWidth of 0 switches hard: the finest source covering a point wins.
  *
  * Height() is const and thread-safe (the tiles are built on worker threads).
  *
- * Errors (a file missing or unreadable, no coordinate system, too large,
- * no valid post) throw std::runtime_error with one line naming the file.
+ * Errors (a file missing or unreadable, no coordinate system or
+ * geotransform, too large, no valid post) throw std::runtime_error with one
+ * line naming the file; the model is then unchanged.
  */
 #ifndef MiniBayElevationModel_h
 #define MiniBayElevationModel_h
@@ -57,7 +71,7 @@ public:
   double GetSourceSpacing(int i) const;
   void GetSourceBox(int i, double box[4]) const;
 
-  /// Width of the blend across a finer source's edge, meters. Default 1000; clamped to [0, 1e5].
+  /// Width of the blend across a finer source's edge, meters. Default 1000; clamped to [0, 1e5] (NaN: 0).
   void SetFeatherWidth(double meters);
   double GetFeatherWidth() const;
 
@@ -74,7 +88,11 @@ public:
    * Attach a shared model to a data object (a terrain polydata travelling on
    * a terrain port): MiniBayTerrainProbe::For() then answers heights from
    * the model itself instead of the polydata's triangles. The polydata's own
-   * points stay as they are (VerticesNear still lists them).
+   * points stay as they are (VerticesNear still lists them). The field data
+   * (an int array `MiniBayElevationModel`) holds an id in a process-wide
+   * registry of weak references: the stamp does not keep the model alive,
+   * and FromFieldData returns null once every owner (the tile sources, the
+   * world) has let it go.
    */
   static void StampFieldData(vtkDataObject* data, const std::shared_ptr<const ElevationModel>& model);
   /// The model stamped on `data`, or null.

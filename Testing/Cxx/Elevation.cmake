@@ -9,8 +9,9 @@ minibay_add_cxx_tests(MiniBayElevationTests
     TestMiniBayElevationBlend
     TestMiniBayElevationSRTM
     TestMiniBayElevationBadInput
+    TestMiniBayElevationProjected
     TestMiniBayTerrainTile
     TestMiniBayTerrainTileBadInput
-  LIBS MiniBay::Terrain MiniBay::Core VTK::CommonDataModel VTK::CommonExecutionModel
+  LIBS MiniBay::Terrain MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::FiltersCore GDAL::GDAL
   LABELS terrain)

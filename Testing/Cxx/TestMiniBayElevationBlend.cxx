@@ -31,11 +31,11 @@ struct Profile
 
 /// Samples along a meridian from lat0 to lat1 every 10 m.
 Profile Walk(const minibay::ElevationModel& blend, const minibay::ElevationModel& quads,
-  const minibay::ElevationModel& srtm, double lon, double lat0, double lat1)
+  const minibay::ElevationModel& srtm, double lon, double lat0, double lat1, bool verbose)
 {
   Profile p;
   const double dlat = 10.0 / MetersPerDegree;
-  const double dwMax = 1.5 * 1.1 * 10.0 / blend.GetFeatherWidth();
+  const double dwMax = 1.5 * 1.1 * 10.0 / 1000.0; // the 1 km feather
   double prev = 0.0, prevA = 0.0, prevB = 0.0;
   bool prevHasA = false;
   for (double lat = lat0; lat <= lat1; lat += dlat, ++p.Samples)
@@ -47,7 +47,7 @@ Profile Walk(const minibay::ElevationModel& blend, const minibay::ElevationModel
     if (hasA)
     {
       p.RawStep = a - b; // the last sample inside the quads (the walk goes north into them)
-      if (!prevHasA)
+      if (!prevHasA && verbose)
       {
         std::cout << "  quads start at lat " << lat << ": raw step quads - SRTM " << a - b
                   << " m\n";
@@ -103,11 +103,13 @@ int TestMiniBayElevationBlend(int argc, char* argv[])
   MINIBAY_CHECK_NEAR(blend.GetFeatherWidth(), 1000.0, 0.0);
 
   int failures = 0;
+  double hardExcess = 0.0;
   for (double lon : { -122.47, -122.44, -122.41 })
   {
     std::cout << "profile at lon " << lon << ":\n";
-    const Profile p = Walk(blend, quads, srtm, lon, 37.605, 37.650);
-    const Profile h = Walk(hard, quads, srtm, lon, 37.605, 37.650);
+    const Profile p = Walk(blend, quads, srtm, lon, 37.605, 37.650, true);
+    const Profile h = Walk(hard, quads, srtm, lon, 37.605, 37.650, false);
+    hardExcess = std::max(hardExcess, h.LargestExcess);
     std::cout << "  " << p.Samples << " samples 10 m apart: largest jump blended " << p.LargestJump
               << " m (excess over the bound " << p.LargestExcess << " m), without the feather "
               << h.LargestJump << " m\n";
@@ -117,6 +119,10 @@ int TestMiniBayElevationBlend(int argc, char* argv[])
       ++failures;
     }
   }
+
+  // The check sees a step: without the feather, the same profiles break the bound.
+  std::cout << "without the feather the largest excess over the bound is " << hardExcess << " m\n";
+  MINIBAY_CHECK(hardExcess > 1.0);
 
   // The SRTM tiles share their edge posts: no step where four of them meet.
   const std::string dir = minibay_test::Env("MINIBAY_SRTM_DIR") + "/";

@@ -75,8 +75,8 @@ int TestMiniBayElevationSRTM(int, char*[])
   h = Highest(model, -122.5961, 37.9236, 6);
   std::cout << "Mount Tamalpais " << h << " m (README: 783 m)\n";
   MINIBAY_CHECK_NEAR(h, 783.0, 0.5);
-  // Twin Peaks, 37.7516 N 122.4477 W.
-  MINIBAY_CHECK(model.Height(Post(-122.4477), Post(37.7516), h));
+  // Twin Peaks, 37.7544 N 122.4477 W.
+  MINIBAY_CHECK(model.Height(Post(-122.4477), Post(37.7544), h));
   std::cout << "Twin Peaks " << h << " m (README: 251 m)\n";
   MINIBAY_CHECK_NEAR(h, 251.0, 0.5);
   // Off the tiles: no height; the Bay (no bathymetry): 0.
