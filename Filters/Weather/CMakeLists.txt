@@ -1,4 +1,4 @@
-# MiniBay::Weather: forecast grids read with GDAL onto the scene frame, and
+# MiniBay::Weather: forecast grids (GRIB2, netCDF) read with GDAL onto the scene frame, and
 # the marine layer baked from their cloud cover.
 set(weather_classes
   vtkMiniBayWeatherReader
