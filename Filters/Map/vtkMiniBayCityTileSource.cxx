@@ -527,6 +527,9 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
   }
   if (r.ReadMap && in.Roads->GetOutput()->GetNumberOfLines() > 0)
   {
+    // Coarser levels sample the ribbons more sparsely: a quarter of the level's error.
+    const double levelError = AutomaticMinimumBuildingHeight(this->TileZ, this->TileY, this->DataZoom);
+    in.Drape->SetSampleSpacing(std::max(minibay::DrapeParameters::SampleSpacing.Default, levelError / 4));
     in.Drape->SetInputConnection(0, in.Roads->GetOutputPort());
     in.Drape->SetInputData(1, terrain);
     if (!in.Run(in.Drape, error))

@@ -20,7 +20,9 @@
  *   `BuildingId` is the footprint's `SourceId` (vtkMiniBayMapLayerReader:
  *   its data tile and index there), the same whatever tile or level built
  *   it, and `Height` etc. as vtkMiniBayBuildings writes them;
- * - port 2, the roads: vtkMiniBayDrape ribbons on the terrain.
+ * - port 2, the roads: vtkMiniBayDrape ribbons on the terrain, sampled
+ *   every 3 m at DataZoom and every quarter of the level's error (tile
+ *   width / 256) at coarser levels.
  *
  * Levels. A tile at DataZoom reads its own data tile. A coarser tile reads
  * every data tile inside it (its bounds shrunk by 1e-9 degrees, so no

@@ -7,5 +7,6 @@ minibay_add_cxx_tests(MiniBayCityTileTests
     TestMiniBayCityTileChildren
     TestMiniBayCityTileCut
     TestMiniBayCityTileBadData
+    TestMiniBayCityTileCoarse
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
