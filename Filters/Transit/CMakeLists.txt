@@ -10,11 +10,13 @@ set(nowrap_headers
 set(private_headers
   MiniBayGTFSFeed.h
   MiniBayGTFSSchedule.h
-  MiniBayGTFSServiceDay.h)
+  MiniBayGTFSServiceDay.h
+  MiniBayTransitSharedTrack.h)
 set(sources
   MiniBayGTFSFeed.cxx
   MiniBayGTFSSchedule.cxx
-  MiniBayGTFSServiceDay.cxx)
+  MiniBayGTFSServiceDay.cxx
+  MiniBayTransitSharedTrack.cxx)
 
 vtk_module_add_module(MiniBay::Transit
   CLASSES ${classes}

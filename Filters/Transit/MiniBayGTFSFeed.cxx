@@ -651,10 +651,14 @@ void ReadRoutes(const Table& t, Feed& feed, Warnings& warnings)
 {
   const int cid = t.Require("route_id"), cshort = t.Column("route_short_name"),
             clong = t.Column("route_long_name"), ctype = t.Column("route_type"),
-            ccolor = t.Column("route_color");
+            ccolor = t.Column("route_color"), csort = t.Column("route_sort_order");
   for (size_t r = 0; r < t.Rows.size(); ++r)
   {
     Route route;
+    if (!t.Get(r, csort).empty() && (!ToInt(t.Get(r, csort), route.SortOrder) || route.SortOrder < 0))
+    {
+      t.Fail(r, csort, "'" + t.Get(r, csort) + "' is not a non-negative integer");
+    }
     route.Id = t.Get(r, cid);
     if (route.Id.empty())
     {

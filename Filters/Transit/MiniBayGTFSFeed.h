@@ -111,6 +111,7 @@ struct Route
   std::array<double, 3> Color{ { 0.5, 0.5, 0.5 } }; ///< route_color in [0, 1] (default grey)
   bool HasColor = false;
   int Type = 1;
+  int SortOrder = -1; ///< route_sort_order (-1 if absent: after the routes that give one)
   /// ShortName, else LongName, else Id.
   std::string DisplayName() const;
 };

@@ -21,6 +21,18 @@ namespace TransitLinesParameters
 constexpr Parameter Width{ "Width", "width", "m", 30.0, 0.1, 10000.0, false, false };
 constexpr Parameter Height{ "Height", "height", "m", 2.0, -100.0, 10000.0, false, false };
 
+/**
+ * Meters between neighbouring routes' lines where they share track
+ * (MiniBayTransitSharedTrack.h); 0 (default) draws every line on its track,
+ * as before. vtkMiniBayGTFSReader takes the same value for its trains.
+ */
+constexpr Parameter SharedTrackSpacing{ "SharedTrackSpacing", "sharedTrackSpacing", "m", 0.0, 0.0,
+  1000.0, false, false };
+/// Meters within which two routes' lines share track.
+constexpr Parameter SharedTrackTolerance{ "SharedTrackTolerance", "sharedTrackTolerance", "m", 5.0,
+  0.01, 100.0, false, false };
+
+// SharedTrackSpacing and SharedTrackTolerance join All with their ParaView properties.
 constexpr const Parameter* All[] = { &Width, &Height };
 }
 }

@@ -17,6 +17,7 @@
 
 #include "MiniBayModelsParameters.h" // For minibay::TrainParameters, shared with the train source
 #include "MiniBayParameter.h"        // For minibay::Parameter
+#include "MiniBayTransitLinesParameters.h" // For the shared-track parameters, the lines' own
 
 namespace minibay
 {
@@ -31,6 +32,9 @@ constexpr Parameter TrackOffset{ "TrackOffset", "trackOffset", "m", 2.0, -10.0, 
   false };
 inline constexpr const Parameter& Acceleration = TrainParameters::Acceleration;
 constexpr Parameter MaxSpeed{ "MaxSpeed", "maxSpeed", "m/s", 150.0, 0.1, 150.0, false, false };
+/// The lines' shared-track spacing and tolerance: trains and ribbons agree only with the same values.
+inline constexpr const Parameter& SharedTrackSpacing = TransitLinesParameters::SharedTrackSpacing;
+inline constexpr const Parameter& SharedTrackTolerance = TransitLinesParameters::SharedTrackTolerance;
 constexpr Parameter TimeStep{ "TimeStep", nullptr, "s", 60.0, 1.0, 3600.0, false, false };
 
 constexpr const Parameter* All[] = { &NumberOfCars, &CarLength, &CarGap, &BogieSpacing,

@@ -5,6 +5,7 @@
 #include "MiniBayGTFSFeed.h"
 #include "MiniBayGTFSSchedule.h"
 #include "MiniBayTerrainProbe.h"
+#include "MiniBayTransitSharedTrack.h"
 #include "vtkMiniBayFrame.h"
 
 #include "vtkCellArray.h"
@@ -55,6 +56,10 @@ struct vtkMiniBayGTFSReader::Internals
   // Network and stations do not change with time: built once per geometry and route choice.
   std::string StaticKey;
   vtkSmartPointer<vtkPolyData> Network, Stations;
+  std::vector<std::pair<int, int>> NetworkCells; // track and route of each Network cell
+  // Each (track, route)'s line where routes share track (none: on the track), per static key and spacing.
+  std::string SharedKey;
+  std::map<std::pair<int, int>, minibay::transit::OffsetLine> TrackLines;
 };
 
 //------------------------------------------------------------------------------
@@ -337,52 +342,65 @@ std::array<double, 3> OnGround(vtkMiniBayFrame* frame, const minibay::TerrainPro
   return p;
 }
 
-/// Network: the tracks of the selected routes' trips, one polyline each.
-vtkSmartPointer<vtkPolyData> NetworkOf(const gtfs::Feed& feed, const gtfs::Schedule& schedule,
-  const std::vector<bool>& routeOn, vtkMiniBayFrame* frame)
+/// The selected routes running on each track, in the order of their first trips.
+std::vector<std::vector<int>> TrackRoutes(
+  const gtfs::Feed& feed, const gtfs::Schedule& schedule, const std::vector<bool>& routeOn)
 {
-  const auto& tracks = schedule.Tracks();
-  std::vector<int> trackRoute(tracks.size(), -1);
+  std::vector<std::vector<int>> trackRoutes(schedule.Tracks().size());
   for (size_t ti = 0; ti < feed.Trips.size(); ++ti)
   {
     const int r = feed.Trips[ti].Route;
-    int& tr = trackRoute[schedule.PatternOf(static_cast<int>(ti)).Track];
-    if (routeOn[r] && tr < 0)
+    auto& on = trackRoutes[schedule.PatternOf(static_cast<int>(ti)).Track];
+    if (routeOn[r] && std::find(on.begin(), on.end(), r) == on.end())
     {
-      tr = r;
+      on.push_back(r);
     }
   }
+  return trackRoutes;
+}
+
+/// Network: one polyline per track and selected route on it (`cells`: each one's track and route).
+vtkSmartPointer<vtkPolyData> NetworkOf(const gtfs::Feed& feed, const gtfs::Schedule& schedule,
+  const std::vector<bool>& routeOn, vtkMiniBayFrame* frame, std::vector<std::pair<int, int>>& cells)
+{
+  cells.clear();
+  const auto& tracks = schedule.Tracks();
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
   auto routeId = StringArray("RouteId"), routeName = StringArray("RouteName"),
        shapeId = StringArray("ShapeId");
   auto color = ColorArray();
+  vtkNew<vtkIntArray> sortOrder;
+  sortOrder->SetName("RouteSortOrder");
+  const auto trackRoutes = TrackRoutes(feed, schedule, routeOn);
   for (size_t k = 0; k < tracks.size(); ++k)
   {
-    if (trackRoute[k] < 0)
+    for (const int r : trackRoutes[k])
     {
-      continue;
+      const auto& P = tracks[k].Geometry.Points();
+      lines->InsertNextCell(static_cast<int>(P.size()));
+      for (const auto& p : P)
+      {
+        lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
+      }
+      const auto& route = feed.Routes[r];
+      cells.emplace_back(static_cast<int>(k), r);
+      sortOrder->InsertNextValue(route.SortOrder);
+      routeId->InsertNextValue(route.Id);
+      routeName->InsertNextValue(route.DisplayName());
+      shapeId->InsertNextValue(tracks[k].Shape >= 0 ? feed.Shapes[tracks[k].Shape].Id : "");
+      InsertColor(color, route.Color);
     }
-    const auto& P = tracks[k].Geometry.Points();
-    lines->InsertNextCell(static_cast<int>(P.size()));
-    for (const auto& p : P)
-    {
-      lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
-    }
-    const auto& route = feed.Routes[trackRoute[k]];
-    routeId->InsertNextValue(route.Id);
-    routeName->InsertNextValue(route.DisplayName());
-    shapeId->InsertNextValue(tracks[k].Shape >= 0 ? feed.Shapes[tracks[k].Shape].Id : "");
-    InsertColor(color, route.Color);
   }
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->SetPoints(pts);
   out->SetLines(lines);
-  out->GetCellData()->AddArray(routeId);
-  out->GetCellData()->AddArray(routeName);
-  out->GetCellData()->AddArray(shapeId);
-  out->GetCellData()->AddArray(color);
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ routeId, routeName, shapeId, color, sortOrder })
+  {
+    out->GetCellData()->AddArray(a);
+  }
   frame->StampFieldData(out);
   return out;
 }
@@ -492,11 +510,46 @@ void vtkMiniBayGTFSReader::UpdateNetworkAndStations(vtkMiniBayFrame* frame)
   }
   vtkNew<vtkGenericCell> cell;
   const minibay::TerrainProbe* probe = impl.Probe.get();
-  impl.Network = NetworkOf(feed, impl.Schedule, routeOn, frame);
+  impl.Network = NetworkOf(feed, impl.Schedule, routeOn, frame, impl.NetworkCells);
   impl.Stations = StationsOf(
     feed, routeOn,
     [&](double lon, double lat) { return OnGround(frame, probe, cell, lon, lat); }, frame);
   impl.StaticKey = staticKey;
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayGTFSReader::UpdateSharedTrack()
+{
+  Internals& impl = *this->Impl;
+  // The Network's lines moved side by side: the same function, on the same polylines, as the ribbons.
+  std::ostringstream key;
+  key.precision(17);
+  key << impl.StaticKey << "|" << this->SharedTrackSpacing << "|" << this->SharedTrackTolerance;
+  if (impl.SharedKey == key.str())
+  {
+    return 1;
+  }
+  impl.SharedKey.clear();
+  impl.TrackLines.clear();
+  if (!(this->SharedTrackSpacing == 0))
+  {
+    try
+    {
+      auto lines = minibay::transit::OffsetNetwork(
+        impl.Network, { this->SharedTrackSpacing, this->SharedTrackTolerance });
+      for (size_t c = 0; c < lines.size(); ++c)
+      {
+        impl.TrackLines[impl.NetworkCells[c]] = std::move(lines[c]);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< impl.Feed.Source << ": Network " << e.what() << ".");
+      return 0;
+    }
+  }
+  impl.SharedKey = key.str();
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -531,11 +584,16 @@ void vtkMiniBayGTFSReader::FillTrainsAndCars(
   {
     const gtfs::Trip& trip = feed.Trips[train.Trip];
     const gtfs::Route& route = feed.Routes[trip.Route];
-    const auto& track = tracks[impl.Schedule.PatternOf(train.Trip).Track].Geometry;
+    const int ti = impl.Schedule.PatternOf(train.Trip).Track;
+    const auto& track = tracks[ti].Geometry;
+    const auto found = impl.TrackLines.find({ ti, trip.Route });
+    const minibay::transit::OffsetLine* line =
+      found == impl.TrackLines.end() ? nullptr : &found->second;
+    auto at = [&track, line](double s, double q[3]) { line ? line->At(s, q) : track.At(s, q); };
     double p[3], a[3], b[3], f[3], h, pi;
-    track.At(train.Distance, p);
-    track.At(train.Distance + this->BogieSpacing / 2, a);
-    track.At(train.Distance - this->BogieSpacing / 2, b);
+    at(train.Distance, p);
+    at(train.Distance + this->BogieSpacing / 2, a);
+    at(train.Distance - this->BogieSpacing / 2, b);
     for (int k = 0; k < 3; ++k)
     {
       f[k] = a[k] - b[k];
@@ -553,8 +611,7 @@ void vtkMiniBayGTFSReader::FillTrainsAndCars(
 
     const auto cars = impl.RouteCars.find(route.Id);
     const int n = cars != impl.RouteCars.end() ? cars->second : this->NumberOfCars;
-    minibay::train::PlaceCars(
-      [&track](double s, double q[3]) { track.At(s, q); }, train.Distance, n, geometry, poses);
+    minibay::train::PlaceCars(at, train.Distance, n, geometry, poses);
     for (int c = 0; c < n; ++c)
     {
       minibay::train::CarPose& pose = poses[c];
@@ -625,6 +682,10 @@ int vtkMiniBayGTFSReader::RequestData(
     return 0;
   }
   this->UpdateNetworkAndStations(frame);
+  if (!this->UpdateSharedTrack())
+  {
+    return 0;
+  }
   vtkPolyData::GetData(outputVector, NETWORK)->ShallowCopy(impl.Network);
   vtkPolyData::GetData(outputVector, STATIONS)->ShallowCopy(impl.Stations);
 
@@ -675,5 +736,7 @@ void vtkMiniBayGTFSReader::PrintSelf(ostream& os, vtkIndent indent)
      << " m, CarGap: " << this->CarGap << " m, BogieSpacing: " << this->BogieSpacing << " m\n";
   os << indent << "Acceleration: " << this->Acceleration << " m/s^2, MaxSpeed: " << this->MaxSpeed
      << " m/s, TrackOffset: " << this->TrackOffset << " m\n";
+  os << indent << "SharedTrackSpacing: " << this->SharedTrackSpacing
+     << " m, SharedTrackTolerance: " << this->SharedTrackTolerance << " m\n";
   os << indent << "Time: " << this->Time << " s, TimeStep: " << this->TimeStep << " s\n";
 }

@@ -14,12 +14,14 @@
  * TIMESTEPS every TimeStep seconds, so ParaView's Animation View plays the day.
  *
  * Outputs, all polydata in the scene frame (vtkMiniBayFrame, stamped):
- * - 0 **Network**: one polyline per shape (or per stop-to-stop line of the
- *   trips without a shape), cell data `RouteId`, `RouteName`, `ShapeId`
- *   (strings) and `RouteColor` (unsigned char RGB).
+ * - 0 **Network**: one polyline per shape and route running on it (or per
+ *   stop-to-stop line of the trips without a shape), cell data `RouteId`,
+ *   `RouteName`, `ShapeId` (strings), `RouteColor` (unsigned char RGB) and
+ *   `RouteSortOrder` (int, route_sort_order, -1 if none).
  * - 1 **Stations**: one vertex per stop served by a selected route, point
  *   data `StopId`, `StopName`.
- * - 2 **Trains**: one vertex per train running at the time (its middle),
+ * - 2 **Trains**: one vertex per train running at the time (its middle, on
+ *   its route's line: the track, or where SharedTrackSpacing moves it),
  *   point data `TripId`, `RouteId`, `NextStopId` (strings), `Heading`
  *   (degrees clockwise from north, along the track), `Speed` (m/s),
  *   `DistanceAlong` (m along its track), `RouteColor`, `RunIndex` (the
@@ -185,11 +187,30 @@ public:
    * Sideways offset of the cars from the shape, meters to the right of the
    * direction of travel (GTFS shapes are one centerline for both tracks).
    * Default 2 (BART's tracks are about 4 m apart), -10..10. The Trains
-   * output stays on the centerline.
+   * output stays on the route's line.
    */
   vtkSetClampMacro(TrackOffset, double, minibay::GTFSReaderParameters::TrackOffset.Min,
     minibay::GTFSReaderParameters::TrackOffset.Max);
   vtkGetMacro(TrackOffset, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where routes share track, their trains run side by side on the lines
+   * vtkMiniBayTransitLines draws with the same SharedTrackSpacing and
+   * SharedTrackTolerance (meters; MiniBayTransitSharedTrack.h, the one rule
+   * for both, applied to the Network output): give both classes the same
+   * values. Spacing default 0 (trains on the track), 0..1000; tolerance
+   * default 5, 0.01..100.
+   */
+  vtkSetClampMacro(SharedTrackSpacing, double,
+    minibay::GTFSReaderParameters::SharedTrackSpacing.Min,
+    minibay::GTFSReaderParameters::SharedTrackSpacing.Max);
+  vtkGetMacro(SharedTrackSpacing, double);
+  vtkSetClampMacro(SharedTrackTolerance, double,
+    minibay::GTFSReaderParameters::SharedTrackTolerance.Min,
+    minibay::GTFSReaderParameters::SharedTrackTolerance.Max);
+  vtkGetMacro(SharedTrackTolerance, double);
   ///@}
 
   ///@{
@@ -266,6 +287,8 @@ protected:
   double Acceleration = minibay::GTFSReaderParameters::Acceleration.Default;
   double MaxSpeed = minibay::GTFSReaderParameters::MaxSpeed.Default;
   double TrackOffset = minibay::GTFSReaderParameters::TrackOffset.Default;
+  double SharedTrackSpacing = minibay::GTFSReaderParameters::SharedTrackSpacing.Default;
+  double SharedTrackTolerance = minibay::GTFSReaderParameters::SharedTrackTolerance.Default;
   double Time = 8 * 3600.0;
   double TimeStep = minibay::GTFSReaderParameters::TimeStep.Default;
   double TimeRange[2] = { 0, 0 };
@@ -293,6 +316,7 @@ private:
    */
   int UpdateTracks(vtkMiniBayFrame* frame, vtkPolyData* terrain);
   void UpdateNetworkAndStations(vtkMiniBayFrame* frame);
+  int UpdateSharedTrack();
   void FillTrainsAndCars(vtkMiniBayFrame* frame, vtkPolyData* trainsOut, vtkPolyData* carsOut);
   ///@}
 

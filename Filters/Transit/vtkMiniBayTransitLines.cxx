@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMiniBayTransitLines.h"
 
+#include "MiniBayTransitSharedTrack.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
@@ -8,6 +10,7 @@
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRibbonFilter.h>
 #include <vtkSmartPointer.h>
@@ -16,6 +19,7 @@
 #include <vtkTubeFilter.h>
 
 #include <cmath>
+#include <exception>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayTransitLines);
@@ -73,6 +77,29 @@ vtkSmartPointer<vtkPolyData> SplitAtReversals(vtkPolyData* in)
   return out;
 }
 
+/// The polylines of `in` moved to their routes' places where they share track; cell data kept.
+vtkSmartPointer<vtkPolyData> SideBySide(vtkPolyData* in, const minibay::transit::SharedTrackOptions& o)
+{
+  const auto offset = minibay::transit::OffsetNetwork(in, o);
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  for (const auto& line : offset)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(line.Points.size()));
+    for (const auto& p : line.Points)
+    {
+      lines->InsertCellPoint(pts->InsertNextPoint(p.data()));
+    }
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(pts);
+  out->SetLines(lines);
+  out->GetCellData()->ShallowCopy(in->GetCellData());
+  out->GetFieldData()->ShallowCopy(in->GetFieldData());
+  return out;
+}
+
 /// The filter that sweeps lines into a style's surface, `width` across.
 vtkSmartPointer<vtkPolyDataAlgorithm> NewSweep(int style, double width)
 {
@@ -104,10 +131,23 @@ int vtkMiniBayTransitLines::RequestData(
                                                           << this->Height << ").");
     return 0;
   }
+  vtkSmartPointer<vtkPolyData> lines = input;
+  if (!(this->SharedTrackSpacing == 0)) // NaN included: OffsetNetwork names it
+  {
+    try
+    {
+      lines = SideBySide(input, { this->SharedTrackSpacing, this->SharedTrackTolerance });
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what() << ".");
+      return 0;
+    }
+  }
   vtkNew<vtkTransform> lift;
   lift->Translate(0, 0, this->Height);
   vtkNew<vtkTransformPolyDataFilter> up;
-  up->SetInputData(SplitAtReversals(input));
+  up->SetInputData(SplitAtReversals(lines));
   up->SetTransform(lift);
   vtkSmartPointer<vtkPolyDataAlgorithm> sweep = NewSweep(this->Style, this->Width);
   sweep->SetInputConnection(up->GetOutputPort());
@@ -125,4 +165,6 @@ void vtkMiniBayTransitLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Style: " << (this->Style == TUBE ? "TUBE" : "RIBBON") << "\n";
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Height: " << this->Height << "\n";
+  os << indent << "SharedTrackSpacing: " << this->SharedTrackSpacing
+     << " m, SharedTrackTolerance: " << this->SharedTrackTolerance << " m\n";
 }

@@ -14,7 +14,17 @@
  * drawing them directly (ParaView: Map Scalars off) shows every line in its
  * route color. Field data (the frame origin) is passed.
  *
- * A Width or Height that is not finite fails the request with an error.
+ * Where several routes run along the same track (their lines within
+ * SharedTrackTolerance meters and near parallel over a stretch), each route's
+ * line moves sideways so the routes lie side by side, SharedTrackSpacing
+ * meters apart, in a stable order (route_sort_order, then route_id: the
+ * `RouteSortOrder` and `RouteId` cell arrays), as a transit map draws them;
+ * vtkMiniBayGTFSReader runs its trains on the same lines with the same two
+ * values (MiniBayTransitSharedTrack.h, one function for both).
+ *
+ * A Width, Height, SharedTrackSpacing or SharedTrackTolerance that is not
+ * finite fails the request with an error, and so, with a spacing, does a
+ * line of zero length (naming its cell and route).
  *
  * @sa vtkMiniBayGTFSReader, vtkRibbonFilter, vtkTubeFilter
  */
@@ -61,6 +71,25 @@ public:
   vtkGetMacro(Height, double);
   ///@}
 
+  ///@{
+  /**
+   * Meters between neighbouring routes' lines where they share track,
+   * 0..1000. Default 0: every line on its own track (the pictures before
+   * this property); the ribbon Width draws them edge to edge.
+   */
+  vtkSetClampMacro(SharedTrackSpacing, double, minibay::TransitLinesParameters::SharedTrackSpacing.Min,
+    minibay::TransitLinesParameters::SharedTrackSpacing.Max);
+  vtkGetMacro(SharedTrackSpacing, double);
+  ///@}
+
+  ///@{
+  /// Meters within which two routes' lines share track, 0.01..100. Default 5.
+  vtkSetClampMacro(SharedTrackTolerance, double,
+    minibay::TransitLinesParameters::SharedTrackTolerance.Min,
+    minibay::TransitLinesParameters::SharedTrackTolerance.Max);
+  vtkGetMacro(SharedTrackTolerance, double);
+  ///@}
+
 protected:
   vtkMiniBayTransitLines() = default;
   ~vtkMiniBayTransitLines() override = default;
@@ -71,6 +100,8 @@ protected:
   int Style = RIBBON;
   double Width = minibay::TransitLinesParameters::Width.Default;
   double Height = minibay::TransitLinesParameters::Height.Default;
+  double SharedTrackSpacing = minibay::TransitLinesParameters::SharedTrackSpacing.Default;
+  double SharedTrackTolerance = minibay::TransitLinesParameters::SharedTrackTolerance.Default;
 
 private:
   vtkMiniBayTransitLines(const vtkMiniBayTransitLines&) = delete;

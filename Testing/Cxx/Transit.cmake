@@ -16,13 +16,15 @@ minibay_add_cxx_tests(MiniBayTransitTests
     TestMiniBayGTFSDaylightSaving
     TestMiniBayGTFSFrequencies
     TestMiniBayTransitLines
+    TestMiniBayTransitLinesSharedTrack
   LIBS MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds VTK::CommonDataModel VTK::CommonCore
   LABELS transit)
 # The tests use the plain-C++ cores (private headers) and write zips with libzip.
 target_include_directories(MiniBayTransitTests PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters/Core" "${PROJECT_SOURCE_DIR}/Filters/Terrain" "${PROJECT_SOURCE_DIR}/Filters/Models" "${PROJECT_SOURCE_DIR}/Filters/Clouds" "${PROJECT_SOURCE_DIR}/Filters/Transit" "${MINIBAY_LIBZIP_INCLUDE_DIR}")
 target_link_libraries(MiniBayTransitTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY}")
-foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFSReaderBART)
+foreach (_t IN ITEMS TestMiniBayGTFSFeed TestMiniBayGTFSBadInput TestMiniBayGTFSReaderBART
+    TestMiniBayTransitLinesSharedTrack)
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 endforeach ()
 
