@@ -2,6 +2,7 @@
 #include "vtkMiniBayCityTileSource.h"
 
 #include "MiniBayMercator.h"
+#include "MiniBayTerrainProbe.h"
 #include "MiniBayTiles.h"
 #include "vtkMiniBayBuildings.h"
 #include "vtkMiniBayDrape.h"
@@ -27,6 +28,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -41,6 +43,8 @@ namespace
 constexpr double Hair = 1e-9;
 /// A wall is on a cut line when its corners are this close to it (m).
 constexpr double CutTolerance = 1e-3;
+/// Spacing (m) of the ground samples along a cut.
+constexpr double CutSampleSpacing = 1.0;
 /// The reader's limit of data tiles per read (vtkMiniBayMapLayerReader).
 constexpr int MaximumDataTiles = 4096;
 /// vtkMiniBayBuildings's height limit: a rule above it keeps nothing.
@@ -170,34 +174,10 @@ bool OnCutLine(vtkPolyData* pd, const vtkIdType* pts, vtkIdType npts, const CutL
   return onX || onY;
 }
 
-/// The buildings without their faces on cut lines; BuildingId from FeatureId to SourceId.
-vtkIdType RemoveCutWalls(vtkPolyData* in, vtkPolyData* footprints, const CutLines& lines, vtkPolyData* out)
+/// BuildingId: the footprint's FeatureId in the reader's output, to its SourceId.
+void ToSourceIds(vtkPolyData* out, vtkPolyData* footprints)
 {
-  vtkNew<vtkCellArray> polys;
-  vtkCellData* inCD = in->GetCellData();
   vtkCellData* outCD = out->GetCellData();
-  const vtkIdType first = in->GetNumberOfVerts() + in->GetNumberOfLines();
-  outCD->CopyAllocate(inCD, in->GetNumberOfPolys());
-  vtkIdType removed = 0, kept = 0, cell = first;
-  const vtkIdType* pts = nullptr;
-  vtkIdType npts = 0;
-  vtkCellArray* inPolys = in->GetPolys();
-  for (inPolys->InitTraversal(); inPolys->GetNextCell(npts, pts); ++cell)
-  {
-    if (OnCutLine(in, pts, npts, lines))
-    {
-      ++removed;
-      continue;
-    }
-    polys->InsertNextCell(npts, pts);
-    outCD->CopyData(inCD, cell, kept++);
-  }
-  out->SetPoints(in->GetPoints());
-  out->GetPointData()->ShallowCopy(in->GetPointData());
-  out->SetPolys(polys);
-  outCD->Squeeze();
-
-  // BuildingId: the footprint's FeatureId in the reader's output, to its SourceId.
   auto* ids = vtkIdTypeArray::SafeDownCast(outCD->GetArray("BuildingId"));
   vtkDataArray* feature = footprints->GetCellData()->GetArray("FeatureId");
   vtkDataArray* source = footprints->GetCellData()->GetArray("SourceId");
@@ -215,7 +195,152 @@ vtkIdType RemoveCutWalls(vtkPolyData* in, vtkPolyData* footprints, const CutLine
       ids->SetValue(c, it == toSource.end() ? -1 : it->second);
     }
   }
-  return removed;
+}
+
+/// The faces of one footprint (its BuildingId before SourceIds, and its base).
+using PieceKey = std::pair<vtkIdType, float>;
+
+/// A piece cut by a tile edge: the cut segments' ends (x, y pairs).
+struct CutPiece
+{
+  std::vector<double> Segments; // x0, y0, x1, y1 per segment
+  double Raise = 0.0;
+};
+
+/// Marks the faces on cut lines and collects each cut piece's cut segments.
+std::vector<bool> FindCutWalls(vtkPolyData* in, const CutLines& lines, std::map<PieceKey, CutPiece>& cuts)
+{
+  vtkDataArray* ids = in->GetCellData()->GetArray("BuildingId");
+  vtkDataArray* base = in->GetCellData()->GetArray("Base");
+  std::vector<bool> cut(static_cast<size_t>(in->GetNumberOfPolys()), false);
+  const vtkIdType first = in->GetNumberOfVerts() + in->GetNumberOfLines();
+  const vtkIdType* pts = nullptr;
+  vtkIdType npts = 0, i = 0;
+  vtkCellArray* polys = in->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++i)
+  {
+    if (!OnCutLine(in, pts, npts, lines))
+    {
+      continue;
+    }
+    cut[static_cast<size_t>(i)] = true;
+    if (ids && base && npts == 4)
+    {
+      const PieceKey key(static_cast<vtkIdType>(ids->GetTuple1(first + i)),
+        static_cast<float>(base->GetTuple1(first + i)));
+      double a[3], b[3];
+      in->GetPoint(pts[0], a);
+      in->GetPoint(pts[1], b);
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) < CutTolerance)
+      {
+        in->GetPoint(pts[2], b); // a quad's first edge may be vertical
+      }
+      cuts[key].Segments.insert(cuts[key].Segments.end(), { a[0], a[1], b[0], b[1] });
+    }
+  }
+  return cut;
+}
+
+/// How far each cut piece's roof rises: to the lowest ground along its cut
+/// segments plus its height, the same on both sides of the edge.
+void RoofRaises(vtkPolyData* terrain, std::map<PieceKey, CutPiece>& cuts)
+{
+  const std::shared_ptr<const minibay::TerrainProbe> probe = minibay::TerrainProbe::For(terrain);
+  for (auto& c : cuts)
+  {
+    double low = VTK_DOUBLE_MAX;
+    const std::vector<double>& s = c.second.Segments;
+    for (size_t k = 0; probe && k + 3 < s.size(); k += 4)
+    {
+      const double len = std::hypot(s[k + 2] - s[k], s[k + 3] - s[k + 1]);
+      const int steps = std::max(1, std::min(10000, static_cast<int>(std::ceil(len / CutSampleSpacing))));
+      for (int i = 0; i <= steps; ++i)
+      {
+        const double t = static_cast<double>(i) / steps;
+        double z;
+        if (probe->Height(s[k] + t * (s[k + 2] - s[k]), s[k + 1] + t * (s[k + 3] - s[k + 1]), z))
+        {
+          low = std::min(low, z);
+        }
+      }
+    }
+    c.second.Raise = low < VTK_DOUBLE_MAX ? std::max(0.0, low - c.first.second) : 0.0;
+  }
+}
+
+/// Raises the roof points (z at base + height) of the cut pieces.
+void RaiseRoofs(vtkPolyData* pd, const std::map<PieceKey, CutPiece>& cuts)
+{
+  vtkDataArray* ids = pd->GetCellData()->GetArray("BuildingId");
+  vtkDataArray* base = pd->GetCellData()->GetArray("Base");
+  vtkDataArray* height = pd->GetCellData()->GetArray("Height");
+  if (!ids || !base || !height || cuts.empty())
+  {
+    return;
+  }
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(pd->GetPoints());
+  std::vector<bool> raised(static_cast<size_t>(points->GetNumberOfPoints()), false);
+  const vtkIdType first = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+  const vtkIdType* pts = nullptr;
+  vtkIdType npts = 0, cell = first;
+  vtkCellArray* polys = pd->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++cell)
+  {
+    const float b = static_cast<float>(base->GetTuple1(cell));
+    auto it = cuts.find(PieceKey(static_cast<vtkIdType>(ids->GetTuple1(cell)), b));
+    if (it == cuts.end() || it->second.Raise <= 0.0)
+    {
+      continue;
+    }
+    const double top = base->GetTuple1(cell) + height->GetTuple1(cell);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      double p[3];
+      points->GetPoint(pts[k], p);
+      if (!raised[static_cast<size_t>(pts[k])] && p[2] >= top - 0.01)
+      {
+        p[2] += it->second.Raise;
+        points->SetPoint(pts[k], p);
+        raised[static_cast<size_t>(pts[k])] = true;
+      }
+    }
+  }
+  pd->SetPoints(points);
+}
+
+/// The buildings without their faces on cut lines, cut pieces' roofs
+/// raised to a level both sides share; BuildingId from FeatureId to SourceId.
+vtkIdType RemoveCutWalls(
+  vtkPolyData* in, vtkPolyData* footprints, vtkPolyData* terrain, const CutLines& lines, vtkPolyData* out)
+{
+  std::map<PieceKey, CutPiece> cuts;
+  const std::vector<bool> cut = FindCutWalls(in, lines, cuts);
+  RoofRaises(terrain, cuts);
+  vtkNew<vtkCellArray> polys;
+  vtkCellData* inCD = in->GetCellData();
+  vtkCellData* outCD = out->GetCellData();
+  const vtkIdType first = in->GetNumberOfVerts() + in->GetNumberOfLines();
+  outCD->CopyAllocate(inCD, in->GetNumberOfPolys());
+  vtkIdType kept = 0, i = 0;
+  const vtkIdType* pts = nullptr;
+  vtkIdType npts = 0;
+  vtkCellArray* inPolys = in->GetPolys();
+  for (inPolys->InitTraversal(); inPolys->GetNextCell(npts, pts); ++i)
+  {
+    if (!cut[static_cast<size_t>(i)])
+    {
+      polys->InsertNextCell(npts, pts);
+      outCD->CopyData(inCD, first + i, kept++);
+    }
+  }
+  out->SetPoints(in->GetPoints());
+  out->GetPointData()->ShallowCopy(in->GetPointData());
+  out->SetPolys(polys);
+  outCD->Squeeze();
+  RaiseRoofs(out, cuts);
+  ToSourceIds(out, footprints);
+  return static_cast<vtkIdType>(std::count(cut.begin(), cut.end(), true));
 }
 }
 
@@ -522,7 +647,7 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
     {
       return false;
     }
-    this->NumberOfCutWalls = RemoveCutWalls(in.Extrude->GetOutput(), in.Buildings->GetOutput(), r.Lines, buildings);
+    this->NumberOfCutWalls = RemoveCutWalls(in.Extrude->GetOutput(), in.Buildings->GetOutput(), terrain, r.Lines, buildings);
     this->NumberOfBuildings = in.Extrude->GetNumberOfBuildings();
   }
   if (r.ReadMap && in.Roads->GetOutput()->GetNumberOfLines() > 0)

@@ -40,10 +40,14 @@
  * Seams. The data tiles are clipped to their own extent, so every feature
  * piece belongs to one tile; a building cut by a tile edge is two pieces of
  * the same height attribute. The wall faces of a piece that lie on a data
- * tile's edge (or the edge of a tile deeper than DataZoom) are removed: the
- * two pieces join without an inner wall. Their bases are each piece's
- * lowest ground, so on a slope the roofs of the two pieces can differ by
- * the ground's fall between them.
+ * tile's edge (or the edge of a tile deeper than DataZoom) are removed, and
+ * a cut piece's roof is raised from its own base + height to the lowest
+ * ground along its cut + height when that is higher: both pieces see the
+ * same cut and the same ground along it, so their roofs meet at one level
+ * without a wall or a crack between them. Each piece's walls still reach
+ * down to its own lowest ground (vtkMiniBayBuildings's base), so none
+ * floats; a cut piece can stand up to the ground's fall under it taller
+ * than its height attribute.
  *
  * Missing data tiles are open water (not an error). A data tile that cannot
  * be read gives one warning naming its file and the rest of the tile is

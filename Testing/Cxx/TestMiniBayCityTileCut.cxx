@@ -7,7 +7,8 @@
 // GeoJSON's coordinates are the tiles' rounded to 1e-6 degrees, about 0.1 m),
 // and neither tile keeps a face on the edge line: the walls at the cut are
 // removed (vtkMiniBayBuildings alone on the same data makes them, so the
-// check can fail).
+// check can fail). The two pieces' roofs are level (within 1 cm) although
+// their bases, each piece's lowest ground on the 5 % slope, differ.
 #include "TestMiniBayCityTileCommon.h"
 
 #include "vtkMiniBayBuildings.h"
@@ -35,6 +36,7 @@ struct Footprint
   std::vector<double> Outer; // x, y, 0 triples for vtkPolygon
   double Bounds[6] = { 1e30, -1e30, 1e30, -1e30, 0, 0 };
   double Area = 0, Height = 0, Roofs = 0;
+  double RoofZ[2] = { -1e30, -1e30 }, Base[2] = { 0, 0 }; ///< per tile (west, east)
 };
 
 /// Faces of pd lying on x = edge (all points within 1 cm).
@@ -57,8 +59,9 @@ int FacesOnEdge(vtkPolyData* pd, double edge)
 }
 
 /// Adds the roof area of pd's faces inside each footprint of its height.
-void AddRoofs(vtkPolyData* pd, std::vector<Footprint>& footprints)
+void AddRoofs(vtkPolyData* pd, int side, std::vector<Footprint>& footprints)
 {
+  vtkDataArray* bases = pd->GetCellData()->GetArray("Base");
   vtkDataArray* normals = pd->GetPointData()->GetNormals();
   vtkDataArray* heights = pd->GetCellData()->GetArray("Height");
   vtkCellArray* polys = pd->GetPolys();
@@ -86,6 +89,8 @@ void AddRoofs(vtkPolyData* pd, std::vector<Footprint>& footprints)
         vtkPolygon::PointInPolygon(c, static_cast<int>(f.Outer.size() / 3), f.Outer.data(), f.Bounds, n) == 1)
       {
         f.Roofs += std::abs(RingArea(pd, npts, pts));
+        f.RoofZ[side] = std::max(f.RoofZ[side], pd->GetPoint(pts[0])[2]);
+        f.Base[side] = bases->GetTuple1(cell);
       }
     }
   }
@@ -163,13 +168,15 @@ int TestMiniBayCityTileCut(int, char*[])
   auto right = minibay_test::BuildTile(folder, 14, 2621, 6331);
   vtkPolyData* lb = left->GetOutput(vtkMiniBayCityTileSource::BuildingsPort);
   vtkPolyData* rb = right->GetOutput(vtkMiniBayCityTileSource::BuildingsPort);
-  AddRoofs(lb, footprints);
-  AddRoofs(rb, footprints);
-  double worst = 0;
+  AddRoofs(lb, 0, footprints);
+  AddRoofs(rb, 1, footprints);
+  double worst = 0, worstStep = 0, largestBaseStep = 0;
   for (const Footprint& f : footprints)
   {
     const double err = std::abs(f.Roofs - f.Area) / f.Area;
     worst = std::max(worst, err);
+    worstStep = std::max(worstStep, std::abs(f.RoofZ[0] - f.RoofZ[1]));
+    largestBaseStep = std::max(largestBaseStep, std::abs(f.Base[0] - f.Base[1]));
     if (err > 0.01)
     {
       std::cerr << "footprint at x " << f.Bounds[0] << ".." << f.Bounds[1] << ", y " << f.Bounds[2]
@@ -178,6 +185,11 @@ int TestMiniBayCityTileCut(int, char*[])
   }
   std::cout << "largest roof area error " << 100 * worst << " %\n";
   MINIBAY_CHECK(worst <= 0.01);
+  // The same roof both sides (within 1 cm), though the two pieces' bases
+  // (each one's lowest ground on the sloped terrain) differ.
+  std::cout << "largest roof step " << worstStep << " m, largest base step " << largestBaseStep << " m\n";
+  MINIBAY_CHECK(worstStep <= 0.01);
+  MINIBAY_CHECK(largestBaseStep > 1.0);
 
   // The cut: no face left on the edge; the plain extrusion of one tile has some.
   const int onEdge = FacesOnEdge(lb, edge) + FacesOnEdge(rb, edge);
