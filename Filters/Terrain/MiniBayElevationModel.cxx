@@ -277,6 +277,13 @@ void ReadBand(GDALDataset& ds, const std::string& name, Source& s)
         << ElevationModel::MaxPostsPerSource << " a source may hold.";
     throw Error(name, msg.str());
   }
+  // The heights and the edge distances: two floats a post.
+  const std::uint64_t bytes = static_cast<std::uint64_t>(nx * ny) * 2 * sizeof(float);
+  if (bytes > MemoryLimit() / 2)
+  {
+    throw Error(name, "the raster needs " + FormatBytes(bytes) + ", more than half of the " +
+        FormatBytes(MemoryLimit()) + " this process may use.");
+  }
   s.NX = nx;
   s.NY = ny;
   s.Z.resize(static_cast<size_t>(nx * ny));

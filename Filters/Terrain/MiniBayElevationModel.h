@@ -66,7 +66,9 @@ public:
   /// Add a source (see the file's description). Throws std::runtime_error naming the file.
   void AddFile(const std::string& fileName);
   int GetNumberOfSources() const;
-  /// A source's file name, post spacing (meters, at its centre) and lon/lat box (west, south, east, north).
+  /// A source's file name (a DEM mosaic's first file), post spacing (meters, at its
+  /// centre, the larger axis) and lon/lat box (west, south, east, north) of its posts.
+  /// Sources are numbered in blend order: finest first.
   const std::string& GetSourceFileName(int i) const;
   double GetSourceSpacing(int i) const;
   void GetSourceBox(int i, double box[4]) const;

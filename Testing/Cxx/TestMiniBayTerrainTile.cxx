@@ -275,6 +275,11 @@ int TestMiniBayTerrainTile(int argc, char* argv[])
             << skirtChild << " m deep (scene units)\n";
   MINIBAY_CHECK(shared);
   MINIBAY_CHECK(skirtParent >= 5.0 * 0.99 && skirtChild >= 5.0 * 0.99);
+  for (int c = 0; c < 4; ++c)
+  {
+    // Every child has its skirt, hanging at least the 5 m minimum below its edge.
+    MINIBAY_CHECK(SkirtClearance(Tile(model, 12, 2 * x + (c & 1), 2 * y + (c >> 1)), n) >= 5.0 * 0.99);
+  }
   MINIBAY_CHECK(crack < std::min(skirtParent, skirtChild));
 
   // The error falls with the level.
