@@ -8,5 +8,6 @@ minibay_add_cxx_tests(MiniBayCityTileTests
     TestMiniBayCityTileCut
     TestMiniBayCityTileBadData
     TestMiniBayCityTileCoarse
+    TestMiniBayCityTileDeep
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
