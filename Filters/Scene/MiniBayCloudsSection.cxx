@@ -199,6 +199,11 @@ void CloudsSection::ParseWeather(const nlohmann::json& w, const JsonReader& read
 vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeWeatherSource(const double origin[3]) const
 {
   const WeatherSettings& w = this->Weather;
+  std::string error;
+  if (!CheckInputFile(w.File, 4 * GiB, error))
+  {
+    throw SceneError(this->File + ": clouds.weather.file: " + w.File + ": " + error);
+  }
   vtkNew<vtkMiniBayWeatherReader> reader;
   reader->SetFileName(w.File.c_str());
   reader->SetVariable(w.Variable.c_str());
@@ -256,11 +261,6 @@ void CloudsSection::Build(SceneContext& ctx)
   this->Source = this->MakeSource(ctx.Frame);
   if (this->IsWeather)
   {
-    std::string error;
-    if (!CheckInputFile(this->Weather.File, 4 * GiB, error))
-    {
-      throw SceneError(this->File + ": clouds.weather.file: " + this->Weather.File + ": " + error);
-    }
     auto* layer = vtkMiniBayWeatherCloudSource::SafeDownCast(this->Source);
     if (layer && this->Weather.Terrain && ctx.TerrainHeight)
     {
