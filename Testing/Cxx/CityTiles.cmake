@@ -9,5 +9,6 @@ minibay_add_cxx_tests(MiniBayCityTileTests
     TestMiniBayCityTileBadData
     TestMiniBayCityTileCoarse
     TestMiniBayCityTileDeep
+    TestMiniBayCityTileThreads
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
