@@ -20,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
 #include <atomic>
@@ -66,7 +67,8 @@ constexpr double MinSkirt = 5.0;
 
 /**
  * The models built from file lists, shared by every tile source given the
- * same files and feather width (a model holds the rasters in memory).
+ * same files (unchanged on disk) and feather width: a model holds the
+ * rasters in memory, once.
  */
 std::shared_ptr<const minibay::ElevationModel> SharedModel(
   const std::vector<std::string>& files, double feather, std::string& key)
@@ -76,7 +78,11 @@ std::shared_ptr<const minibay::ElevationModel> SharedModel(
   k << feather;
   for (const auto& f : files)
   {
-    k << '\n' << f;
+    // A file changed on disk (time, size) makes a new model.
+    vtksys::SystemTools::Stat_t st;
+    const bool found = vtksys::SystemTools::Stat(f, &st) == 0;
+    k << '\n' << f << '\t' << (found ? static_cast<long long>(st.st_mtime) : -1) << '\t'
+      << (found ? static_cast<long long>(st.st_size) : -1);
   }
   key = k.str();
   static std::mutex mutex;

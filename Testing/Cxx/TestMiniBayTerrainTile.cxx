@@ -293,6 +293,24 @@ int TestMiniBayTerrainTile(int argc, char* argv[])
     previous = error;
   }
 
+  // From FileNames: one model shared by the tile sources given the same files.
+  {
+    key(12, x, y);
+    vtkNew<vtkMiniBayTerrainTileSource> a, b;
+    for (vtkMiniBayTerrainTileSource* s : { a.Get(), b.Get() })
+    {
+      for (const char* f : { "N37W123.hgt", "N37W122.hgt", "N38W123.hgt", "N38W122.hgt" })
+      {
+        s->AddFileName((dir + "/" + f).c_str());
+      }
+      s->SetTile(12, x, y + 2);
+      s->Update();
+    }
+    MINIBAY_CHECK(a->GetElevationModel() && a->GetElevationModel() == b->GetElevationModel());
+    MINIBAY_CHECK(a->GetOutput()->GetNumberOfPoints() == (n + 1) * (n + 1) + 4 * n);
+    MINIBAY_CHECK(a->GetGeometricError() > 0.0);
+  }
+
   // Open sea west of the data (lon -124): flat sea level, no NaN.
   auto sea = Tile(model, 12, static_cast<int>(mm::XFromLng(-124.0) * 4096), y);
   vtkDataArray* e = sea->GetPointData()->GetArray("Elevation");
