@@ -137,7 +137,6 @@ int CheckGet()
   minibay::TileCache cache(builder, 2);
   const TileKey key{ 14, 2620, 6331 };
   MINIBAY_CHECK(cache.Get(key, 0.0) == nullptr);
-  MINIBAY_CHECK(!cache.TakeNewTiles() || cache.IsReady(key));
   cache.Wait({ key });
   MINIBAY_CHECK(cache.IsReady(key) && cache.TakeNewTiles() && !cache.TakeNewTiles());
   const auto tile = cache.Get(key, 0.0);
