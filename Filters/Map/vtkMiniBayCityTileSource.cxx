@@ -353,7 +353,8 @@ struct vtkMiniBayCityTileSource::Internals
   vtkNew<vtkMiniBayDrape> Drape;
   vtkNew<vtkMiniBayGroundMap> Ground;
   Messages Notes;
-  std::vector<std::string> Warnings;
+  std::vector<std::string> Warnings; ///< ours: the data tiles left out
+  std::vector<std::string> SubNotes; ///< the sub-filters' warnings
 
   Internals()
   {
@@ -379,7 +380,7 @@ struct vtkMiniBayCityTileSource::Internals
   {
     this->Notes.Errors.clear();
     a->Update();
-    this->Warnings.insert(this->Warnings.end(), this->Notes.Warnings.begin(), this->Notes.Warnings.end());
+    this->SubNotes.insert(this->SubNotes.end(), this->Notes.Warnings.begin(), this->Notes.Warnings.end());
     this->Notes.Warnings.clear();
     if (!this->Notes.Errors.empty())
     {
@@ -433,17 +434,29 @@ std::string vtkMiniBayCityTileSource::AutomaticRoadClasses(int z, int dataZoom)
   return classes;
 }
 
+namespace
+{
+void ToStrings(const std::vector<std::string>& lines, vtkStringArray* out)
+{
+  if (out)
+  {
+    out->Reset();
+    for (const std::string& line : lines)
+    {
+      out->InsertNextValue(line);
+    }
+  }
+}
+}
+
 void vtkMiniBayCityTileSource::GetWarnings(vtkStringArray* warnings) const
 {
-  if (!warnings)
-  {
-    return;
-  }
-  warnings->Reset();
-  for (const std::string& w : this->Impl->Warnings)
-  {
-    warnings->InsertNextValue(w);
-  }
+  ToStrings(this->Impl->Warnings, warnings);
+}
+
+void vtkMiniBayCityTileSource::GetNotes(vtkStringArray* notes) const
+{
+  ToStrings(this->Impl->SubNotes, notes);
 }
 
 /// What one run reads: the box, the rules of the level, the cut lines.
@@ -508,6 +521,7 @@ int vtkMiniBayCityTileSource::RequestData(
   this->NumberOfDataTiles = this->NumberOfBadTiles = 0;
   this->NumberOfBuildings = this->NumberOfRoads = this->NumberOfCutWalls = 0;
   this->Impl->Warnings.clear();
+  this->Impl->SubNotes.clear();
   TileRequest request;
   std::string error;
   if (!this->PlanRequest(terrain, request, error) || !this->ReadLayers(request, error))
@@ -611,11 +625,14 @@ bool vtkMiniBayCityTileSource::ReadLayers(const TileRequest& r, std::string& err
   }
   for (const std::string& bad : BadTiles({ in.Buildings, in.Roads, in.Cover, in.Water }))
   {
-    vtkWarningMacro(<< bad << " (left out; the rest of tile " << this->TileZ << "/" << this->TileX
-                    << "/" << this->TileY << " is built)");
+    std::ostringstream line;
+    line << bad << " (left out; the rest of tile " << this->TileZ << "/" << this->TileX << "/"
+         << this->TileY << " is built)";
+    vtkWarningMacro(<< line.str());
+    in.Warnings.push_back(line.str());
     ++this->NumberOfBadTiles;
   }
-  auto& w = in.Warnings;
+  auto& w = in.SubNotes;
   w.erase(std::remove_if(w.begin(), w.end(),
             [](const std::string& s) { return s.find("(tile left out)") != std::string::npos; }),
     w.end());

@@ -51,10 +51,11 @@
  *
  * Missing data tiles are open water (not an error). A data tile that cannot
  * be read gives one warning naming its file and the rest of the tile is
- * built. A TileFolder that is not a folder, a tile key outside its level,
- * or a LandFile that cannot be read fails the request with one error. The
- * sub-filters' own notes (invalid footprints skipped) go to GetWarnings(),
- * not to the output window. Instances share nothing: several may run at
+ * built (GetWarnings() lists these lines). A TileFolder that is not a
+ * folder, a tile key outside its level, or a LandFile that cannot be read
+ * fails the request with one error. The sub-filters' own notes (a few
+ * invalid footprints skipped in most data tiles) go to GetNotes(), not to
+ * the output window. Instances share nothing: several may run at
  * once on different threads.
  *
  * Map data © OpenStreetMap contributors (ODbL): render it with that credit.
@@ -161,8 +162,10 @@ public:
   vtkGetMacro(NumberOfCutWalls, vtkIdType);
   ///@}
 
-  /// The sub-filters' notes of the last run, one line each.
+  /// The warnings of the last run (a data tile left out), one line each, as printed.
   void GetWarnings(vtkStringArray* warnings) const;
+  /// The sub-filters' notes of the last run (invalid footprints skipped...), one line each.
+  void GetNotes(vtkStringArray* notes) const;
 
 protected:
   vtkMiniBayCityTileSource();

@@ -11,6 +11,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkStringArray.h"
 
 #include <fstream>
 #include <sstream>
@@ -121,6 +122,10 @@ int TestMiniBayCityTileBadData(int, char*[])
   MINIBAY_CHECK(log.NumberOfWarnings == 1);
   MINIBAY_CHECK(minibay_test::Count(log.Warnings, "14/2620/6331.pbf") == 1);
   MINIBAY_CHECK(city->GetNumberOfBadTiles() == 1);
+  vtkNew<vtkStringArray> warnings;
+  city->GetWarnings(warnings);
+  MINIBAY_CHECK(warnings->GetNumberOfValues() == 1);
+  MINIBAY_CHECK(minibay_test::Count(warnings->GetValue(0), "14/2620/6331.pbf") == 1);
   auto good = minibay_test::BuildTile(folder, 13, 1310, 3165);
   vtkNew<vtkMiniBayCityTileSource> alone;
   alone->SetInputData(minibay_test::TileTerrain(14, 2621, 6331, 50));
