@@ -229,8 +229,8 @@ struct TileCache::Internals
     }
   }
 
-  /// Drop built tiles, least recently used first, while over the budget.
-  void Evict()
+  /// Drop built tiles, least recently used first, while over the budget; their contents go to `dropped`.
+  void Evict(std::vector<std::shared_ptr<const TileContent>>& dropped)
   {
     if (this->Bytes <= this->Budget)
     {
@@ -253,6 +253,7 @@ struct TileCache::Internals
       this->Bytes -= found->second.Content->Bytes;
       this->Tiles -= 1;
       this->Dropped += 1;
+      dropped.push_back(std::move(found->second.Content));
       this->Entries.erase(found);
     }
   }
@@ -334,10 +335,12 @@ void TileCache::Wait(const std::vector<TileKey>& keys)
 
 void TileCache::EndFrame()
 {
+  // Dropped tiles are freed after the lock is released, so workers and Get() do not wait for it.
+  std::vector<std::shared_ptr<const TileContent>> dropped;
   std::lock_guard<std::mutex> lock(this->Impl->Mutex);
   this->Impl->Cancel();
   this->Impl->Peak = std::max(this->Impl->Peak, this->Impl->Bytes);
-  this->Impl->Evict();
+  this->Impl->Evict(dropped);
   this->Impl->Frame += 1;
 }
 
