@@ -17,10 +17,10 @@
  * a leaf. The result depends only on the view, never on what is loaded, so
  * a still frame is the same on every run.
  *
- * Refinement goes largest sse first (a priority queue; a child errs at most
- * half as much as its parent on screen, since its box lies inside the
- * parent's), so when the maxTiles cap stops it the tiles left coarse are the
- * ones that erred least. Ties break on the tile code: the result is
+ * Refinement goes largest sse first (a priority queue; a child's box lies
+ * inside its parent's, so with errors that shrink with depth a child errs
+ * less on screen than its parent), so when the maxTiles cap stops it the
+ * tiles left coarse are the ones that erred least. Ties break on the tile code: the result is
  * deterministic. The result is sorted by distance, nearest first.
  *
  * ChooseDrawn then replaces what is not ready: a selected tile that is not
@@ -31,9 +31,9 @@
  * descendants) and no hole opens while children load. Where a tile has no
  * built ancestor only the ready selected tiles are drawn.
  *
- * Cost: SelectTiles evaluates Bounds and GeometricError once per tile met
- * (the selected tiles, their ancestors and their culled siblings), CanRefine
- * once per tile whose sse exceeds the maximum; ChooseDrawn asks isReady at
+ * Cost: SelectTiles calls Bounds once per tile met (the selected tiles,
+ * their ancestors and their culled siblings), GeometricError once per tile
+ * in the frustum, CanRefine once per tile whose sse exceeds the maximum; ChooseDrawn asks isReady at
  * most once per key (selected tiles and ancestors).
  */
 #ifndef MiniBayTileSelection_h
