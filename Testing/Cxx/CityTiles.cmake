@@ -12,3 +12,11 @@ minibay_add_cxx_tests(MiniBayCityTileTests
     TestMiniBayCityTileThreads
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
+
+# On the world's terrain tiles (the USGS DEMs): a program of its own, so the
+# tests above build without the terrain tile source.
+minibay_add_cxx_tests(MiniBayCityTileTerrainTests
+  TESTS
+    TestMiniBayCityTileOnTerrain
+  LIBS MiniBay::Map MiniBay::Terrain MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  LABELS map)
