@@ -1,62 +1,63 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiniBayWorldTileBuilder.h"
 
-#include "MiniBayElevationModel.h"
-#include "MiniBayMercator.h"
-#include "vtkMiniBayFrame.h"
+#include "vtkMiniBayCityTileSource.h"
+#include "vtkMiniBayTerrainTileSource.h"
 
-#include <vtkCellArray.h>
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkFloatArray.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyDataNormals.h>
-#include <vtkUnsignedCharArray.h>
+#include <vtkNew.h>
+#include <vtkStringArray.h>
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace minibay
 {
 namespace
 {
-/// A plain color ramp by height (water blue), as TerrainColors.
-void RampColor(double h, bool water, unsigned char rgb[3])
+std::string TileName(const TileKey& key)
 {
-  if (water)
-  {
-    rgb[0] = 40;
-    rgb[1] = 80;
-    rgb[2] = 140;
-    return;
-  }
-  const double t = std::min(std::max(h / 800.0, 0.0), 1.0);
-  rgb[0] = static_cast<unsigned char>(90 + 90 * t);
-  rgb[1] = static_cast<unsigned char>(140 - 20 * t);
-  rgb[2] = static_cast<unsigned char>(60 + 30 * t);
+  return "tile " + std::to_string(key.Z) + "/" + std::to_string(key.X) + "/" + std::to_string(key.Y);
 }
 
-void AddGridTriangles(vtkCellArray* polys, int n)
+/// The first error an algorithm reports, kept from the output window (it runs on a worker).
+class ErrorCatcher
 {
-  for (int j = 0; j < n; ++j)
+public:
+  explicit ErrorCatcher(vtkAlgorithm* algorithm)
   {
-    for (int i = 0; i < n; ++i)
+    this->Command->SetCallback(&ErrorCatcher::OnError);
+    this->Command->SetClientData(&this->Message);
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  /// Throws, naming the tile and the first error, when the run failed.
+  void Check(vtkAlgorithm* algorithm, const TileKey& key, const char* what) const
+  {
+    if (!this->Message.empty() || algorithm->GetErrorCode() != 0)
     {
-      const vtkIdType a = j * (n + 1) + i;
-      const vtkIdType b = a + 1;
-      const vtkIdType c = a + n + 1;
-      const vtkIdType d = c + 1;
-      const vtkIdType t1[3] = { a, c, b };
-      const vtkIdType t2[3] = { b, c, d };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
+      std::string line = this->Message.empty() ? std::string("failed") : this->Message;
+      line = line.substr(0, line.find('\n'));
+      throw std::runtime_error(TileName(key) + ": " + what + ": " + line);
     }
   }
-}
 
-/// The largest z of a layer's points, or the lowest when `low`.
+private:
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* message = static_cast<std::string*>(clientData);
+    if (message->empty() && callData)
+    {
+      *message = static_cast<const char*>(callData);
+    }
+  }
+  vtkNew<vtkCallbackCommand> Command;
+  std::string Message;
+};
+
 void GrowZRange(vtkPolyData* data, double range[2], bool& first)
 {
   if (!data || data->GetNumberOfPoints() == 0)
@@ -69,61 +70,32 @@ void GrowZRange(vtkPolyData* data, double range[2], bool& first)
   range[1] = first ? b[5] : std::max(range[1], b[5]);
   first = false;
 }
+
+vtkSmartPointer<vtkPolyData> NonEmpty(vtkPolyData* data)
+{
+  if (!data || data->GetNumberOfCells() == 0)
+  {
+    return nullptr;
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(data);
+  return copy;
+}
 }
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> BuildTerrainTile(const WorldTileSources& sources, const TileKey& key)
 {
-  if (!sources.Model || !key.IsValid())
-  {
-    throw std::runtime_error("tile " + std::to_string(key.Z) + "/" + std::to_string(key.X) + "/" +
-      std::to_string(key.Y) + ": no elevation model");
-  }
-  const int n = std::max(sources.GridSize, 1);
-  double mb[4];
-  key.MercatorBounds(mb);
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints((n + 1) * (n + 1));
-  vtkNew<vtkFloatArray> elevation;
-  elevation->SetName("Elevation");
-  elevation->SetNumberOfTuples((n + 1) * (n + 1));
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetName("TerrainColors");
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples((n + 1) * (n + 1));
-  for (int j = 0; j <= n; ++j)
-  {
-    const double lat = mercator::LatFromY(mb[1] + (mb[3] - mb[1]) * j / n);
-    for (int i = 0; i <= n; ++i)
-    {
-      const double lon = mercator::LngFromX(mb[0] + (mb[2] - mb[0]) * i / n);
-      double h = 0.0;
-      const bool known = sources.Model->Height(lon, lat, h);
-      const double lla[3] = { lon, lat, known ? h : 0.0 };
-      double xyz[3] = { 0, 0, 0 };
-      vtkMiniBayFrame::GeographicToScene(sources.Origin, lla, xyz);
-      const vtkIdType id = j * (n + 1) + i;
-      points->SetPoint(id, xyz);
-      elevation->SetValue(id, static_cast<float>(lla[2]));
-      unsigned char rgb[3];
-      RampColor(lla[2], !known || lla[2] <= 0.0, rgb);
-      colors->SetTypedTuple(id, rgb);
-    }
-  }
-  vtkNew<vtkCellArray> polys;
-  AddGridTriangles(polys, n);
-  vtkNew<vtkPolyData> grid;
-  grid->SetPoints(points);
-  grid->SetPolys(polys);
-  grid->GetPointData()->AddArray(elevation);
-  grid->GetPointData()->AddArray(colors);
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(grid);
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  normals->Update();
-  vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
-  vtkMiniBayFrame::StampFieldData(out, sources.Origin);
+  vtkNew<vtkMiniBayTerrainTileSource> terrain;
+  ErrorCatcher errors(terrain);
+  terrain->SetElevationModel(sources.Model);
+  terrain->SetTile(key.Z, key.X, key.Y);
+  terrain->SetOrigin(sources.Origin);
+  terrain->SetGridSize(sources.GridSize);
+  terrain->Update();
+  errors.Check(terrain, key, "terrain");
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(terrain->GetOutput());
   return out;
 }
 
@@ -137,6 +109,30 @@ std::shared_ptr<TileContent> BuildWorldTile(const WorldTileSources& sources, con
   if (vtkDataArray* error = terrain->GetFieldData()->GetArray("GeometricError"))
   {
     content->GeometricError = error->GetTuple1(0);
+  }
+  if (!sources.TileFolder.empty() && sources.HasCity && sources.HasCity(key))
+  {
+    vtkNew<vtkMiniBayCityTileSource> city;
+    ErrorCatcher errors(city);
+    city->SetInputData(terrain);
+    city->SetTileZ(key.Z);
+    city->SetTileX(key.X);
+    city->SetTileY(key.Y);
+    city->SetTileFolder(sources.TileFolder.c_str());
+    city->SetLandFile(sources.LandFile.c_str());
+    city->SetOrigin(sources.Origin);
+    city->Update();
+    errors.Check(city, key, "city");
+    for (int port = 0; port < 3; ++port)
+    {
+      content->Layers[port] = NonEmpty(city->GetOutput(port));
+    }
+    vtkNew<vtkStringArray> notes;
+    city->GetWarnings(notes);
+    if (notes->GetNumberOfValues() > 0)
+    {
+      content->Warning = TileName(key) + ": " + notes->GetValue(0);
+    }
   }
   bool first = true;
   for (const auto& layer : content->Layers)
