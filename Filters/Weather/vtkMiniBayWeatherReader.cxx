@@ -22,6 +22,7 @@
 #include <gdalwarper.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +30,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayWeatherReader);
@@ -52,6 +54,7 @@ struct Field
   int Levels = 1;
   std::string Name, Unit, LevelName;
   double ValidTime = std::numeric_limits<double>::quiet_NaN();
+  std::vector<int> LevelBands, HeightBands; ///< a 3-D field's bands, paired by level
 };
 
 std::string GdalError()
@@ -207,6 +210,51 @@ bool FindField(GDALDataset* ds, const std::string& file, const std::string& vari
   f.Band = bands[static_cast<size_t>(level)];
   f.Levels = static_cast<int>(bands.size());
   Describe(ds->GetRasterBand(f.Band), variable, f);
+  return true;
+}
+
+/// A band's level as the file names it: GRIB_SHORT_NAME, else the netCDF level index.
+std::string LevelOf(GDALRasterBand* band)
+{
+  const std::string grib = Meta(band, "GRIB_SHORT_NAME");
+  return grib.empty() ? Meta(band, "NETCDF_DIM_bottom_top") : grib;
+}
+
+/// Pairs every band of `variable` with the band of `height` on the same level.
+bool PairLevels(GDALDataset* ds, const std::string& file, const std::string& variable,
+  const std::string& height, Field& f, std::string& error)
+{
+  f.LevelBands = MatchingBands(ds, variable);
+  const std::vector<int> heights = MatchingBands(ds, height);
+  if (AllDigits(variable) || f.LevelBands.empty())
+  {
+    error = "Variable: a 3-D field needs a variable's name with bands in " + file + ", not '" +
+      variable + "'";
+    return false;
+  }
+  if (heights.empty())
+  {
+    error = "HeightVariable: no band '" + height + "' in " + file;
+    return false;
+  }
+  f.HeightBands.clear();
+  for (int b : f.LevelBands)
+  {
+    const std::string level = LevelOf(ds->GetRasterBand(b));
+    int match = 0;
+    for (int hb : heights)
+    {
+      match = match == 0 && LevelOf(ds->GetRasterBand(hb)) == level ? hb : match;
+    }
+    if (match == 0 || level.empty())
+    {
+      error = "HeightVariable: no '" + height + "' on level '" + level + "' of " + variable +
+        " in " + file;
+      return false;
+    }
+    f.HeightBands.push_back(match);
+  }
+  f.Levels = static_cast<int>(f.LevelBands.size());
   return true;
 }
 
@@ -372,6 +420,33 @@ bool Warp(GDALDataset* src, int band, const double origin[3], const int extent[6
   return true;
 }
 
+/// Scene z of altitude `alt` at scene y (the frame scales altitudes by latitude).
+double SceneZ(const double origin[3], double y, double alt)
+{
+  double p[3] = { 0.0, y, 0.0 }, lla[3], xyz[3];
+  vtkMiniBayFrame::SceneToGeographic(origin, p, lla);
+  lla[2] = alt;
+  vtkMiniBayFrame::GeographicToScene(origin, lla, xyz);
+  return xyz[2];
+}
+
+/// Linear in height between the levels (height, value) sorted by height; NaN outside them.
+double InterpolateColumn(const std::vector<std::pair<double, double>>& c, double alt)
+{
+  if (c.empty() || alt < c.front().first || alt > c.back().first)
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  auto hi = std::lower_bound(c.begin(), c.end(), std::make_pair(alt, -HUGE_VAL));
+  if (hi == c.begin())
+  {
+    return hi->second;
+  }
+  const auto lo = hi - 1;
+  const double span = hi->first - lo->first;
+  return span > 0.0 ? lo->second + (hi->second - lo->second) * (alt - lo->first) / span : hi->second;
+}
+
 std::string IsoTime(double t)
 {
   if (!std::isfinite(t))
@@ -406,6 +481,7 @@ vtkMiniBayWeatherReader::~vtkMiniBayWeatherReader()
 {
   this->SetFileName(nullptr);
   this->SetVariable(nullptr);
+  this->SetHeightVariable(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -485,6 +561,12 @@ int vtkMiniBayWeatherReader::RequestInformation(
     return 0;
   }
   f.OpenName = sub.empty() ? file : sub;
+  const std::string height = this->HeightVariable ? this->HeightVariable : "";
+  if (!height.empty() && !PairLevels(ds.get(), file, variable, height, f, error))
+  {
+    vtkErrorMacro(<< error << ".");
+    return 0;
+  }
   bool geoloc = false;
   if (!Georeferenced(ds.get(), geoloc))
   {
@@ -494,13 +576,15 @@ int vtkMiniBayWeatherReader::RequestInformation(
   this->Internal->Info = f;
 
   int extent[6];
-  if (!BoxExtent(this->Origin, this->LonLatBox, this->Spacing, this->MaxPixels, extent, error))
+  if (!BoxExtent(this->Origin, this->LonLatBox, this->Spacing, this->MaxPixels, extent, error) ||
+    (!f.HeightBands.empty() && !this->VerticalExtent(extent, error)))
   {
     vtkErrorMacro(<< error << ".");
     return 0;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const double spacing[3] = { this->Spacing, this->Spacing, this->Spacing };
+  const double spacing[3] = { this->Spacing, this->Spacing,
+    f.HeightBands.empty() ? this->Spacing : this->VerticalSpacing };
   const double origin[3] = { 0.0, 0.0, 0.0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
@@ -524,27 +608,26 @@ int vtkMiniBayWeatherReader::RequestData(
     vtkErrorMacro(<< error << ".");
     return 0;
   }
-  DatasetPtr ds = Open(f.OpenName);
-  std::vector<float> rows;
-  if (!ds || !Warp(ds.get(), f.Band, this->Origin, extent, this->Spacing, this->Resampling, rows, error))
+  const bool levels = !f.HeightBands.empty();
+  if (levels && !this->VerticalExtent(extent, error))
   {
-    vtkErrorMacro(<< file << ": " << (ds ? error : GdalError()) << ".");
+    vtkErrorMacro(<< error << ".");
     return 0;
   }
-  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  std::vector<float> grid;
+  if (levels ? !this->ReadLevels(extent, grid, error) : !this->ReadLayer(extent, grid, error))
+  {
+    vtkErrorMacro(<< file << ": " << error << ".");
+    return 0;
+  }
   vtkNew<vtkFloatArray> values;
   values->SetName(f.Name.c_str());
-  values->SetNumberOfValues(nx * ny);
+  values->SetNumberOfValues(static_cast<vtkIdType>(grid.size()));
   vtkIdType valid = 0;
-  for (vtkIdType j = 0; j < ny; ++j)
+  for (size_t n = 0; n < grid.size(); ++n)
   {
-    // GDAL's rows run from the north; VTK's j from the south.
-    const float* row = rows.data() + (ny - 1 - j) * nx;
-    for (vtkIdType i = 0; i < nx; ++i)
-    {
-      values->SetValue(j * nx + i, row[i]);
-      valid += std::isnan(row[i]) ? 0 : 1;
-    }
+    values->SetValue(static_cast<vtkIdType>(n), grid[n]);
+    valid += std::isnan(grid[n]) ? 0 : 1;
   }
   if (valid == 0)
   {
@@ -554,7 +637,7 @@ int vtkMiniBayWeatherReader::RequestData(
     return 0;
   }
   output->SetExtent(extent);
-  output->SetSpacing(this->Spacing, this->Spacing, this->Spacing);
+  output->SetSpacing(this->Spacing, this->Spacing, levels ? this->VerticalSpacing : this->Spacing);
   output->SetOrigin(0.0, 0.0, 0.0);
   output->GetPointData()->SetScalars(values);
   output->GetFieldData()->Initialize();
@@ -575,12 +658,125 @@ int vtkMiniBayWeatherReader::RequestData(
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayWeatherReader::VerticalExtent(int extent[6], std::string& error) const
+{
+  const double* a = this->AltitudeRange;
+  if (!std::isfinite(a[0]) || !std::isfinite(a[1]) || !(a[0] < a[1]))
+  {
+    error = "AltitudeRange: [" + std::to_string(a[0]) + ", " + std::to_string(a[1]) +
+      "] m is not a finite, ordered range";
+    return false;
+  }
+  const double lo = SceneZ(this->Origin, 0.0, a[0]), hi = SceneZ(this->Origin, 0.0, a[1]);
+  extent[4] = static_cast<int>(std::ceil(lo / this->VerticalSpacing));
+  extent[5] = static_cast<int>(std::floor(hi / this->VerticalSpacing));
+  const double columns = (double(extent[1]) - extent[0] + 1) * (double(extent[3]) - extent[2] + 1);
+  const double levels = std::max<double>(double(extent[5]) - extent[4] + 1,
+    2.0 * static_cast<double>(this->Internal->Info.LevelBands.size()));
+  if (extent[5] < extent[4] || columns * levels > this->MaxPixels)
+  {
+    std::ostringstream e;
+    e << "VerticalSpacing: " << this->VerticalSpacing << " m over AltitudeRange [" << a[0]
+      << ", " << a[1] << "] makes " << columns * levels << " values, none or over MaxPixels "
+      << this->MaxPixels << " (raise Spacing or VerticalSpacing)";
+    error = e.str();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayWeatherReader::ReadLayer(
+  const int extent[6], std::vector<float>& out, std::string& error) const
+{
+  const Field& f = this->Internal->Info;
+  DatasetPtr ds = Open(f.OpenName);
+  std::vector<float> rows;
+  if (!ds)
+  {
+    error = GdalError();
+    return false;
+  }
+  if (!Warp(ds.get(), f.Band, this->Origin, extent, this->Spacing, this->Resampling, rows, error))
+  {
+    return false;
+  }
+  const size_t nx = size_t(extent[1] - extent[0] + 1), ny = size_t(extent[3] - extent[2] + 1);
+  out.resize(nx * ny);
+  for (size_t j = 0; j < ny; ++j)
+  {
+    // GDAL's rows run from the north; VTK's j from the south.
+    std::copy_n(rows.data() + (ny - 1 - j) * nx, nx, out.data() + j * nx);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMiniBayWeatherReader::ReadLevels(
+  const int extent[6], std::vector<float>& out, std::string& error) const
+{
+  const Field& f = this->Internal->Info;
+  DatasetPtr ds = Open(f.OpenName);
+  if (!ds)
+  {
+    error = GdalError();
+    return false;
+  }
+  const size_t levels = f.LevelBands.size();
+  std::vector<std::vector<float>> values(levels), heights(levels);
+  for (size_t l = 0; l < levels; ++l)
+  {
+    if (!Warp(ds.get(), f.LevelBands[l], this->Origin, extent, this->Spacing, this->Resampling,
+          values[l], error) ||
+      !Warp(ds.get(), f.HeightBands[l], this->Origin, extent, this->Spacing, this->Resampling,
+        heights[l], error))
+    {
+      return false;
+    }
+  }
+  const size_t nx = size_t(extent[1] - extent[0] + 1), ny = size_t(extent[3] - extent[2] + 1);
+  const size_t nz = size_t(extent[5] - extent[4] + 1);
+  out.assign(nx * ny * nz, std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::pair<double, double>> column;
+  for (size_t j = 0; j < ny; ++j)
+  {
+    // Scene z = z0 + dz · altitude on this row (the frame scales altitudes by latitude).
+    const double y = (extent[2] + double(j)) * this->Spacing;
+    const double z0 = SceneZ(this->Origin, y, 0.0), dz = SceneZ(this->Origin, y, 1.0) - z0;
+    for (size_t i = 0; i < nx; ++i)
+    {
+      const size_t p = (ny - 1 - j) * nx + i; // GDAL's rows from the north
+      column.clear();
+      for (size_t l = 0; l < levels; ++l)
+      {
+        if (!std::isnan(values[l][p]) && !std::isnan(heights[l][p]))
+        {
+          column.emplace_back(heights[l][p], values[l][p]);
+        }
+      }
+      std::sort(column.begin(), column.end());
+      for (size_t k = 0; k < nz && column.size() >= 2; ++k)
+      {
+        const double alt = ((extent[4] + double(k)) * this->VerticalSpacing - z0) / dz;
+        out[(k * ny + j) * nx + i] = static_cast<float>(InterpolateColumn(column, alt));
+      }
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkMiniBayWeatherReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Variable: " << (this->Variable ? this->Variable : "(band 1)") << "\n";
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "HeightVariable: " << (this->HeightVariable ? this->HeightVariable : "(2-D)")
+     << "\n";
+  os << indent << "VerticalSpacing: " << this->VerticalSpacing << " m\n";
+  os << indent << "AltitudeRange: [" << this->AltitudeRange[0] << ", " << this->AltitudeRange[1]
+     << "] m\n";
   os << indent << "Origin: (" << this->Origin[0] << ", " << this->Origin[1] << ", "
      << this->Origin[2] << ")\n";
   os << indent << "LonLatBox: (" << this->LonLatBox[0] << ", " << this->LonLatBox[1] << ", "

@@ -36,6 +36,10 @@
  * is not a [west, south, east, north] box or lies outside the file's grid,
  * a grid over MaxPixels.
  *
+ * With HeightVariable set, a 3-D field on levels (GFS's CLWMR on pressure
+ * levels with HGT on the same levels) is resampled in height onto the
+ * scene lattice; the output then has a z extent, VerticalSpacing apart.
+ *
  * A ParaView proxy is not written yet.
  *
  * @sa vtkMiniBayWeatherCloudSource vtkMiniBayFrame
@@ -48,6 +52,7 @@
 
 #include <memory> // For std::unique_ptr
 #include <string> // For the variable's name
+#include <vector> // For ReadLevels
 
 class MINIBAYWEATHER_EXPORT vtkMiniBayWeatherReader : public vtkImageAlgorithm
 {
@@ -72,6 +77,31 @@ public:
   /// Which of the bands matching Variable, 0-based, 0-100000. Default 0.
   vtkSetClampMacro(Level, int, 0, 100000);
   vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /**
+   * 3-D fields: the variable holding each level's height (geopotential
+   * height, e.g. "HGT" for GFS), matched to Variable's bands by level
+   * (GRIB_SHORT_NAME). Empty (default): a 2-D field, Level picks the band.
+   * Set: every level of Variable is read and interpolated linearly in
+   * height onto the scene lattice k · VerticalSpacing within AltitudeRange;
+   * NaN below the lowest and above the highest level.
+   */
+  vtkSetStringMacro(HeightVariable);
+  vtkGetStringMacro(HeightVariable);
+  ///@}
+
+  ///@{
+  /// Vertical spacing of a 3-D field's lattice in meters, 1-1e5. Default 250.
+  vtkSetClampMacro(VerticalSpacing, double, 1.0, 1.0e5);
+  vtkGetMacro(VerticalSpacing, double);
+  ///@}
+
+  ///@{
+  /// Altitudes (meters) a 3-D field is resampled over. Default [0, 12000].
+  vtkSetVector2Macro(AltitudeRange, double);
+  vtkGetVector2Macro(AltitudeRange, double);
   ///@}
 
   ///@{
@@ -134,9 +164,21 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+#ifndef __VTK_WRAP__
+  /// The 3-D path's vertical extent (scene lattice k over AltitudeRange); false with a reason.
+  bool VerticalExtent(int extent[6], std::string& error) const;
+  /// The 2-D field over `extent` into `out` (x fastest, rows from the south); false with a reason.
+  bool ReadLayer(const int extent[6], std::vector<float>& out, std::string& error) const;
+  /// The 3-D field over `extent` into `out` (x fastest); false with a reason.
+  bool ReadLevels(const int extent[6], std::vector<float>& out, std::string& error) const;
+#endif
+
   char* FileName = nullptr;
   char* Variable = nullptr;
   int Level = 0;
+  char* HeightVariable = nullptr;
+  double VerticalSpacing = 250.0;
+  double AltitudeRange[2] = { 0.0, 12000.0 };
   double Origin[3];
   double LonLatBox[4] = { -123.0, 37.0, -121.5, 38.5 };
   double Spacing = 500.0;

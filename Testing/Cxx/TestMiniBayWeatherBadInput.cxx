@@ -113,5 +113,25 @@ int TestMiniBayWeatherBadInput(int, char*[])
   layer->SetMemoryBudget(4096.0);
   layer->SetVoxelSize(100.0);
   MINIBAY_CHECK(FailsWith(layer, "CoverArrayName"));
+
+  // 3-D fields: the height variable must exist, on every level.
+  const std::string gfs = minibay_test::Env("MINIBAY_WEATHER_DIR") + "/gfs.t12z.pgrbf120.2p5deg.grib2";
+  if (minibay_test::FileExists(gfs))
+  {
+    auto noHeight = Reader(gfs, "CLWMR");
+    noHeight->SetHeightVariable("NOPE");
+    MINIBAY_CHECK(FailsWith(noHeight, "HeightVariable: no band 'NOPE'"));
+    auto byNumber = Reader(gfs, "3");
+    byNumber->SetHeightVariable("HGT");
+    MINIBAY_CHECK(FailsWith(byNumber, "Variable: a 3-D field"));
+    // TCDC by layer (low, middle, high cloud) has no HGT on its levels.
+    auto layers = Reader(gfs, "TCDC");
+    layers->SetHeightVariable("HGT");
+    MINIBAY_CHECK(FailsWith(layers, "HeightVariable: no 'HGT' on level"));
+    auto altitudes = Reader(gfs, "CLWMR");
+    altitudes->SetHeightVariable("HGT");
+    altitudes->SetAltitudeRange(5000.0, 1000.0);
+    MINIBAY_CHECK(FailsWith(altitudes, "AltitudeRange"));
+  }
   return EXIT_SUCCESS;
 }

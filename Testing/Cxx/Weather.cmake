@@ -5,6 +5,7 @@ find_package(GDAL REQUIRED)
 minibay_add_cxx_tests(MiniBayWeatherTests
   TESTS
     TestMiniBayWeatherReader
+    TestMiniBayWeatherLevels
     TestMiniBayWeatherCloudSource
     TestMiniBayWeatherBadInput
   LIBS MiniBay::Weather MiniBay::Clouds MiniBay::Core GDAL::GDAL VTK::CommonSystem
