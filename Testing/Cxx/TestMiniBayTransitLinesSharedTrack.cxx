@@ -186,6 +186,16 @@ int TwoRoutes()
   cars->GetBounds(b);
   MINIBAY_CHECK_NEAR(b[2] - mid0[1], -s / 2 - 2.0, 1e-6);
   MINIBAY_CHECK_NEAR(b[3] - mid0[1], s / 2 - 2.0, 1e-6);
+  // The reader: the same clamps, and a non-finite spacing fails its request naming it.
+  reader->SetSharedTrackSpacing(1e9);
+  MINIBAY_CHECK(reader->GetSharedTrackSpacing() == 1000.0);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetSharedTrackSpacing(std::numeric_limits<double>::quiet_NaN());
+  MINIBAY_CHECK(!reader->GetExecutive()->Update());
+  MINIBAY_CHECK(errors->GetErrorMessage().find("SharedTrackSpacing: nan m is not in [0, 1000]") !=
+    std::string::npos);
   return EXIT_SUCCESS;
 }
 
