@@ -6,7 +6,8 @@
 // corrupt data tile (garbage bytes in a copy of the folder) gives exactly
 // one warning naming its file and the rest of the zoom-13 tile is built
 // (its good child's buildings, the same count as that child alone). A
-// missing folder fails the request with one error naming it.
+// missing folder, or a missing land file, fails the request with one error
+// naming it.
 #include "TestMiniBayCityTileCommon.h"
 
 #include "vtkCallbackCommand.h"
@@ -152,5 +153,21 @@ int TestMiniBayCityTileBadData(int, char*[])
   std::cout << "missing folder: " << noneLog.Errors;
   MINIBAY_CHECK(noneLog.NumberOfErrors == 1);
   MINIBAY_CHECK(minibay_test::Count(noneLog.Errors, "no_such_folder") == 1);
+
+  // A missing land file: one error naming it.
+  vtkNew<vtkMiniBayCityTileSource> noLand;
+  Log landLog;
+  vtkNew<vtkCallbackCommand> cb3;
+  Watch(noLand, landLog, cb3);
+  noLand->SetInputData(minibay_test::TileTerrain(14, 2621, 6331, 100));
+  noLand->SetTileFolder(folder.c_str());
+  noLand->SetLandFile((copy + "/no_such_land.geojson").c_str());
+  noLand->SetTileX(2621);
+  noLand->SetTileY(6331);
+  noLand->Update();
+  std::cout << "missing land file: " << landLog.Errors;
+  MINIBAY_CHECK(landLog.NumberOfErrors == 1);
+  MINIBAY_CHECK(minibay_test::Count(landLog.Errors, "LandFile: ") == 1);
+  MINIBAY_CHECK(minibay_test::Count(landLog.Errors, "no_such_land.geojson") == 1);
   return EXIT_SUCCESS;
 }
