@@ -488,7 +488,7 @@ std::string HeightFilter(double minHeight)
 }
 
 /// The bad tiles of the readers, one line per file.
-std::vector<std::string> BadTiles(std::initializer_list<vtkMiniBayMapLayerReader*> readers)
+std::vector<std::string> BadTiles(const std::vector<vtkMiniBayMapLayerReader*>& readers)
 {
   std::vector<std::string> lines;
   std::set<std::string> files;
@@ -600,6 +600,7 @@ bool vtkMiniBayCityTileSource::ReadLayers(const TileRequest& r, std::string& err
   Internals& in = *this->Impl;
   in.Buildings->SetAttributeFilter(r.BuildingFilter.c_str());
   in.Roads->SetAttributeFilter(r.RoadFilter.c_str());
+  std::vector<vtkMiniBayMapLayerReader*> ran; // only these report bad tiles (the others' lists are old)
   for (vtkMiniBayMapLayerReader* reader : { in.Buildings.Get(), in.Roads.Get(), in.Cover.Get(), in.Water.Get() })
   {
     reader->SetFileName(this->TileFolder.c_str());
@@ -612,6 +613,10 @@ bool vtkMiniBayCityTileSource::ReadLayers(const TileRequest& r, std::string& err
     {
       return false;
     }
+    if (wanted)
+    {
+      ran.push_back(reader);
+    }
   }
   if (!this->LandFile.empty())
   {
@@ -623,7 +628,7 @@ bool vtkMiniBayCityTileSource::ReadLayers(const TileRequest& r, std::string& err
       return false;
     }
   }
-  for (const std::string& bad : BadTiles({ in.Buildings, in.Roads, in.Cover, in.Water }))
+  for (const std::string& bad : BadTiles(ran))
   {
     std::ostringstream line;
     line << bad << " (left out; the rest of tile " << this->TileZ << "/" << this->TileX << "/"
