@@ -3,6 +3,7 @@
 
 #include "MiniBayCloudsSection.h"
 #include "MiniBayImageOutput.h"
+#include "MiniBayModelsSection.h"
 #include "MiniBayTerrainSection.h"
 #include "MiniBayWorldSection.h"
 #include "vtkMiniBayFlightStyle.h"
@@ -142,6 +143,11 @@ Viewer::Viewer(Scene& scene)
   }
   this->Status->PickableOff();
   this->CloudShadows = scene.GetContext().Atmosphere->GetCloudShadows();
+  if (this->World())
+  {
+    // Flying a few meters over a world hundreds of km across: the near plane stays close.
+    ModelsSection::KeepNearPlaneClose(scene.GetRenderer());
+  }
   this->Time = scene.TimeStart;
   if (vtkMiniBayCloudMapper* clouds = this->CloudMapper())
   {

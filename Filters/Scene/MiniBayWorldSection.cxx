@@ -2,7 +2,6 @@
 #include "MiniBayWorldSection.h"
 
 #include "MiniBayMapSection.h"
-#include "MiniBayModelsSection.h"
 #include "MiniBayTerrainSection.h"
 
 #include <MiniBayElevationModel.h>
@@ -24,9 +23,10 @@
 #include <vtkTransformPolyDataFilter.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
-#include <map>
+#include <utility>
 
 #ifndef MINIBAY_DEFAULT_SRTM_DIR
 #define MINIBAY_DEFAULT_SRTM_DIR "../shared/data/srtm3"
@@ -173,7 +173,7 @@ std::vector<std::string> WorldSection::FindTerrain(SceneContext& ctx) const
 {
   // Relative names: .hgt in the SRTM folder, the rest in the DEM folder.
   std::vector<std::string> found;
-  std::map<std::string, std::string> missing; // folder -> names
+  std::vector<std::pair<std::string, std::string>> missing; // folder, names (in the file's order)
   for (const std::string& name : this->Terrain)
   {
     std::string path = name;
@@ -188,8 +188,18 @@ std::vector<std::string> WorldSection::FindTerrain(SceneContext& ctx) const
       found.push_back(path);
       continue;
     }
-    std::string& names = missing[vtksys::SystemTools::GetFilenamePath(path)];
-    names += (names.empty() ? "" : ", ") + vtksys::SystemTools::GetFilenameName(path);
+    const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+    const std::string file = vtksys::SystemTools::GetFilenameName(path);
+    auto it = std::find_if(missing.begin(), missing.end(),
+      [&folder](const std::pair<std::string, std::string>& m) { return m.first == folder; });
+    if (it == missing.end())
+    {
+      missing.emplace_back(folder, file);
+    }
+    else
+    {
+      it->second += ", " + file;
+    }
   }
   for (const auto& m : missing)
   {
@@ -278,8 +288,6 @@ void WorldSection::Build(SceneContext& ctx)
   }
   else
   {
-    // The world spans hundreds of km and is seen from a few meters up: the near plane stays close.
-    ModelsSection::KeepNearPlaneClose(ctx.Renderer);
     this->World->AttachTo(ctx.Renderer);
   }
   if (!tiles.empty())
@@ -369,12 +377,19 @@ void WorldSection::CameraPlaced(SceneContext& ctx)
   }
   else
   {
-    // The first view's tiles before the first render resets the clipping range.
+    // The first view's tiles, and the clipping range that holds them.
     this->World->Update(ctx.Renderer);
+    ctx.Renderer->ResetCameraClippingRange();
   }
   for (const std::string& w : this->World->TakeWarnings())
   {
     ctx.Warnings.push_back("world: " + w);
+  }
+  if (this->Snapshot)
+  {
+    // The snapshot is all there is to draw: the tile cache and its workers
+    // go (the ground and the elevation model stay with the catalog).
+    this->World = nullptr;
   }
 }
 
