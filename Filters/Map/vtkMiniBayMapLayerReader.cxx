@@ -765,6 +765,11 @@ bool ReadOneTile(const LayerRequest& r, int x, int y, const std::string& metadat
     error = tile + ": " + error;
     return false;
   }
+  if (bytes.empty())
+  {
+    badTile = false;
+    return true; // an empty tile is a valid one without layers (GDAL cannot open it)
+  }
   const MemoryFile copy(std::to_string(x) + "_" + std::to_string(y) + ".pbf", std::move(bytes));
   const std::string xs = "X=" + std::to_string(x), ys = "Y=" + std::to_string(y),
                     zs = "Z=" + std::to_string(r.Zoom);

@@ -12,7 +12,8 @@
  *   through `/vsigzip/`), any CRS (transformed to WGS84), or
  * - a folder of Mapbox Vector Tiles `Zoom/x/y.pbf` (XYZ scheme, OpenMapTiles
  *   layers): only the tiles that LonLatBox covers are opened (missing tiles
- *   are open water), each with GDAL's MVT driver clipping to its tile's own
+ *   are open water, and so are empty, 0-byte, ones: a valid tile without
+ *   layers), each with GDAL's MVT driver clipping to its tile's own
  *   extent, so a feature in a tile's buffer is never read twice.
  *
  * LayerName selects the layer (default: the file's first; required for a

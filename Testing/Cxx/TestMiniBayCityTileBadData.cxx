@@ -4,7 +4,8 @@
 // ground post is water (MapClass 0), without them the terrain's own Water
 // flag stays, and there are no buildings or roads, without a warning. A
 // corrupt data tile (garbage bytes in a copy of the folder) gives exactly
-// one warning naming its file and the rest of the zoom-13 tile is built
+// one warning naming its file (an empty, 0-byte, one none) and the rest of
+// the zoom-13 tile is built
 // (its good child's buildings, the same count as that child alone). A
 // missing folder, or a missing land file, fails the request with one error
 // naming it.
@@ -94,13 +95,15 @@ int TestMiniBayCityTileBadData(int, char*[])
   }
 
   // A corrupt data tile among the four of 13/1310/3165: 2620/6331 garbage,
-  // 2621/6331 a copy, the two others missing.
+  // 2621/6331 a copy, 2621/6330 empty (0 bytes: a valid tile without layers),
+  // 2620/6330 missing.
   const std::string copy = minibay_test::Temp("CityTileBadData");
   for (const std::string& d : { copy, copy + "/14", copy + "/14/2620", copy + "/14/2621" })
   {
     ::mkdir(d.c_str(), 0755);
   }
   MINIBAY_CHECK(Copy(folder + "/14/2621/6331.pbf", copy + "/14/2621/6331.pbf"));
+  std::ofstream(copy + "/14/2621/6330.pbf", std::ios::binary).close(); // empty: a valid tile, no warning
   {
     std::ofstream garbage(copy + "/14/2620/6331.pbf", std::ios::binary);
     for (int i = 0; i < 5000; ++i)

@@ -70,6 +70,7 @@ int TestMiniBayCityTileCoarse(int, char*[])
     timer->StopTimer();
     const std::string key = std::to_string(k[0]) + "/" + std::to_string(k[1]) + "/" + std::to_string(k[2]);
     Report(key.c_str(), t, timer->GetElapsedTime());
+    MINIBAY_CHECK(t->GetNumberOfBadTiles() == 0); // the data's empty (0-byte) tiles are valid
   }
   return EXIT_SUCCESS;
 }
