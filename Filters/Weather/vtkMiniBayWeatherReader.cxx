@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <utility>
@@ -54,7 +55,15 @@ struct Field
   int Levels = 1;
   std::string Name, Unit, LevelName;
   double ValidTime = std::numeric_limits<double>::quiet_NaN();
-  std::vector<int> LevelBands, HeightBands; ///< a 3-D field's bands, paired by level
+  /// One term of a level's height: Weight · band `Band` of dataset `Dataset`.
+  struct HeightPart
+  {
+    std::string Dataset;
+    int Band;
+    double Weight;
+  };
+  std::vector<int> LevelBands;                  ///< a 3-D field's bands, bottom up
+  std::vector<std::vector<HeightPart>> Heights; ///< each level's height, summed
 };
 
 std::string GdalError()
@@ -222,7 +231,7 @@ std::string LevelOf(GDALRasterBand* band)
 
 /// Pairs every band of `variable` with the band of `height` on the same level.
 bool PairLevels(GDALDataset* ds, const std::string& file, const std::string& variable,
-  const std::string& height, Field& f, std::string& error)
+  const std::string& height, double scale, Field& f, std::string& error)
 {
   f.LevelBands = MatchingBands(ds, variable);
   const std::vector<int> heights = MatchingBands(ds, height);
@@ -237,7 +246,7 @@ bool PairLevels(GDALDataset* ds, const std::string& file, const std::string& var
     error = "HeightVariable: no band '" + height + "' in " + file;
     return false;
   }
-  f.HeightBands.clear();
+  f.Heights.clear();
   for (int b : f.LevelBands)
   {
     const std::string level = LevelOf(ds->GetRasterBand(b));
@@ -252,10 +261,103 @@ bool PairLevels(GDALDataset* ds, const std::string& file, const std::string& var
         " in " + file;
       return false;
     }
-    f.HeightBands.push_back(match);
+    f.Heights.push_back({ { f.OpenName, match, scale } });
   }
   f.Levels = static_cast<int>(f.LevelBands.size());
   return true;
+}
+
+/// The bands of `ds` at the `time`-th distinct NETCDF_DIM_Time value, in band order (bottom up).
+std::vector<int> BandsAtTime(GDALDataset* ds, int time, std::string* timeValue)
+{
+  std::vector<std::string> times;
+  std::vector<int> bands;
+  for (int b = 1; b <= ds->GetRasterCount(); ++b)
+  {
+    const std::string t = Meta(ds->GetRasterBand(b), "NETCDF_DIM_Time");
+    if (std::find(times.begin(), times.end(), t) == times.end())
+    {
+      times.push_back(t);
+    }
+    if (static_cast<int>(times.size()) - 1 == time && times.back() == t)
+    {
+      bands.push_back(b);
+    }
+  }
+  if (timeValue && time < static_cast<int>(times.size()))
+  {
+    *timeValue = times[static_cast<size_t>(time)];
+  }
+  return bands;
+}
+
+/**
+ * A netCDF 3-D field (WRF): Variable's bands at time `time`, each level's
+ * height the sum of the variables in `height` ("PH+PHB"), averaged from the
+ * staggered levels around it when they have one level more.
+ */
+bool PairNetcdfLevels(GDALDataset* root, GDALDataset* ds, const std::string& file,
+  const std::string& height, int time, double scale, Field& f, std::string& error)
+{
+  f.LevelBands = BandsAtTime(ds, time, nullptr);
+  const size_t levels = f.LevelBands.size();
+  if (levels < 2)
+  {
+    error = "Level: no time " + std::to_string(time) + " with levels of " + f.Name + " in " + file;
+    return false;
+  }
+  f.Heights.assign(levels, {});
+  std::stringstream names(height);
+  std::string name;
+  while (std::getline(names, name, '+'))
+  {
+    const std::string sub = Subdataset(root, name);
+    DatasetPtr h = sub.empty() ? nullptr : Open(sub);
+    const std::vector<int> bands = h ? BandsAtTime(h.get(), time, nullptr) : std::vector<int>();
+    if (bands.size() != levels && bands.size() != levels + 1)
+    {
+      error = "HeightVariable: '" + name + "' has no " + std::to_string(levels) + " or " +
+        std::to_string(levels + 1) + " levels at time " + std::to_string(time) + " in " + file;
+      return false;
+    }
+    const bool staggered = bands.size() == levels + 1;
+    for (size_t l = 0; l < levels; ++l)
+    {
+      f.Heights[l].push_back({ sub, bands[l], staggered ? 0.5 * scale : scale });
+      if (staggered)
+      {
+        f.Heights[l].push_back({ sub, bands[l + 1], 0.5 * scale });
+      }
+    }
+  }
+  f.Levels = static_cast<int>(levels);
+  return true;
+}
+
+/**
+ * A WRF band's valid time: the run's SIMULATION_START_DATE plus the band's
+ * time coordinate, WRF's XTIME (minutes since the start); NaN for other files.
+ */
+double WrfTime(GDALDataset* ds, int band)
+{
+  const std::string start = Meta(ds, "NC_GLOBAL#SIMULATION_START_DATE");
+  const std::string minutes = Meta(ds->GetRasterBand(band), "NETCDF_DIM_Time");
+  int y, mo, d, h, mi, sec;
+  char* end = nullptr;
+  const double m = std::strtod(minutes.c_str(), &end);
+  if (std::sscanf(start.c_str(), "%d-%d-%d_%d:%d:%d", &y, &mo, &d, &h, &mi, &sec) != 6 ||
+    end == minutes.c_str() || !std::isfinite(m))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::tm tm{};
+  tm.tm_year = y - 1900;
+  tm.tm_mon = mo - 1;
+  tm.tm_mday = d;
+  tm.tm_hour = h;
+  tm.tm_min = mi;
+  tm.tm_sec = sec;
+  return static_cast<double>(timegm(&tm)) + 60.0 * m;
 }
 
 /**
@@ -546,26 +648,31 @@ int vtkMiniBayWeatherReader::RequestInformation(
   const std::string variable = this->Variable ? this->Variable : "";
   Field f;
   const std::string sub = AllDigits(variable) ? "" : Subdataset(ds.get(), variable);
-  if (!sub.empty())
+  DatasetPtr root = std::move(ds);
+  ds = sub.empty() ? Open(file) : Open(sub);
+  if (!ds)
   {
-    ds = Open(sub);
-    if (!ds)
-    {
-      vtkErrorMacro(<< file << ": cannot open variable " << variable << " (" << GdalError() << ").");
-      return 0;
-    }
+    vtkErrorMacro(<< file << ": cannot open variable " << variable << " (" << GdalError() << ").");
+    return 0;
   }
-  if (!FindField(ds.get(), file, variable, this->Level, f, error))
+  const std::string height = this->HeightVariable ? this->HeightVariable : "";
+  // A 3-D netCDF field's Level is its time index: every level of that time is read.
+  if (!FindField(ds.get(), file, variable, sub.empty() || height.empty() ? this->Level : 0, f, error))
   {
     vtkErrorMacro(<< error << ".");
     return 0;
   }
   f.OpenName = sub.empty() ? file : sub;
-  const std::string height = this->HeightVariable ? this->HeightVariable : "";
-  if (!height.empty() && !PairLevels(ds.get(), file, variable, height, f, error))
+  if (!height.empty() &&
+    !(sub.empty() ? PairLevels(ds.get(), file, variable, height, this->HeightScale, f, error)
+                  : PairNetcdfLevels(root.get(), ds.get(), file, height, this->Level, this->HeightScale, f, error)))
   {
     vtkErrorMacro(<< error << ".");
     return 0;
+  }
+  if (!sub.empty())
+  {
+    f.ValidTime = WrfTime(ds.get(), f.LevelBands.empty() ? f.Band : f.LevelBands[0]);
   }
   bool geoloc = false;
   if (!Georeferenced(ds.get(), geoloc))
@@ -577,14 +684,14 @@ int vtkMiniBayWeatherReader::RequestInformation(
 
   int extent[6];
   if (!BoxExtent(this->Origin, this->LonLatBox, this->Spacing, this->MaxPixels, extent, error) ||
-    (!f.HeightBands.empty() && !this->VerticalExtent(extent, error)))
+    (!f.Heights.empty() && !this->VerticalExtent(extent, error)))
   {
     vtkErrorMacro(<< error << ".");
     return 0;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const double spacing[3] = { this->Spacing, this->Spacing,
-    f.HeightBands.empty() ? this->Spacing : this->VerticalSpacing };
+    f.Heights.empty() ? this->Spacing : this->VerticalSpacing };
   const double origin[3] = { 0.0, 0.0, 0.0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
@@ -608,7 +715,7 @@ int vtkMiniBayWeatherReader::RequestData(
     vtkErrorMacro(<< error << ".");
     return 0;
   }
-  const bool levels = !f.HeightBands.empty();
+  const bool levels = !f.Heights.empty();
   if (levels && !this->VerticalExtent(extent, error))
   {
     vtkErrorMacro(<< error << ".");
@@ -724,14 +831,29 @@ bool vtkMiniBayWeatherReader::ReadLevels(
   }
   const size_t levels = f.LevelBands.size();
   std::vector<std::vector<float>> values(levels), heights(levels);
+  std::map<std::string, DatasetPtr> open;
+  std::vector<float> part;
   for (size_t l = 0; l < levels; ++l)
   {
     if (!Warp(ds.get(), f.LevelBands[l], this->Origin, extent, this->Spacing, this->Resampling,
-          values[l], error) ||
-      !Warp(ds.get(), f.HeightBands[l], this->Origin, extent, this->Spacing, this->Resampling,
-        heights[l], error))
+          values[l], error))
     {
       return false;
+    }
+    for (const Field::HeightPart& h : f.Heights[l])
+    {
+      DatasetPtr& hd = open[h.Dataset];
+      hd = hd ? std::move(hd) : Open(h.Dataset);
+      if (!hd || !Warp(hd.get(), h.Band, this->Origin, extent, this->Spacing, this->Resampling, part, error))
+      {
+        error = hd ? error : GdalError();
+        return false;
+      }
+      heights[l].resize(part.size(), 0.0f);
+      for (size_t n = 0; n < part.size(); ++n)
+      {
+        heights[l][n] += static_cast<float>(h.Weight * part[n]);
+      }
     }
   }
   const size_t nx = size_t(extent[1] - extent[0] + 1), ny = size_t(extent[3] - extent[2] + 1);
@@ -774,6 +896,7 @@ void vtkMiniBayWeatherReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "HeightVariable: " << (this->HeightVariable ? this->HeightVariable : "(2-D)")
      << "\n";
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
   os << indent << "VerticalSpacing: " << this->VerticalSpacing << " m\n";
   os << indent << "AltitudeRange: [" << this->AltitudeRange[0] << ", " << this->AltitudeRange[1]
      << "] m\n";

@@ -37,8 +37,11 @@
  * a grid over MaxPixels.
  *
  * With HeightVariable set, a 3-D field on levels (GFS's CLWMR on pressure
- * levels with HGT on the same levels) is resampled in height onto the
- * scene lattice; the output then has a z extent, VerticalSpacing apart.
+ * levels with HGT on the same levels; WRF's QCLOUD with "PH+PHB" and
+ * HeightScale 1/9.81, the staggered levels averaged, Level then the time
+ * index) is resampled in height onto the scene lattice; the output then has
+ * a z extent, VerticalSpacing apart. netCDF files from WRF give their valid
+ * time from `Times`.
  *
  * A ParaView proxy is not written yet.
  *
@@ -90,6 +93,15 @@ public:
    */
   vtkSetStringMacro(HeightVariable);
   vtkGetStringMacro(HeightVariable);
+  ///@}
+
+  ///@{
+  /**
+   * Factor from the height variable to meters, 0-1e6: 1 for geopotential
+   * height (default), 1 / 9.81 for geopotential (WRF's PH + PHB, m²/s²).
+   */
+  vtkSetClampMacro(HeightScale, double, 0.0, 1.0e6);
+  vtkGetMacro(HeightScale, double);
   ///@}
 
   ///@{
@@ -177,6 +189,7 @@ protected:
   char* Variable = nullptr;
   int Level = 0;
   char* HeightVariable = nullptr;
+  double HeightScale = 1.0;
   double VerticalSpacing = 250.0;
   double AltitudeRange[2] = { 0.0, 12000.0 };
   double Origin[3];

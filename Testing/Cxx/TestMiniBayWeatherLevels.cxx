@@ -2,7 +2,8 @@
 // vtkMiniBayWeatherReader's 3-D path on the GFS sample: cloud water (CLWMR)
 // on 21 pressure levels placed in height by the geopotential height (HGT)
 // of the same levels, resampled onto the scene lattice. A column is checked
-// against GDAL's own bands, interpolated independently.
+// against GDAL's own bands, interpolated independently; the same for a WRF
+// run's cloud water with heights from its geopotential.
 #include "MiniBayTestUtilities.h"
 #include "vtkMiniBayFrame.h"
 #include "vtkMiniBayWeatherReader.h"
@@ -40,6 +41,96 @@ std::map<std::string, double> Column(GDALDataset* ds, const char* element, int c
   }
   return out;
 }
+}
+
+/// One float of band `band` of the netCDF variable `var` at (x, y).
+double Value(const std::string& file, const char* var, int band, int x, int y)
+{
+  const std::string name = "NETCDF:\"" + file + "\":" + var;
+  std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpen(name.c_str(), GA_ReadOnly)));
+  float v = NAN;
+  if (!ds || ds->GetRasterBand(band)->RasterIO(GF_Read, x, y, 1, 1, &v, 1, 1, GDT_Float32, 0, 0) != CE_None)
+  {
+    return NAN;
+  }
+  return v;
+}
+
+/**
+ * WRF: QCLOUD of time 3 (21 UTC) with heights (PH + PHB) / 9.81 averaged
+ * from the staggered levels; the column of cell (24, 24) (GDAL's rows from
+ * the north) against the file's own values, placed by XLONG/XLAT.
+ */
+bool TestWrf()
+{
+  const std::string file = minibay_test::Env("MINIBAY_WEATHER_DIR") + "/ci_test_file.nc";
+  if (!minibay_test::FileExists(file))
+  {
+    std::cout << "no " << file << ": WRF not checked\n";
+    return true;
+  }
+  const int x = 24, y = 24, t = 3, L = 14;
+  const double lla[3] = { Value(file, "XLONG", t + 1, x, y), Value(file, "XLAT", t + 1, x, y), 0.0 };
+  vtkNew<vtkMiniBayWeatherReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->SetVariable("QCLOUD");
+  reader->SetHeightVariable("PH+PHB");
+  reader->SetHeightScale(1.0 / 9.81);
+  reader->SetLevel(3);
+  reader->SetLonLatBox(lla[0] - 1.0, lla[1] - 1.0, lla[0] + 1.0, lla[1] + 1.0);
+  reader->SetSpacing(2000.0);
+  reader->SetVerticalSpacing(250.0);
+  reader->SetAltitudeRange(0.0, 8000.0);
+  reader->SetResampling(vtkMiniBayWeatherReader::Nearest);
+  reader->Update();
+  vtkImageData* out = reader->GetOutput();
+  std::cout << "WRF: " << reader->GetNumberOfLevels() << " levels, valid "
+            << reader->GetValidTimeString() << "\n";
+  if (reader->GetNumberOfLevels() != 14 || reader->GetValidTimeString() != "2005-08-28T21:00:00Z" ||
+    out->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "WRF: wrong levels, time or empty output\n";
+    return false;
+  }
+  std::vector<std::pair<double, double>> levels;
+  for (int l = 0; l < L; ++l)
+  {
+    const int s0 = t * (L + 1) + l + 1; // staggered bands of time t
+    const double g0 = Value(file, "PH", s0, x, y) + Value(file, "PHB", s0, x, y);
+    const double g1 = Value(file, "PH", s0 + 1, x, y) + Value(file, "PHB", s0 + 1, x, y);
+    levels.emplace_back(0.5 * (g0 + g1) / 9.81, Value(file, "QCLOUD", t * L + l + 1, x, y));
+  }
+  double origin[3], xyz[3];
+  vtkMiniBayFrame::GetDefaultOrigin(origin);
+  vtkMiniBayFrame::GeographicToScene(origin, lla, xyz);
+  const int i = int(std::lround(xyz[0] / 2000.0)), j = int(std::lround(xyz[1] / 2000.0));
+  const int* e = out->GetExtent();
+  int compared = 0;
+  for (int k = e[4]; k <= e[5]; ++k)
+  {
+    int ijk[3] = { i, j, k };
+    const double got = out->GetPointData()->GetScalars()->GetComponent(out->ComputePointId(ijk), 0);
+    const double p[3] = { i * 2000.0, j * 2000.0, k * 250.0 };
+    double at[3];
+    vtkMiniBayFrame::SceneToGeographic(origin, p, at);
+    for (int l = 0; l + 1 < L; ++l)
+    {
+      if (at[2] >= levels[l].first && at[2] <= levels[l + 1].first)
+      {
+        const double f = (at[2] - levels[l].first) / (levels[l + 1].first - levels[l].first);
+        const double expect = levels[l].second + f * (levels[l + 1].second - levels[l].second);
+        if (!(std::abs(got - expect) <= 1e-4 * std::abs(expect) + 1e-12))
+        {
+          std::cerr << "WRF: at " << at[2] << " m read " << got << ", expected " << expect << "\n";
+          return false;
+        }
+        ++compared;
+      }
+    }
+  }
+  std::cout << "WRF: " << compared << " altitudes compared at (" << lla[0] << ", " << lla[1]
+            << "), levels from " << levels.front().first << " to " << levels.back().first << " m\n";
+  return compared >= 10;
 }
 
 int TestMiniBayWeatherLevels(int, char*[])
@@ -133,5 +224,5 @@ int TestMiniBayWeatherLevels(int, char*[])
             << levels.front().first << " m, highest " << levels.back().first << " m\n";
   MINIBAY_CHECK(compared >= 40);
 
-  return EXIT_SUCCESS;
+  return TestWrf() ? EXIT_SUCCESS : EXIT_FAILURE;
 }
