@@ -39,12 +39,13 @@ minibay_add_cxx_tests(MiniBayTransitSceneTests
   RENDER_TESTS
     TestMiniBayTransitNetwork
     TestMiniBayTransitStation
+    TestMiniBayTransitLinesSideBySide
   LIBS MiniBayApp MiniBay::Transit MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds MiniBay::Rendering VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::CommonDataModel VTK::IOImage
+    VTK::CommonDataModel VTK::IOImage VTK::FiltersSources
   LABELS transit)
 target_include_directories(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_INCLUDE_DIR}")
 target_link_libraries(MiniBayTransitSceneTests PRIVATE "${MINIBAY_LIBZIP_LIBRARY}")
-foreach (_t IN ITEMS TestMiniBayTransitNetwork TestMiniBayTransitStation)
+foreach (_t IN ITEMS TestMiniBayTransitNetwork TestMiniBayTransitStation TestMiniBayTransitLinesSideBySide)
   set_property(TEST "MiniBay::${_t}" APPEND PROPERTY ENVIRONMENT "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 endforeach ()
 
