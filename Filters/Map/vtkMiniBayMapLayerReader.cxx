@@ -365,6 +365,13 @@ public:
   vtkIdType SourceBase = -1; ///< the tile's SourceId base; -1: the FID itself
   std::vector<vtkIdType> Sources;
 
+  /// Counts a feature left out as bad, with its reason.
+  void Skip(const std::string& why)
+  {
+    ++this->Skipped;
+    ++this->SkipReasons[why];
+  }
+
   /// Validates and adds one feature (lon/lat geometry); counts a bad one.
   void AddFeature(OGRFeature* feature, const OGRGeometry* geometry)
   {
@@ -395,8 +402,7 @@ public:
     }
     if (!ok)
     {
-      ++this->Skipped;
-      ++this->SkipReasons[flat.Why.empty() ? std::string("empty geometry") : flat.Why];
+      this->Skip(flat.Why.empty() ? std::string("empty geometry") : flat.Why);
       return;
     }
     const vtkIdType id = this->Features++;
@@ -617,9 +623,11 @@ std::unique_ptr<OGRGeometry> KeepDimension(std::unique_ptr<OGRGeometry> g, int d
   return kept->IsEmpty() ? nullptr : std::unique_ptr<OGRGeometry>(kept.release());
 }
 
-/// g cut to box (lon/lat): null when nothing of its dimension is left.
-std::unique_ptr<OGRGeometry> ClipGeometry(const OGRGeometry* g, const double box[4])
+/// g cut to box (lon/lat): null when nothing of its dimension is left, or
+/// (failed set) when GEOS cannot cut it (an invalid polygon).
+std::unique_ptr<OGRGeometry> ClipGeometry(const OGRGeometry* g, const double box[4], bool& failed)
 {
+  failed = false;
   OGRLinearRing ring;
   ring.addPoint(box[0], box[1]);
   ring.addPoint(box[2], box[1]);
@@ -634,7 +642,9 @@ std::unique_ptr<OGRGeometry> ClipGeometry(const OGRGeometry* g, const double box
   {
     return std::unique_ptr<OGRGeometry>(g->clone());
   }
-  return KeepDimension(std::unique_ptr<OGRGeometry>(g->Intersection(&rect)), g->getDimension());
+  std::unique_ptr<OGRGeometry> cut(g->Intersection(&rect));
+  failed = !cut;
+  return KeepDimension(std::move(cut), g->getDimension());
 }
 
 /// Reads one OGR layer (already filtered) into the collector, in lon/lat;
@@ -662,7 +672,13 @@ void ReadLayer(OGRLayer* layer, Collector& out, const double* clipBox = nullptr)
     }
     if (g && clipBox)
     {
-      std::unique_ptr<OGRGeometry> clipped = ClipGeometry(g, clipBox);
+      bool failed = false;
+      std::unique_ptr<OGRGeometry> clipped = ClipGeometry(g, clipBox, failed);
+      if (failed)
+      {
+        out.Skip("geometry that cannot be cut to LonLatBox");
+        continue;
+      }
       if (!clipped)
       {
         continue; // outside the box but for its edge
