@@ -268,7 +268,18 @@ std::vector<OffsetLine> OffsetSharedTrack(
   const std::vector<SharedTrackLine>& lines, const SharedTrackOptions& options)
 {
   CheckOptions(options);
-  const double step = std::max(options.Spacing / 2.0, options.Tolerance);
+  // The step keeps the resampled points within MaxSamples (the network's length / MaxSamples).
+  double length = 0;
+  for (const auto& line : lines)
+  {
+    for (size_t i = 0; i + 1 < line.Points.size(); ++i)
+    {
+      const auto &a = line.Points[i], &b = line.Points[i + 1];
+      length += std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    }
+  }
+  const double step = std::max(
+    { options.Spacing / 2.0, options.Tolerance, length / static_cast<double>(MaxSamples) });
   std::vector<Sampled> sampled;
   for (size_t l = 0; l < lines.size(); ++l)
   {

@@ -17,8 +17,9 @@
  * over RampFactor x Spacing meters centered on the change (the raw offsets
  * averaged over that window of arc length), so no ribbon jumps.
  *
- * Lines are resampled every max(Spacing / 2, Tolerance) meters at most (so a
- * long segment shared only in part is offset where it is shared); the
+ * Lines are resampled every max(Spacing / 2, Tolerance, total length /
+ * MaxSamples) meters at most (so a long segment shared only in part is
+ * offset where it is shared, and the samples stay bounded); the
  * resampled points lie on the input line, and OffsetLine::At() maps an arc
  * position on the input line (as minibay::train::Track measures it) to the
  * offset line: the reader's trains lie exactly on the ribbons' centerlines.
@@ -42,6 +43,8 @@ namespace transit
 {
 /// Ramp length over the spacing where offsets change.
 constexpr double RampFactor = 4.0;
+/// Resampled points at most, over all lines (the step grows for networks longer than 2,000 km at 1 m).
+constexpr double MaxSamples = 2e6;
 
 struct SharedTrackOptions
 {
