@@ -20,7 +20,9 @@
  * The terrain's is Cesium's estimate for heightmap terrain (a quarter of the
  * post spacing); a city tile coarser than z14 leaves out the buildings lower
  * than its ground width / 64 (vtkMiniBayCityTileSource's automatic
- * MinimumBuildingHeight), which it then errs by.
+ * MinimumBuildingHeight), which it then errs by. A built tile's measured
+ * error (vtkMiniBayTerrainTileSource's GeometricError) is not used, so that
+ * what is loaded never changes the selection.
  *
  * Boxes: the model's heights on a 17 x 17 sample of the tile, widened by
  * 0.75 of the sample spacing (a slope up to 1:1 between samples), sea level

@@ -149,6 +149,7 @@ struct vtkMiniBayWorld::Internals
   vtkWeakPointer<vtkRenderer> Attached;
   unsigned long ObserverTag = 0;
   bool Updating = false;
+  bool ReportedUninitialized = false;
 
   std::vector<TileKey> SelectedKeys;
   std::vector<TileKey> DrawnKeys;
@@ -405,7 +406,11 @@ void vtkMiniBayWorld::Update(vtkRenderer* renderer)
   }
   if (!impl.Cache)
   {
-    vtkErrorMacro("Update: Initialize() has not succeeded");
+    if (!impl.ReportedUninitialized)
+    {
+      vtkErrorMacro("Update: Initialize() has not succeeded");
+    }
+    impl.ReportedUninitialized = true;
     return;
   }
   impl.Updating = true;

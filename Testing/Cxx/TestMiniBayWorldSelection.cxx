@@ -5,11 +5,14 @@
 //   screen-space error computed here from the camera (error * H / (2 d
 //   tan(fov/2)), d to the nearest point of the tile's box), or is a leaf;
 // - still frames draw exactly the selected tiles, none inside another, and
-//   the renderer shows exactly their actors.
+//   the renderer shows exactly their actors;
+// - GetGround() covers the world and carries the frame and the model.
 #include "TestMiniBayWorldUtilities.h"
 
 #include "vtkActor.h"
+#include "MiniBayElevationModel.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkPropCollection.h"
 
 namespace
@@ -103,6 +106,18 @@ int TestMiniBayWorldSelection(int, char*[])
   MINIBAY_CHECK(minibay_world_test::Disjoint(near));
   MINIBAY_CHECK(ErrorRuleHolds(world, renderer));
   MINIBAY_CHECK(ShowsExactlyDrawn(world, renderer));
+
+  vtkPolyData* ground = world->GetGround();
+  MINIBAY_CHECK(ground && ground->GetNumberOfCells() > 0);
+  MINIBAY_CHECK(minibay::ElevationModel::FromFieldData(ground) == world->GetElevationModel());
+  double origin[3], defaultOrigin[3], gb[6], sw[3], ne[3];
+  vtkMiniBayFrame::GetDefaultOrigin(defaultOrigin);
+  MINIBAY_CHECK(vtkMiniBayFrame::ReadFieldData(ground, origin) &&
+    vtkMiniBayFrame::SameOrigin(origin, defaultOrigin));
+  ground->GetBounds(gb);
+  minibay_world_test::Scene(minibay_world_test::Box[0], minibay_world_test::Box[1], 0.0, sw);
+  minibay_world_test::Scene(minibay_world_test::Box[2], minibay_world_test::Box[3], 0.0, ne);
+  MINIBAY_CHECK(gb[0] <= sw[0] && gb[1] >= ne[0] && gb[2] <= sw[1] && gb[3] >= ne[1]);
 
   // Detached, a render leaves the shown tiles as they were.
   world->Detach();
