@@ -28,7 +28,7 @@ int TestMiniBayWorldSeams(int argc, char* argv[])
   vtkNew<vtkLight> sun;
   sun->SetLightTypeToSceneLight();
   sun->SetPositional(false);
-  sun->SetPosition(0.3, -0.5, 1.0);
+  sun->SetPosition(-0.866, -0.5, 1.0); // from behind the camera, along the ridges
   sun->SetFocalPoint(0.0, 0.0, 0.0);
   renderer->AddLight(sun);
   vtkNew<vtkLight> fill;
