@@ -84,6 +84,7 @@ endif ()
 #   Filters/Rendering  the sun, the atmosphere, the stylized and cloud mappers
 #   Filters/Interaction  the interactor style (orbit and flight over the terrain)
 #   Filters/Scene      scene files: parser, sections, vtkMiniBaySceneReader
+#   Filters/Web        the tiled world as OGC 3D Tiles 1.1 + glTF for web viewers
 #   Plugin/Representations  ParaView's representations (with the plugin only)
 set(minibay_module_dirs
   Filters/Core
@@ -96,7 +97,8 @@ set(minibay_module_dirs
   Filters/Weather
   Filters/World
   Filters/Interaction
-  Filters/Scene)
+  Filters/Scene
+  Filters/Web)
 set(minibay_module_files)
 set(minibay_request_modules)
 foreach (_dir IN LISTS minibay_module_dirs)

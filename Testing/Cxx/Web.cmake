@@ -1,0 +1,29 @@
+# The web door (MiniBay::Web): a scene's tiled world as OGC 3D Tiles 1.1.
+# TestMiniBayWebExport writes Testing/Temporary/web/downtown (fixture
+# web_export), which the node tests of Testing/Web then check with other
+# people's code (the Khronos glTF validator, loaders.gl, three.js in
+# Chromium). Label web; the export needs the world's data (skip 125).
+find_package(GeographicLib REQUIRED)
+find_package(nlohmann_json REQUIRED)
+minibay_add_cxx_tests(MiniBayWebTests
+  TESTS
+    TestMiniBayWebExport
+    TestMiniBayWebExportBadInput
+  LIBS MiniBay::Web MiniBay::Core nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
+  LABELS web)
+target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+set_tests_properties(MiniBay::TestMiniBayWebExport PROPERTIES FIXTURES_SETUP web_export TIMEOUT 120)
+
+# The node tests: skip (125) when Apps/web/node_modules is missing (npm ci).
+find_program(MINIBAY_NODE node)
+set(_web_dir "${PROJECT_SOURCE_DIR}/Apps/web")
+set(_web_out "${MINIBAY_TEST_TEMP_DIR}/web/downtown")
+if (MINIBAY_NODE)
+  foreach (_t IN ITEMS ValidateGLB LoadTileset)
+    add_test(NAME "MiniBay::TestMiniBayWeb${_t}"
+      COMMAND "${MINIBAY_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/${_t}.mjs" "${_web_out}")
+    set_tests_properties("MiniBay::TestMiniBayWeb${_t}" PROPERTIES
+      ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
+      SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_export TIMEOUT 120)
+  endforeach ()
+endif ()
