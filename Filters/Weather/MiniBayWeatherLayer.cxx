@@ -12,6 +12,26 @@ namespace minibay
 {
 namespace
 {
+/// Runs rows [0, n) of `body` on `threads` TBB threads (0: all, 1: this one).
+template <class Body>
+void ForRows(long long n, int threads, const Body& body)
+{
+  const tbb::blocked_range<long long> all(0, n, 1);
+  if (threads == 1)
+  {
+    body(all);
+  }
+  else if (threads > 1)
+  {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { tbb::parallel_for(all, body); });
+  }
+  else
+  {
+    tbb::parallel_for(all, body);
+  }
+}
+
 /// Uniform cubic B-spline weights at fraction s of the interval [1, 2] of four knots.
 void BSplineWeights(double s, double w[4])
 {
@@ -79,6 +99,65 @@ double CoverGrid::Mean() const
     sum += v;
   }
   return this->Values.empty() ? 0.0 : sum / static_cast<double>(this->Values.size());
+}
+
+CondensateGrid::CondensateGrid(
+  const float* values, const int dims[3], const double origin[3], const double spacing[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Dims[a] = std::max(dims[a], 0);
+    this->Origin[a] = origin[a];
+    this->Spacing[a] = spacing[a];
+  }
+  this->Values.resize(size_t(this->Dims[0]) * this->Dims[1] * this->Dims[2]);
+  for (size_t n = 0; n < this->Values.size(); ++n)
+  {
+    this->Values[n] = std::isnan(values[n]) || values[n] < 0.0f ? 0.0f : values[n];
+  }
+}
+
+double CondensateGrid::At(long long i, long long j, long long k) const
+{
+  if (i < 0 || j < 0 || k < 0 || i >= this->Dims[0] || j >= this->Dims[1] || k >= this->Dims[2])
+  {
+    return 0.0;
+  }
+  return this->Values[size_t((k * this->Dims[1] + j) * this->Dims[0] + i)];
+}
+
+double CondensateGrid::Sample(double x, double y, double z) const
+{
+  const double g[3] = { (x - this->Origin[0]) / this->Spacing[0],
+    (y - this->Origin[1]) / this->Spacing[1], (z - this->Origin[2]) / this->Spacing[2] };
+  long long b[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double fl = std::floor(g[a]);
+    // A single layer (Dims 1) is sampled at its own height only.
+    if (!(g[a] >= -1.0 && g[a] <= this->Dims[a]))
+    {
+      return 0.0;
+    }
+    b[a] = static_cast<long long>(fl);
+    f[a] = g[a] - fl;
+  }
+  double sum = 0.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+    const double w = (dx ? f[0] : 1.0 - f[0]) * (dy ? f[1] : 1.0 - f[1]) * (dz ? f[2] : 1.0 - f[2]);
+    sum += w > 0.0 ? w * this->At(b[0] + dx, b[1] + dy, b[2] + dz) : 0.0;
+  }
+  return sum;
+}
+
+double CondensateGrid::Density(double x, double y, double z, double alt, double referenceLWC) const
+{
+  const double q = this->Sample(x, y, z);
+  const double rho = 1.225 * std::exp(-alt / 8500.0);
+  return q > 0.0 && referenceLWC > 0.0 ? std::min(1.0, q * rho / referenceLWC) : 0.0;
 }
 
 NoiseQuantiles::NoiseQuantiles(
@@ -201,19 +280,39 @@ void WeatherLayer::Bake(double t, double h, double hz, const int extent[6], cons
       }
     }
   };
-  const tbb::blocked_range<long long> all(0, ny, 1);
-  if (threads == 1)
+  ForRows(ny, threads, bakeRows);
+}
+
+void BakeCondensate(const CondensateGrid& grid, double h, double hz, const int extent[6],
+  const float* ground, const std::vector<double>& rowZ0, const std::vector<double>& rowDz,
+  double referenceLWC, float* out, int threads)
+{
+  const long long nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const long long nz = extent[5] - extent[4] + 1;
+  if (nx <= 0 || ny <= 0 || nz <= 0)
   {
-    bakeRows(all);
+    return;
   }
-  else if (threads > 1)
-  {
-    tbb::task_arena arena(threads);
-    arena.execute([&] { tbb::parallel_for(all, bakeRows); });
-  }
-  else
-  {
-    tbb::parallel_for(all, bakeRows);
-  }
+  const long long slab = nx * ny;
+  ForRows(ny, threads, [&](const tbb::blocked_range<long long>& range) {
+    for (long long r = range.begin(); r != range.end(); ++r)
+    {
+      const double y = (extent[2] + r) * h;
+      for (long long i = 0; i < nx; ++i)
+      {
+        const long long column = r * nx + i;
+        const double g = ground ? static_cast<double>(ground[column]) : std::nan("");
+        for (long long k = 0; k < nz; ++k)
+        {
+          const double z = (extent[4] + k) * hz;
+          const double alt = (z - rowZ0[size_t(r)]) / rowDz[size_t(r)];
+          const bool buried = !std::isnan(g) && z <= g;
+          out[k * slab + column] = buried
+            ? 0.0f
+            : static_cast<float>(grid.Density((extent[0] + i) * h, y, z, alt, referenceLWC));
+        }
+      }
+    }
+  });
 }
 }

@@ -59,6 +59,44 @@ private:
   double X0 = 0.0, Y0 = 0.0, H = 1.0;
 };
 
+/**
+ * A 3-D condensate grid (mixing ratio, kg/kg) on a regular scene lattice,
+ * sampled trilinearly; NaN (no data, outside the levels) reads 0. Its
+ * density is the liquid water content over a reference:
+ *
+ *     density = min(1, q · ρ_air(alt) / referenceLWC),  ρ_air = 1.225 · exp(−alt / 8500 m) kg/m³
+ *
+ * (the scale-height atmosphere; 0.3 g/m³, marine stratus's liquid water,
+ * stands for density 1, as for the 2-D layer).
+ */
+class MINIBAYWEATHER_EXPORT CondensateGrid
+{
+public:
+  CondensateGrid(const float* values, const int dims[3], const double origin[3],
+    const double spacing[3]);
+  /// q at scene (x, y, z); 0 outside the grid.
+  double Sample(double x, double y, double z) const;
+  /// density at scene (x, y, z) of altitude `alt`, for a reference LWC in kg/m³.
+  double Density(double x, double y, double z, double alt, double referenceLWC) const;
+
+private:
+  double At(long long i, long long j, long long k) const;
+
+  std::vector<float> Values;
+  int Dims[3] = { 0, 0, 0 };
+  double Origin[3] = { 0, 0, 0 }, Spacing[3] = { 1, 1, 1 };
+};
+
+/**
+ * Bakes a condensate grid's density over `extent` (x fastest, lattice
+ * (i·h, j·h, k·hz)) into `out`: 0 at and below `ground` (per column, may be
+ * null, NaN none); row j's altitude is (z − rowZ0[j']) / rowDz[j'] with
+ * j' = j − extent[2]. Rows run on `threads` TBB threads (0: all).
+ */
+MINIBAYWEATHER_EXPORT void BakeCondensate(const CondensateGrid& grid, double h, double hz,
+  const int extent[6], const float* ground, const std::vector<double>& rowZ0,
+  const std::vector<double>& rowDz, double referenceLWC, float* out, int threads = 0);
+
 /// The distribution of a fractal noise, to turn its values into uniform ranks.
 class MINIBAYWEATHER_EXPORT NoiseQuantiles
 {

@@ -184,15 +184,23 @@ int vtkMiniBayWeatherCloudSource::RequestInformation(
   int extent[6];
   LatticeRange(origin[0] + in[0] * spacing[0], origin[0] + in[1] * spacing[0], h, extent);
   LatticeRange(origin[1] + in[2] * spacing[1], origin[1] + in[3] * spacing[1], h, extent + 2);
-  const double y[2] = { extent[2] * h, extent[3] * h };
-  double lo = HUGE_VAL, hi = -HUGE_VAL;
-  for (double yy : y)
+  if (in[5] > in[4])
   {
-    lo = std::min(lo, SceneZ(this->Origin, yy, this->BaseAltitude));
-    hi = std::max(hi, SceneZ(this->Origin, yy, this->TopAltitude));
+    // A 3-D condensate: its own altitudes.
+    LatticeRange(origin[2] + in[4] * spacing[2], origin[2] + in[5] * spacing[2], hz, extent + 4);
   }
-  extent[4] = static_cast<int>(std::floor(lo / hz)) - 1;
-  extent[5] = static_cast<int>(std::ceil(hi / hz)) + 1;
+  else
+  {
+    const double y[2] = { extent[2] * h, extent[3] * h };
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (double yy : y)
+    {
+      lo = std::min(lo, SceneZ(this->Origin, yy, this->BaseAltitude));
+      hi = std::max(hi, SceneZ(this->Origin, yy, this->TopAltitude));
+    }
+    extent[4] = static_cast<int>(std::floor(lo / hz)) - 1;
+    extent[5] = static_cast<int>(std::ceil(hi / hz)) + 1;
+  }
   if (extent[1] < extent[0] || extent[3] < extent[2])
   {
     vtkErrorMacro("VoxelSize: " << h << " m leaves no column inside the cover grid.");
@@ -302,11 +310,14 @@ int vtkMiniBayWeatherCloudSource::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  std::unique_ptr<minibay::CoverGrid> grid = CoverOf(cover, this->CoverArrayName, this->CoverScale, error);
+  const bool condensate = cover->GetExtent()[5] > cover->GetExtent()[4];
+  std::unique_ptr<minibay::CoverGrid> grid =
+    condensate ? nullptr : CoverOf(cover, this->CoverArrayName, this->CoverScale, error);
   int extent[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   const double h = this->VoxelSize, hz = this->VerticalVoxelSize;
-  if (!grid || !CheckMemory(extent, h, hz, this->MemoryBudget, error))
+  if ((!condensate && !grid) || (condensate && !cover->GetPointData()->GetScalars()) ||
+    !CheckMemory(extent, h, hz, this->MemoryBudget, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -335,15 +346,22 @@ int vtkMiniBayWeatherCloudSource::RequestData(
       base[size_t(j)] = SceneZ(this->Origin, (extent[2] + j) * h, this->BaseAltitude);
       top[size_t(j)] = SceneZ(this->Origin, (extent[2] + j) * h, this->TopAltitude);
     }
-    const minibay::WeatherLayer layer(*grid, this->NoiseParameters(), this->LayerParameters());
     const vtkIdType count = static_cast<vtkIdType>(std::max(0LL, nx * ny * nz));
     if (!density->SetNumberOfValues(count) || (count > 0 && !density->GetPointer(0)))
     {
       throw std::bad_alloc();
     }
     float* out = count > 0 ? density->GetPointer(0) : nullptr;
-    layer.Bake(t, h, hz, extent, ground.empty() ? nullptr : ground.data(), base, top, out,
-      this->NumberOfThreads);
+    if (condensate)
+    {
+      this->BakeCondensate(cover, extent, ground, out);
+    }
+    else
+    {
+      const minibay::WeatherLayer layer(*grid, this->NoiseParameters(), this->LayerParameters());
+      layer.Bake(t, h, hz, extent, ground.empty() ? nullptr : ground.data(), base, top, out,
+        this->NumberOfThreads);
+    }
     const double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { h, h, hz };
     this->Internal->Grid = minibay::MakeDensityGrid(
       out, extent, origin, spacing, nullptr, DensityArrayName(), this->NumberOfThreads);
@@ -362,7 +380,7 @@ int vtkMiniBayWeatherCloudSource::RequestData(
   output->SetOrigin(0.0, 0.0, 0.0);
   output->GetPointData()->SetScalars(density);
   output->GetFieldData()->Initialize();
-  this->Stamp(output, t, grid->Mean());
+  this->Stamp(output, t, grid ? grid->Mean() : std::nan(""));
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
   return 1;
 }
@@ -396,6 +414,36 @@ void vtkMiniBayWeatherCloudSource::Ground(
       }
     }
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayWeatherCloudSource::BakeCondensate(
+  vtkImageData* input, const int extent[6], const std::vector<float>& ground, float* out) const
+{
+  vtkDataArray* q = input->GetPointData()->GetScalars();
+  std::vector<float> values(static_cast<size_t>(q->GetNumberOfTuples()));
+  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
+  {
+    values[static_cast<size_t>(n)] = static_cast<float>(q->GetComponent(n, 0));
+  }
+  int dims[3], ext[6];
+  input->GetDimensions(dims);
+  input->GetExtent(ext);
+  const double* s = input->GetSpacing();
+  const double* o = input->GetOrigin();
+  const double first[3] = { o[0] + ext[0] * s[0], o[1] + ext[2] * s[1], o[2] + ext[4] * s[2] };
+  const minibay::CondensateGrid grid(values.data(), dims, first, s);
+  const double h = this->VoxelSize;
+  const size_t ny = static_cast<size_t>(std::max(0, extent[3] - extent[2] + 1));
+  std::vector<double> z0(ny), dz(ny);
+  for (size_t j = 0; j < ny; ++j)
+  {
+    z0[j] = SceneZ(this->Origin, (extent[2] + double(j)) * h, 0.0);
+    dz[j] = SceneZ(this->Origin, (extent[2] + double(j)) * h, 1.0) - z0[j];
+  }
+  minibay::BakeCondensate(grid, h, this->VerticalVoxelSize, extent,
+    ground.empty() ? nullptr : ground.data(), z0, dz, this->ReferenceWaterContent, out,
+    this->NumberOfThreads);
 }
 
 //------------------------------------------------------------------------------
@@ -454,6 +502,7 @@ void vtkMiniBayWeatherCloudSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EdgeWidth: " << this->EdgeWidth << "\n";
   os << indent << "BaseDensity: " << this->BaseDensity << "\n";
   os << indent << "CoverScale: " << this->CoverScale << "\n";
+  os << indent << "ReferenceWaterContent: " << this->ReferenceWaterContent << " kg/m3\n";
   os << indent << "CoverArrayName: " << (this->CoverArrayName ? this->CoverArrayName : "(scalars)")
      << "\n";
   os << indent << "VoxelCount: " << this->VoxelCount << "\n";

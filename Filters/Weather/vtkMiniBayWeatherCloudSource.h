@@ -17,6 +17,13 @@
  * weather maps). The wind (Wind, WindSpeed: the noise's drift, as
  * vtkMiniBayCloudSource's) moves the pattern with Time.
  *
+ * A 3-D input (z extent of more than one point) is a condensate field
+ * instead (cloud water mixing ratio, kg/kg, as vtkMiniBayWeatherReader gives
+ * GFS's CLWMR or WRF's QCLOUD on levels): it is sampled trilinearly and its
+ * density is the liquid water content q · ρ_air(altitude) over
+ * ReferenceWaterContent (MiniBayWeatherLayer.h), over the input's own
+ * altitudes; the layer's altitudes, cover and noise are not used.
+ *
  * Optional input port 1 takes the terrain (vtkPolyData in the same frame,
  * vtkMiniBayTerrainSource's): the density is 0 at and below the ground, so
  * ridges above TopAltitude stand out of the layer. SetGroundFunction() does
@@ -102,6 +109,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * 3-D input (a condensate mixing ratio in kg/kg on levels, e.g.
+   * vtkMiniBayWeatherReader with HeightVariable): the liquid water content,
+   * kg/m³, that density 1 stands for, 1e-6-0.01. Default 3e-4 (0.3 g/m³).
+   */
+  vtkSetClampMacro(ReferenceWaterContent, double, 1.0e-6, 0.01);
+  vtkGetMacro(ReferenceWaterContent, double);
+  ///@}
+
+  ///@{
   /// The cover's point array; empty (default): the active scalars.
   vtkSetStringMacro(CoverArrayName);
   vtkGetStringMacro(CoverArrayName);
@@ -137,6 +154,7 @@ protected:
   double EdgeWidth = 0.15;
   double BaseDensity = 0.3;
   double CoverScale = 0.01;
+  double ReferenceWaterContent = 3.0e-4;
   char* CoverArrayName = nullptr;
   double VoxelCount = 0.0;
   double CloudyVoxelCount = 0.0;
@@ -150,6 +168,9 @@ private:
   void Ground(vtkPolyData* terrain, const int extent[6], std::vector<float>& ground) const;
   minibay::CloudNoiseParameters NoiseParameters() const;
   minibay::WeatherLayerParameters LayerParameters() const;
+  /// The 3-D input's bake into `out` over `extent`.
+  void BakeCondensate(vtkImageData* input, const int extent[6], const std::vector<float>& ground,
+    float* out) const;
   /// The frame and the layer's parameters as field data.
   void Stamp(vtkImageData* output, double t, double coverMean) const;
 #endif

@@ -6,6 +6,7 @@
 // run's cloud water with heights from its geopotential.
 #include "MiniBayTestUtilities.h"
 #include "vtkMiniBayFrame.h"
+#include "vtkMiniBayWeatherCloudSource.h"
 #include "vtkMiniBayWeatherReader.h"
 
 #include <vtkDataArray.h>
@@ -224,5 +225,41 @@ int TestMiniBayWeatherLevels(int, char*[])
             << levels.front().first << " m, highest " << levels.back().first << " m\n";
   MINIBAY_CHECK(compared >= 40);
 
+  // The condensate as cloud density on the same lattice: at every lattice
+  // point the density is q · ρ_air(alt) / 0.3 g/m³ (clamped to 1), exactly
+  // (float rounding), and 0 where there is no cloud water.
+  vtkNew<vtkMiniBayWeatherCloudSource> clouds;
+  clouds->SetInputConnection(reader->GetOutputPort());
+  clouds->SetVoxelSize(25000.0);
+  clouds->SetVerticalVoxelSize(250.0);
+  clouds->Update();
+  vtkImageData* d = clouds->GetOutput();
+  MINIBAY_CHECK(d->GetNumberOfPoints() > 0 && clouds->GetGrid());
+  double worst = 0.0;
+  vtkIdType matched = 0;
+  for (int k = e[4]; k <= e[5]; ++k)
+  {
+    for (int jj = e[2]; jj <= e[3]; ++jj)
+    {
+      for (int ii = e[0]; ii <= e[1]; ++ii)
+      {
+        int ijk[3] = { ii, jj, k };
+        const vtkIdType at = d->ComputePointId(ijk);
+        MINIBAY_CHECK(at >= 0);
+        const double qv = q->GetComponent(out->ComputePointId(ijk), 0);
+        const double p[3] = { ii * 25000.0, jj * 25000.0, k * 250.0 };
+        double lla[3];
+        vtkMiniBayFrame::SceneToGeographic(origin, p, lla);
+        const double expect = std::isnan(qv) || qv <= 0.0
+          ? 0.0
+          : std::min(1.0, qv * 1.225 * std::exp(-lla[2] / 8500.0) / 3.0e-4);
+        worst = std::max(worst, std::abs(d->GetPointData()->GetScalars()->GetComponent(at, 0) - expect));
+        matched += expect > 0.0 ? 1 : 0;
+      }
+    }
+  }
+  std::cout << "condensate density: " << matched << " cloudy lattice points, largest error " << worst
+            << ", " << clouds->GetCloudyVoxelCount() << " active voxels\n";
+  MINIBAY_CHECK(matched > 100 && worst < 1e-5);
   return TestWrf() ? EXIT_SUCCESS : EXIT_FAILURE;
 }
