@@ -7,17 +7,21 @@
         short_help="A GTFS transit feed: its network, stations and the trains running at the animation time."
         long_help="Reads a GTFS feed (.zip or folder) and runs its timetable on a service date.">
         Reads a GTFS Schedule feed (a .zip or a folder of its .txt files) and
-        runs its timetable on Service Date (YYYY-MM-DD in the agency's time
-        zone; empty: the first date of the feed). Time is seconds since the
-        start of that date: the Animation View plays the day (Snap To
-        TimeSteps steps by a minute). Four outputs in the scene frame:
+        runs its timetable on Service Date (YYYY-MM-DD in Service Time Zone,
+        by default the agency's; empty: the first date of the feed). Time is
+        seconds elapsed since local midnight of that date (Time Reference
+        Local Midnight, the scene clock's count) or GTFS's own seconds since
+        noon minus 12 h (Service Day): the Animation View plays the day (Snap
+        To TimeSteps steps by a minute). Four outputs in the scene frame:
         Network (one polyline per shape, cell data RouteId, RouteName,
         ShapeId, RouteColor: color by it with Map Scalars off), Stations
         (StopId, StopName), Trains (one point per running train: TripId,
         RouteId, Heading, Speed, NextStopId, DistanceAlong, RouteColor) and
         Cars (one point per car with an Orientation quaternion: show as 3D
         Glyphs with the car model, Orientation Mode Quaternion, or apply
-        MiniBay Train Cars). With a Terrain the network, stations and
+        MiniBay Train Cars). With a Shared Track Spacing the trains run on
+        the lines MiniBay Transit Lines draws side by side with the same
+        Shared Track Spacing and Tolerance. With a Terrain the network, stations and
         trains sit on the ground where it covers them, at sea level
         elsewhere. A bad feed fails with one line naming the file, line and
         column.
@@ -47,11 +51,37 @@
                             number_of_elements="1"
                             default_values="">
         <Documentation>
-          Service date, YYYY-MM-DD, in the agency's time zone. Empty
+          Service date, YYYY-MM-DD, in Service Time Zone (by default the
+          agency's). Empty
           (default): the first date of the feed's service. A date outside
           the feed's service is an error.
         </Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="ServiceTimeZone"
+                            command="SetServiceTimeZone"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          The time zone service dates and the clock count in (IANA name,
+          e.g. America/Los_Angeles). Empty (default): the agency's. A name
+          the system's tzdata lacks is an error.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="TimeReference" command="SetTimeReference"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Local Midnight" />
+          <Entry value="1" text="Service Day" />
+        </EnumerationDomain>
+        <Documentation>
+          What time counts. Local Midnight (default): seconds elapsed since
+          local midnight of the service date, as the scene clock and the sun
+          count. Service Day: GTFS's own seconds since noon minus 12 h of the
+          date. The two differ by an hour on the days clocks change.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="Routes"
                             command="AddRoute"
                             clean_command="RemoveAllRoutes"
@@ -113,6 +143,26 @@
         <DoubleRangeDomain name="range" min="0.1" max="150" />
         <Documentation>Top speed between stops, m/s: a leg timetabled to cruise faster cruises at it, accelerating harder to keep its times. Default 150 (the timetable alone sets the speeds).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SharedTrackSpacing" command="SetSharedTrackSpacing"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Meters between neighbouring routes' lines where they share track:
+          the trains run side by side on the lines MiniBay Transit Lines
+          draws with the same value (give both the same). Default 0: on the
+          track.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SharedTrackTolerance" command="SetSharedTrackTolerance"
+                            number_of_elements="1" default_values="5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100" />
+        <Documentation>
+          Meters within which two routes' lines share track; the same value
+          as MiniBay Transit Lines'. Default 5.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeStep" command="SetTimeStep"
                             number_of_elements="1" default_values="60"
                             panel_visibility="advanced">
@@ -140,6 +190,8 @@
       <PropertyGroup label="Feed">
         <Property name="FileName" />
         <Property name="ServiceDate" />
+        <Property name="ServiceTimeZone" />
+        <Property name="TimeReference" />
         <Property name="Routes" />
       </PropertyGroup>
       <PropertyGroup label="Trains">
@@ -151,6 +203,8 @@
         <Property name="TrackOffset" />
         <Property name="Acceleration" />
         <Property name="MaxSpeed" />
+        <Property name="SharedTrackSpacing" />
+        <Property name="SharedTrackTolerance" />
         <Property name="TimeStep" />
       </PropertyGroup>
       <PropertyGroup label="Scene Frame">
@@ -173,8 +227,12 @@
         polyline is split where the track turns back on itself (a ribbon
         cannot bevel a U-turn), lifted Height meters and swept into a flat
         ribbon Width wide or a tube Width across, as the scene files draw
-        the network. RouteColor is the active cell scalars: color by it
-        with Map Scalars off to see every line in its route color.
+        the network. Where routes share track (their lines within Shared
+        Track Tolerance and near parallel), Shared Track Spacing sets their
+        lines side by side, that many meters apart, in route_sort_order;
+        give MiniBay GTFS Feed the same two values to run its trains on
+        them. RouteColor is the active cell scalars: color by it with Map
+        Scalars off to see every line in its route color.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -203,6 +261,24 @@
                             number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="-100" max="10000" />
         <Documentation>Lift above the track, meters. Default 2.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SharedTrackSpacing" command="SetSharedTrackSpacing"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Meters between neighbouring routes' lines where they share track;
+          the ribbon Width draws them edge to edge. Default 0: every line on
+          its track. Give MiniBay GTFS Feed the same value.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SharedTrackTolerance" command="SetSharedTrackTolerance"
+                            number_of_elements="1" default_values="5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100" />
+        <Documentation>
+          Meters within which two routes' lines share track. Default 5. Give
+          MiniBay GTFS Feed the same value.
+        </Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="MiniBay" />

@@ -108,7 +108,8 @@ bool LocalToUTC(const std::string& text, double seconds, const std::string& zone
     }
     else
     {
-      // Midnight local, then elapsed seconds (GTFS times count from the day's start).
+      // Midnight local, then elapsed seconds. GTFS times count from noon minus 12 h
+      // instead (an hour off on the days clocks change); the reader converts them.
       const date::time_zone* tz = date::locate_zone(zone);
       const auto midnight = date::local_days(ymd);
       const auto info = tz->get_info(midnight);

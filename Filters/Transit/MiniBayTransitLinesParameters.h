@@ -32,8 +32,7 @@ constexpr Parameter SharedTrackSpacing{ "SharedTrackSpacing", "sharedTrackSpacin
 constexpr Parameter SharedTrackTolerance{ "SharedTrackTolerance", "sharedTrackTolerance", "m", 5.0,
   0.01, 100.0, false, false };
 
-// SharedTrackSpacing and SharedTrackTolerance join All with their ParaView properties.
-constexpr const Parameter* All[] = { &Width, &Height };
+constexpr const Parameter* All[] = { &Width, &Height, &SharedTrackSpacing, &SharedTrackTolerance };
 }
 }
 

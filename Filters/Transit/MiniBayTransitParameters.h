@@ -38,7 +38,7 @@ inline constexpr const Parameter& SharedTrackTolerance = TransitLinesParameters:
 constexpr Parameter TimeStep{ "TimeStep", nullptr, "s", 60.0, 1.0, 3600.0, false, false };
 
 constexpr const Parameter* All[] = { &NumberOfCars, &CarLength, &CarGap, &BogieSpacing,
-  &TrackOffset, &Acceleration, &MaxSpeed, &TimeStep };
+  &TrackOffset, &Acceleration, &MaxSpeed, &SharedTrackSpacing, &SharedTrackTolerance, &TimeStep };
 }
 }
 
