@@ -8,6 +8,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkStringArray.h>
@@ -19,43 +20,62 @@ namespace minibay
 {
 namespace
 {
-std::string TileName(const TileKey& key)
+/// The message of vtkErrorMacro / vtkWarningMacro text ("ERROR: In file, line
+/// n\nclass (address): message"), one line.
+std::string MessageText(std::string text)
 {
-  return "tile " + std::to_string(key.Z) + "/" + std::to_string(key.X) + "/" + std::to_string(key.Y);
-}
-
-/// The first error an algorithm reports, kept from the output window (it runs on a worker).
-class ErrorCatcher
-{
-public:
-  explicit ErrorCatcher(vtkAlgorithm* algorithm)
+  if (text.compare(0, 10, "ERROR: In ") == 0 || text.compare(0, 12, "Warning: In ") == 0)
   {
-    this->Command->SetCallback(&ErrorCatcher::OnError);
-    this->Command->SetClientData(&this->Message);
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-  /// Throws, naming the tile and the first error, when the run failed.
-  void Check(vtkAlgorithm* algorithm, const TileKey& key, const char* what) const
-  {
-    if (!this->Message.empty() || algorithm->GetErrorCode() != 0)
+    const std::size_t newline = text.find('\n');
+    text = newline == std::string::npos ? std::string() : text.substr(newline + 1);
+    const std::size_t tag = text.find("): ");
+    if (tag != std::string::npos && tag < text.find('\n'))
     {
-      std::string line = this->Message.empty() ? std::string("failed") : this->Message;
-      line = line.substr(0, line.find('\n'));
-      throw std::runtime_error(TileName(key) + ": " + what + ": " + line);
+      text = text.substr(tag + 3);
     }
   }
+  return text.substr(0, text.find('\n'));
+}
+
+/// The first error and warning an algorithm reports, kept from the output
+/// window (it runs on a worker; the cache names the tile).
+class MessageCatcher
+{
+public:
+  explicit MessageCatcher(vtkAlgorithm* algorithm)
+  {
+    this->OnError->SetCallback(&MessageCatcher::Keep);
+    this->OnError->SetClientData(&this->Error);
+    this->OnWarning->SetCallback(&MessageCatcher::Keep);
+    this->OnWarning->SetClientData(&this->Warning);
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this->OnError);
+    algorithm->AddObserver(vtkCommand::WarningEvent, this->OnWarning);
+    // The executive reports the failed request again, after the algorithm.
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->OnError);
+  }
+  /// Throws the first error when the run failed.
+  void Check(vtkAlgorithm* algorithm, const char* what) const
+  {
+    if (!this->Error.empty() || algorithm->GetErrorCode() != 0)
+    {
+      throw std::runtime_error(std::string(what) + ": " + (this->Error.empty() ? "failed" : this->Error));
+    }
+  }
+  const std::string& GetWarning() const { return this->Warning; }
 
 private:
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  static void Keep(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     auto* message = static_cast<std::string*>(clientData);
     if (message->empty() && callData)
     {
-      *message = static_cast<const char*>(callData);
+      *message = MessageText(static_cast<const char*>(callData));
     }
   }
-  vtkNew<vtkCallbackCommand> Command;
-  std::string Message;
+  vtkNew<vtkCallbackCommand> OnError;
+  vtkNew<vtkCallbackCommand> OnWarning;
+  std::string Error;
+  std::string Warning;
 };
 
 void GrowZRange(vtkPolyData* data, double range[2], bool& first)
@@ -87,16 +107,51 @@ vtkSmartPointer<vtkPolyData> NonEmpty(vtkPolyData* data)
 vtkSmartPointer<vtkPolyData> BuildTerrainTile(const WorldTileSources& sources, const TileKey& key)
 {
   vtkNew<vtkMiniBayTerrainTileSource> terrain;
-  ErrorCatcher errors(terrain);
+  MessageCatcher messages(terrain);
   terrain->SetElevationModel(sources.Model);
   terrain->SetTile(key.Z, key.X, key.Y);
   terrain->SetOrigin(sources.Origin);
   terrain->SetGridSize(sources.GridSize);
   terrain->Update();
-  errors.Check(terrain, key, "terrain");
+  messages.Check(terrain, "terrain");
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(terrain->GetOutput());
   return out;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The city's layers of a tile over its terrain (ground, buildings, roads). Throws std::runtime_error.
+void AddCity(const WorldTileSources& sources, const TileKey& key, vtkPolyData* terrain, TileContent& content)
+{
+  vtkNew<vtkMiniBayCityTileSource> city;
+  MessageCatcher messages(city);
+  city->SetInputData(terrain);
+  city->SetTileZ(key.Z);
+  city->SetTileX(key.X);
+  city->SetTileY(key.Y);
+  city->SetTileFolder(sources.TileFolder.c_str());
+  city->SetLandFile(sources.LandFile.c_str());
+  city->SetOrigin(sources.Origin);
+  city->Update();
+  messages.Check(city, "city");
+  for (int port = 0; port < 3; ++port)
+  {
+    content.Layers[port] = NonEmpty(city->GetOutput(port));
+  }
+  if (!content.Layers[0])
+  {
+    content.Layers[0] = terrain;
+  }
+  vtkNew<vtkStringArray> notes;
+  city->GetWarnings(notes);
+  content.Warning = messages.GetWarning();
+  if (content.Warning.empty() && notes->GetNumberOfValues() > 0)
+  {
+    content.Warning = notes->GetValue(0);
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -112,26 +167,15 @@ std::shared_ptr<TileContent> BuildWorldTile(const WorldTileSources& sources, con
   }
   if (!sources.TileFolder.empty() && sources.HasCity && sources.HasCity(key))
   {
-    vtkNew<vtkMiniBayCityTileSource> city;
-    ErrorCatcher errors(city);
-    city->SetInputData(terrain);
-    city->SetTileZ(key.Z);
-    city->SetTileX(key.X);
-    city->SetTileY(key.Y);
-    city->SetTileFolder(sources.TileFolder.c_str());
-    city->SetLandFile(sources.LandFile.c_str());
-    city->SetOrigin(sources.Origin);
-    city->Update();
-    errors.Check(city, key, "city");
-    for (int port = 0; port < 3; ++port)
+    try
     {
-      content->Layers[port] = NonEmpty(city->GetOutput(port));
+      AddCity(sources, key, terrain, *content);
     }
-    vtkNew<vtkStringArray> notes;
-    city->GetWarnings(notes);
-    if (notes->GetNumberOfValues() > 0)
+    catch (const std::exception& e)
     {
-      content->Warning = TileName(key) + ": " + notes->GetValue(0);
+      // The city failed: the tile keeps its terrain, with the warning.
+      content->Layers = { terrain, nullptr, nullptr };
+      content->Warning = e.what();
     }
   }
   bool first = true;
