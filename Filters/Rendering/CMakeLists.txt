@@ -2,7 +2,7 @@
 
 # Shared.
 set(common_classes
-  vtkMiniBaySun)
+  vtkMiniBaySun vtkMiniBayCarLOD)
 # The sun at a date, time and place (NOAA's algorithm, plain C++).
 set(common_private_headers
   MiniBaySolarPosition.h)

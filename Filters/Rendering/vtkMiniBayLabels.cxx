@@ -19,12 +19,15 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
+#include "vtkTextRenderer.h"
+#include "vtkWindow.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <utility>
 
 vtkStandardNewMacro(vtkMiniBayLabels);
@@ -113,6 +116,65 @@ private:
   double Cell;
   std::map<Key, std::vector<std::array<double, 2>>> Cells;
 };
+/**
+ * The drawn labels' screen boxes in square cells of CellSize pixels: a box
+ * is tested only against the boxes of the cells it covers (within the
+ * viewport's cells and one around them: what lies beyond is not seen).
+ */
+class ScreenGrid
+{
+public:
+  static constexpr double CellSize = 64.0;
+
+  ScreenGrid(const int size[2])
+    : Columns(static_cast<long long>(std::ceil(size[0] / CellSize)) + 2)
+    , Rows(static_cast<long long>(std::ceil(size[1] / CellSize)) + 2)
+  {
+  }
+
+  /// Whether `box` (x0, y0, x1, y1) overlaps a box added before (touching is not overlapping).
+  bool Overlaps(const std::vector<double>& box) const
+  {
+    bool hit = false;
+    this->ForCells(box, [&](long long cell) {
+      auto it = this->Cells.find(cell);
+      for (size_t k = 0; !hit && it != this->Cells.end() && k < it->second.size(); ++k)
+      {
+        const auto& o = this->Boxes[it->second[k]];
+        hit = box[0] < o[2] && o[0] < box[2] && box[1] < o[3] && o[1] < box[3];
+      }
+    });
+    return hit;
+  }
+
+  void Add(const std::vector<double>& box)
+  {
+    const size_t index = this->Boxes.size();
+    this->Boxes.push_back(box);
+    this->ForCells(box, [&](long long cell) { this->Cells[cell].push_back(index); });
+  }
+
+private:
+  template <typename F>
+  void ForCells(const std::vector<double>& box, F&& f) const
+  {
+    auto clampCell = [](double v, long long n) {
+      return std::min(std::max(static_cast<long long>(std::floor(v / CellSize)), -1LL), n - 2);
+    };
+    for (long long y = clampCell(box[1], this->Rows); y <= clampCell(box[3], this->Rows); ++y)
+    {
+      for (long long x = clampCell(box[0], this->Columns); x <= clampCell(box[2], this->Columns);
+           ++x)
+      {
+        f((y + 1) * this->Columns + (x + 1));
+      }
+    }
+  }
+
+  long long Columns, Rows;
+  std::vector<std::vector<double>> Boxes;
+  std::unordered_map<long long, std::vector<size_t>> Cells;
+};
 }
 
 //------------------------------------------------------------------------------
@@ -138,6 +200,7 @@ void vtkMiniBayLabels::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
   os << indent << "PriorityArrayName: " << this->PriorityArrayName << "\n";
   os << indent << "DeclutterDistance: " << this->DeclutterDistance << "\n";
+  os << indent << "ScreenDeclutter: " << this->ScreenDeclutter << "\n";
   os << indent << "TextProperty:\n";
   this->TextProperty->PrintSelf(os, indent.GetNextIndent());
 }
@@ -177,6 +240,10 @@ void vtkMiniBayLabels::Update()
     return;
   }
   this->Built.reset(new Settings(now));
+  ++this->Builds;
+  this->Shown.clear();
+  this->ScreenBoxes.clear();
+  this->DrawnLabels.clear();
   this->Billboards.clear();
   this->Overlay = nullptr;
   this->Candidates = 0;
@@ -388,13 +455,101 @@ double* vtkMiniBayLabels::GetBounds()
 }
 
 //------------------------------------------------------------------------------
+void vtkMiniBayLabels::UpdateScreen(vtkViewport* viewport)
+{
+  auto* ren = vtkRenderer::SafeDownCast(viewport);
+  vtkCamera* camera = ren ? ren->GetActiveCamera() : nullptr;
+  if (!camera)
+  {
+    return;
+  }
+  const int* size = ren->GetSize();
+  if (this->Shown.size() == this->Billboards.size() && this->ScreenStamp[0] == camera->GetMTime() &&
+    this->ScreenStamp[1] == this->Builds && this->ScreenSize[0] == size[0] &&
+    this->ScreenSize[1] == size[1])
+  {
+    return;
+  }
+  this->ScreenStamp[0] = camera->GetMTime();
+  this->ScreenStamp[1] = this->Builds;
+  this->ScreenSize[0] = size[0];
+  this->ScreenSize[1] = size[1];
+  const size_t n = this->Billboards.size();
+  this->Shown.assign(n, 0);
+  this->ScreenBoxes.assign(n, std::vector<double>(4, 0.0));
+  this->DrawnLabels.clear();
+  // From the highest priority down, equal ones in input order.
+  std::vector<size_t> order(n);
+  std::vector<double> rank(n, 0.0);
+  vtkDataArray* priority = this->Input->GetPointData()->GetArray(this->PriorityArrayName.c_str());
+  for (size_t i = 0; i < n; ++i)
+  {
+    order[i] = i;
+    const double v = priority ? priority->GetComponent(this->Kept[i], 0) : 0.0;
+    rank[i] = std::isnan(v) ? -std::numeric_limits<double>::infinity() : v;
+  }
+  std::stable_sort(order.begin(), order.end(), [&rank](size_t a, size_t b) { return rank[a] > rank[b]; });
+  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
+  const int dpi = ren->GetVTKWindow() ? ren->GetVTKWindow()->GetDPI() : 72;
+  ScreenGrid grid(size);
+  for (size_t i : order)
+  {
+    vtkBillboardTextActor3D* label = this->Billboards[i];
+    const double* p = label->GetPosition();
+    ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    int bbox[4] = { 0, -1, 0, -1 };
+    if (!AnchorInView(label, ren) || !text ||
+      !text->GetBoundingBox(this->TextProperty, label->GetInput(), bbox, dpi))
+    {
+      continue;
+    }
+    std::vector<double>& box = this->ScreenBoxes[i];
+    box = { d[0] + bbox[0], d[1] + bbox[2], d[0] + bbox[1] + 1.0, d[1] + bbox[3] + 1.0 };
+    if (!grid.Overlaps(box))
+    {
+      grid.Add(box);
+      this->Shown[i] = 1;
+      this->DrawnLabels.push_back(static_cast<vtkIdType>(i));
+    }
+  }
+  std::sort(this->DrawnLabels.begin(), this->DrawnLabels.end());
+}
+
+//------------------------------------------------------------------------------
+int vtkMiniBayLabels::GetNumberOfDrawnLabels() const
+{
+  return static_cast<int>(this->DrawnLabels.size());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMiniBayLabels::GetDrawnLabel(int i, double box[4]) const
+{
+  if (i < 0 || i >= static_cast<int>(this->DrawnLabels.size()))
+  {
+    std::fill(box, box + 4, 0.0);
+    return -1;
+  }
+  const auto b = static_cast<size_t>(this->DrawnLabels[i]);
+  std::copy(this->ScreenBoxes[b].begin(), this->ScreenBoxes[b].end(), box);
+  return this->Kept[b];
+}
+
+//------------------------------------------------------------------------------
 int vtkMiniBayLabels::Forward(vtkViewport* viewport, int (vtkProp::*render)(vtkViewport*))
 {
   this->Update();
-  int rendered = 0;
-  for (const auto& label : this->Billboards)
+  const bool screen = this->ScreenDeclutter && this->Mode == Billboard;
+  if (screen)
   {
-    if (AnchorInView(label, viewport))
+    this->UpdateScreen(viewport);
+  }
+  int rendered = 0;
+  for (size_t i = 0; i < this->Billboards.size(); ++i)
+  {
+    const auto& label = this->Billboards[i];
+    if (screen ? (i < this->Shown.size() && this->Shown[i]) : AnchorInView(label, viewport))
     {
       // The labels share this prop's keys (depth peeling and other passes).
       label->SetPropertyKeys(this->GetPropertyKeys());

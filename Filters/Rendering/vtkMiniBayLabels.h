@@ -26,6 +26,17 @@
  * kept labels stay in input order. The transit section declutters its
  * station names so (its `stations.labelSpacing`).
  *
+ * Billboard labels also declutter on the screen when ScreenDeclutter is on
+ * (default off): before each render, when the camera or the viewport's
+ * size changed, every kept label's text box is projected (its anchor in
+ * display pixels plus the text's extent and justification) and, from the
+ * highest priority down (equal priorities: input order), a label whose box
+ * overlaps the box of one drawn before it is not drawn; the drawn boxes are
+ * kept in a grid of screen cells, so the pass costs about one look-up per
+ * label. So no two drawn labels overlap on screen at any zoom, and a label
+ * dropped far away comes back as the camera comes closer. The transit
+ * section's station names are drawn so.
+ *
  * The command line's scene sections and ParaView's "MiniBay Labels"
  * representation both draw their labels with this class, so both show the
  * same picture. Text sizes are in pixels: whoever sets them scales them with
@@ -109,6 +120,26 @@ public:
   vtkGetMacro(DeclutterDistance, double);
   ///@}
 
+  ///@{
+  /**
+   * Billboard: drop labels whose projected text boxes overlap one of higher
+   * priority (equal: earlier), recomputed when the camera moves. Default off.
+   */
+  vtkSetMacro(ScreenDeclutter, bool);
+  vtkGetMacro(ScreenDeclutter, bool);
+  vtkBooleanMacro(ScreenDeclutter, bool);
+  ///@}
+
+  ///@{
+  /**
+   * ScreenDeclutter's result at the last render: the number of labels
+   * drawn, and the i-th one's input point id with its text box in display
+   * pixels (x0, y0, x1, y1; -1 and an empty box beyond the count).
+   */
+  int GetNumberOfDrawnLabels() const;
+  vtkIdType GetDrawnLabel(int i, double box[4]) const;
+  ///@}
+
   /// The text's font, size (pixels), color, justification, shadow and background, shared by every label.
   vtkTextProperty* GetTextProperty() const { return this->TextProperty; }
 
@@ -155,6 +186,8 @@ protected:
   void BuildPlaced(vtkIdType n);
   /// Billboard: one text actor per kept label.
   void BuildBillboards(vtkStringArray* text);
+  /// ScreenDeclutter: which billboards `viewport` shows (cached by camera, size and build).
+  void UpdateScreen(vtkViewport* viewport);
   /// One render pass over the labels' props (billboards whose anchor is in view, the overlay).
   int Forward(vtkViewport* viewport, int (vtkProp::*render)(vtkViewport*));
 
@@ -180,6 +213,13 @@ protected:
     bool operator==(const Settings& other) const;
   };
   std::unique_ptr<Settings> Built;
+  bool ScreenDeclutter = false;
+  unsigned long Builds = 0;            ///< counts the rebuilds of the props
+  std::vector<char> Shown;             ///< per billboard: drawn by ScreenDeclutter
+  std::vector<std::vector<double>> ScreenBoxes; ///< per billboard: x0, y0, x1, y1 at the last render
+  std::vector<vtkIdType> DrawnLabels;  ///< indices into Billboards, drawn at the last render
+  vtkMTimeType ScreenStamp[2] = { 0, 0 }; ///< the camera's MTime, Builds
+  int ScreenSize[2] = { 0, 0 };
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
 
 private:

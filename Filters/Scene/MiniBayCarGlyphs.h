@@ -7,7 +7,10 @@
  * when a scene gives no model (CarBoxPart), each drawn at every car by one
  * vtkGlyph3DMapper (NewCarGlyphMapper): the cars' points carry an
  * `Orientation` quaternion (w, x, y, z), as vtkMiniBayTrainSource and
- * vtkMiniBayGTFSReader make them, so every car is one draw per part.
+ * vtkMiniBayGTFSReader make them, so every car is one draw per part. Far
+ * cars are drawn as one box each (CarProxyPart: the model's bounds in its
+ * average color), sorted by vtkMiniBayCarLOD; every car glyph is scaled by
+ * the points' `Scale` array when they have one (the screen-size floor).
  */
 #ifndef MiniBayCarGlyphs_h
 #define MiniBayCarGlyphs_h
@@ -43,8 +46,23 @@ std::vector<CarPart> CarModelParts(vtkDataObject* model, double scale);
 /// A plain car body, 3.2 m wide and 3.6 m high, `length` long on the track, scaled by `scale`.
 CarPart CarBoxPart(double length, double scale);
 
+/**
+ * One box over the bounds of `parts` (scene axes), in their colors averaged
+ * by surface area: a far car, where the model's details are under a pixel.
+ */
+CarPart CarProxyPart(const std::vector<CarPart>& parts);
+
+/**
+ * Add to `cars` one `Tint<i>` RGB byte array per color of `colors`: the
+ * color blended `tint` of the way toward the car's `RouteColor`.
+ */
+void AddCarTints(vtkPolyData* cars, const std::vector<std::array<double, 3>>& colors, double tint);
+
 /// A glyph mapper drawing `shape` unscaled at every input point, turned by its `Orientation`.
 vtkSmartPointer<vtkGlyph3DMapper> NewCarGlyphMapper(vtkPolyData* shape);
+
+/// As NewCarGlyphMapper, each glyph scaled by the points' `Scale` array.
+vtkSmartPointer<vtkGlyph3DMapper> NewScaledCarGlyphMapper(vtkPolyData* shape);
 
 /// An actor for a car mapper, lit like the models (ModelsSection::ApplyStockLighting), in `renderer`.
 vtkSmartPointer<vtkActor> AddCarActor(vtkGlyph3DMapper* mapper, vtkRenderer* renderer);

@@ -7,6 +7,7 @@
 
 #include <MiniBayTime.h>
 #include <vtkAlgorithmOutput.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
@@ -41,6 +42,14 @@ bool LooksLikeDate(const std::string& s)
   int year, month, day;
   return ParseCalendarDate(s, year, month, day); // MiniBayTime.h
 }
+}
+
+TransitSection::~TransitSection()
+{
+  if (this->Renderer && this->RenderObserver)
+  {
+    this->Renderer->RemoveObserver(this->RenderObserver);
+  }
 }
 
 void TransitSection::Parse(const nlohmann::json& v, const JsonReader& reader)
@@ -142,7 +151,7 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   reader.RequireObject(t, p);
   reader.CheckKeys(t, p,
     { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
-      "acceleration", "maxSpeed", "scale", "trackOffset" });
+      "acceleration", "maxSpeed", "scale", "trackOffset", "minPixels", "modelPixels", "lod" });
   this->Model = reader.String(t, "model", p, "");
   // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
   namespace P = GTFSReaderParameters;
@@ -164,7 +173,14 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   this->BogieSpacing = reader.Number(t, p, P::BogieSpacing, this->BogieSpacing);
   this->Acceleration = reader.Number(t, p, P::Acceleration, this->Acceleration);
   this->MaxSpeed = reader.Number(t, p, P::MaxSpeed, this->MaxSpeed);
+  // Deprecated: trains.scale lengthens every car at every distance (the
+  // reader's lengths, clamped); trains.minPixels enlarges only far trains.
   this->Scale = reader.Number(t, "scale", p, this->Scale, 0.1, 100.0);
+  // vtkMiniBayCarLOD's clamps: a car at least minPixels long on screen, the model from modelPixels.
+  this->MinPixels = reader.Number(t, "minPixels", p, this->MinPixels, 0.0, 100.0);
+  this->ModelPixels = reader.Number(t, "modelPixels", p, this->ModelPixels, 0.0, 10000.0);
+  // false: every car the model, none left out (the drawing before the levels).
+  this->Lod = reader.Bool(t, "lod", p, this->Lod);
   this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
 }
 
@@ -338,6 +354,8 @@ void TransitSection::BuildLabels(SceneContext& ctx, vtkPolyData* stations, doubl
   // Decluttered by the labels themselves (no priority array: feed order):
   // no label within labelSpacing meters of one kept before it.
   this->Labels->SetDeclutterDistance(this->LabelSpacing);
+  // And on the screen at every render: no two names overlap at any zoom.
+  this->Labels->ScreenDeclutterOn();
   vtkTextProperty* tp = this->Labels->GetTextProperty();
   tp->SetFontSize(this->LabelSize);
   tp->SetColor(this->LabelColor);
@@ -373,27 +391,46 @@ std::vector<CarPart> TransitSection::CarParts(SceneContext& ctx, double k) const
   return CarModelParts(carReader->GetOutputDataObject(0), k * this->CarScale());
 }
 
+vtkSmartPointer<vtkGlyph3DMapper> TransitSection::CarMapper(
+  const CarPart& part, int level, size_t index)
+{
+  vtkSmartPointer<vtkGlyph3DMapper> mapper = NewScaledCarGlyphMapper(part.Shape);
+  mapper->SetInputData(this->CarLOD->GetLevel(level));
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray(("Tint" + std::to_string(index)).c_str());
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  // In front of the lines they ride on (which are in front of the water).
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -24.0);
+  return mapper;
+}
+
 void TransitSection::BuildCars(SceneContext& ctx, double k)
 {
-  // One glyph mapper per model part (one draw per part for every car), each
-  // part tinted toward its route color (the Tint<part> arrays of SetTime).
-  this->CarPoints = vtkSmartPointer<vtkPolyData>::New();
+  // Near cars: one glyph mapper per model part (one draw per part for every
+  // car), each part tinted toward its route color; far cars: one box each.
+  this->CarLOD = vtkSmartPointer<vtkMiniBayCarLOD>::New();
+  this->CarLOD->SetCarLength(this->Reader->GetCarLength());
+  this->CarLOD->SetMinPixels(this->MinPixels);
+  this->CarLOD->SetModelPixels(this->Lod ? this->ModelPixels : 0.0);
+  this->CarLOD->SetCullPixels(this->Lod ? 1.0 : 0.0);
   const std::vector<CarPart> parts = this->CarParts(ctx, k);
   for (size_t i = 0; i < parts.size(); ++i)
   {
     this->PartColors.push_back(parts[i].Color);
-    vtkSmartPointer<vtkGlyph3DMapper> mapper = NewCarGlyphMapper(parts[i].Shape);
-    mapper->SetInputData(this->CarPoints);
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray(("Tint" + std::to_string(i)).c_str());
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-    // In front of the lines they ride on (which are in front of the water).
-    mapper->SetResolveCoincidentTopologyToPolygonOffset();
-    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -24.0);
-    this->CarActors.push_back(AddCarActor(mapper, ctx.Renderer));
-    this->CarMappers.push_back(mapper);
+    this->CarMappers.push_back(this->CarMapper(parts[i], vtkMiniBayCarLOD::MODEL, i));
   }
+  const CarPart box = CarProxyPart(parts);
+  this->BoxColor = box.Color;
+  this->CarMappers.push_back(this->CarMapper(box, vtkMiniBayCarLOD::BOX, 0));
+  for (auto& mapper : this->CarMappers)
+  {
+    this->CarActors.push_back(AddCarActor(mapper, ctx.Renderer));
+  }
+  this->Renderer = ctx.Renderer;
+  this->RenderObserver =
+    ctx.Renderer->AddObserver(vtkCommand::StartEvent, this, &TransitSection::UpdateLevels);
 }
 
 void TransitSection::BuildLines(SceneContext& ctx, double k)
@@ -440,51 +477,23 @@ void TransitSection::SetTime(SceneContext& ctx, double t)
 
 void TransitSection::UpdateCars(SceneContext& ctx)
 {
-  // The cars, each model part tinted toward its route color.
-  vtkPolyData* cars = this->Reader->GetOutput(vtkMiniBayGTFSReader::CARS);
-  auto points = vtkSmartPointer<vtkPolyData>::New();
-  points->ShallowCopy(cars);
-  if (this->LineStyle != "none" && this->LineHeight != 0.0)
+  // The reader's cars as they are: the levels copy only the cars they draw,
+  // lifted like the lines they ride on.
+  const bool lifted = this->LineStyle != "none";
+  this->CarLOD->SetLift(
+    lifted ? this->LineHeight * ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]) : 0.0);
+  this->CarLOD->SetInputData(this->Reader->GetOutput(vtkMiniBayGTFSReader::CARS));
+}
+
+void TransitSection::UpdateLevels()
+{
+  if (!this->CarLOD || !this->Renderer || this->CarLOD->IsUpToDate(this->Renderer))
   {
-    // The cars ride on the lines, lifted like them.
-    vtkNew<vtkPoints> lifted;
-    lifted->DeepCopy(cars->GetPoints());
-    const double dz = this->LineHeight * ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]);
-    for (vtkIdType i = 0; i < lifted->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      lifted->GetPoint(i, p);
-      p[2] += dz;
-      lifted->SetPoint(i, p);
-    }
-    points->SetPoints(lifted);
+    return;
   }
-  vtkDataArray* route = cars->GetPointData()->GetArray("RouteColor");
-  const vtkIdType n = cars->GetNumberOfPoints();
-  for (size_t p = 0; p < this->PartColors.size(); ++p)
-  {
-    vtkNew<vtkUnsignedCharArray> tint;
-    tint->SetName(("Tint" + std::to_string(p)).c_str());
-    tint->SetNumberOfComponents(3);
-    tint->SetNumberOfTuples(n);
-    const auto& base = this->PartColors[p];
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      double rc[3];
-      route->GetTuple(i, rc);
-      for (int c = 0; c < 3; ++c)
-      {
-        const double v = (1.0 - this->Tint) * base[c] + this->Tint * rc[c] / 255.0;
-        tint->SetValue(3 * i + c, static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
-      }
-    }
-    points->GetPointData()->AddArray(tint);
-  }
-  this->CarPoints = points;
-  for (auto& mapper : this->CarMappers)
-  {
-    mapper->SetInputData(this->CarPoints);
-  }
+  this->CarLOD->Update(this->Renderer);
+  AddCarTints(this->CarLOD->GetLevel(vtkMiniBayCarLOD::MODEL), this->PartColors, this->Tint);
+  AddCarTints(this->CarLOD->GetLevel(vtkMiniBayCarLOD::BOX), { this->BoxColor }, this->Tint);
 }
 
 void TransitSection::UpdateCatalog(SceneContext& ctx)

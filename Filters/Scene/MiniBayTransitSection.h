@@ -6,6 +6,12 @@
  * billboard name labels), and every train running at the scene time, its
  * cars instanced and tinted by route color. Each running train is a catalog
  * entry `<idPrefix>-<run>` whose data carries its `TripId`.
+ *
+ * The cars are drawn at the detail their size on screen asks for
+ * (vtkMiniBayCarLOD, at every render of the scene's renderer): the model
+ * where a car is at least `trains.modelPixels` long on screen, one box
+ * elsewhere, none under a pixel; far trains are drawn larger than life along
+ * their track so that a car is at least `trains.minPixels` long on screen.
  */
 #ifndef MiniBayTransitSection_h
 #define MiniBayTransitSection_h
@@ -18,8 +24,10 @@
 #include <vtkGlyph3DMapper.h>
 #include <MiniBayTransitLinesParameters.h>
 #include <MiniBayTransitParameters.h>
+#include <vtkMiniBayCarLOD.h>
 #include <vtkMiniBayGTFSReader.h>
 #include <vtkMiniBayLabels.h>
+#include <vtkWeakPointer.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -35,6 +43,10 @@ namespace minibay
 class TransitSection : public SceneSection
 {
 public:
+  TransitSection() = default;
+  ~TransitSection() override;
+  TransitSection(const TransitSection&) = delete;
+  TransitSection& operator=(const TransitSection&) = delete;
   const char* Key() const override { return "transit"; }
   int Order() const override { return 65; }
   void Parse(const nlohmann::json& value, const JsonReader& reader) override;
@@ -43,7 +55,9 @@ public:
 
   /// The feed reader (null before Build).
   vtkMiniBayGTFSReader* GetReader() const { return this->Reader; }
-  /// Line, station-marker and car actors (car actors: one per model part).
+  /// The cars' levels of detail (null before Build).
+  vtkMiniBayCarLOD* GetCarLOD() const { return this->CarLOD; }
+  /// Line, station-marker and car actors (car actors: one per model part, then the far cars' box).
   vtkActor* GetLinesActor() const { return this->LinesActor; }
   vtkActor* GetStationsActor() const { return this->StationsActor; }
   const std::vector<vtkSmartPointer<vtkActor>>& GetCarActors() const { return this->CarActors; }
@@ -69,8 +83,10 @@ private:
   void BuildMarkers(SceneContext& ctx, vtkPolyData* stations, double k);
   /// The stations' names on billboards, decluttered by stations.labelSpacing.
   void BuildLabels(SceneContext& ctx, vtkPolyData* stations, double k);
-  /// The reader's cars lifted onto the lines, with a tint array per car part.
+  /// The reader's cars to the levels of detail, lifted onto the lines (no copy).
   void UpdateCars(SceneContext& ctx);
+  /// Before each render: the cars' levels for the camera, each level's tint arrays.
+  void UpdateLevels();
   /// One catalog entry per running train (added, moved, removed).
   void UpdateCatalog(SceneContext& ctx);
   /// The lines (vtkMiniBayTransitLines on the reader's network) and their actor.
@@ -79,8 +95,10 @@ private:
   double CarScale() const;
   /// The car model's parts (trains.model), or a plain box without one.
   std::vector<CarPart> CarParts(SceneContext& ctx, double k) const;
-  /// One glyph mapper and actor per car part.
+  /// One glyph mapper and actor per car part (near cars), one for the box (far cars).
   void BuildCars(SceneContext& ctx, double k);
+  /// A car glyph mapper on `level`'s cars drawing `part`, colored by its Tint<index> array.
+  vtkSmartPointer<vtkGlyph3DMapper> CarMapper(const CarPart& part, int level, size_t index);
 
   std::string File, Path;
   std::string Feed, ServiceDate, IdPrefix;
@@ -97,6 +115,8 @@ private:
   int Cars = GTFSReaderParameters::NumberOfCars.IntDefault();
   std::map<std::string, int> RouteCars;
   double Tint = 0.7, Scale = 1.0;
+  double MinPixels = 0.0, ModelPixels = 20.0; ///< trains.minPixels, trains.modelPixels
+  bool Lod = true;                            ///< trains.lod
   // The reader's defaults (MiniBayTransitParameters.h).
   double TrackOffset = GTFSReaderParameters::TrackOffset.Default;
   double CarLength = GTFSReaderParameters::CarLength.Default;
@@ -109,9 +129,12 @@ private:
   vtkSmartPointer<vtkActor> LinesActor, StationsActor;
   std::vector<vtkSmartPointer<vtkActor>> CarActors;
   std::vector<vtkSmartPointer<vtkGlyph3DMapper>> CarMappers;
-  std::vector<std::array<double, 3>> PartColors;
+  std::vector<std::array<double, 3>> PartColors; ///< the model's parts
+  std::array<double, 3> BoxColor = { { 0.85, 0.86, 0.88 } }; ///< the far cars' box
   vtkSmartPointer<vtkMiniBayLabels> Labels;
-  vtkSmartPointer<vtkPolyData> CarPoints; ///< the reader's cars plus one tint array per part
+  vtkSmartPointer<vtkMiniBayCarLOD> CarLOD;
+  vtkWeakPointer<vtkRenderer> Renderer; ///< whose StartEvent updates the levels
+  unsigned long RenderObserver = 0;
   std::set<std::string> TrainIds;
 };
 }

@@ -5,6 +5,11 @@
 //   (62 trains, 10 cars each), a synthetic feed scaled to Mini Tokyo 3D's
 //   2,200 trains (BART's weekday trips copied 36 times, each copy shifted by
 //   97 s), and the same frame with the transit section removed;
+// - the 2,200-train frame with every car drawn as the full model (trains.lod
+//   false: the drawing before the levels of detail), and the memory each
+//   scene adds (resident set after building and the first frame);
+// - a still frame close up (cars over 20 px) with the levels against the
+//   full-model frame: RMSE over the cars' pixels and over the frame;
 // - the reader's update alone (no render) for both feeds;
 // - loading BART's feed (parse, validate, service date, geometry).
 // Needs the DEMs and the feed (MINIBAY_DEM_DIR, MINIBAY_GTFS_DIR).
@@ -14,14 +19,23 @@
 #include "MiniBayTransitSection.h"
 #include "vtkMiniBayGTFSReader.h"
 
+#include "MiniBayRenderTestUtilities.h"
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkMiniBayCarLOD.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <unistd.h>
 #include <memory>
 #include <string>
 
@@ -106,8 +120,16 @@ std::string SyntheticFeed(int copies)
   return dir;
 }
 
-/// Data/scenes/bart-gtfs.json with the given feed ("" removes the transit section).
-std::string SceneFile(const std::string& feed, const std::string& name)
+/// The process's resident memory now (MiB; /proc/self/statm).
+double ResidentMiB()
+{
+  long pages = 0, resident = 0;
+  std::ifstream("/proc/self/statm") >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+/// Data/scenes/bart-gtfs.json with the given feed ("" removes the transit section), trains.lod `lod`.
+std::string SceneFile(const std::string& feed, const std::string& name, bool lod = true)
 {
   nlohmann::json scene;
   std::ifstream(SourceDir() + "/Data/scenes/bart-gtfs.json") >> scene;
@@ -118,6 +140,7 @@ std::string SceneFile(const std::string& feed, const std::string& name)
   else
   {
     scene["transit"]["feed"] = feed;
+    scene["transit"]["trains"]["lod"] = lod;
   }
   scene["models"][0]["file"] = SourceDir() + "/Data/models/bart_car.glb";
   const std::string path = TempDir() + "/" + name + ".json";
@@ -144,16 +167,18 @@ bool Ready(benchmark::State& state)
 }
 
 /// One frame: move to the next second of the morning peak, then render.
-void Frames(benchmark::State& state, const std::string& feed, const char* name)
+void Frames(benchmark::State& state, const std::string& feed, const char* name, bool lod = true)
 {
   if (!Ready(state))
   {
     return;
   }
-  auto scene = Build(SceneFile(feed, name));
+  const double before = ResidentMiB();
+  auto scene = Build(SceneFile(feed, name, lod));
   double t = 8 * 3600.0;
   scene->SetTime(t);
   scene->GetRenderWindow()->Render();
+  state.counters["added_MiB"] = ResidentMiB() - before;
   auto* transit = scene->FindSection<minibay::TransitSection>();
   for (auto _ : state)
   {
@@ -183,6 +208,129 @@ void BM_FrameSynthetic2200(benchmark::State& state)
     return;
   }
   Frames(state, SyntheticFeed(36), "bench_transit_synthetic");
+}
+void BM_FrameSynthetic2200FullModel(benchmark::State& state)
+{
+  if (!Ready(state))
+  {
+    return;
+  }
+  Frames(state, SyntheticFeed(36), "bench_transit_synthetic_full", false);
+}
+
+/// RMSE (0-255) of two frames over the pixels where `mask` differs from `base` by more than 30, and over all.
+void Rmse(vtkImageData* a, vtkImageData* b, vtkImageData* mask, vtkImageData* base, double& cars,
+  double& frame, double& covered)
+{
+  auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  auto* pm = static_cast<unsigned char*>(mask->GetScalarPointer());
+  auto* p0 = static_cast<unsigned char*>(base->GetScalarPointer());
+  const int comps = a->GetNumberOfScalarComponents();
+  const vtkIdType n = a->GetNumberOfPoints();
+  double sumCars = 0.0, sumAll = 0.0;
+  vtkIdType nCars = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double e = 0.0;
+    int m = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = double(pa[comps * i + c]) - double(pb[comps * i + c]);
+      e += d * d;
+      m = std::max(m, std::abs(int(pm[comps * i + c]) - int(p0[comps * i + c])));
+    }
+    sumAll += e / 3.0;
+    if (m > 30)
+    {
+      sumCars += e / 3.0;
+      ++nCars;
+    }
+  }
+  cars = nCars ? std::sqrt(sumCars / nCars) : 0.0;
+  frame = std::sqrt(sumAll / n);
+  covered = static_cast<double>(nCars);
+}
+
+/**
+ * A still frame close up (the camera 400 m from a train at 08:00, cars of
+ * 100 m over 20 px): the levels of detail against every car the model.
+ */
+void BM_CloseUpRMSE(benchmark::State& state)
+{
+  if (!Ready(state))
+  {
+    return;
+  }
+  auto scene = Build(SceneFile(Feed(), "bench_transit_closeup"));
+  scene->SetTime(8 * 3600.0);
+  auto* transit = scene->FindSection<minibay::TransitSection>();
+  vtkPolyData* trains = transit->GetReader()->GetOutput(vtkMiniBayGTFSReader::TRAINS);
+  double p[3];
+  trains->GetPoint(0, p);
+  vtkCamera* cam = scene->GetRenderer()->GetActiveCamera();
+  cam->SetFocalPoint(p);
+  cam->SetPosition(p[0] + 300.0, p[1] - 150.0, p[2] + 220.0);
+  cam->SetViewUp(0, 0, 1);
+  scene->GetRenderer()->ResetCameraClippingRange();
+  vtkRenderWindow* win = scene->GetRenderWindow();
+  vtkMiniBayCarLOD* lod = transit->GetCarLOD();
+  vtkSmartPointer<vtkImageData> levels, full, none;
+  for (auto _ : state)
+  {
+    lod->SetModelPixels(20.0);
+    levels = minibay_test::GrabWindow(win);
+    lod->SetModelPixels(0.0);
+    lod->SetCullPixels(0.0);
+    full = minibay_test::GrabWindow(win);
+    lod->SetCullPixels(1.0);
+  }
+  for (const auto& a : transit->GetCarActors())
+  {
+    a->VisibilityOff();
+  }
+  none = minibay_test::GrabWindow(win);
+  double cars, frame, covered;
+  Rmse(levels, full, full, none, cars, frame, covered);
+  state.counters["rmse_cars"] = cars;
+  state.counters["rmse_frame"] = frame;
+  state.counters["car_pixels"] = covered;
+  state.counters["model_cars"] =
+    static_cast<double>(lod->GetLevel(vtkMiniBayCarLOD::MODEL)->GetNumberOfPoints());
+  state.counters["box_cars"] =
+    static_cast<double>(lod->GetLevel(vtkMiniBayCarLOD::BOX)->GetNumberOfPoints());
+}
+
+/// The same at the switch: every drawn car as the box against every car the model.
+void BM_SwitchRMSE(benchmark::State& state)
+{
+  if (!Ready(state))
+  {
+    return;
+  }
+  auto scene = Build(SceneFile(Feed(), "bench_transit_switch"));
+  scene->SetTime(8 * 3600.0);
+  auto* transit = scene->FindSection<minibay::TransitSection>();
+  vtkMiniBayCarLOD* lod = transit->GetCarLOD();
+  vtkRenderWindow* win = scene->GetRenderWindow();
+  vtkSmartPointer<vtkImageData> boxes, full, none;
+  for (auto _ : state)
+  {
+    lod->SetModelPixels(1e4);
+    boxes = minibay_test::GrabWindow(win);
+    lod->SetModelPixels(0.0);
+    full = minibay_test::GrabWindow(win);
+  }
+  for (const auto& a : transit->GetCarActors())
+  {
+    a->VisibilityOff();
+  }
+  none = minibay_test::GrabWindow(win);
+  double cars, frame, covered;
+  Rmse(boxes, full, full, none, cars, frame, covered);
+  state.counters["rmse_cars"] = cars;
+  state.counters["rmse_frame"] = frame;
+  state.counters["car_pixels"] = covered;
 }
 
 /// The reader's per-frame work alone: the next second's trains and cars.
@@ -240,6 +388,9 @@ void BM_LoadBART(benchmark::State& state)
 BENCHMARK(BM_FrameTransitOff)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_FrameBART)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_FrameSynthetic2200)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_FrameSynthetic2200FullModel)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_CloseUpRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SwitchRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_UpdateBART)->Unit(benchmark::kMillisecond)->Iterations(50);
 BENCHMARK(BM_UpdateSynthetic2200)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_LoadBART)->Unit(benchmark::kMillisecond)->Iterations(5);
