@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// MiniBay's web page: a scene exported by `minibay export SCENE.json --web
+// DIR`, drawn by three.js and NASA-AMMOS's 3d-tiles-renderer. Query
+// parameters: data (the export folder's URL, default "data/"), size (WxH,
+// default the scene's), style (blinn-phong, cel), status (off: no status
+// line). Nothing is fetched but
+// the export folder. window.minibay.ready turns true once the tiles the
+// view needs are loaded (the tests wait for it).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { TilesRenderer } from '3d-tiles-renderer';
+import { makeCamera, addLights, makeBackground } from './scene.js';
+import { restyle } from './materials.js';
+
+const params = new URLSearchParams(location.search);
+const base = new URL(params.get('data') || 'data/', location.href);
+const status = document.getElementById('status');
+if (params.get('status') === 'off') status.style.display = 'none';
+window.minibay = { ready: false, error: null, tilesLoaded: 0 };
+
+async function start() {
+  const scene = await (await fetch(new URL('scene.json', base))).json();
+  const [width, height] = (params.get('size') || scene.size.join('x')).split('x').map(Number);
+  const style = params.get('style') || 'blinn-phong';
+
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height);
+  document.body.appendChild(renderer.domElement);
+
+  const world = new THREE.Scene();
+  world.background = makeBackground(scene);
+  addLights(world, scene);
+  const camera = makeCamera(scene, width, height);
+
+  const tiles = new TilesRenderer(new URL('tileset.json', base).href);
+  tiles.errorTarget = scene.maxScreenError || 2;
+  // The root transform takes the tiles to ECEF; its inverse brings them back
+  // to the root's east-north-up frame, the page's.
+  const rootTransform = new THREE.Matrix4().fromArray(scene.transform);
+  tiles.group.matrixAutoUpdate = false;
+  tiles.group.matrix.copy(rootTransform).invert();
+  tiles.group.matrixWorldNeedsUpdate = true;
+  tiles.setCamera(camera);
+  tiles.setResolutionFromRenderer(camera, renderer);
+  tiles.addEventListener('load-model', ({ scene: model }) => {
+    restyle(model, style);
+    window.minibay.tilesLoaded++;
+  });
+  tiles.addEventListener('load-error', ({ url, error }) => {
+    window.minibay.error = `${url}: ${error}`;
+  });
+  world.add(tiles.group);
+
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.fromArray(scene.camera.lookAt.enu);
+  controls.update();
+
+  let quietFrames = 0;
+  renderer.setAnimationLoop(() => {
+    controls.update();
+    camera.updateMatrixWorld();
+    tiles.update();
+    renderer.render(world, camera);
+    const loading = tiles.loadProgress < 1 || tiles.stats.downloading > 0 || tiles.stats.parsing > 0;
+    quietFrames = loading ? 0 : quietFrames + 1;
+    // Ready after a few frames with nothing left to load for this view.
+    if (!window.minibay.ready && quietFrames > 5 && window.minibay.tilesLoaded > 0) {
+      window.minibay.ready = true;
+    }
+    status.textContent = `${window.minibay.tilesLoaded} tiles loaded` + (loading ? ' …' : '');
+  });
+}
+
+start().catch((e) => {
+  window.minibay.error = String(e);
+  status.textContent = String(e);
+});
