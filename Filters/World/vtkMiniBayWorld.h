@@ -140,7 +140,12 @@ public:
 
   /// Select, load and show the tiles for `renderer`'s active camera (see the class description).
   void Update(vtkRenderer* renderer);
-  /// Call Update() at the start of every render of `renderer` (one renderer at a time).
+  /**
+   * Call Update() at the start of every render of `renderer` (its
+   * StartEvent, before it gathers its props; one renderer at a time). The
+   * clipping range stays the caller's: it was set before the tiles of this
+   * frame were shown.
+   */
   void AttachTo(vtkRenderer* renderer);
   void Detach();
 

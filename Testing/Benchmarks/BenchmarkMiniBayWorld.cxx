@@ -3,6 +3,8 @@
 // DEMs, the city's z14 vector tiles, the GSHHG land), 1280x720:
 // - Open: Initialize() (the model read, the root tiles built);
 // - Still/<view>: a cold still frame (Update() waiting for every tile);
+// - First/<view>: the first interactive Update() after Initialize() (it
+//   queues the view's tiles and draws the roots: it must not wait);
 // - Update/<view> vs Render/<view> (the peer): a warm Update() (every tile
 //   cached: selection, stand-ins, actors) against rendering the tiles it
 //   shows, so the ratio is what streaming adds to a frame;
@@ -172,6 +174,22 @@ void BM_Still(benchmark::State& state, const std::string& view)
   SetCounters(state, f.World);
 }
 
+void BM_First(benchmark::State& state, const std::string& view)
+{
+  Fixture f;
+  if (!Prepare(state, f, view))
+  {
+    return;
+  }
+  f.World->SetWaitForTiles(false);
+  for (auto _ : state)
+  {
+    f.World->Update(f.Renderer);
+  }
+  state.counters["queued"] = f.World->GetNumberOfQueuedTiles();
+  SetCounters(state, f.World);
+}
+
 void BM_Warm(benchmark::State& state, const std::string& view, bool update)
 {
   Fixture f;
@@ -200,6 +218,8 @@ void BM_Warm(benchmark::State& state, const std::string& view, bool update)
 BENCHMARK(BM_Open)->Name("Open")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Still, bay, std::string("bay"))->Name("Still/bay")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Still, sf, std::string("sf"))->Name("Still/sf")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_First, bay, std::string("bay"))->Name("First/bay")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_First, sf, std::string("sf"))->Name("First/sf")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Warm, UpdateBay, std::string("bay"), true)->Name("Update/bay")->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Warm, RenderBay, std::string("bay"), false)->Name("Render/bay")->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Warm, UpdateSF, std::string("sf"), true)->Name("Update/sf")->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
