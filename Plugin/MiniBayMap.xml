@@ -229,6 +229,20 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
         <Documentation>Color of water. Default (0.17, 0.39, 0.58).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LandColorMode" command="SetLandColorMode"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Land Color" />
+          <Entry value="1" text="Terrain Colors" />
+        </EnumerationDomain>
+        <Documentation>
+          How land is colored. Land Color (the default): every land post is
+          Land Color, land cover its class's tint. Terrain Colors: land keeps
+          the terrain's TerrainColors and land cover is mixed over them (60 %
+          of the class's tint), so the map joins the terrain beyond it
+          without a seam. Water is Water Color in both.
+        </Documentation>
+      </IntVectorProperty>
     </SourceProxy>
 
     <SourceProxy name="MiniBayMapLabels"

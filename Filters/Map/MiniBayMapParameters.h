@@ -64,8 +64,12 @@ constexpr const Parameter* All[] = { &Lift, &SampleSpacing, &WidthScale };
 namespace GroundMapParameters
 {
 constexpr Parameter LandLift{ "LandLift", nullptr, "m", 0.3, 0.0, 100.0, false, false };
+/// vtkMiniBayGroundMap::LandColorModes: 0 LAND_COLOR, 1 TERRAIN_COLORS.
+constexpr Parameter LandColorMode{ "LandColorMode", nullptr, "", 0, 0, 1, true, false };
+constexpr Parameter LandCoverOpacity{ "LandCoverOpacity", nullptr, "", 0.6, 0.0, 1.0, false,
+  false };
 
-constexpr const Parameter* All[] = { &LandLift };
+constexpr const Parameter* All[] = { &LandLift, &LandColorMode, &LandCoverOpacity };
 }
 
 /// vtkMiniBayMapLabels's parameters (the scene file's `map.labels`). FontSize
@@ -89,8 +93,11 @@ constexpr Parameter TileY{ "TileY", nullptr, "", 0, 0, 16777215, true, false };
 constexpr Parameter DataZoom{ "DataZoom", nullptr, "", 14, 0, 19, true, false };
 constexpr Parameter MinimumBuildingHeight{ "MinimumBuildingHeight", nullptr, "m", 0.0, 0.0, 1000.0,
   false, false };
+/// The ground's vtkMiniBayGroundMap::LandColorMode; default 1, TERRAIN_COLORS.
+constexpr Parameter GroundColorMode{ "GroundColorMode", nullptr, "", 1, 0, 1, true, false };
 
-constexpr const Parameter* All[] = { &TileZ, &TileX, &TileY, &DataZoom, &MinimumBuildingHeight };
+constexpr const Parameter* All[] = { &TileZ, &TileX, &TileY, &DataZoom, &MinimumBuildingHeight,
+  &GroundColorMode };
 }
 
 /// vtkMiniBayRoadsLOD's parameters.

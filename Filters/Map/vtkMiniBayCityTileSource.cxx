@@ -650,6 +650,7 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
 {
   Internals& in = *this->Impl;
   in.Ground->SetInputData(0, terrain);
+  in.Ground->SetLandColorMode(this->GroundColorMode);
   in.Ground->SetInputConnection(1, this->LandFile.empty() ? nullptr : in.Land->GetOutputPort());
   // An empty layer (no data tile, or none of it) has no attribute arrays: left out.
   const bool cover = r.ReadMap && in.Cover->GetOutput()->GetNumberOfPolys() > 0;
@@ -700,6 +701,7 @@ void vtkMiniBayCityTileSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << "\n";
   os << indent << "MinimumBuildingHeight: " << this->MinimumBuildingHeight << "\n";
   os << indent << "RoadClasses: " << this->RoadClasses << "\n";
+  os << indent << "GroundColorMode: " << this->GroundColorMode << "\n";
   os << indent << "UsedMinimumBuildingHeight: " << this->UsedMinimumBuildingHeight << "\n";
   os << indent << "NumberOfDataTiles: " << this->NumberOfDataTiles << "\n";
   os << indent << "NumberOfBadTiles: " << this->NumberOfBadTiles << "\n";

@@ -15,7 +15,9 @@
  * - port 0, the ground: the terrain painted by vtkMiniBayGroundMap, water
  *   from LandFile's land polygons (optional: without it the terrain's own
  *   `Water` flag stays) and the tiles' `water` layer, land cover from
- *   `landcover`;
+ *   `landcover`; land colored by GroundColorMode (default TERRAIN_COLORS:
+ *   the terrain's own colors with land cover mixed over them, so the city's
+ *   ground joins the terrain beyond the vector tiles without a seam);
  * - port 1, the buildings: vtkMiniBayBuildings on the terrain; cell data
  *   `BuildingId` is the footprint's `SourceId` (vtkMiniBayMapLayerReader:
  *   its data tile and index there), the same whatever tile or level built
@@ -137,6 +139,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The ground's land colors: vtkMiniBayGroundMap::LandColorMode of port 0.
+   * Default vtkMiniBayGroundMap::TERRAIN_COLORS (the terrain's colors, land
+   * cover mixed over them); LAND_COLOR paints land the map's flat color.
+   */
+  vtkSetClampMacro(GroundColorMode, int, minibay::CityTileParameters::GroundColorMode.IntMin(),
+    minibay::CityTileParameters::GroundColorMode.IntMax());
+  vtkGetMacro(GroundColorMode, int);
+  ///@}
+
+  ///@{
   /// Comma-separated road classes kept. Default empty: automatic (AutomaticRoadClasses).
   vtkSetStdStringFromCharMacro(RoadClasses);
   vtkGetCharFromStdStringMacro(RoadClasses);
@@ -183,6 +196,7 @@ protected:
   double Origin[3];
   double MinimumBuildingHeight = minibay::CityTileParameters::MinimumBuildingHeight.Default;
   std::string RoadClasses;
+  int GroundColorMode = minibay::CityTileParameters::GroundColorMode.IntDefault();
 
   double UsedMinimumBuildingHeight = 0.0;
   int NumberOfDataTiles = 0;

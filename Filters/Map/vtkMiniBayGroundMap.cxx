@@ -3,6 +3,7 @@
 
 #include "MiniBayPolygonMask.h"
 #include "vtkMiniBayFrame.h"
+#include "vtkMiniBayTerrainSource.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
@@ -19,6 +20,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <functional>
@@ -38,6 +40,15 @@ constexpr double ClassColors[][3] = {
   { 0.70, 0.68, 0.64 }, // rock
 };
 const char* const ClassNames[] = { "", "", "grass", "wood", "sand", "wetland", "farmland", "rock" };
+
+/// base + w (tint - base), per channel.
+void Mix(const double base[3], const double tint[3], double w, double rgb[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = base[k] + w * (tint[k] - base[k]);
+  }
+}
 
 int ClassOf(const std::string& name)
 {
@@ -110,6 +121,18 @@ void vtkMiniBayGroundMap::GetClassColor(int mapClass, double rgb[3]) const
   std::copy(c, c + 3, rgb);
 }
 
+void vtkMiniBayGroundMap::BlendClassColor(int mapClass, const double base[3], double rgb[3]) const
+{
+  if (mapClass >= GRASS && mapClass <= ROCK)
+  {
+    Mix(base, ClassColors[mapClass], this->LandCoverOpacity, rgb);
+  }
+  else
+  {
+    std::copy(base, base + 3, rgb);
+  }
+}
+
 namespace
 {
 /// Whether the inputs present share one scene frame (message says why not).
@@ -137,6 +160,8 @@ bool SameFrame(
  */
 struct PostPainter
 {
+  const vtkMiniBayGroundMap* Map;
+  bool TerrainColors; ///< LandColorMode is TERRAIN_COLORS
   const minibay::PolygonMask& LandMask;
   const minibay::PolygonMask& CoverMask;
   const minibay::PolygonMask& WaterMask;
@@ -145,6 +170,7 @@ struct PostPainter
   double Rgb[8][3];
   vtkDataArray* OldWater;
   vtkDataArray* OldColors;
+  vtkDataArray* Elevation;
   vtkPoints* Points;
   vtkUnsignedCharArray* Water;
   vtkUnsignedCharArray* Colors;
@@ -166,7 +192,8 @@ struct PostPainter
     const bool inLandBox = !this->LandMask.Empty() && p[0] >= this->LandBox[0] &&
       p[0] <= this->LandBox[1] && p[1] >= this->LandBox[2] && p[1] <= this->LandBox[3];
     int cls = G::BEYOND_MAP;
-    bool isWater = this->OldWater ? this->OldWater->GetTuple1(i) > 0 : p[2] <= this->Sea;
+    const bool inputWater = this->OldWater ? this->OldWater->GetTuple1(i) > 0 : p[2] <= this->Sea;
+    bool isWater = inputWater;
     if (inLandBox)
     {
       isWater = !this->LandMask.Inside(p[0], p[1]);
@@ -193,7 +220,9 @@ struct PostPainter
       cls = g;
     }
     unsigned char c[3];
-    if (cls == G::BEYOND_MAP && this->OldColors)
+    const bool keep = cls == G::BEYOND_MAP ||
+      (cls == G::LAND && this->TerrainColors && !inputWater);
+    if (keep && this->OldColors)
     {
       for (int k = 0; k < 3; ++k)
       {
@@ -202,15 +231,47 @@ struct PostPainter
     }
     else
     {
-      const double* col = this->Rgb[cls == G::BEYOND_MAP ? (isWater ? G::WATER : G::LAND) : cls];
+      double rgb[3];
+      this->Color(i, p, cls, isWater, inputWater, rgb);
       for (int k = 0; k < 3; ++k)
       {
-        c[k] = static_cast<unsigned char>(col[k] * 255.0 + 0.5);
+        c[k] = static_cast<unsigned char>(rgb[k] * 255.0 + 0.5);
       }
     }
     this->Colors->SetTypedTuple(i, c);
     this->Water->SetValue(i, isWater ? 1 : 0);
     this->MapClass->SetValue(i, static_cast<unsigned char>(cls));
+  }
+
+  /// A post's computed color (RGB in [0, 1]) by the land color mode.
+  void Color(vtkIdType i, const double p[3], int cls, bool isWater, bool inputWater, double rgb[3]) const
+  {
+    using G = vtkMiniBayGroundMap;
+    const int c = cls == G::BEYOND_MAP ? (isWater ? G::WATER : G::LAND) : cls;
+    if (isWater || !this->TerrainColors)
+    {
+      std::copy(this->Rgb[c], this->Rgb[c] + 3, rgb);
+      return;
+    }
+    double base[3];
+    this->TerrainBase(i, p, inputWater, base);
+    this->Map->BlendClassColor(c, base, rgb);
+  }
+
+  /// The terrain's own land color of a post: its TerrainColors, else the
+  /// hypsometric tint at its height (not below SeaLevel + LandLift).
+  void TerrainBase(vtkIdType i, const double p[3], bool inputWater, double rgb[3]) const
+  {
+    if (this->OldColors && !inputWater)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rgb[k] = this->OldColors->GetComponent(i, k) / 255.0;
+      }
+      return;
+    }
+    const double h = this->Elevation ? this->Elevation->GetTuple1(i) : p[2];
+    vtkMiniBayTerrainSource::GetLandTint(std::max(h, this->Sea + this->Lift), rgb);
   }
 };
 }
@@ -279,9 +340,10 @@ int vtkMiniBayGroundMap::RequestData(
   colors->SetNumberOfTuples(n);
   mapClass->SetName("MapClass");
   mapClass->SetNumberOfValues(n);
-  PostPainter painter{ landMask, coverMask, waterMask, landBox, this->SeaLevel, this->LandLift, {},
-    terrain->GetPointData()->GetArray("Water"), terrain->GetPointData()->GetArray("TerrainColors"),
-    points, water, colors, mapClass };
+  vtkPointData* in = terrain->GetPointData();
+  PostPainter painter{ this, this->LandColorMode == TERRAIN_COLORS, landMask, coverMask, waterMask, landBox, this->SeaLevel, this->LandLift,
+    {}, in->GetArray("Water"), in->GetArray("TerrainColors"), in->GetArray("Elevation"), points,
+    water, colors, mapClass };
   for (int c = 0; c < 8; ++c)
   {
     this->GetClassColor(c, painter.Rgb[c]);
@@ -304,5 +366,8 @@ void vtkMiniBayGroundMap::PrintSelf(ostream& os, vtkIndent indent)
      << this->LandColor[2] << "\n";
   os << indent << "WaterColor: " << this->WaterColor[0] << " " << this->WaterColor[1] << " "
      << this->WaterColor[2] << "\n";
+  os << indent << "LandColorMode: "
+     << (this->LandColorMode == TERRAIN_COLORS ? "TERRAIN_COLORS" : "LAND_COLOR") << "\n";
+  os << indent << "LandCoverOpacity: " << this->LandCoverOpacity << "\n";
   os << indent << "ClassArrayName: " << this->ClassArrayName << "\n";
 }

@@ -13,10 +13,13 @@ minibay_add_cxx_tests(MiniBayCityTileTests
   LIBS MiniBay::Map MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
 
-# On the world's terrain tiles (the USGS DEMs): a program of its own, so the
-# tests above build without the terrain tile source.
+# On the world's terrain tiles (the USGS and SRTM DEMs) and the ground map's
+# land color modes against the terrain's own colors: a program of its own,
+# so the tests above build without the terrain sources.
 minibay_add_cxx_tests(MiniBayCityTileTerrainTests
   TESTS
     TestMiniBayCityTileOnTerrain
+    TestMiniBayCityTileCoverageEdge
+    TestMiniBayGroundMapTerrainColors
   LIBS MiniBay::Map MiniBay::Terrain MiniBay::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   LABELS map)
