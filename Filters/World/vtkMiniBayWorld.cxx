@@ -42,8 +42,8 @@ using minibay::TileKey;
 /// Cells per tile side of a drawn tile, and of the coarse ground's root tiles.
 constexpr int TileGridSize = 64;
 constexpr int GroundGridSize = 32;
-/// Most files a tile folder's z14 level is listed for (a folder beyond it is cut there).
-constexpr std::size_t MaxCityTiles = std::size_t(1) << 20;
+/// Most entries of a tile folder's z14 level listed (a folder beyond it is cut there).
+constexpr std::size_t MaxCityEntries = std::size_t(1) << 21;
 
 /// The city's z14 tiles present in `folder` (folder/14/x/y.pbf).
 std::vector<TileKey> ListCityTiles(const std::string& folder, std::vector<std::string>& warnings)
@@ -57,25 +57,24 @@ std::vector<TileKey> ListCityTiles(const std::string& folder, std::vector<std::s
     warnings.push_back("TileFolder: " + level.string() + " is not a folder; the world is drawn without the city");
     return keys;
   }
-  for (fs::directory_iterator xi(level, ec), end; !ec && xi != end && keys.size() < MaxCityTiles; xi.increment(ec))
+  std::size_t visited = 0; // entries looked at, tiles or not: a bounded listing
+  for (fs::directory_iterator xi(level, ec), end; !ec && xi != end && visited < MaxCityEntries; xi.increment(ec))
   {
     char* stop = nullptr;
     const std::string xs = xi->path().filename().string();
     const long x = std::strtol(xs.c_str(), &stop, 10);
+    ++visited;
     if (*stop || xs.empty() || !xi->is_directory(ec))
     {
       continue;
     }
-    for (fs::directory_iterator yi(xi->path(), ec); !ec && yi != end && keys.size() < MaxCityTiles; yi.increment(ec))
+    for (fs::directory_iterator yi(xi->path(), ec); !ec && yi != end && visited < MaxCityEntries; yi.increment(ec))
     {
-      if (yi->path().extension() != ".pbf")
-      {
-        continue;
-      }
       const std::string ys = yi->path().stem().string();
       const long y = std::strtol(ys.c_str(), &stop, 10);
       const TileKey key{ minibay::WorldLayout::CityZoom, static_cast<int>(x), static_cast<int>(y) };
-      if (!*stop && !ys.empty() && key.IsValid())
+      ++visited;
+      if (yi->path().extension() == ".pbf" && !*stop && !ys.empty() && key.IsValid())
       {
         keys.push_back(key);
       }
