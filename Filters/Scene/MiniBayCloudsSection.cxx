@@ -154,7 +154,8 @@ void CloudsSection::ParseWeather(const nlohmann::json& w, const JsonReader& read
   reader.RequireObject(w, path);
   reader.CheckKeys(w, path, { "file", "variable", "level", "base", "top", "box", "spacing",
                               "verticalVoxelSize", "edgeWidth", "baseDensity", "coverScale",
-                              "terrain" });
+                              "terrain", "heightVariable", "heightScale", "verticalSpacing",
+                              "altitudes", "referenceWaterContent" });
   WeatherSettings& s = this->Weather;
   if (!w.contains("file"))
   {
@@ -194,6 +195,20 @@ void CloudsSection::ParseWeather(const nlohmann::json& w, const JsonReader& read
   s.BaseDensity = reader.Number(w, "baseDensity", path, s.BaseDensity, 0.0, 1.0);
   s.CoverScale = reader.Number(w, "coverScale", path, s.CoverScale, 0.0, 1.0e6);
   s.Terrain = reader.Bool(w, "terrain", path, s.Terrain);
+  s.HeightVariable = reader.String(w, "heightVariable", path, s.HeightVariable);
+  s.HeightScale = reader.Number(w, "heightScale", path, s.HeightScale, 0.0, 1.0e6);
+  s.VerticalSpacing = reader.Number(w, "verticalSpacing", path, s.VerticalSpacing, 1.0, 1.0e5);
+  s.ReferenceWaterContent =
+    reader.Number(w, "referenceWaterContent", path, s.ReferenceWaterContent, 1.0e-6, 0.01);
+  if (w.contains("altitudes"))
+  {
+    reader.Vector(w, "altitudes", path, s.Altitudes, 2);
+    if (!(s.Altitudes[0] < s.Altitudes[1] && s.Altitudes[0] >= -1000.0 && s.Altitudes[1] <= 1.0e5))
+    {
+      reader.Fail(JsonReader::Join(path, "altitudes"),
+        "expected [low, high] meters with low < high, within [-1000, 100000]");
+    }
+  }
 }
 
 vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeWeatherSource(const double origin[3]) const
@@ -211,6 +226,13 @@ vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeWeatherSource(const do
   reader->SetOrigin(origin[0], origin[1], origin[2]);
   reader->SetLonLatBox(w.Box[0], w.Box[1], w.Box[2], w.Box[3]);
   reader->SetSpacing(w.Spacing);
+  if (!w.HeightVariable.empty())
+  {
+    reader->SetHeightVariable(w.HeightVariable.c_str());
+    reader->SetHeightScale(w.HeightScale);
+    reader->SetVerticalSpacing(w.VerticalSpacing);
+    reader->SetAltitudeRange(w.Altitudes[0], w.Altitudes[1]);
+  }
   auto layer = vtkSmartPointer<vtkMiniBayWeatherCloudSource>::New();
   layer->SetInputConnection(reader->GetOutputPort());
   layer->SetBaseAltitude(w.Base);
@@ -219,6 +241,7 @@ vtkSmartPointer<vtkMiniBayCloudSource> CloudsSection::MakeWeatherSource(const do
   layer->SetEdgeWidth(w.EdgeWidth);
   layer->SetBaseDensity(w.BaseDensity);
   layer->SetCoverScale(w.CoverScale);
+  layer->SetReferenceWaterContent(w.ReferenceWaterContent);
   return layer;
 }
 

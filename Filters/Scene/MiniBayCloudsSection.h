@@ -90,6 +90,10 @@ private:
     double Spacing = 500.0, VerticalVoxelSize = 25.0, EdgeWidth = 0.15, BaseDensity = 0.3;
     double CoverScale = 0.01;
     bool Terrain = true;
+    // A 3-D condensate on levels (empty heightVariable: the 2-D cover).
+    std::string HeightVariable;
+    double HeightScale = 1.0, VerticalSpacing = 250.0, ReferenceWaterContent = 3.0e-4;
+    double Altitudes[2] = { 0.0, 12000.0 };
   } Weather;
   // Rendering: opacity per voxel (vtkMiniBayCloudMapper's OpacityPerVoxel).
   double Opacity = CloudMapperParameters::OpacityPerVoxel.Default;

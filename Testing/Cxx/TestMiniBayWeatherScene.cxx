@@ -93,6 +93,19 @@ int TestMiniBayWeatherScene(int argc, char* argv[])
     // The view is mostly sea and city under a layer of 60-100 % cover; the
     // sky above the horizon and the hills above 220 m stay as they were.
     MINIBAY_CHECK(fraction > 0.25 && fraction < 0.9);
+
+    // The 3-D form: GFS cloud water on levels becomes a cloud field with
+    // height (the lattice spans the levels' altitudes, not a layer).
+    minibay::Scene gfs;
+    gfs.Load(minibay_test::Env("MINIBAY_TEST_INPUT_DIR") + "/weather/gfs_condensate.json");
+    gfs.Build(200, 150, minibay_test::DemDir(argc, argv));
+    auto* field = vtkMiniBayWeatherCloudSource::SafeDownCast(
+      gfs.FindSection<minibay::CloudsSection>()->GetSource());
+    MINIBAY_CHECK(field);
+    const int* ge = field->GetOutput()->GetExtent();
+    std::cout << "GFS condensate: z extent " << ge[4] << "-" << ge[5] << ", "
+              << field->GetCloudyVoxelCount() << " cloudy voxels\n";
+    MINIBAY_CHECK(ge[4] == 0 && ge[5] >= 39 && ge[5] <= 40 && field->GetCloudyVoxelCount() > 100);
   }
   catch (const minibay::SceneError& e)
   {

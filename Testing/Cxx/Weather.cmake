@@ -23,11 +23,12 @@ minibay_add_cxx_tests(MiniBayWeatherSceneTests
 
 # Bad scene files: one line naming clouds.weather.<key>, nothing written.
 set(_tmp "${MINIBAY_TEST_TEMP_DIR}")
-foreach (_name IN ITEMS top box file key)
+foreach (_name IN ITEMS top box file key altitudes)
   set(_regex_top "weather_bad_top.json: clouds.weather.top: must be above clouds.weather.base")
   set(_regex_box "weather_bad_box.json: clouds.weather.box: expected \\[west, south, east, north\\]")
   set(_regex_file "weather_bad_file.json: clouds.weather.file: .*no-such-forecast.grib2")
   set(_regex_key "weather_bad_key.json: clouds.weather.*ceiling")
+  set(_regex_altitudes "weather_bad_altitudes.json: clouds.weather.altitudes: expected \\[low, high\\]")
   minibay_add_cli_failure_test(WeatherBadScene_${_name}
     REGEX "${_regex_${_name}}"
     NO_FILE "${_tmp}/weather_bad_${_name}.vdb"
