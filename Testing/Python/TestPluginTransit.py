@@ -2,13 +2,19 @@
 absent) with its four outputs, the service date's time steps for the
 Animation View, trains that move when the animation time changes, ground
 clamping on the terrain (when the DEMs are there), and the network drawn in
-its route colors."""
+its route colors. MiniBay Transit Lines' Shared Track Spacing sets the four
+routes of the Transbay Tube side by side (neighbours the spacing apart,
+within 5 %), and the feed's own moves its trains onto those lines; the
+feed's Service Time Zone and Time Reference reach the reader."""
 import os
 import sys
 
 import numpy as np
 
+from paraview import servermanager as sm
 from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkIdList
 
 import minibay_pvtesting as T
 
@@ -124,4 +130,99 @@ T.check(info.GetNumberOfCells() > network.GetNumberOfCells(),
         "%d ribbons from %d lines: not split at the reversals" % (info.GetNumberOfCells(), network.GetNumberOfCells()))
 T.check(abs(info.GetBounds()[4] - 3.0) < 1e-6, "ribbons not lifted 3 m (z from %.3f)" % info.GetBounds()[4])
 T.check("RouteColor" in ribbons.CellData.keys(), "the ribbons lost RouteColor")
+
+# Shared Track Spacing: the Transbay Tube's four routes side by side. A place in
+# the tube: route 01's track nearest the point 40 % of the way from Embarcadero
+# to West Oakland (the stations).
+stations = sm.Fetch(feed, idx=1)
+stop_names = stations.GetPointData().GetAbstractArray("StopName")
+def station(prefix):
+    for i in range(stop_names.GetNumberOfValues()):
+        if stop_names.GetValue(i).startswith(prefix):
+            return np.array(stations.GetPoint(i)[:2])
+    T.check(False, "no station %s" % prefix)
+guess = station("Embarcadero") + 0.4 * (station("West Oakland") - station("Embarcadero"))
+
+def centerlines(spacing):
+    """Each ribbon strip's centerline (its point pairs' midpoints, xy) and route, with this spacing."""
+    ribbons.SharedTrackSpacing = spacing
+    ribbons.UpdatePipeline(8 * 3600.0)
+    data = sm.Fetch(ribbons)
+    xy = vtk_to_numpy(data.GetPoints().GetData())[:, :2]
+    ids, cell, lines = data.GetCellData().GetAbstractArray("RouteId"), vtkIdList(), []
+    for c in range(data.GetNumberOfCells()):
+        data.GetCellPoints(c, cell)
+        p = xy[[cell.GetId(k) for k in range(cell.GetNumberOfIds())]]
+        lines.append((ids.GetValue(c), 0.5 * (p[0:-1:2] + p[1::2])))
+    return lines
+
+def nearest(line, point):
+    """The point of a polyline nearest `point` (as an offset from it), and its segment's direction."""
+    a, b = line[:-1] - point, line[1:] - point
+    d = b - a
+    t = np.clip(-(a * d).sum(axis=1) / np.maximum((d * d).sum(axis=1), 1e-12), 0.0, 1.0)
+    q = a + t[:, None] * d
+    k = np.argmin(np.hypot(q[:, 0], q[:, 1]))
+    return q[k], d[k] / np.hypot(*d[k])
+
+def across(spacing, normal):
+    """Each route's place across the track at the tube point (meters, + left), routes within 400 m."""
+    nearest_of = {}
+    for route, line in centerlines(spacing):
+        q, _ = nearest(line, tube)
+        if np.hypot(*q) < 400.0 and np.hypot(*q) < np.hypot(*nearest_of.get(route, (1e9, 0.0))):
+            nearest_of[route] = q
+    return {route: q @ normal for route, q in nearest_of.items()}
+
+# The tube point and the track's direction there: route 01's unspread line.
+q01, axis = min((nearest(l, guess) for r, l in centerlines(0.0) if r == "01"),
+                key=lambda qa: np.hypot(*qa[0]))
+T.check(np.hypot(*q01) < 2000.0, "route 01 passes %.0f m from the Transbay Tube" % np.hypot(*q01))
+tube = guess + q01
+normal = np.array([-axis[1], axis[0]])
+spacing = 120.0
+spread0, places = across(0.0, normal), across(spacing, normal)
+print("Transbay Tube routes across the track (m), spacing 0:",
+      {r: round(v, 1) for r, v in sorted(spread0.items())},
+      "spacing %g:" % spacing, {r: round(v, 1) for r, v in sorted(places.items())})
+T.check(sorted(places) == ["01", "05", "07", "11"], "routes in the tube: %s" % sorted(places))
+T.check(np.ptp(list(spread0.values())) < 0.05 * spacing,
+        "without a spacing the tube's routes are not on one track: %s" % spread0)
+gaps = np.diff(sorted(places.values()))
+T.check(np.all(np.abs(gaps - spacing) < 0.05 * spacing),
+        "neighbouring routes %s m apart, not %g" % (np.round(gaps, 1), spacing))
+T.check(abs(np.mean(list(places.values()))) < 0.05 * spacing,
+        "the routes are not centered on the track: %s" % places)
+
+# The feed's Shared Track Spacing runs its trains on those lines: off the track
+# by at most half the spacing per neighbouring route, and moved where routes share.
+SetActiveSource(None)
+side_by_side = MiniBayGTFSFeed(FileName=feed_file, ServiceDate="2018-11-21",
+                               SharedTrackSpacing=spacing, SharedTrackTolerance=5.0)
+def trains(source):
+    source.UpdatePipeline(8 * 3600.0)
+    data = sm.Fetch(source, idx=2)
+    trips = data.GetPointData().GetAbstractArray("TripId")
+    return {trips.GetValue(i): np.array(data.GetPoint(i)[:2]) for i in range(data.GetNumberOfPoints())}
+on_track, moved = trains(feed), trains(side_by_side)
+T.check(sorted(on_track) == sorted(moved), "the spacing changed which trains run")
+shift = np.array([np.hypot(*(moved[k] - on_track[k])) for k in on_track])
+print("trains moved by the spacing: %d of %d, at most %.1f m"
+      % ((shift > 0.4 * spacing).sum(), len(shift), shift.max()))
+T.check(shift.max() <= 2.5 * spacing + 1.0, "a train %.1f m off its track" % shift.max())
+T.check((shift > 0.4 * spacing).sum() >= len(shift) // 4,
+        "only %d of %d trains moved onto their route's line" % ((shift > 0.4 * spacing).sum(), len(shift)))
+
+# Service Time Zone and Time Reference reach the reader (its Python wrapping
+# gives the client-side object its own methods).
+import minibay.MiniBayTransit  # noqa: E402,F401
+side_by_side.ServiceTimeZone = "America/Los_Angeles"
+side_by_side.TimeReference = "Service Day"
+side_by_side.UpdatePipeline(8 * 3600.0)
+reader = side_by_side.GetClientSideObject()
+T.check(reader.GetServiceTimeZone() == "America/Los_Angeles" and reader.GetTimeReference() == 1 and
+        reader.GetSharedTrackSpacing() == spacing and reader.GetSharedTrackTolerance() == 5.0,
+        "the feed's properties did not reach the reader")
+# A day without a clock change: GTFS's count is the elapsed one, the same trains.
+T.check(sorted(trains(side_by_side)) == sorted(on_track), "Service Day changed the trains of 08:00")
 print("TestPluginTransit passed")
