@@ -141,6 +141,7 @@ struct vtkMiniBayWorld::Internals
   minibay::WorldTileSources Sources;
   vtkSmartPointer<vtkPolyData> Ground;
   std::vector<std::string> Warnings;
+  std::string InitializeError;
 
   std::unordered_map<TileKey, TileActors, minibay::TileKeyHash> Actors;
   std::vector<vtkActor*> Shown;
@@ -283,7 +284,8 @@ void vtkMiniBayWorld::SetActorFactory(ActorFactory factory)
 //------------------------------------------------------------------------------
 bool vtkMiniBayWorld::Initialize(std::string* error)
 {
-  std::string message;
+  std::string& message = this->Impl->InitializeError;
+  message.clear();
   const bool ok = this->Open(message);
   if (!ok)
   {
@@ -294,6 +296,16 @@ bool vtkMiniBayWorld::Initialize(std::string* error)
     }
   }
   return ok;
+}
+
+bool vtkMiniBayWorld::Initialize()
+{
+  return this->Initialize(nullptr);
+}
+
+const char* vtkMiniBayWorld::GetInitializeError() const
+{
+  return this->Impl->InitializeError.c_str();
 }
 
 //------------------------------------------------------------------------------

@@ -137,6 +137,10 @@ public:
 
   /// Open the sources; false with a one-line message naming the file when one cannot be used.
   bool Initialize(std::string* error);
+  /// Initialize() for the wrappers: the message is reported as an error and kept in GetInitializeError().
+  bool Initialize();
+  /// The last Initialize()'s message; empty after a success.
+  const char* GetInitializeError() const;
 
   /// Select, load and show the tiles for `renderer`'s active camera (see the class description).
   void Update(vtkRenderer* renderer);

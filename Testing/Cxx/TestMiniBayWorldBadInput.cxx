@@ -38,6 +38,10 @@ int TestMiniBayWorldBadInput(int, char*[])
   const std::string missing = minibay_test::Temp("TestMiniBayWorldNoSuchFile.tif");
   std::remove(missing.c_str());
   MINIBAY_CHECK(OneLineNaming(Failure(missing), "TestMiniBayWorldNoSuchFile.tif"));
+  vtkNew<vtkMiniBayWorld> wrapped; // the wrappers' Initialize(): the message kept
+  wrapped->AddTerrainFile(missing.c_str());
+  MINIBAY_CHECK(!wrapped->Initialize());
+  MINIBAY_CHECK(OneLineNaming(wrapped->GetInitializeError(), "TestMiniBayWorldNoSuchFile.tif"));
 
   const std::string noCrs = minibay_test::Temp("TestMiniBayWorldNoCrs.tif");
   MINIBAY_CHECK(minibay_world_test::WriteGeoTIFF(noCrs, minibay_world_test::Box, false));
@@ -67,6 +71,7 @@ int TestMiniBayWorldBadInput(int, char*[])
   world->WaitForTilesOn();
   std::string error;
   MINIBAY_CHECK(world->Initialize(&error));
+  MINIBAY_CHECK(std::string(world->GetInitializeError()).empty());
   const std::vector<std::string> warnings = world->TakeWarnings();
   MINIBAY_CHECK(warnings.size() == 1 && OneLineNaming(warnings[0], "TileFolder"));
   MINIBAY_CHECK(warnings[0].find("TestMiniBayWorldNoSuchTiles") != std::string::npos);
