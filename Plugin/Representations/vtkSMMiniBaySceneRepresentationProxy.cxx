@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkClientServerStream.h>
 #include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkSMParaViewPipelineController.h>
 #include <vtkSMPropertyHelper.h>
@@ -11,10 +12,16 @@
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
 #include <vtkSmartPointer.h>
+#include <vtkType.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <list>
+#include <memory>
+#include <stdexcept>
+#include <utility>
 
 using json = nlohmann::json;
 
@@ -22,11 +29,18 @@ vtkStandardNewMacro(vtkSMMiniBaySceneRepresentationProxy);
 
 namespace
 {
+/// Scene descriptions parsed by this file's code, every proxy together (PrintSelf).
+int ParsedDescriptions = 0;
+
 /// The description's JSON, or a discarded value when it cannot be read.
 json Parse(const std::string& description)
 {
-  return description.empty() ? json(json::value_t::discarded)
-                             : json::parse(description, nullptr, /*allow_exceptions=*/false);
+  if (description.empty())
+  {
+    return json(json::value_t::discarded);
+  }
+  ++ParsedDescriptions;
+  return json::parse(description, nullptr, /*allow_exceptions=*/false);
 }
 
 /// The description with one object left (a reader of that object alone).
@@ -49,61 +63,212 @@ std::string OnlyObject(const std::string& description, const std::string& id)
   return doc.dump();
 }
 
-void SetVector(vtkSMProxy* proxy, const char* name, const json& values)
+/// A camera as a scene description gives it.
+struct CameraSettings
 {
-  std::vector<double> v = values.get<std::vector<double>>();
-  vtkSMPropertyHelper(proxy, name).Set(v.data(), static_cast<unsigned int>(v.size()));
+  double Position[3], FocalPoint[3], ViewUp[3];
+  double ViewAngle, ParallelScale;
+  bool Parallel;
+};
+
+/// What ApplyViewSettings sets, every field read and checked before any is set.
+struct ViewSettings
+{
+  std::string ViewError;   ///< the first unusable background or sun field; empty: usable
+  std::string CameraError; ///< the first unusable camera field; empty: usable
+  double Bottom[3], Top[3];
+  double SunDirection[3], SunColor[3], SunIntensity;
+  CameraSettings Camera;
+};
+
+/// doc[section] as an object; throws naming the field.
+const json& Section(const json& doc, const char* section)
+{
+  if (!doc.contains(section) || !doc.at(section).is_object())
+  {
+    throw std::runtime_error(std::string(section) + " is missing or not an object");
+  }
+  return doc.at(section);
+}
+
+/// s[key] as a finite number in [lo, hi]; throws naming the field.
+double Number(const json& s, const char* section, const char* key, double lo, double hi)
+{
+  const std::string field = std::string(section) + "." + key;
+  if (!s.contains(key) || !s.at(key).is_number())
+  {
+    throw std::runtime_error(field + " is missing or not a number");
+  }
+  const double v = s.at(key).get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi)
+  {
+    throw std::runtime_error(field + " (" + std::to_string(v) + ") is out of range");
+  }
+  return v;
+}
+
+/// s[key] as 3 finite numbers, not all 0 when `nonZero`; throws naming the field.
+void Vector(const json& s, const char* section, const char* key, double out[3], bool nonZero)
+{
+  const std::string field = std::string(section) + "." + key;
+  const json* v = s.contains(key) ? &s.at(key) : nullptr;
+  if (!v || !v->is_array() || v->size() != 3 ||
+    !std::all_of(v->begin(), v->end(), [](const json& x) { return x.is_number(); }))
+  {
+    throw std::runtime_error(field + " is missing or not 3 numbers");
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = (*v)[i].get<double>();
+  }
+  if (!std::all_of(out, out + 3, [](double x) { return std::isfinite(x); }) ||
+    (nonZero && out[0] == 0.0 && out[1] == 0.0 && out[2] == 0.0))
+  {
+    throw std::runtime_error(field + " is not a finite" + (nonZero ? ", nonzero" : "") + " vector");
+  }
+}
+
+void ReadCamera(const json& doc, CameraSettings& c)
+{
+  const json& s = Section(doc, "camera");
+  Vector(s, "camera", "position", c.Position, false);
+  Vector(s, "camera", "focalPoint", c.FocalPoint, false);
+  Vector(s, "camera", "viewUp", c.ViewUp, true);
+  if (std::equal(c.Position, c.Position + 3, c.FocalPoint))
+  {
+    throw std::runtime_error("camera.position equals camera.focalPoint");
+  }
+  c.ViewAngle = Number(s, "camera", "viewAngle", 1e-6, 179.0);
+  c.ParallelScale = Number(s, "camera", "parallelScale", 1e-12, VTK_DOUBLE_MAX);
+  if (!s.contains("parallel") || !s.at("parallel").is_boolean())
+  {
+    throw std::runtime_error("camera.parallel is missing or not true or false");
+  }
+  c.Parallel = s.at("parallel").get<bool>();
+}
+
+void ReadBackgroundAndSun(const json& doc, ViewSettings& v)
+{
+  const json& bg = Section(doc, "background");
+  Vector(bg, "background", "bottom", v.Bottom, false);
+  Vector(bg, "background", "top", v.Top, false);
+  const json& sun = Section(doc, "sun");
+  Vector(sun, "sun", "direction", v.SunDirection, true);
+  Vector(sun, "sun", "color", v.SunColor, false);
+  v.SunIntensity = Number(sun, "sun", "intensity", 0.0, VTK_DOUBLE_MAX);
+}
+
+/// The description's view settings, read and checked whole.
+std::shared_ptr<const ViewSettings> ReadSettings(const std::string& description)
+{
+  auto v = std::make_shared<ViewSettings>();
+  const json doc = Parse(description);
+  if (doc.is_discarded() || !doc.is_object())
+  {
+    v->ViewError = v->CameraError = "JSON cannot be parsed as an object";
+    return v;
+  }
+  try
+  {
+    ReadBackgroundAndSun(doc, *v);
+  }
+  catch (const std::exception& e)
+  {
+    v->ViewError = e.what();
+  }
+  try
+  {
+    ReadCamera(doc, v->Camera);
+  }
+  catch (const std::exception& e)
+  {
+    v->CameraError = e.what();
+  }
+  return v;
+}
+
+/**
+ * The settings of a description, parsed once: the last few descriptions
+ * (each view's pushes and camera resets ask again with the same text) are
+ * kept, keyed by their text.
+ */
+std::shared_ptr<const ViewSettings> Settings(const std::string& description)
+{
+  using Entry = std::pair<std::string, std::shared_ptr<const ViewSettings>>;
+  static std::list<Entry> cache; // most recent first
+  constexpr size_t capacity = 4;
+  auto it = std::find_if(
+    cache.begin(), cache.end(), [&](const Entry& e) { return e.first == description; });
+  if (it == cache.end())
+  {
+    cache.emplace_front(description, ReadSettings(description));
+    if (cache.size() > capacity)
+    {
+      cache.pop_back();
+    }
+  }
+  else if (it != cache.begin())
+  {
+    cache.splice(cache.begin(), cache, it);
+  }
+  return cache.front().second;
+}
+
+/// One clear line for a description that leaves the view as it was.
+void ReportUnusable(vtkSMProxy* view, const std::string& error)
+{
+  vtkErrorWithObjectMacro(
+    view, "MiniBay Scene: the scene description's " << error << ": the view is left as it was.");
+}
+
+void SetVector(vtkSMProxy* proxy, const char* name, const double v[3])
+{
+  vtkSMPropertyHelper(proxy, name).Set(v, 3);
 }
 
 /// The client's camera (the view pushes it to the servers each render, and
 /// copies it into its properties after).
-void SetCamera(vtkCamera* camera, const json& c)
+void SetCamera(vtkCamera* camera, const CameraSettings& c)
 {
-  try
-  {
-    const auto p = c.at("position").get<std::vector<double>>();
-    const auto f = c.at("focalPoint").get<std::vector<double>>();
-    const auto u = c.at("viewUp").get<std::vector<double>>();
-    if (p.size() != 3 || f.size() != 3 || u.size() != 3)
-    {
-      return;
-    }
-    camera->SetPosition(p.data());
-    camera->SetFocalPoint(f.data());
-    camera->SetViewUp(u.data());
-    camera->SetViewAngle(c.at("viewAngle").get<double>());
-    camera->SetParallelProjection(c.at("parallel").get<bool>() ? 1 : 0);
-    camera->SetParallelScale(c.at("parallelScale").get<double>());
-  }
-  catch (const std::exception& e)
-  {
-    vtkGenericWarningMacro("MiniBay Scene: the scene description's camera is unusable (" << e.what() << ").");
-  }
+  camera->SetPosition(c.Position);
+  camera->SetFocalPoint(c.FocalPoint);
+  camera->SetViewUp(c.ViewUp);
+  camera->SetViewAngle(c.ViewAngle);
+  camera->SetParallelProjection(c.Parallel ? 1 : 0);
+  camera->SetParallelScale(c.ParallelScale);
 }
 
-/// The scene's sun as a directional light in scene coordinates, added to the view.
-vtkSMProxy* AddSun(vtkSMProxy* view, const json& sun)
+/// The view's camera properties.
+void SetCameraProperties(vtkSMProxy* view, const CameraSettings& c)
 {
-  vtkSMSessionProxyManager* pxm = view->GetSessionProxyManager();
+  SetVector(view, "CameraPosition", c.Position);
+  SetVector(view, "CameraFocalPoint", c.FocalPoint);
+  SetVector(view, "CameraViewUp", c.ViewUp);
+  vtkSMPropertyHelper(view, "CameraViewAngle").Set(c.ViewAngle);
+  vtkSMPropertyHelper(view, "CameraParallelProjection").Set(c.Parallel ? 1 : 0);
+  vtkSMPropertyHelper(view, "CameraParallelScale").Set(c.ParallelScale);
+}
+
+/// The scene's sun as a directional light in scene coordinates, not yet in any view.
+vtkSmartPointer<vtkSMProxy> NewSun(vtkSMProxy* view, const ViewSettings& v)
+{
   vtkSmartPointer<vtkSMProxy> light;
-  light.TakeReference(pxm->NewProxy("additional_lights", "Light"));
+  light.TakeReference(view->GetSessionProxyManager()->NewProxy("additional_lights", "Light"));
   if (!light)
   {
     return nullptr;
   }
   vtkNew<vtkSMParaViewPipelineController> controller;
   controller->InitializeProxy(light);
-  vtkSMPropertyHelper(light, "LightType").Set(3); // Scene
+  vtkSMPropertyHelper(light, "LightType").Set(3);  // Scene
   vtkSMPropertyHelper(light, "Positional").Set(0); // Directional
-  SetVector(light, "LightPosition", sun.at("direction"));
+  SetVector(light, "LightPosition", v.SunDirection);
   const double origin[3] = { 0.0, 0.0, 0.0 };
-  vtkSMPropertyHelper(light, "FocalPoint").Set(origin, 3);
-  SetVector(light, "DiffuseColor", sun.at("color"));
-  vtkSMPropertyHelper(light, "LightIntensity").Set(sun.at("intensity").get<double>());
+  SetVector(light, "FocalPoint", origin);
+  SetVector(light, "DiffuseColor", v.SunColor);
+  vtkSMPropertyHelper(light, "LightIntensity").Set(v.SunIntensity);
   light->UpdateVTKObjects();
-  controller->RegisterLightProxy(light, view, nullptr);
-  vtkSMPropertyHelper(view, "AdditionalLights").Add(light);
-  return light; // held by the proxy manager and the view
+  return light;
 }
 }
 
@@ -167,19 +332,24 @@ bool vtkSMMiniBaySceneRepresentationProxy::CopyInputDescription()
   }
   input->UpdatePropertyInformation(info);
   const char* raw = vtkSMPropertyHelper(info).GetAsString();
-  std::string text = raw ? raw : "";
   const char* object = vtkSMPropertyHelper(input, "ObjectName", /*quiet=*/true).GetAsString();
-  if (object && *object && !text.empty())
+  const std::string objectName = object ? object : "";
+  if (!raw || this->InputDescription != raw || this->InputObject != objectName)
   {
-    text = OnlyObject(text, object);
+    // Filtered once per description and object, not at every push.
+    this->InputDescription = raw ? raw : "";
+    this->InputObject = objectName;
+    this->Description = (objectName.empty() || this->InputDescription.empty())
+      ? this->InputDescription
+      : OnlyObject(this->InputDescription, objectName);
   }
   vtkSMPropertyHelper mine(this, "SceneDescription");
   const char* current = mine.GetAsString();
-  if (text.empty() || (current && text == current))
+  if (this->Description.empty() || (current && this->Description == current))
   {
     return false;
   }
-  mine.Set(text.c_str());
+  mine.Set(this->Description.c_str());
   return true;
 }
 
@@ -268,36 +438,27 @@ void vtkSMMiniBaySceneRepresentationProxy::OnResetCamera(vtkObject* caller, unsi
     return;
   }
   const char* description = vtkSMPropertyHelper(this, "SceneDescription").GetAsString();
-  const json doc = Parse(description ? description : "");
-  if (!doc.is_discarded() && doc.contains("camera"))
+  const auto settings = Settings(description ? description : "");
+  if (settings->CameraError.empty())
   {
-    SetCamera(camera, doc.at("camera"));
+    SetCamera(camera, settings->Camera);
   }
 }
 
 bool vtkSMMiniBaySceneRepresentationProxy::ApplyCamera(
   vtkSMProxy* view, const std::string& description)
 {
-  const json doc = Parse(description);
-  if (doc.is_discarded() || !view || !doc.contains("camera"))
+  if (!view || description.empty())
   {
     return false;
   }
-  try
+  const auto settings = Settings(description);
+  if (!settings->CameraError.empty())
   {
-    const json& c = doc.at("camera");
-    SetVector(view, "CameraPosition", c.at("position"));
-    SetVector(view, "CameraFocalPoint", c.at("focalPoint"));
-    SetVector(view, "CameraViewUp", c.at("viewUp"));
-    vtkSMPropertyHelper(view, "CameraViewAngle").Set(c.at("viewAngle").get<double>());
-    vtkSMPropertyHelper(view, "CameraParallelProjection").Set(c.at("parallel").get<bool>() ? 1 : 0);
-    vtkSMPropertyHelper(view, "CameraParallelScale").Set(c.at("parallelScale").get<double>());
-  }
-  catch (const std::exception& e)
-  {
-    vtkGenericWarningMacro("MiniBay Scene: the scene description's camera is unusable (" << e.what() << ").");
+    ReportUnusable(view, settings->CameraError);
     return false;
   }
+  SetCameraProperties(view, settings->Camera);
   view->UpdateVTKObjects();
   return true;
 }
@@ -305,43 +466,51 @@ bool vtkSMMiniBaySceneRepresentationProxy::ApplyCamera(
 bool vtkSMMiniBaySceneRepresentationProxy::ApplyViewSettings(
   vtkSMProxy* view, const std::string& description, vtkSMProxy** sunOut)
 {
-  const json doc = Parse(description);
-  if (doc.is_discarded() || !view || !view->GetProperty("AdditionalLights"))
+  if (!view || !view->GetProperty("AdditionalLights") || description.empty())
   {
     return false;
   }
-  try
+  // Everything is read and checked first: a bad field sets nothing.
+  const auto settings = Settings(description);
+  const ViewSettings& v = *settings;
+  const std::string& error = v.ViewError.empty() ? v.CameraError : v.ViewError;
+  if (!error.empty())
   {
-    // The command line draws neither axes nor depth-peeled translucency
-    // (the labels' text is blended in draw order).
-    vtkSMPropertyHelper(view, "OrientationAxesVisibility").Set(0);
-    vtkSMPropertyHelper(view, "DepthPeeling").Set(0);
-    const json& bg = doc.at("background");
-    vtkSMPropertyHelper(view, "UseColorPaletteForBackground").Set(0);
-    vtkSMPropertyHelper(view, "BackgroundColorMode").Set(1); // Gradient
-    SetVector(view, "Background", bg.at("bottom"));
-    SetVector(view, "Background2", bg.at("top"));
-    // The sun is the view's only light.
-    vtkSMPropertyHelper(view, "UseLight").Set(0);
-    vtkSMPropertyHelper(view, "KeyLightIntensity").Set(0.0);
-    vtkSMProxy* sun = AddSun(view, doc.at("sun"));
-    view->UpdateVTKObjects();
-    if (sunOut)
-    {
-      *sunOut = sun;
-    }
-    return ApplyCamera(view, description);
-  }
-  catch (const std::exception& e)
-  {
-    vtkGenericWarningMacro("MiniBay Scene: the scene description has no usable view settings ("
-      << e.what() << ").");
+    ReportUnusable(view, error);
     return false;
   }
+  vtkSmartPointer<vtkSMProxy> sun = NewSun(view, v);
+  if (!sun)
+  {
+    ReportUnusable(view, "sun cannot be made a light (no Light proxy)");
+    return false;
+  }
+  // The command line draws neither axes nor depth-peeled translucency
+  // (the labels' text is blended in draw order).
+  vtkSMPropertyHelper(view, "OrientationAxesVisibility").Set(0);
+  vtkSMPropertyHelper(view, "DepthPeeling").Set(0);
+  vtkSMPropertyHelper(view, "UseColorPaletteForBackground").Set(0);
+  vtkSMPropertyHelper(view, "BackgroundColorMode").Set(1); // Gradient
+  SetVector(view, "Background", v.Bottom);
+  SetVector(view, "Background2", v.Top);
+  // The sun is the view's only light.
+  vtkSMPropertyHelper(view, "UseLight").Set(0);
+  vtkSMPropertyHelper(view, "KeyLightIntensity").Set(0.0);
+  vtkNew<vtkSMParaViewPipelineController> controller;
+  controller->RegisterLightProxy(sun, view, nullptr);
+  vtkSMPropertyHelper(view, "AdditionalLights").Add(sun);
+  SetCameraProperties(view, v.Camera);
+  view->UpdateVTKObjects();
+  if (sunOut)
+  {
+    *sunOut = sun; // held by the proxy manager and the view
+  }
+  return true;
 }
 
 void vtkSMMiniBaySceneRepresentationProxy::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Views: " << this->Views.size() << "\n";
+  os << indent << "Descriptions parsed (every MiniBay Scene proxy): " << ParsedDescriptions << "\n";
 }

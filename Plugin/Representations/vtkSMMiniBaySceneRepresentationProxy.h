@@ -9,7 +9,8 @@
  * MiniBaySceneReader proxy) into its own SceneDescription property, so each
  * process's representation builds the same sub-representations; a changed
  * description (a new file, say) is picked up after the next view update.
- * For a reader of one object (ObjectName set) only that object is kept.
+ * For a reader of one object (ObjectName set) only that object is kept
+ * (filtered once per description, not at every push).
  *
  * When the representation is first added to a render view, the proxy sets
  * that view's properties from the description, as `minibay render` draws the
@@ -26,6 +27,12 @@
  * (GUI) and at pvpython's first Render keep the scene's camera. A
  * representation loaded from a state file leaves its views as the state
  * has them (and their camera resets as ParaView's).
+ *
+ * The view settings are read and checked whole before any is set: a
+ * description with an unusable camera, sun or background field leaves the
+ * view as it was, with one error naming the field. The settings of the last
+ * few descriptions are kept, keyed by their text, so camera resets and new
+ * views do not parse the description again.
  *
  * The proxy reserves one global id per possible scene object (MaximumObjects)
  * so each sub-representation has its own identifier (see
@@ -66,13 +73,14 @@ public:
   /**
    * Set a render view's camera, sun and background (and no axes, no depth
    * peeling) from a scene description, as the proxy does when first shown in
-   * it; the sun's light proxy is returned in `sun` when given. Returns false
-   * (view unchanged) when the description cannot be read.
+   * it; the sun's light proxy is returned in `sun` when given. Returns false,
+   * the view unchanged, when the description is empty or any of those fields
+   * is unusable (an error names the first: `sun.intensity`, say).
    */
   static bool ApplyViewSettings(
     vtkSMProxy* view, const std::string& description, vtkSMProxy** sun = nullptr);
 
-  /// Set a render view's camera (properties) from a scene description.
+  /// Set a render view's camera properties from a scene description (false, unchanged: unusable).
   static bool ApplyCamera(vtkSMProxy* view, const std::string& description);
 
 protected:
@@ -104,6 +112,9 @@ private:
   void SwitchSuns();
   std::vector<ViewEntry> Views; ///< views the settings were applied to
   bool FromState = false;       ///< loaded from a state file: views keep their settings
+  std::string InputDescription; ///< the input's description last copied
+  std::string InputObject;      ///< the input's ObjectName then
+  std::string Description;      ///< InputDescription with only InputObject kept
 };
 
 #endif

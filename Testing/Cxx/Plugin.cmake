@@ -271,3 +271,10 @@ if (MINIBAY_PVBATCH AND MINIBAY_MPIEXEC)
   set_property(TEST "MiniBay::CloudSourceMPI" APPEND PROPERTY LABELS mpi)
   set_property(TEST "MiniBay::CloudSourceMPI" PROPERTY PROCESSORS 2)
 endif ()
+
+# The MiniBay Scene representation proxy's view settings: a bad camera, sun or
+# background leaves the view as it was, with one error naming the field; a
+# description is parsed once, not at every push (TestSceneRepresentationProxy.py).
+if (MINIBAY_PVPYTHON)
+  minibay_add_plugin_test(PluginSceneRepresentationProxy SCRIPT TestSceneRepresentationProxy.py)
+endif ()
