@@ -323,6 +323,13 @@ vtkSmartPointer<vtkActor> WorldSection::MakeActor(
   vtkSmartPointer<vtkPolyDataMapper> mapper = MakeStyledMapper(this->Style, ctx);
   mapper->SetInputData(data);
   ColorLayer(mapper, layer, data);
+  if (layer == vtkMiniBayWorld::RoadsLayer)
+  {
+    // The ribbons lie on the ground: pulled toward the eye (as the transit
+    // lines), not left to depth precision, so every door draws them on top.
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -8.0);
+  }
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   if (layer >= 0 && layer < vtkMiniBayWorld::NumberOfLayers)
