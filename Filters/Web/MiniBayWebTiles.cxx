@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace minibay
 {
@@ -165,6 +166,61 @@ void AddPoint(EnuMesh& mesh, vtkPolyData* data, vtkDataArray* normals, vtkIdType
     mesh.Normals.push_back(static_cast<float>(len > 1e-9 ? v / len : v));
   }
 }
+
+/**
+ * Vertices of a layer colored per cell: a point keeps one vertex per color
+ * of the cells around it (a ribbon's points one, where two ribbons of other
+ * colors meet one each), so the colors stay exact without a vertex per corner.
+ */
+class CellColoredVertices
+{
+public:
+  explicit CellColoredVertices(vtkIdType points)
+    : First(points, -1)
+    , FirstColor(points, 0)
+  {
+  }
+  std::uint32_t Index(EnuMesh& mesh, vtkPolyData* data, vtkDataArray* normals, vtkDataArray* colors,
+    vtkIdType point, vtkIdType cell, const double origin[3], const WebFrame& frame)
+  {
+    std::uint32_t rgb = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb = (rgb << 8) | static_cast<std::uint32_t>(colors->GetComponent(cell, c));
+    }
+    if (this->First[point] >= 0 && this->FirstColor[point] == rgb)
+    {
+      return static_cast<std::uint32_t>(this->First[point]);
+    }
+    const std::uint64_t key = (static_cast<std::uint64_t>(point) << 24) | rgb;
+    if (this->First[point] >= 0)
+    {
+      auto found = this->Others.find(key);
+      if (found != this->Others.end())
+      {
+        return found->second;
+      }
+    }
+    const auto index = static_cast<std::uint32_t>(mesh.Points.size() / 3);
+    AddPoint(mesh, data, normals, point, origin, frame);
+    AddColor(mesh, colors, cell);
+    if (this->First[point] < 0)
+    {
+      this->First[point] = index;
+      this->FirstColor[point] = rgb;
+    }
+    else
+    {
+      this->Others[key] = index;
+    }
+    return index;
+  }
+
+private:
+  std::vector<std::int64_t> First;
+  std::vector<std::uint32_t> FirstColor;
+  std::unordered_map<std::uint64_t, std::uint32_t> Others;
+};
 }
 
 //------------------------------------------------------------------------------
@@ -292,6 +348,7 @@ EnuMesh ConvertLayer(vtkPolyData* input, int layer, const double origin[3], cons
       AddPoint(mesh, data, normals, i, origin, frame);
     }
   }
+  CellColoredVertices cellVertices(data->GetNumberOfPoints());
   auto it = vtk::TakeSmartPointer(data->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -306,10 +363,8 @@ EnuMesh ConvertLayer(vtkPolyData* input, int layer, const double origin[3], cons
     {
       if (colors && perCell)
       {
-        // Cell colors: each triangle gets its own three vertices.
-        mesh.Indices.push_back(static_cast<std::uint32_t>(mesh.Points.size() / 3));
-        AddPoint(mesh, data, normals, ids[k], origin, frame);
-        AddColor(mesh, colors, it->GetCurrentCellId());
+        mesh.Indices.push_back(
+          cellVertices.Index(mesh, data, normals, colors, ids[k], it->GetCurrentCellId(), origin, frame));
       }
       else
       {

@@ -9,10 +9,17 @@ minibay_add_cxx_tests(MiniBayWebTests
   TESTS
     TestMiniBayWebExport
     TestMiniBayWebExportBadInput
-  LIBS MiniBay::Web MiniBay::Core nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
+    TestMiniBayWebExportCommand
+    TestMiniBayWebRenderMasks
+  LIBS MiniBay::Web MiniBay::Scene MiniBay::World MiniBay::Core VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::IOImage nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
   LABELS web)
-target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS}
+  "${PROJECT_SOURCE_DIR}/Apps/minibay")
+# `minibay export`'s work, tested here until the command line links it.
+target_sources(MiniBayWebTests PRIVATE "${PROJECT_SOURCE_DIR}/Apps/minibay/MiniBayExport.cxx")
 set_tests_properties(MiniBay::TestMiniBayWebExport PROPERTIES FIXTURES_SETUP web_export TIMEOUT 120)
+set_tests_properties(MiniBay::TestMiniBayWebRenderMasks PROPERTIES FIXTURES_SETUP web_render TIMEOUT 120)
 
 # The node tests: skip (125) when Apps/web/node_modules is missing (npm ci).
 find_program(MINIBAY_NODE node)
@@ -26,4 +33,11 @@ if (MINIBAY_NODE)
       ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
       SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_export TIMEOUT 120)
   endforeach ()
+  # The page in Chromium against `minibay render` (needs npm run build and chromium).
+  add_test(NAME MiniBay::TestMiniBayWebPage
+    COMMAND "${MINIBAY_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/PageScreenshot.mjs" "${_web_out}"
+      "${MINIBAY_TEST_TEMP_DIR}/web/page.png" "${MINIBAY_TEST_TEMP_DIR}/web/render.png")
+  set_tests_properties(MiniBay::TestMiniBayWebPage PROPERTIES
+    ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
+    SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED "web_export;web_render" TIMEOUT 180)
 endif ()

@@ -2,7 +2,7 @@
 // MiniBay's web page: a scene exported by `minibay export SCENE.json --web
 // DIR`, drawn by three.js and NASA-AMMOS's 3d-tiles-renderer. Query
 // parameters: data (the export folder's URL, default "data/"), size (WxH,
-// default the scene's), style (blinn-phong, cel), status (off: no status
+// default the scene's), style (blinn-phong, cel, mask), status (off: no status
 // line). Nothing is fetched but
 // the export folder. window.minibay.ready turns true once the tiles the
 // view needs are loaded (the tests wait for it).
@@ -22,6 +22,7 @@ async function start() {
   const scene = await (await fetch(new URL('scene.json', base))).json();
   const [width, height] = (params.get('size') || scene.size.join('x')).split('x').map(Number);
   const style = params.get('style') || 'blinn-phong';
+  let current = style;
 
   const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
@@ -44,7 +45,7 @@ async function start() {
   tiles.setCamera(camera);
   tiles.setResolutionFromRenderer(camera, renderer);
   tiles.addEventListener('load-model', ({ scene: model }) => {
-    restyle(model, style);
+    restyle(model, current);
     window.minibay.tilesLoaded++;
   });
   tiles.addEventListener('load-error', ({ url, error }) => {
@@ -57,6 +58,7 @@ async function start() {
   controls.update();
 
   let quietFrames = 0;
+  window.minibay.setStyle = (name) => { current = name; restyle(tiles.group, name); };
   renderer.setAnimationLoop(() => {
     controls.update();
     camera.updateMatrixWorld();
