@@ -95,9 +95,12 @@ constexpr Parameter MinimumBuildingHeight{ "MinimumBuildingHeight", nullptr, "m"
   false, false };
 /// The ground's vtkMiniBayGroundMap::LandColorMode; default 1, TERRAIN_COLORS.
 constexpr Parameter GroundColorMode{ "GroundColorMode", nullptr, "", 1, 0, 1, true, false };
+/// Below a data tile's width (1.93 km at zoom 14 over the Bay): only the neighbouring data tiles are looked at.
+constexpr Parameter CoverageFadeWidth{ "CoverageFadeWidth", nullptr, "m", 1000.0, 0.0, 1500.0,
+  false, false };
 
 constexpr const Parameter* All[] = { &TileZ, &TileX, &TileY, &DataZoom, &MinimumBuildingHeight,
-  &GroundColorMode };
+  &GroundColorMode, &CoverageFadeWidth };
 }
 
 /// vtkMiniBayRoadsLOD's parameters.

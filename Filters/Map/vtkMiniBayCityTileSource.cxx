@@ -24,6 +24,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -662,6 +663,11 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
     return false;
   }
   ground->ShallowCopy(in.Ground->GetOutput());
+  if (r.ReadMap && this->GroundColorMode == vtkMiniBayGroundMap::TERRAIN_COLORS &&
+    this->CoverageFadeWidth > 0.0)
+  {
+    this->FadeCoverAtCoverageEdge(r, terrain, ground);
+  }
   if (r.ReadBuildings && in.Buildings->GetOutput()->GetNumberOfPolys() > 0)
   {
     in.Extrude->SetInputConnection(in.Buildings->GetOutputPort());
@@ -690,6 +696,97 @@ bool vtkMiniBayCityTileSource::BuildLayers(const TileRequest& r, vtkPolyData* te
   return true;
 }
 
+namespace
+{
+/// Which data tiles of a folder exist (a missing one is beyond the data or open water), cached.
+class DataTiles
+{
+public:
+  DataTiles(const std::string& folder, int zoom)
+    : Folder(folder + "/" + std::to_string(zoom) + "/")
+  {
+  }
+
+  bool Has(long long x, long long y)
+  {
+    auto it = this->Known.find({ x, y });
+    if (it == this->Known.end())
+    {
+      const std::string file = this->Folder + std::to_string(x) + "/" + std::to_string(y) + ".pbf";
+      it = this->Known.emplace(std::make_pair(x, y), vtksys::SystemTools::FileExists(file, true)).first;
+    }
+    return it->second;
+  }
+
+  /**
+   * Distance (in data tiles) from (u, v), data tile coordinates of its own
+   * tile (floor(u), floor(v)), to the nearest missing one of the 8 around
+   * it; 1 or more when none is missing.
+   */
+  double EdgeDistance(double u, double v)
+  {
+    const long long x = static_cast<long long>(std::floor(u)), y = static_cast<long long>(std::floor(v));
+    const double fu = u - x, fv = v - y;
+    double best = 1.0;
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        if ((dx != 0 || dy != 0) && !this->Has(x + dx, y + dy))
+        {
+          const double ex = dx < 0 ? fu : dx > 0 ? 1.0 - fu : 0.0;
+          const double ey = dy < 0 ? fv : dy > 0 ? 1.0 - fv : 0.0;
+          best = std::min(best, std::hypot(ex, ey));
+        }
+      }
+    }
+    return best;
+  }
+
+private:
+  std::string Folder;
+  std::map<std::pair<long long, long long>, bool> Known;
+};
+}
+
+void vtkMiniBayCityTileSource::FadeCoverAtCoverageEdge(
+  const TileRequest& r, vtkPolyData* terrain, vtkPolyData* ground)
+{
+  vtkDataArray* base = terrain->GetPointData()->GetArray("TerrainColors");
+  vtkDataArray* wet = terrain->GetPointData()->GetArray("Water");
+  vtkDataArray* cls = ground->GetPointData()->GetArray("MapClass");
+  vtkDataArray* painted = ground->GetPointData()->GetArray("TerrainColors");
+  if (!base || !cls || !painted)
+  {
+    return;
+  }
+  vtkNew<vtkUnsignedCharArray> colors; // the ground map's output stays as it is (it is kept between runs)
+  colors->DeepCopy(painted);
+  DataTiles tiles(this->TileFolder, this->DataZoom);
+  const double n = std::ldexp(1.0, this->DataZoom);
+  for (vtkIdType i = 0; i < ground->GetNumberOfPoints(); ++i)
+  {
+    const int c = static_cast<int>(cls->GetTuple1(i));
+    if (c < vtkMiniBayGroundMap::GRASS || c > vtkMiniBayGroundMap::ROCK || (wet && wet->GetTuple1(i) > 0))
+    {
+      continue;
+    }
+    double p[3], lla[3];
+    ground->GetPoint(i, p);
+    vtkMiniBayFrame::SceneToGeographic(r.Origin, p, lla);
+    const double u = minibay::mercator::XFromLng(lla[0]) * n, v = minibay::mercator::YFromLat(lla[1]) * n;
+    const double tileWidth =
+      minibay::mercator::EarthCircumference * std::cos(lla[1] * minibay::mercator::Pi / 180.0) / n;
+    const double w = std::min(1.0, tiles.EdgeDistance(u, v) * tileWidth / this->CoverageFadeWidth);
+    for (int k = 0; w < 1.0 && k < 3; ++k)
+    {
+      const double b = base->GetComponent(i, k);
+      colors->SetComponent(i, k, std::floor(b + w * (painted->GetComponent(i, k) - b) + 0.5));
+    }
+  }
+  ground->GetPointData()->AddArray(colors);
+}
+
 //------------------------------------------------------------------------------
 void vtkMiniBayCityTileSource::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -702,6 +799,7 @@ void vtkMiniBayCityTileSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumBuildingHeight: " << this->MinimumBuildingHeight << "\n";
   os << indent << "RoadClasses: " << this->RoadClasses << "\n";
   os << indent << "GroundColorMode: " << this->GroundColorMode << "\n";
+  os << indent << "CoverageFadeWidth: " << this->CoverageFadeWidth << "\n";
   os << indent << "UsedMinimumBuildingHeight: " << this->UsedMinimumBuildingHeight << "\n";
   os << indent << "NumberOfDataTiles: " << this->NumberOfDataTiles << "\n";
   os << indent << "NumberOfBadTiles: " << this->NumberOfBadTiles << "\n";

@@ -150,6 +150,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Width (m) over which land cover's tint fades out toward the edge of the
+   * vector tiles (TERRAIN_COLORS only): a land cover post d m from the
+   * nearest missing neighbouring data tile gets min(1, d / width) of the
+   * ground map's tint over the terrain's color (the terrain's own color at
+   * the edge), so the land cover ends without a straight line where the
+   * data does. 0: no fade. Default 1000 m, at most 1500 m (only the 8 data
+   * tiles around a post's own are looked at).
+   */
+  vtkSetClampMacro(CoverageFadeWidth, double, minibay::CityTileParameters::CoverageFadeWidth.Min,
+    minibay::CityTileParameters::CoverageFadeWidth.Max);
+  vtkGetMacro(CoverageFadeWidth, double);
+  ///@}
+
+  ///@{
   /// Comma-separated road classes kept. Default empty: automatic (AutomaticRoadClasses).
   vtkSetStdStringFromCharMacro(RoadClasses);
   vtkGetCharFromStdStringMacro(RoadClasses);
@@ -197,6 +212,7 @@ protected:
   double MinimumBuildingHeight = minibay::CityTileParameters::MinimumBuildingHeight.Default;
   std::string RoadClasses;
   int GroundColorMode = minibay::CityTileParameters::GroundColorMode.IntDefault();
+  double CoverageFadeWidth = minibay::CityTileParameters::CoverageFadeWidth.Default;
 
   double UsedMinimumBuildingHeight = 0.0;
   int NumberOfDataTiles = 0;
@@ -216,6 +232,7 @@ private:
   bool ReadLayers(const TileRequest& request, std::string& error);
   bool BuildLayers(const TileRequest& request, vtkPolyData* terrain, vtkPolyData* ground,
     vtkPolyData* buildings, vtkPolyData* roads, std::string& error);
+  void FadeCoverAtCoverageEdge(const TileRequest& request, vtkPolyData* terrain, vtkPolyData* ground);
 };
 
 #endif

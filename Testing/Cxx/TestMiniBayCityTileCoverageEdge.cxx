@@ -10,14 +10,18 @@
 // channel, and at least 20 such pairs straddle each of the two edges (the
 // coverage and the land polygons'). Beyond the land polygons the ground's
 // water is the terrain's own flag on every post the map does not cover.
-// With GroundColorMode LAND_COLOR (the flat map color) the same check
-// fails: the white square of the flat color against the terrain.
+// Where land cover meets the coverage edge (at least 10 pairs across it),
+// its tint fades out (CoverageFadeWidth 1000 m): the jump across the edge
+// is at most the terrain's own + 8/255; without the fade it is more.
+// With GroundColorMode LAND_COLOR (the flat map color) the plain-land
+// check fails: the white square of the flat color against the terrain.
 #include "TestMiniBayCityTileCommon.h"
 
 #include "vtkMiniBayGroundMap.h"
 #include "vtkMiniBayTerrainTileSource.h"
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace
@@ -28,10 +32,15 @@ constexpr double Bound = 2.0;
 constexpr double CoverageLat = 38.01347623104193;
 constexpr double LandBoxLat = 38.00015;
 
+/// Allowed jump (of 255) across the coverage edge where land cover meets it (its fade's first step).
+constexpr double CoverBound = 8.0;
+
 struct EdgeCount
 {
   int Pairs = 0, Coverage = 0, LandBox = 0, Jumps = 0, WaterDisagree = 0;
   double Worst = 0.0; ///< largest ground jump above the terrain's (of 255)
+  int CoverPairs = 0;     ///< land pairs with land cover across the coverage edge
+  double CoverWorst = 0.0; ///< their largest jump above the terrain's
 };
 
 /// The posts of the ground as lines: rows (same y) and columns (same x), each sorted, one post per place.
@@ -94,6 +103,11 @@ EdgeCount CheckEdge(vtkPolyData* terrain, vtkPolyData* ground)
     return water->GetTuple1(i) == 0 && inWater->GetTuple1(i) == 0 &&
       (c == vtkMiniBayGroundMap::LAND || c == vtkMiniBayGroundMap::BEYOND_MAP);
   };
+  auto land = [&](vtkIdType i) { return water->GetTuple1(i) == 0 && inWater->GetTuple1(i) == 0; };
+  auto covered = [&](vtkIdType i) {
+    const int c = static_cast<int>(cls->GetTuple1(i));
+    return c >= vtkMiniBayGroundMap::GRASS && c <= vtkMiniBayGroundMap::ROCK;
+  };
   EdgeCount count;
   for (vtkIdType i = 0; i < ground->GetNumberOfPoints(); ++i)
   {
@@ -105,6 +119,12 @@ EdgeCount CheckEdge(vtkPolyData* terrain, vtkPolyData* ground)
     for (size_t k = 0; k + 1 < line.size(); ++k)
     {
       const vtkIdType a = line[k], b = line[k + 1];
+      const double ya0 = ground->GetPoint(a)[1], yb0 = ground->GetPoint(b)[1];
+      if (land(a) && land(b) && (covered(a) || covered(b)) && (ya0 - edges[0]) * (yb0 - edges[0]) < 0)
+      {
+        ++count.CoverPairs;
+        count.CoverWorst = std::max(count.CoverWorst, Jump(colors, a, b) - Jump(inColors, a, b));
+      }
       if (!plainLand(a) || !plainLand(b))
       {
         continue;
@@ -143,6 +163,11 @@ int TestMiniBayCityTileCoverageEdge(int, char*[])
     MINIBAY_CHECK(city->GetGroundColorMode() == vtkMiniBayGroundMap::TERRAIN_COLORS);
   }
   const int keys[][3] = { { 13, 1307, 3159 }, { 13, 1316, 3159 } };
+  // (ground color mode, fade width): the default, without the fade, the flat color.
+  const std::pair<int, double> runs[] = { { vtkMiniBayGroundMap::TERRAIN_COLORS, 1000.0 },
+    { vtkMiniBayGroundMap::TERRAIN_COLORS, 0.0 }, { vtkMiniBayGroundMap::LAND_COLOR, 1000.0 } };
+  int coverPairs = 0;
+  double unfaded = 0.0;
   for (const auto& k : keys)
   {
     vtkNew<vtkMiniBayTerrainTileSource> terrain;
@@ -152,7 +177,7 @@ int TestMiniBayCityTileCoverageEdge(int, char*[])
     }
     terrain->SetTile(k[0], k[1], k[2]);
     terrain->Update();
-    for (int mode : { vtkMiniBayGroundMap::TERRAIN_COLORS, vtkMiniBayGroundMap::LAND_COLOR })
+    for (const auto& run : runs)
     {
       vtkNew<vtkMiniBayCityTileSource> city;
       city->SetInputConnection(terrain->GetOutputPort());
@@ -161,19 +186,35 @@ int TestMiniBayCityTileCoverageEdge(int, char*[])
       city->SetTileZ(k[0]);
       city->SetTileX(k[1]);
       city->SetTileY(k[2]);
-      city->SetGroundColorMode(mode);
+      city->SetGroundColorMode(run.first);
+      city->SetCoverageFadeWidth(run.second);
       city->Update();
       const EdgeCount c = CheckEdge(terrain->GetOutput(), city->GetOutput(vtkMiniBayCityTileSource::GroundPort));
-      std::cout << k[0] << "/" << k[1] << "/" << k[2] << " "
-                << (mode == vtkMiniBayGroundMap::LAND_COLOR ? "LAND_COLOR" : "TERRAIN_COLORS") << ": "
-                << c.Pairs << " plain-land neighbour pairs (" << c.Coverage << " across the coverage edge, "
-                << c.LandBox << " across the land polygons' edge), " << c.Jumps << " jump more than "
-                << Bound << "/255 above the terrain's own (largest " << c.Worst << "); " << c.WaterDisagree
-                << " posts beyond the map whose water differs from the terrain's\n";
+      const bool flat = run.first == vtkMiniBayGroundMap::LAND_COLOR;
+      std::cout << k[0] << "/" << k[1] << "/" << k[2] << " " << (flat ? "LAND_COLOR" : "TERRAIN_COLORS")
+                << ", fade " << run.second << " m: " << c.Pairs << " plain-land neighbour pairs ("
+                << c.Coverage << " across the coverage edge, " << c.LandBox
+                << " across the land polygons' edge), " << c.Jumps << " jump more than " << Bound
+                << "/255 above the terrain's own (largest " << c.Worst << "); " << c.WaterDisagree
+                << " posts beyond the map whose water differs from the terrain's; " << c.CoverPairs
+                << " land pairs with land cover across the coverage edge, largest jump above the terrain's "
+                << c.CoverWorst << "\n";
       MINIBAY_CHECK(c.Coverage >= 20 && c.LandBox >= 20);
       MINIBAY_CHECK(c.WaterDisagree == 0);
-      MINIBAY_CHECK(mode == vtkMiniBayGroundMap::LAND_COLOR ? c.Jumps > 0 : c.Jumps == 0);
+      MINIBAY_CHECK(flat ? c.Jumps > 0 : c.Jumps == 0);
+      if (!flat && run.second > 0.0)
+      {
+        MINIBAY_CHECK(c.CoverWorst <= CoverBound);
+        coverPairs += c.CoverPairs;
+      }
+      if (!flat && run.second == 0.0)
+      {
+        unfaded = std::max(unfaded, c.CoverWorst);
+      }
     }
   }
+  // Land cover meets the coverage edge, and without the fade it ends there in a step.
+  MINIBAY_CHECK(coverPairs >= 10);
+  MINIBAY_CHECK(unfaded > CoverBound);
   return EXIT_SUCCESS;
 }
