@@ -105,6 +105,13 @@ void CloudsSection::Parse(const nlohmann::json& v, const JsonReader& reader)
     this->Render.Parse(v.at("rendering"), reader, "clouds.rendering");
   }
 
+  this->ParseForm(v, reader);
+}
+
+void CloudsSection::ParseForm(const nlohmann::json& v, const JsonReader& reader)
+{
+  const std::string key = "clouds";
+  namespace P = CloudSourceParameters;
   const bool hasCloud = v.contains("cloud"), hasField = v.contains("field");
   const bool hasWeather = v.contains("weather");
   if (int(hasCloud) + int(hasField) + int(hasWeather) != 1)

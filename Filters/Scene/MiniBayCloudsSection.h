@@ -65,6 +65,8 @@ public:
 private:
   /// The weather form's source: the reader of `file` into the layer.
   vtkSmartPointer<vtkMiniBayCloudSource> MakeWeatherSource(const double origin[3]) const;
+  /// The section's form: exactly one of `cloud`, `field`, `weather`.
+  void ParseForm(const nlohmann::json& v, const JsonReader& reader);
   void ParseWeather(const nlohmann::json& w, const JsonReader& reader);
 
   bool Present = false;

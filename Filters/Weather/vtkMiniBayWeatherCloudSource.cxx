@@ -340,12 +340,6 @@ int vtkMiniBayWeatherCloudSource::RequestData(
   {
     std::vector<float> ground;
     this->Ground(terrain, extent, ground);
-    std::vector<double> base(static_cast<size_t>(std::max(ny, 0LL))), top(base.size());
-    for (long long j = 0; j < ny; ++j)
-    {
-      base[size_t(j)] = SceneZ(this->Origin, (extent[2] + j) * h, this->BaseAltitude);
-      top[size_t(j)] = SceneZ(this->Origin, (extent[2] + j) * h, this->TopAltitude);
-    }
     const vtkIdType count = static_cast<vtkIdType>(std::max(0LL, nx * ny * nz));
     if (!density->SetNumberOfValues(count) || (count > 0 && !density->GetPointer(0)))
     {
@@ -358,9 +352,7 @@ int vtkMiniBayWeatherCloudSource::RequestData(
     }
     else
     {
-      const minibay::WeatherLayer layer(*grid, this->NoiseParameters(), this->LayerParameters());
-      layer.Bake(t, h, hz, extent, ground.empty() ? nullptr : ground.data(), base, top, out,
-        this->NumberOfThreads);
+      this->BakeLayer(*grid, t, extent, ground, out);
     }
     const double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { h, h, hz };
     this->Internal->Grid = minibay::MakeDensityGrid(
@@ -414,6 +406,23 @@ void vtkMiniBayWeatherCloudSource::Ground(
       }
     }
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayWeatherCloudSource::BakeLayer(const minibay::CoverGrid& cover, double t,
+  const int extent[6], const std::vector<float>& ground, float* out) const
+{
+  const size_t ny = static_cast<size_t>(std::max(0, extent[3] - extent[2] + 1));
+  std::vector<double> base(ny), top(ny);
+  for (size_t j = 0; j < ny; ++j)
+  {
+    const double y = (extent[2] + double(j)) * this->VoxelSize;
+    base[j] = SceneZ(this->Origin, y, this->BaseAltitude);
+    top[j] = SceneZ(this->Origin, y, this->TopAltitude);
+  }
+  const minibay::WeatherLayer layer(cover, this->NoiseParameters(), this->LayerParameters());
+  layer.Bake(t, this->VoxelSize, this->VerticalVoxelSize, extent,
+    ground.empty() ? nullptr : ground.data(), base, top, out, this->NumberOfThreads);
 }
 
 //------------------------------------------------------------------------------

@@ -58,6 +58,7 @@
 #include <functional> // For SetGroundFunction
 namespace minibay
 {
+class CoverGrid;
 struct WeatherLayerParameters;
 }
 #endif
@@ -168,6 +169,9 @@ private:
   void Ground(vtkPolyData* terrain, const int extent[6], std::vector<float>& ground) const;
   minibay::CloudNoiseParameters NoiseParameters() const;
   minibay::WeatherLayerParameters LayerParameters() const;
+  /// The 2-D cover's layer into `out` over `extent` at time t.
+  void BakeLayer(const minibay::CoverGrid& cover, double t, const int extent[6],
+    const std::vector<float>& ground, float* out) const;
   /// The 3-D input's bake into `out` over `extent`.
   void BakeCondensate(vtkImageData* input, const int extent[6], const std::vector<float>& ground,
     float* out) const;
