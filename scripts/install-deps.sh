@@ -22,7 +22,10 @@ pkgs=(
   clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-numpy python3-matplotlib
+  nodejs chromium
 )
+# npm: Debian's package, unless a nodejs that carries its own (NodeSource's) is there.
+command -v npm >/dev/null 2>&1 || pkgs+=(npm)
 if [[ "${1:-}" == "--with-blender" || "${MINIBAY_WITH_BLENDER:-0}" == "1" ]]; then
   pkgs+=(blender)
 fi
@@ -35,11 +38,25 @@ for p in "${pkgs[@]}"; do
 done
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install-deps: all ${#pkgs[@]} packages already installed"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO=sudo
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-SUDO=""
-[[ $(id -u) -ne 0 ]] && SUDO=sudo
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# The web page's packages (Apps/web, pinned by its package-lock.json), again
+# whenever the lock is newer than the installed tree. --prefer-offline answers
+# from npm's cache, so a machine without network after the first install
+# still gets them; without them the web tests skip.
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/Apps/web"
+if [[ -f "$web/package-lock.json" ]] && command -v npm >/dev/null 2>&1; then
+  if [[ ! -f "$web/node_modules/.package-lock.json" ||
+        "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]]; then
+    echo "install-deps: npm ci in $web"
+    (cd "$web" && npm ci --prefer-offline --no-audit --no-fund) ||
+      echo "install-deps: warning: npm ci failed in $web; the web tests will skip"
+  fi
+fi

@@ -1,7 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bundles the page into dist/ (index.html and one minified main.js).
-import * as esbuild from 'esbuild';
 import fs from 'node:fs';
+
+let esbuild;
+try {
+  esbuild = await import('esbuild');
+} catch {
+  console.error('esbuild not found (run npm ci in Apps/web); skipping');
+  process.exit(125);
+}
 
 fs.mkdirSync('dist', { recursive: true });
 await esbuild.build({

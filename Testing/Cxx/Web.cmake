@@ -33,11 +33,15 @@ if (MINIBAY_NODE)
       ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
       SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_export TIMEOUT 120)
   endforeach ()
-  # The page in Chromium against `minibay render` (needs npm run build and chromium).
+  # The page's bundle (esbuild), rebuilt from Apps/web/src for the page test.
+  add_test(NAME MiniBay::WebPageBuild COMMAND "${MINIBAY_NODE}" build.mjs WORKING_DIRECTORY "${_web_dir}")
+  set_tests_properties(MiniBay::WebPageBuild PROPERTIES
+    SKIP_RETURN_CODE 125 LABELS web FIXTURES_SETUP web_page TIMEOUT 60)
+  # The page in Chromium against `minibay render` (needs chromium).
   add_test(NAME MiniBay::TestMiniBayWebPage
     COMMAND "${MINIBAY_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/PageScreenshot.mjs" "${_web_out}"
       "${MINIBAY_TEST_TEMP_DIR}/web/page.png" "${MINIBAY_TEST_TEMP_DIR}/web/render.png")
   set_tests_properties(MiniBay::TestMiniBayWebPage PROPERTIES
     ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
-    SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED "web_export;web_render" TIMEOUT 180)
+    SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED "web_export;web_render;web_page" TIMEOUT 180)
 endif ()

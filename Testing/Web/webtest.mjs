@@ -4,12 +4,14 @@
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 export const SKIP = 125;
 
 /// require() from Apps/web (MINIBAY_WEB_DIR), or exit 125 naming what is missing.
 export function webRequire(...names) {
-  const webDir = process.env.MINIBAY_WEB_DIR || path.resolve(import.meta.dirname, '../../Apps/web');
+  const webDir = process.env.MINIBAY_WEB_DIR ||
+    path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../Apps/web');
   if (!fs.existsSync(path.join(webDir, 'node_modules'))) {
     console.error(`${webDir}/node_modules not found (run npm ci there); skipping`);
     process.exit(SKIP);
