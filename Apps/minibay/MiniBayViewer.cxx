@@ -631,7 +631,19 @@ void Viewer::Screenshot()
       this->TheScene.SetInteracting(false);
       this->Style->ResetClippingRange();
     }
+    // A still frame waits for every tile of the view, as `minibay render` does.
+    vtkMiniBayWorld* world = this->World();
+    if (world)
+    {
+      world->SetWaitForTiles(true);
+      world->Update(this->TheScene.GetRenderer());
+      this->Style->ResetClippingRange(); // for the tiles just shown
+    }
     this->Interactor->Render();
+    if (world)
+    {
+      world->SetWaitForTiles(false);
+    }
     WriteWindowPNG(this->TheScene.GetRenderWindow(), name);
     this->Screenshots.push_back(name);
     this->Message = "saved " + name;

@@ -41,7 +41,8 @@
  * for its tiles (the section's WaitForTiles off, set before the build): a
  * tile still loading is drawn by its parent, and the timer renders again as
  * soon as new tiles are built, moving or not; the status line adds the
- * tiles drawn and queued and the tile cache's MiB. The world needs no
+ * tiles drawn and queued and the tile cache's MiB; a screenshot waits for
+ * every tile of its view (a still frame). The world needs no
  * interaction stand-ins: it selects the same way moving and still.
  */
 #ifndef MiniBayViewer_h
