@@ -14,6 +14,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -622,10 +623,20 @@ vtkPolyData* vtkMiniBayWorld::GetGround()
     return nullptr;
   }
   append->Update();
+  // The tiles' sea level travels with the ground, so that its probe clamps
+  // to the sea and answers where no source has data, as the tiles do.
+  vtkPolyData* first = append->GetNumberOfInputConnections(0) > 0
+    ? vtkPolyData::SafeDownCast(append->GetInputDataObject(0, 0))
+    : nullptr;
+  vtkSmartPointer<vtkDataArray> sea = first ? first->GetFieldData()->GetArray("SeaLevel") : nullptr;
   impl.Ground = append->GetOutput();
   impl.Ground->GetFieldData()->Initialize();
   vtkMiniBayFrame::StampFieldData(impl.Ground, this->Origin);
   minibay::ElevationModel::StampFieldData(impl.Ground, impl.Model);
+  if (sea)
+  {
+    impl.Ground->GetFieldData()->AddArray(sea);
+  }
   return impl.Ground;
 }
 

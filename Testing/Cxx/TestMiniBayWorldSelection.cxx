@@ -12,6 +12,8 @@
 #include "vtkActor.h"
 #include "MiniBayElevationModel.h"
 #include "vtkNew.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkPropCollection.h"
 
@@ -110,6 +112,9 @@ int TestMiniBayWorldSelection(int, char*[])
   vtkPolyData* ground = world->GetGround();
   MINIBAY_CHECK(ground && ground->GetNumberOfCells() > 0);
   MINIBAY_CHECK(minibay::ElevationModel::FromFieldData(ground) == world->GetElevationModel());
+  // The tiles' sea level travels with it (the probe clamps to it, as on the tiles).
+  vtkDataArray* sea = ground->GetFieldData()->GetArray("SeaLevel");
+  MINIBAY_CHECK(sea && sea->GetNumberOfTuples() == 1 && sea->GetTuple1(0) == 0.0);
   double origin[3], defaultOrigin[3], gb[6], sw[3], ne[3];
   vtkMiniBayFrame::GetDefaultOrigin(defaultOrigin);
   MINIBAY_CHECK(vtkMiniBayFrame::ReadFieldData(ground, origin) &&
