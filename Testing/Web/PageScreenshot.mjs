@@ -8,7 +8,9 @@
 // over red and green) in the two pictures, buildings in the flat mask
 // pictures of both (argv[3] and argv[4] with -mask: buildings red, the
 // rest black, the page's "mask" style); each mask agrees within the stated
-// intersection-over-union (MIN_IOU below).
+// intersection-over-union (MIN_IOU below). The cel style then shades the
+// buildings in at most four bands (99 % of their pixels in four colors),
+// where blinn-phong's shading is continuous.
 // Skips (125) without node_modules, a built page or /usr/bin/chromium.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -63,6 +65,9 @@ try {
   await page.evaluate(() => window.minibay.setStyle('mask'));
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await canvas.screenshot({ path: maskOf(shot) });
+  await page.evaluate(() => window.minibay.setStyle('cel'));
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await canvas.screenshot({ path: shot.replace(/\.png$/, '-cel.png') });
 } finally {
   await browser.close();
   server.close();
@@ -89,6 +94,28 @@ function iou(a, b) {
   for (let i = 0; i < a.length; ++i) { inter += a[i] & b[i]; union += a[i] | b[i]; }
   return union ? inter / union : 1;
 }
+// The cel style: the buildings (one base color) in at most four bands of
+// light, against blinn-phong's continuous shading (the count that fails).
+function buildingColors(file) {
+  const png = PNG.sync.read(fs.readFileSync(file));
+  const mask = PNG.sync.read(fs.readFileSync(maskOf(shot)));
+  const counts = new Map();
+  let n = 0;
+  for (let i = 0; i < png.width * png.height; ++i) {
+    if (!(mask.data[4 * i] > 128 && mask.data[4 * i + 1] < 80)) continue;
+    const key = (png.data[4 * i] << 16) | (png.data[4 * i + 1] << 8) | png.data[4 * i + 2];
+    counts.set(key, (counts.get(key) || 0) + 1);
+    ++n;
+  }
+  const top4 = [...counts.values()].sort((a, b) => b - a).slice(0, 4).reduce((s, v) => s + v, 0);
+  return { distinct: counts.size, top4: top4 / n };
+}
+const cel = buildingColors(shot.replace(/\.png$/, '-cel.png')), lit = buildingColors(shot);
+console.log(`building pixels: cel ${cel.distinct} colors (4 most common: ${(100 * cel.top4).toFixed(2)} %), ` +
+  `blinn-phong ${lit.distinct} colors (${(100 * lit.top4).toFixed(2)} %)`);
+if (!(cel.top4 >= 0.99)) fail(`cel: four bands hold only ${(100 * cel.top4).toFixed(2)} % of the building pixels`);
+if (!(lit.top4 < 0.99)) fail('blinn-phong shades the buildings in four colors or fewer');
+
 if (reference && fs.existsSync(reference)) {
   const p = classes(shot), r = classes(reference);
   if (p.width !== r.width || p.height !== r.height) {

@@ -2,7 +2,8 @@
 // MiniBay's web page: a scene exported by `minibay export SCENE.json --web
 // DIR`, drawn by three.js and NASA-AMMOS's 3d-tiles-renderer. Query
 // parameters: data (the export folder's URL, default "data/"), size (WxH,
-// default the scene's), style (blinn-phong, cel, mask), status (off: no status
+// default the scene's), style (blinn-phong, cel, outline, pixel, mask;
+// default the scene's), status (off: no status
 // line). Nothing is fetched but
 // the export folder. window.minibay.ready turns true once the tiles the
 // view needs are loaded (the tests wait for it).
@@ -10,7 +11,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TilesRenderer } from '3d-tiles-renderer';
 import { makeCamera, addLights, makeBackground } from './scene.js';
-import { restyle } from './materials.js';
+import { restyle, parseStyle } from './materials.js';
 
 const params = new URLSearchParams(location.search);
 const base = new URL(params.get('data') || 'data/', location.href);
@@ -21,12 +22,16 @@ window.minibay = { ready: false, error: null, tilesLoaded: 0 };
 async function start() {
   const scene = await (await fetch(new URL('scene.json', base))).json();
   const [width, height] = (params.get('size') || scene.size.join('x')).split('x').map(Number);
-  const style = params.get('style') || 'blinn-phong';
+  // The world's style, else the scene's default; ?style= names another.
+  const style = params.get('style') ? { name: params.get('style') } : parseStyle(scene.worldStyle || scene.style);
   let current = style;
+  // The pixel style: the picture drawn in blocks of `size` pixels.
+  const block = style.name === 'pixel' ? Math.max(1, style.size || 10) : 1;
 
   const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(1);
+  renderer.setPixelRatio(1 / block);
   renderer.setSize(width, height);
+  renderer.domElement.style.imageRendering = 'pixelated';
   document.body.appendChild(renderer.domElement);
 
   const world = new THREE.Scene();
@@ -43,7 +48,7 @@ async function start() {
   tiles.group.matrix.copy(rootTransform).invert();
   tiles.group.matrixWorldNeedsUpdate = true;
   tiles.setCamera(camera);
-  tiles.setResolutionFromRenderer(camera, renderer);
+  tiles.setResolution(camera, width, height); // the level of detail of the full size, in every style
   tiles.addEventListener('load-model', ({ scene: model }) => {
     restyle(model, current);
     window.minibay.tilesLoaded++;
@@ -58,7 +63,7 @@ async function start() {
   controls.update();
 
   let quietFrames = 0;
-  window.minibay.setStyle = (name) => { current = name; restyle(tiles.group, name); };
+  window.minibay.setStyle = (name) => { current = parseStyle(name); restyle(tiles.group, current); };
   renderer.setAnimationLoop(() => {
     controls.update();
     camera.updateMatrixWorld();
