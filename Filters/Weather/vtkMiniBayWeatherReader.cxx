@@ -40,6 +40,8 @@ namespace
 {
 /// Weather files are a few MB to a few GB; anything larger is refused before GDAL opens it.
 constexpr std::uint64_t WeatherFileLimit = 4 * minibay::GiB;
+/// The largest source grid (cells): 2^28, a 1 GiB float band; CONUS at 2.5 km is 3.7 M.
+constexpr double MaxSourceCells = 268435456.0;
 
 struct CloseDataset
 {
@@ -673,6 +675,14 @@ int vtkMiniBayWeatherReader::RequestInformation(
   if (!sub.empty())
   {
     f.ValidTime = WrfTime(ds.get(), f.LevelBands.empty() ? f.Band : f.LevelBands[0]);
+  }
+  const double cells = double(ds->GetRasterXSize()) * double(ds->GetRasterYSize());
+  if (cells > MaxSourceCells)
+  {
+    vtkErrorMacro(<< file << ": its grid of " << ds->GetRasterXSize() << " x "
+                  << ds->GetRasterYSize() << " cells is over the " << static_cast<long long>(MaxSourceCells)
+                  << " cells a weather grid may have.");
+    return 0;
   }
   bool geoloc = false;
   if (!Georeferenced(ds.get(), geoloc))

@@ -32,7 +32,8 @@
  *
  * Errors fail the request with one line naming the file or the parameter:
  * no such file (or not a regular file, or over 4 GiB), a file GDAL cannot
- * open, no such variable or level, no coordinate system, a LonLatBox that
+ * open, a grid of more than 2^28 cells, no such variable or level, no
+ * coordinate system, a LonLatBox that
  * is not a [west, south, east, north] box or lies outside the file's grid,
  * a grid over MaxPixels.
  *

@@ -73,6 +73,18 @@ int TestMiniBayWeatherBadInput(int, char*[])
   }
   MINIBAY_CHECK(FailsWith(Reader(text, "TCDC"), text));
 
+  // A grid that claims 10^6 x 10^6 cells (a VRT costs nothing to declare it):
+  // refused before anything is read or allocated.
+  const std::string huge = minibay_test::Temp("weather-huge.vrt");
+  {
+    std::ofstream f(huge);
+    f << "<VRTDataset rasterXSize=\"1000000\" rasterYSize=\"1000000\">\n"
+      << "  <SRS>EPSG:4326</SRS>\n"
+      << "  <GeoTransform>-180, 0.00036, 0, 90, 0, -0.00018</GeoTransform>\n"
+      << "  <VRTRasterBand dataType=\"Float32\" band=\"1\"/>\n</VRTDataset>\n";
+  }
+  MINIBAY_CHECK(FailsWith(Reader(huge, ""), "cells a weather grid may have"));
+
   const std::string file = minibay_test::Env("MINIBAY_WEATHER_DIR") + "/nbm-multilevel-tcdc.grib2";
   if (!minibay_test::FileExists(file))
   {
