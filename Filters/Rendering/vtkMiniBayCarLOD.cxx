@@ -2,6 +2,7 @@
 #include "vtkMiniBayCarLOD.h"
 
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -135,6 +136,7 @@ struct LevelWriter
   vtkNew<vtkPoints> Points;
   vtkNew<vtkFloatArray> Scale;
   vtkNew<vtkDoubleArray> Turn;
+  vtkNew<vtkCellArray> Lines;
   std::vector<std::pair<vtkDataArray*, vtkSmartPointer<vtkDataArray>>> Copied;
 
   LevelWriter(vtkPolyData* input, vtkIdType reserve)
@@ -156,6 +158,19 @@ struct LevelWriter
     }
   }
 
+  /// A car as a line: its rear and front `height` above `p`, both with its arrays.
+  void AddLine(vtkIdType id, const Vec3& p, const Quat& q, double s, double length, double height)
+  {
+    const Vec3 f = Forward(q);
+    const double h = height * s, half = length * s / 2.0;
+    const Vec3 rear = { { p[0] - half * f[0], p[1] - half * f[1], p[2] - half * f[2] + h } };
+    const Vec3 front = { { p[0] + half * f[0], p[1] + half * f[1], p[2] + half * f[2] + h } };
+    const vtkIdType first = this->Points->GetNumberOfPoints();
+    this->Add(id, rear, q, s);
+    this->Add(id, front, q, s);
+    this->Lines->InsertNextCell({ first, first + 1 });
+  }
+
   void Add(vtkIdType id, const Vec3& p, const Quat& q, double s)
   {
     this->Points->InsertNextPoint(p.data());
@@ -171,6 +186,10 @@ struct LevelWriter
   {
     out->Initialize();
     out->SetPoints(this->Points);
+    if (this->Lines->GetNumberOfCells() > 0)
+    {
+      out->SetLines(this->Lines);
+    }
     out->GetPointData()->AddArray(this->Scale);
     out->GetPointData()->AddArray(this->Turn);
     for (auto& c : this->Copied)
@@ -203,6 +222,8 @@ void vtkMiniBayCarLOD::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinPixels: " << this->MinPixels << "\n";
   os << indent << "ModelPixels: " << this->ModelPixels << "\n";
   os << indent << "CullPixels: " << this->CullPixels << "\n";
+  os << indent << "LinePixels: " << this->LinePixels << "\n";
+  os << indent << "LineHeight: " << this->LineHeight << "\n";
   os << indent << "MaxScale: " << this->MaxScale << "\n";
   os << indent << "Lift: " << this->Lift << "\n";
   os << indent << "HighlightArrayName: " << this->HighlightArrayName << "\n";
@@ -239,7 +260,7 @@ int vtkMiniBayCarLOD::ChooseLevel(double pixels, bool highlighted) const
   {
     return -1;
   }
-  return pixels >= this->ModelPixels ? MODEL : BOX;
+  return pixels >= this->ModelPixels ? MODEL : (pixels >= this->LinePixels ? BOX : LINE);
 }
 
 //------------------------------------------------------------------------------
@@ -282,7 +303,7 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
     return;
   }
   const vtkIdType n = this->Input->GetNumberOfPoints();
-  LevelWriter model(this->Input, n), box(this->Input, n);
+  LevelWriter model(this->Input, n), box(this->Input, n), line(this->Input, 0);
   vtkDataArray* highlight = this->Input->GetPointData()->GetArray(this->HighlightArrayName.c_str());
   for (Train& t : Trains(this->Input))
   {
@@ -302,7 +323,11 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
       const double pixels = this->CarLength * s * PixelsPerMeter(renderer, p.data());
       const bool lit = highlight && highlight->GetTuple1(t.Ids[k]) != 0.0;
       const int level = this->ChooseLevel(pixels, lit);
-      if (level >= 0)
+      if (level == LINE)
+      {
+        line.AddLine(t.Ids[k], p, t.Turns[k], s, this->CarLength, this->LineHeight);
+      }
+      else if (level >= 0)
       {
         (level == MODEL ? model : box).Add(t.Ids[k], p, t.Turns[k], s);
       }
@@ -310,6 +335,7 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
   }
   model.Write(this->Output[MODEL]);
   box.Write(this->Output[BOX]);
+  line.Write(this->Output[LINE]);
   const int* size = renderer->GetSize();
   this->Stamp[0] = this->Input->GetMTime();
   this->Stamp[1] = renderer->GetActiveCamera()->GetMTime();

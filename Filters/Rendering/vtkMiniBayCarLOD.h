@@ -11,7 +11,12 @@
  * level outputs:
  *
  * - **MODEL** (0): cars at least ModelPixels long on screen: the full model;
- * - **BOX** (1): smaller cars, down to CullPixels: one simple mesh each;
+ * - **BOX** (1): smaller cars, down to LinePixels: one simple mesh each;
+ * - **LINE** (2): cars shorter than LinePixels (default 0: none), down to
+ *   CullPixels: one line segment each, from its rear to its front at
+ *   LineHeight (metres, times the car's scale) above its point: a car
+ *   narrower than a pixel drawn as its pixel-wide trace, with lines as cells
+ *   (not glyphs), so that thousands cost little;
  * - cars below CullPixels are drawn in neither, unless their train is
  *   highlighted (a nonzero HighlightArrayName value: drawn as BOX).
  *
@@ -55,7 +60,8 @@ public:
   {
     MODEL = 0,
     BOX = 1,
-    NUMBER_OF_LEVELS = 2
+    LINE = 2,
+    NUMBER_OF_LEVELS = 3
   };
 
   ///@{
@@ -80,6 +86,18 @@ public:
   /// Cars at least this long on screen are drawn with the model (pixels; default 20; 0: every drawn car).
   vtkSetClampMacro(ModelPixels, double, 0.0, 10000.0);
   vtkGetMacro(ModelPixels, double);
+  ///@}
+
+  ///@{
+  /// Cars shorter on screen are drawn as lines (pixels; default 0: none; range [0, 10000]).
+  vtkSetClampMacro(LinePixels, double, 0.0, 10000.0);
+  vtkGetMacro(LinePixels, double);
+  ///@}
+
+  ///@{
+  /// The lines' height above the cars' points at scale 1 (metres; default 1.8, range [0, 100]).
+  vtkSetClampMacro(LineHeight, double, 0.0, 100.0);
+  vtkGetMacro(LineHeight, double);
   ///@}
 
   ///@{
@@ -109,10 +127,10 @@ public:
   /// Sort the input's cars into the levels for `renderer`'s camera and size.
   void Update(vtkRenderer* renderer);
 
-  /// Level `level`'s cars (MODEL or BOX; null otherwise); empty before the first Update.
+  /// Level `level`'s cars (MODEL, BOX or LINE; null otherwise); empty before the first Update.
   vtkPolyData* GetLevel(int level) const;
 
-  /// The level a car `pixels` long on screen is drawn at: MODEL, BOX, or -1 (not drawn).
+  /// The level a car `pixels` long on screen is drawn at: MODEL, BOX, LINE, or -1 (not drawn).
   int ChooseLevel(double pixels, bool highlighted) const;
 
   /// Pixels per metre at world point `p` in `renderer` (0 behind the camera or without one).
@@ -129,6 +147,8 @@ protected:
   double MinPixels = 0.0;
   double ModelPixels = 20.0;
   double CullPixels = 1.0;
+  double LinePixels = 0.0;
+  double LineHeight = 1.8;
   double MaxScale = 1000.0;
   double Lift = 0.0;
   std::string HighlightArrayName = "Highlight";

@@ -151,7 +151,7 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   reader.RequireObject(t, p);
   reader.CheckKeys(t, p,
     { "model", "cars", "carsPerRoute", "tint", "carLength", "carGap", "bogieSpacing",
-      "acceleration", "maxSpeed", "scale", "trackOffset", "minPixels", "modelPixels", "lod" });
+      "acceleration", "maxSpeed", "scale", "trackOffset", "minPixels", "modelPixels", "linePixels", "lod" });
   this->Model = reader.String(t, "model", p, "");
   // The reader's parameters (MiniBayTransitParameters.h): key, default, range.
   namespace P = GTFSReaderParameters;
@@ -179,6 +179,8 @@ void TransitSection::ParseTrains(const nlohmann::json& t, const JsonReader& read
   // vtkMiniBayCarLOD's clamps: a car at least minPixels long on screen, the model from modelPixels.
   this->MinPixels = reader.Number(t, "minPixels", p, this->MinPixels, 0.0, 100.0);
   this->ModelPixels = reader.Number(t, "modelPixels", p, this->ModelPixels, 0.0, 10000.0);
+  // Cars shorter on screen are lines (default: where the car is a pixel wide).
+  this->LinePixels = reader.Number(t, "linePixels", p, this->LinePixels, 0.0, 10000.0);
   // false: every car the model, none left out (the drawing before the levels).
   this->Lod = reader.Bool(t, "lod", p, this->Lod);
   this->TrackOffset = reader.Number(t, p, P::TrackOffset, this->TrackOffset);
@@ -428,9 +430,37 @@ void TransitSection::BuildCars(SceneContext& ctx, double k)
   {
     this->CarActors.push_back(AddCarActor(mapper, ctx.Renderer));
   }
+  this->BuildCarLines(ctx, box.Shape->GetBounds());
   this->Renderer = ctx.Renderer;
   this->RenderObserver =
     ctx.Renderer->AddObserver(vtkCommand::StartEvent, this, &TransitSection::UpdateLevels);
+}
+
+void TransitSection::BuildCarLines(SceneContext& ctx, const double* box)
+{
+  // The far cars as lines at the box's middle height, below trains.linePixels
+  // (0, the default: none; about the box's length over its width, where it
+  // is a pixel wide, changes the picture by under a pixel).
+  this->CarLOD->SetLinePixels(this->Lod ? this->LinePixels : 0.0);
+  this->CarLOD->SetLineHeight((box[4] + box[5]) / 2.0);
+  if (this->CarLOD->GetLinePixels() <= 0.0)
+  {
+    return;
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(this->CarLOD->GetLevel(vtkMiniBayCarLOD::LINE));
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Tint0");
+  mapper->SetColorModeToDirectScalars();
+  mapper->ScalarVisibilityOn();
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -24.0);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  ModelsSection::ApplyStockLighting(actor);
+  actor->GetProperty()->SetLineWidth(1.0);
+  ctx.Renderer->AddActor(actor);
+  this->CarActors.push_back(actor);
 }
 
 void TransitSection::BuildLines(SceneContext& ctx, double k)
@@ -494,6 +524,7 @@ void TransitSection::UpdateLevels()
   this->CarLOD->Update(this->Renderer);
   AddCarTints(this->CarLOD->GetLevel(vtkMiniBayCarLOD::MODEL), this->PartColors, this->Tint);
   AddCarTints(this->CarLOD->GetLevel(vtkMiniBayCarLOD::BOX), { this->BoxColor }, this->Tint);
+  AddCarTints(this->CarLOD->GetLevel(vtkMiniBayCarLOD::LINE), { this->BoxColor }, this->Tint);
 }
 
 void TransitSection::UpdateCatalog(SceneContext& ctx)

@@ -10,7 +10,7 @@
  * The cars are drawn at the detail their size on screen asks for
  * (vtkMiniBayCarLOD, at every render of the scene's renderer): the model
  * where a car is at least `trains.modelPixels` long on screen, one box
- * elsewhere, none under a pixel; far trains are drawn larger than life along
+ * below (or one line below `trains.linePixels`), none under a pixel; far trains are drawn larger than life along
  * their track so that a car is at least `trains.minPixels` long on screen.
  */
 #ifndef MiniBayTransitSection_h
@@ -97,6 +97,8 @@ private:
   std::vector<CarPart> CarParts(SceneContext& ctx, double k) const;
   /// One glyph mapper and actor per car part (near cars), one for the box (far cars).
   void BuildCars(SceneContext& ctx, double k);
+  /// The far cars' lines (vtkMiniBayCarLOD's LINE level) for a car box of bounds `box`.
+  void BuildCarLines(SceneContext& ctx, const double* box);
   /// A car glyph mapper on `level`'s cars drawing `part`, colored by its Tint<index> array.
   vtkSmartPointer<vtkGlyph3DMapper> CarMapper(const CarPart& part, int level, size_t index);
 
@@ -116,6 +118,7 @@ private:
   std::map<std::string, int> RouteCars;
   double Tint = 0.7, Scale = 1.0;
   double MinPixels = 0.0, ModelPixels = 20.0; ///< trains.minPixels, trains.modelPixels
+  double LinePixels = 0.0;                    ///< trains.linePixels (0: no lines)
   bool Lod = true;                            ///< trains.lod
   // The reader's defaults (MiniBayTransitParameters.h).
   double TrackOffset = GTFSReaderParameters::TrackOffset.Default;

@@ -141,6 +141,8 @@ std::string SceneFile(const std::string& feed, const std::string& name, bool lod
   {
     scene["transit"]["feed"] = feed;
     scene["transit"]["trains"]["lod"] = lod;
+    // Cars narrower than a pixel as lines: the BART car box is 4.7 times as long as wide.
+    scene["transit"]["trains"]["linePixels"] = 4.7;
   }
   scene["models"][0]["file"] = SourceDir() + "/Data/models/bart_car.glb";
   const std::string path = TempDir() + "/" + name + ".json";
@@ -167,7 +169,8 @@ bool Ready(benchmark::State& state)
 }
 
 /// One frame: move to the next second of the morning peak, then render.
-void Frames(benchmark::State& state, const std::string& feed, const char* name, bool lod = true)
+void Frames(benchmark::State& state, const std::string& feed, const char* name, bool lod = true,
+  bool cars = true)
 {
   if (!Ready(state))
   {
@@ -175,11 +178,15 @@ void Frames(benchmark::State& state, const std::string& feed, const char* name, 
   }
   const double before = ResidentMiB();
   auto scene = Build(SceneFile(feed, name, lod));
+  auto* transit = scene->FindSection<minibay::TransitSection>();
+  if (!cars && transit && transit->GetCarLOD())
+  {
+    transit->GetCarLOD()->SetCullPixels(100.0); // every car of this view under it: none drawn
+  }
   double t = 8 * 3600.0;
   scene->SetTime(t);
   scene->GetRenderWindow()->Render();
   state.counters["added_MiB"] = ResidentMiB() - before;
-  auto* transit = scene->FindSection<minibay::TransitSection>();
   for (auto _ : state)
   {
     t += 1.0;
@@ -208,6 +215,15 @@ void BM_FrameSynthetic2200(benchmark::State& state)
     return;
   }
   Frames(state, SyntheticFeed(36), "bench_transit_synthetic");
+}
+/// The same without drawing a car: the reader's, the catalog's and the levels' work per frame.
+void BM_FrameSynthetic2200NoCars(benchmark::State& state)
+{
+  if (!Ready(state))
+  {
+    return;
+  }
+  Frames(state, SyntheticFeed(36), "bench_transit_synthetic_nocars", true, false);
 }
 void BM_FrameSynthetic2200FullModel(benchmark::State& state)
 {
@@ -388,6 +404,7 @@ void BM_LoadBART(benchmark::State& state)
 BENCHMARK(BM_FrameTransitOff)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_FrameBART)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_FrameSynthetic2200)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_FrameSynthetic2200NoCars)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_FrameSynthetic2200FullModel)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_CloseUpRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SwitchRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -101,7 +101,12 @@ int LevelOf(vtkMiniBayCarLOD* lod, vtkRenderer* ren)
   lod->Update(ren);
   const vtkIdType model = lod->GetLevel(vtkMiniBayCarLOD::MODEL)->GetNumberOfPoints();
   const vtkIdType box = lod->GetLevel(vtkMiniBayCarLOD::BOX)->GetNumberOfPoints();
-  return model + box != 1 ? (model + box == 0 ? -1 : -2) : (model ? vtkMiniBayCarLOD::MODEL : vtkMiniBayCarLOD::BOX);
+  const vtkIdType line = lod->GetLevel(vtkMiniBayCarLOD::LINE)->GetNumberOfCells();
+  if (model + box + line != 1)
+  {
+    return model + box + line == 0 ? -1 : -2;
+  }
+  return model ? vtkMiniBayCarLOD::MODEL : (box ? vtkMiniBayCarLOD::BOX : vtkMiniBayCarLOD::LINE);
 }
 
 int CheckLevels(vtkRenderer* ren)
@@ -133,6 +138,20 @@ int CheckLevels(vtkRenderer* ren)
   LookFrom(ren, -DistanceFor(40.0));
   ren->GetActiveCamera()->SetFocalPoint(0.0, 0.0, -2.0 * DistanceFor(40.0));
   MINIBAY_CHECK(LevelOf(lod, ren) == -1);
+  // LinePixels 6: a car 4 px long is a line, rear to front, 4 px long on screen.
+  lod->SetLinePixels(6.0);
+  LookFrom(ren, DistanceFor(4.0));
+  MINIBAY_CHECK(LevelOf(lod, ren) == vtkMiniBayCarLOD::LINE);
+  vtkPolyData* lines = lod->GetLevel(vtkMiniBayCarLOD::LINE);
+  MINIBAY_CHECK(lines->GetNumberOfPoints() == 2);
+  double lineRear[3], lineFront[3];
+  lines->GetPoint(0, lineRear);
+  lines->GetPoint(1, lineFront);
+  MINIBAY_CHECK(std::abs(ScreenDistance(ren, lineRear, lineFront) - 4.0) < 0.1);
+  MINIBAY_CHECK(std::abs(lineRear[2] - 1.8) < 1e-9 && lineFront[1] > lineRear[1]); // LineHeight up, rear to front
+  LookFrom(ren, DistanceFor(7.0));
+  MINIBAY_CHECK(LevelOf(lod, ren) == vtkMiniBayCarLOD::BOX);
+  lod->SetLinePixels(0.0);
   // ModelPixels 0: every drawn car is the model.
   lod->SetModelPixels(0.0);
   LookFrom(ren, DistanceFor(5.0));
@@ -217,7 +236,7 @@ int CheckClamps()
   lod->Update(nullptr); // no renderer, no input: nothing, no crash
   lod->Update(noCameraWindow);
   MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::BOX)->GetNumberOfPoints() == 0);
-  MINIBAY_CHECK(lod->GetLevel(2) == nullptr && lod->GetLevel(-1) == nullptr);
+  MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::NUMBER_OF_LEVELS) == nullptr && lod->GetLevel(-1) == nullptr);
   return EXIT_SUCCESS;
 }
 
