@@ -542,10 +542,13 @@ void WriteSceneJson(const std::string& sceneFile, const ExportJob& job, const in
       out[key] = doc[key];
     }
   }
-  if (doc.contains("world") && doc["world"].is_object() && doc["world"].contains("style"))
+  const nlohmann::json world = doc.value("world", nlohmann::json::object());
+  if (world.contains("style"))
   {
-    out["worldStyle"] = doc["world"]["style"];
+    out["worldStyle"] = world["style"];
   }
+  // The renderer's screen-space error rule, for the page's tile selection.
+  out["maxScreenError"] = world.value("maxScreenError", 2.0);
   WriteFile(temp / "scene.json", out.dump(1));
 }
 
