@@ -45,3 +45,12 @@ if (MINIBAY_NODE)
     ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
     SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED "web_export;web_render;web_page" TIMEOUT 180)
 endif ()
+
+# The exporter from pvpython (the Python-wrapped class).
+find_program(MINIBAY_PVPYTHON pvpython)
+if (MINIBAY_PVPYTHON AND MINIBAY_ENABLE_PYTHON)
+  add_test(NAME MiniBay::TestMiniBayWebPython
+    COMMAND "${MINIBAY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/TestMiniBayWebPython.py")
+  set_tests_properties(MiniBay::TestMiniBayWebPython PROPERTIES
+    ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}" SKIP_RETURN_CODE 125 LABELS web TIMEOUT 120)
+endif ()
