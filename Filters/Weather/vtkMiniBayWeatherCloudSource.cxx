@@ -38,6 +38,13 @@ struct vtkMiniBayWeatherCloudSource::Internals
 {
   std::function<bool(double, double, double&)> Ground;
   openvdb::FloatGrid::Ptr Grid;
+  // The ground heights of the last bake, reused while the extent, the
+  // terrain and the ground function stay (a new time re-bakes, the ground stays).
+  std::vector<float> GroundHeights;
+  int GroundExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkPolyData* GroundTerrain = nullptr;
+  vtkMTimeType GroundTerrainTime = 0;
+  unsigned GroundGeneration = 0, CachedGeneration = ~0u;
 };
 
 namespace
@@ -130,6 +137,7 @@ vtkMiniBayWeatherCloudSource::~vtkMiniBayWeatherCloudSource()
 void vtkMiniBayWeatherCloudSource::SetGroundFunction(std::function<bool(double, double, double&)> g)
 {
   this->Internal->Ground = std::move(g);
+  ++this->Internal->GroundGeneration;
   this->Modified();
 }
 
@@ -379,6 +387,26 @@ int vtkMiniBayWeatherCloudSource::RequestData(
 
 //------------------------------------------------------------------------------
 void vtkMiniBayWeatherCloudSource::Ground(
+  vtkPolyData* terrain, const int extent[6], std::vector<float>& ground)
+{
+  Internals& I = *this->Internal;
+  const vtkMTimeType terrainTime = terrain ? terrain->GetMTime() : 0;
+  if (I.CachedGeneration == I.GroundGeneration && I.GroundTerrain == terrain &&
+    I.GroundTerrainTime == terrainTime && std::equal(extent, extent + 4, I.GroundExtent))
+  {
+    ground = I.GroundHeights;
+    return;
+  }
+  this->ProbeColumns(terrain, extent, ground);
+  I.GroundHeights = ground;
+  std::copy(extent, extent + 6, I.GroundExtent);
+  I.GroundTerrain = terrain;
+  I.GroundTerrainTime = terrainTime;
+  I.CachedGeneration = I.GroundGeneration;
+}
+
+//------------------------------------------------------------------------------
+void vtkMiniBayWeatherCloudSource::ProbeColumns(
   vtkPolyData* terrain, const int extent[6], std::vector<float>& ground) const
 {
   ground.clear();

@@ -165,8 +165,11 @@ private:
   void operator=(const vtkMiniBayWeatherCloudSource&) = delete;
 
 #ifndef __VTK_WRAP__
-  /// Terrain heights per column of `extent` (port 1, else the ground function), empty for none.
-  void Ground(vtkPolyData* terrain, const int extent[6], std::vector<float>& ground) const;
+  /// Terrain heights per column of `extent` (port 1, else the ground function), empty for
+  /// none; the last bake's when nothing they depend on changed.
+  void Ground(vtkPolyData* terrain, const int extent[6], std::vector<float>& ground);
+  /// The heights themselves, probed column by column.
+  void ProbeColumns(vtkPolyData* terrain, const int extent[6], std::vector<float>& ground) const;
   minibay::CloudNoiseParameters NoiseParameters() const;
   minibay::WeatherLayerParameters LayerParameters() const;
   /// The 2-D cover's layer into `out` over `extent` at time t.
