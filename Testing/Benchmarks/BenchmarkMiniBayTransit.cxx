@@ -317,25 +317,33 @@ void BM_CloseUpRMSE(benchmark::State& state)
     static_cast<double>(lod->GetLevel(vtkMiniBayCarLOD::BOX)->GetNumberOfPoints());
 }
 
-/// The same at the switch: every drawn car as the box against every car the model.
-void BM_SwitchRMSE(benchmark::State& state)
+/**
+ * The far view of bart-gtfs.json (cars of 2 to 4 px): every car as the box,
+ * and as the far levels (lines under linePixels, boxes above), against
+ * every car the model.
+ */
+void BM_FarLevelsRMSE(benchmark::State& state)
 {
   if (!Ready(state))
   {
     return;
   }
-  auto scene = Build(SceneFile(Feed(), "bench_transit_switch"));
+  auto scene = Build(SceneFile(Feed(), "bench_transit_far"));
   scene->SetTime(8 * 3600.0);
   auto* transit = scene->FindSection<minibay::TransitSection>();
   vtkMiniBayCarLOD* lod = transit->GetCarLOD();
   vtkRenderWindow* win = scene->GetRenderWindow();
-  vtkSmartPointer<vtkImageData> boxes, full, none;
+  const double lines = lod->GetLinePixels();
+  vtkSmartPointer<vtkImageData> boxes, far, full, none;
   for (auto _ : state)
   {
     lod->SetModelPixels(1e4);
+    far = minibay_test::GrabWindow(win);
+    lod->SetLinePixels(0.0);
     boxes = minibay_test::GrabWindow(win);
     lod->SetModelPixels(0.0);
     full = minibay_test::GrabWindow(win);
+    lod->SetLinePixels(lines);
   }
   for (const auto& a : transit->GetCarActors())
   {
@@ -344,9 +352,12 @@ void BM_SwitchRMSE(benchmark::State& state)
   none = minibay_test::GrabWindow(win);
   double cars, frame, covered;
   Rmse(boxes, full, full, none, cars, frame, covered);
-  state.counters["rmse_cars"] = cars;
-  state.counters["rmse_frame"] = frame;
+  state.counters["boxes_rmse_cars"] = cars;
+  state.counters["boxes_rmse_frame"] = frame;
   state.counters["car_pixels"] = covered;
+  Rmse(far, full, full, none, cars, frame, covered);
+  state.counters["far_rmse_cars"] = cars;
+  state.counters["far_rmse_frame"] = frame;
 }
 
 /// The reader's per-frame work alone: the next second's trains and cars.
@@ -407,7 +418,7 @@ BENCHMARK(BM_FrameSynthetic2200)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_FrameSynthetic2200NoCars)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_FrameSynthetic2200FullModel)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_CloseUpRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_SwitchRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_FarLevelsRMSE)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_UpdateBART)->Unit(benchmark::kMillisecond)->Iterations(50);
 BENCHMARK(BM_UpdateSynthetic2200)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_LoadBART)->Unit(benchmark::kMillisecond)->Iterations(5);
