@@ -236,9 +236,10 @@ public:
 #ifndef __VTK_WRAP__
   /**
    * The sparse grid of the last bake (the requested extent), or null. The
-   * grid is shared, not copied: deep-copy it before changing it.
+   * grid is shared, not copied: deep-copy it before changing it. Virtual:
+   * a subclass that bakes its own grid returns it through a base pointer.
    */
-  openvdb::FloatGrid::Ptr GetGrid() const;
+  virtual openvdb::FloatGrid::Ptr GetGrid() const;
 
   /// The clouds and noise parameters of the last RequestInformation.
   const std::vector<minibay::CloudSphere>& GetClouds() const;

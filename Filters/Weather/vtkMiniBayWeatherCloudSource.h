@@ -42,10 +42,6 @@
  * NumberOfTimeSteps, MemoryBudget, NumberOfThreads. Center, Radius,
  * NoiseStrength and the falloff are not used.
  *
- * @warning vtkMiniBayCloudSource::GetGrid() is not virtual: through a
- * vtkMiniBayCloudSource pointer it returns null for this source; call this
- * class's GetGrid().
- *
  * @sa vtkMiniBayWeatherReader vtkMiniBayCloudSource vtkMiniBayCloudMapper
  */
 #ifndef vtkMiniBayWeatherCloudSource_h
@@ -133,7 +129,7 @@ public:
   void SetGroundFunction(std::function<bool(double, double, double&)> ground);
 
   /// The sparse grid of the last bake, or null (shared: deep-copy before changing it).
-  openvdb::FloatGrid::Ptr GetGrid() const;
+  openvdb::FloatGrid::Ptr GetGrid() const override;
 #endif
 
   /// Voxels of the last bake (nx · ny · nz) and those with density > 0.

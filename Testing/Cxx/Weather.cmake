@@ -36,3 +36,12 @@ foreach (_name IN ITEMS top box file key altitudes)
       -o "${_tmp}/weather_bad_${_name}.vdb")
   set_property(TEST MiniBay::WeatherBadScene_${_name} APPEND PROPERTY LABELS weather)
 endforeach ()
+
+# `minibay bake` of a weather layer writes the grid and reports its voxels
+# (the summary read the base class's grid, null for the weather source).
+minibay_add_cli_test(WeatherBake
+  FILE "${_tmp}/weather_marine_layer.vdb"
+  REGEX "wrote .*weather_marine_layer.vdb: grid 'density'.*[1-9][0-9]* active voxels"
+  COMMAND $<TARGET_FILE:minibay> bake "${MINIBAY_TEST_INPUT_DIR}/weather/marine_layer.json"
+    -o "${_tmp}/weather_marine_layer.vdb")
+set_property(TEST MiniBay::WeatherBake APPEND PROPERTY LABELS weather)
