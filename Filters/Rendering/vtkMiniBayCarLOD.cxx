@@ -304,6 +304,8 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
   }
   const vtkIdType n = this->Input->GetNumberOfPoints();
   LevelWriter model(this->Input, n), box(this->Input, n), line(this->Input, 0);
+  // No screen (a renderer in no window, as a scene built for ParaView): every car the model, true size.
+  const bool screen = renderer->GetSize()[1] > 0;
   vtkDataArray* highlight = this->Input->GetPointData()->GetArray(this->HighlightArrayName.c_str());
   for (Train& t : Trains(this->Input))
   {
@@ -311,7 +313,7 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
     head[2] += this->Lift;
     const double headPixels = this->CarLength * PixelsPerMeter(renderer, head.data());
     double s = 1.0;
-    if (this->MinPixels > 0.0 && headPixels > 0.0 && headPixels < this->MinPixels)
+    if (screen && this->MinPixels > 0.0 && headPixels > 0.0 && headPixels < this->MinPixels)
     {
       s = std::min(this->MinPixels / headPixels, this->MaxScale);
       Lengthen(t, s);
@@ -322,7 +324,7 @@ void vtkMiniBayCarLOD::Update(vtkRenderer* renderer)
       p[2] += this->Lift;
       const double pixels = this->CarLength * s * PixelsPerMeter(renderer, p.data());
       const bool lit = highlight && highlight->GetTuple1(t.Ids[k]) != 0.0;
-      const int level = this->ChooseLevel(pixels, lit);
+      const int level = screen ? this->ChooseLevel(pixels, lit) : MODEL;
       if (level == LINE)
       {
         line.AddLine(t.Ids[k], p, t.Turns[k], s, this->CarLength, this->LineHeight);

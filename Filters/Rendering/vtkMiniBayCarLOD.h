@@ -32,7 +32,9 @@
  * `Orientation`, `RouteColor`, `TrainId` and `CarIndex` copied; `Lift`
  * metres are added to every car's Z.
  *
- * The work per Update is proportional to the cars of the input; nothing is
+ * A renderer without a size (in no window: a scene built for another
+ * renderer, as ParaView's scene reader does) puts every car in MODEL at
+ * scale 1. The work per Update is proportional to the cars of the input; nothing is
  * copied but the drawn cars.
  *
  * @sa vtkMiniBayGTFSReader, vtkGlyph3DMapper

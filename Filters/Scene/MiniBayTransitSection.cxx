@@ -513,6 +513,10 @@ void TransitSection::UpdateCars(SceneContext& ctx)
   this->CarLOD->SetLift(
     lifted ? this->LineHeight * ctx.Frame->AltitudeScale(ctx.Frame->GetOrigin()[1]) : 0.0);
   this->CarLOD->SetInputData(this->Reader->GetOutput(vtkMiniBayGTFSReader::CARS));
+  // The levels now for the camera as it is (the mappers' inputs are whole
+  // before any render, as ParaView's scene reader takes them); each render
+  // updates them again if the camera moved.
+  this->UpdateLevels();
 }
 
 void TransitSection::UpdateLevels()

@@ -16,6 +16,7 @@
 #include <vtkIntArray.h>
 #include <vtkMath.h>
 #include <vtkMiniBayCarLOD.h>
+#include <vtkMiniBayGTFSReader.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -232,10 +233,17 @@ int CheckClamps()
   MINIBAY_CHECK(lod->GetModelPixels() == 0.0);
   lod->SetCarLength(0.0);
   MINIBAY_CHECK(lod->GetCarLength() == 0.1);
-  vtkNew<vtkRenderer> noCameraWindow;
+  vtkNew<vtkRenderer> noWindow;
   lod->Update(nullptr); // no renderer, no input: nothing, no crash
-  lod->Update(noCameraWindow);
+  lod->Update(noWindow);
   MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::BOX)->GetNumberOfPoints() == 0);
+  // A renderer in no window has no screen: every car the model, true size.
+  lod->SetInputData(Train(3));
+  lod->SetMinPixels(8.0);
+  LookFrom(noWindow, DistanceFor(0.5));
+  lod->Update(noWindow);
+  MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::MODEL)->GetNumberOfPoints() == 3);
+  MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::MODEL)->GetPointData()->GetArray("Scale")->GetTuple1(2) == 1.0);
   MINIBAY_CHECK(lod->GetLevel(vtkMiniBayCarLOD::NUMBER_OF_LEVELS) == nullptr && lod->GetLevel(-1) == nullptr);
   return EXIT_SUCCESS;
 }
@@ -288,6 +296,10 @@ int CheckSceneKeys()
   MINIBAY_CHECK(transit && transit->GetCarLOD());
   MINIBAY_CHECK(transit->GetCarLOD()->GetMinPixels() == 6.0);
   MINIBAY_CHECK(transit->GetCarLOD()->GetModelPixels() == 30.0);
+  // Built without a window (as for ParaView): the cars are whole in the model level before any render.
+  scene.SetTime(8 * 3600.0 + 255.0);
+  const vtkIdType cars = transit->GetReader()->GetOutput(vtkMiniBayGTFSReader::CARS)->GetNumberOfPoints();
+  MINIBAY_CHECK(cars > 0 && transit->GetCarLOD()->GetLevel(vtkMiniBayCarLOD::MODEL)->GetNumberOfPoints() == cars);
   return EXIT_SUCCESS;
 }
 }
