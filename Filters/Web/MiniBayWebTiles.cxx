@@ -109,9 +109,9 @@ vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* data)
 }
 
 /// The layer's direct colors (RGB or RGBA bytes, sRGB) and whether they are per cell.
-vtkDataArray* FindColors(vtkPolyData* data, int layer, bool& perCell)
+vtkDataArray* FindColors(vtkPolyData* data, int layer, const char* colorArray, bool& perCell)
 {
-  const char* names[] = { layer == 0 ? "TerrainColors" : "Colors", "Colors" };
+  const char* names[] = { colorArray ? colorArray : layer == 0 ? "TerrainColors" : "Colors", "Colors" };
   for (const char* name : names)
   {
     vtkDataArray* a = data->GetPointData()->GetArray(name);
@@ -314,11 +314,12 @@ std::array<vtkSmartPointer<vtkPolyData>, 3> BuildTileLayers(
   return layers;
 }
 
-EnuMesh ConvertLayer(vtkPolyData* input, int layer, const double origin[3], const WebFrame& frame)
+EnuMesh ConvertLayer(
+  vtkPolyData* input, int layer, const double origin[3], const WebFrame& frame, const char* colorArray)
 {
-  static const char* names[] = { "ground", "buildings", "roads" };
+  static const char* names[] = { "ground", "buildings", "roads", "transit" };
   EnuMesh mesh;
-  mesh.Name = names[std::min(2, std::max(0, layer))];
+  mesh.Name = names[std::min(3, std::max(0, layer))];
   if (layer == 1)
   {
     // vtkMiniBayWorld's building color, sRGB to linear.
@@ -332,7 +333,7 @@ EnuMesh ConvertLayer(vtkPolyData* input, int layer, const double origin[3], cons
   vtkDataArray* normals = data->GetPointData()->GetNormals();
   normals = normals ? normals : data->GetPointData()->GetArray("Normals");
   bool perCell = false;
-  vtkDataArray* colors = FindColors(data, layer, perCell);
+  vtkDataArray* colors = FindColors(data, layer, colorArray, perCell);
   if (colors && !perCell)
   {
     for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)

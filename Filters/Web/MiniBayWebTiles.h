@@ -59,8 +59,13 @@ struct EnuMesh
   float BaseColor[4] = { 1, 1, 1, 1 };
 };
 
-/// A layer (scene frame at `origin`) as triangles in `frame`, colored as the world draws it.
-EnuMesh ConvertLayer(vtkPolyData* data, int layer, const double origin[3], const WebFrame& frame);
+/**
+ * A layer (scene frame at `origin`) as triangles in `frame`, colored as the
+ * world draws it (layer 0 ground, 1 buildings, 2 roads) or, for layer 3
+ * (transit), by `colorArray` (RGB bytes, point or cell data) when given.
+ */
+EnuMesh ConvertLayer(vtkPolyData* data, int layer, const double origin[3], const WebFrame& frame,
+  const char* colorArray = nullptr);
 
 /// Grows bounds (xmin, xmax, ymin, ymax, zmin, zmax) by the mesh's points.
 void GrowBounds(const EnuMesh& mesh, double bounds[6]);

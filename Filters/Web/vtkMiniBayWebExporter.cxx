@@ -3,13 +3,20 @@
 
 #include "MiniBayScene.h"
 #include "MiniBayTileSelection.h"
+#include "MiniBayTransitSection.h"
 #include "MiniBayWebFrame.h"
 #include "MiniBayWebGLB.h"
 #include "MiniBayWebTiles.h"
 #include "MiniBayWorldSection.h"
 #include "vtkMiniBayWorld.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkMapper.h>
 #include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +32,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMiniBayWebExporter);
@@ -244,7 +252,40 @@ struct ExportJob
   std::unique_ptr<minibay::WebFrame> Frame;
   std::vector<std::string> Warnings;
   double Bytes = 0;
+  /// The transit lines (scene frame) and the color array each is drawn with.
+  std::vector<std::pair<vtkSmartPointer<vtkPolyData>, std::string>> Transit;
+  WebTile TransitTile;
 };
+
+/// The scene's `transit` lines (ribbons or tubes on the world's ground) as the section builds them.
+void CollectTransit(minibay::Scene& scene, ExportJob& job)
+{
+  auto* transit = scene.FindSection<minibay::TransitSection>();
+  minibay::SceneContext& ctx = scene.GetContext();
+  if (!transit || !ctx.Renderer)
+  {
+    return;
+  }
+  const int before = ctx.Renderer->GetActors()->GetNumberOfItems();
+  transit->Build(ctx);
+  vtkActorCollection* actors = ctx.Renderer->GetActors();
+  for (int i = before; i < actors->GetNumberOfItems(); ++i)
+  {
+    auto* actor = vtkActor::SafeDownCast(actors->GetItemAsObject(i));
+    vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+    if (mapper)
+    {
+      mapper->Update(); // the section's pipelines run when drawn
+    }
+    auto* data = mapper ? vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0)) : nullptr;
+    const std::string colors = mapper && mapper->GetArrayName() ? mapper->GetArrayName() : "";
+    // The trains move (cars, tinted per car): only the fixed network is exported.
+    if (data && data->GetNumberOfPolys() + data->GetNumberOfStrips() > 0 && colors.rfind("Tint", 0) != 0)
+    {
+      job.Transit.emplace_back(data, colors);
+    }
+  }
+}
 
 /// The scene's world built as `minibay render` builds it (without a window), its sources in `job`.
 vtkMiniBayWorld* OpenWorld(const std::string& file, minibay::Scene& scene, ExportJob& job)
@@ -261,11 +302,12 @@ vtkMiniBayWorld* OpenWorld(const std::string& file, minibay::Scene& scene, Expor
     ctx.DemDir = minibay::ResolveDemDir("");
     ctx.Windowed = false;
     section->Build(ctx);
-    job.Warnings = ctx.Warnings;
     if (!section->GetWorld())
     {
       throw std::runtime_error(file + ": world: no terrain file found");
     }
+    CollectTransit(scene, job);
+    job.Warnings = ctx.Warnings;
   }
   catch (const minibay::SceneError& e)
   {
@@ -366,6 +408,34 @@ double WriteTile(const ExportJob& job, WebTile& tile, const fs::path& temp, std:
   return static_cast<double>(glb.size());
 }
 
+/// transit.glb: the network in one content, a leaf beside the world's roots.
+void WriteTransit(ExportJob& job, const fs::path& temp)
+{
+  std::vector<minibay::EnuMesh> meshes;
+  WebTile& tile = job.TransitTile;
+  for (const auto& part : job.Transit)
+  {
+    meshes.push_back(minibay::ConvertLayer(part.first, 3, job.Sources.Origin, *job.Frame,
+      part.second.empty() ? nullptr : part.second.c_str()));
+    minibay::GrowBounds(meshes.back(), tile.Bounds);
+  }
+  if (!ValidBounds(tile.Bounds))
+  {
+    return;
+  }
+  const double centre[3] = { 0.5 * (tile.Bounds[0] + tile.Bounds[1]),
+    0.5 * (tile.Bounds[2] + tile.Bounds[3]), 0.5 * (tile.Bounds[4] + tile.Bounds[5]) };
+  std::vector<minibay::WebPrimitive> primitives;
+  for (const auto& mesh : meshes)
+  {
+    primitives.push_back(minibay::ToPrimitive(mesh, centre));
+  }
+  const double translation[3] = { centre[0], centre[2], -centre[1] };
+  const std::vector<char> glb = minibay::MakeGLB(primitives, translation, "MiniBay " MINIBAY_VERSION_STRING);
+  WriteFile(temp / "transit.glb", std::string(glb.begin(), glb.end()));
+  tile.HasContent = true;
+}
+
 /// Every tile built and written on `threads` workers; the first failure is thrown.
 void BuildTiles(ExportJob& job, const fs::path& temp, int threads)
 {
@@ -460,6 +530,13 @@ void WriteTileset(ExportJob& job, const fs::path& temp)
   if (children.empty())
   {
     throw std::runtime_error("the world has no geometry in the exported tiles");
+  }
+  if (job.TransitTile.HasContent)
+  {
+    // Drawn at every distance (no finer level): error 0, the root's child.
+    Merge(bounds, job.TransitTile.Bounds);
+    children.push_back({ { "boundingVolume", Box(job.TransitTile.Bounds) }, { "geometricError", 0.0 },
+      { "content", { { "uri", "transit.glb" } } } });
   }
   // The root draws nothing: its error (the box's diagonal) always refines it.
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
@@ -601,8 +678,9 @@ void vtkMiniBayWebExporter::Export()
   try
   {
     BuildTiles(job, temp, this->NumberOfThreads);
+    WriteTransit(job, temp);
     WriteTileset(job, temp);
-    int written = 0;
+    int written = job.TransitTile.HasContent ? 1 : 0;
     for (const WebTile& t : job.Tiles)
     {
       written += t.HasContent ? 1 : 0;

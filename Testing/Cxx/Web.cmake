@@ -10,6 +10,7 @@ minibay_add_cxx_tests(MiniBayWebTests
     TestMiniBayWebExport
     TestMiniBayWebExportBadInput
     TestMiniBayWebExportCommand
+    TestMiniBayWebExportTransit
     TestMiniBayWebRenderMasks
   LIBS MiniBay::Web MiniBay::Scene MiniBay::World MiniBay::Core VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::IOImage nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
@@ -20,6 +21,10 @@ target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS}
 target_sources(MiniBayWebTests PRIVATE "${PROJECT_SOURCE_DIR}/Apps/minibay/MiniBayExport.cxx")
 set_tests_properties(MiniBay::TestMiniBayWebExport PROPERTIES FIXTURES_SETUP web_export TIMEOUT 120)
 set_tests_properties(MiniBay::TestMiniBayWebRenderMasks PROPERTIES FIXTURES_SETUP web_render TIMEOUT 120)
+# BART's feed (MINIBAY_GTFS_DIR, Transit.cmake's cache entry).
+set_tests_properties(MiniBay::TestMiniBayWebExportTransit PROPERTIES FIXTURES_SETUP web_transit TIMEOUT 120)
+set_property(TEST MiniBay::TestMiniBayWebExportTransit APPEND PROPERTY ENVIRONMENT
+  "MINIBAY_GTFS_DIR=${MINIBAY_GTFS_DIR}")
 
 # The node tests: skip (125) when Apps/web/node_modules is missing (npm ci).
 find_program(MINIBAY_NODE node)
@@ -33,6 +38,13 @@ if (MINIBAY_NODE)
       ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
       SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_export TIMEOUT 120)
   endforeach ()
+  # The transit export's GLBs (transit.glb among them) through the validator.
+  add_test(NAME MiniBay::TestMiniBayWebValidateTransit
+    COMMAND "${MINIBAY_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/ValidateGLB.mjs"
+      "${MINIBAY_TEST_TEMP_DIR}/web/transit" 1)
+  set_tests_properties(MiniBay::TestMiniBayWebValidateTransit PROPERTIES
+    ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
+    SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_transit TIMEOUT 120)
   # The page's bundle (esbuild), rebuilt from Apps/web/src for the page test.
   add_test(NAME MiniBay::WebPageBuild COMMAND "${MINIBAY_NODE}" build.mjs WORKING_DIRECTORY "${_web_dir}")
   set_tests_properties(MiniBay::WebPageBuild PROPERTIES

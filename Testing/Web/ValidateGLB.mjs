@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Every GLB of the web export passes the Khronos glTF validator with no
 // error (warnings and infos are printed, not failed), and carries the
-// layers the page draws: ground with COLOR_0, buildings, roads.
+// layers the page draws: ground with COLOR_0, buildings, roads; transit.glb
+// (the scene's transit lines, where it has them) its lines with COLOR_0.
 import fs from 'node:fs';
 import path from 'node:path';
 import { webRequire, exportDir, tiles, fail } from './webtest.mjs';
@@ -24,13 +25,14 @@ for (const [tile] of tiles(tileset.root)) {
   }
   const json = readGlbJson(file);
   const names = json.materials.map((m) => m.name);
-  const ground = json.meshes[0].primitives[names.indexOf('ground')];
-  if (!ground || ground.attributes.COLOR_0 === undefined) fail(`${tile.content.uri}: no colored ground`);
+  const colored = json.meshes[0].primitives[names.indexOf(tile.content.uri === 'transit.glb' ? 'transit' : 'ground')];
+  if (!colored || colored.attributes.COLOR_0 === undefined) fail(`${tile.content.uri}: no colored ground or lines`);
   if (names.includes('buildings')) ++withBuildings;
   console.log(`${tile.content.uri}: ${numErrors} errors, ${numWarnings} warnings, ${numInfos} infos; ${names.join(', ')}`);
 }
 if (files < 8) fail(`only ${files} GLB files`);
-if (withBuildings < 4) fail(`only ${withBuildings} tiles with buildings`);
+const minBuildings = Number(process.argv[3] ?? 4);
+if (withBuildings < minBuildings) fail(`only ${withBuildings} tiles with buildings`);
 console.log(`${files} GLB files validated, ${withBuildings} with buildings`);
 
 function readGlbJson(file) {

@@ -20,12 +20,14 @@ export function webRequire(...names) {
   return names.map((n) => require(n));
 }
 
-/// The export folder given on the command line, with its tileset.json.
+/// The export folder given on the command line, with its tileset.json (skip
+/// when there is none: its export test skipped for want of data, or failed,
+/// and ctest then reports this one as not run).
 export function exportDir() {
   const dir = process.argv[2];
   if (!dir || !fs.existsSync(path.join(dir, 'tileset.json'))) {
-    console.error(`${dir}: no tileset.json (TestMiniBayWebExport writes it)`);
-    process.exit(1);
+    console.error(`${dir}: no tileset.json (the export tests write it); skipping`);
+    process.exit(SKIP);
   }
   return dir;
 }
