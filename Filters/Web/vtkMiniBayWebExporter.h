@@ -20,6 +20,9 @@
  * - `tiles/Z/X/Y.glb`: the tile's ground (vertex colors, COLOR_0), buildings
  *   and roads, as the world draws them (MiniBayWebGLB.h), positions relative
  *   to the tile's centre;
+ * - `transit.glb` where the scene has `transit`: its lines (the section's
+ *   ribbons or tubes on the world's ground, route colors as COLOR_0), a
+ *   child of the root with geometric error 0 (the trains are left out);
  * - `scene.json`: the scene's origin, camera, sun, background, time and
  *   styles, with the camera and sun also in the root's ENU frame, and the
  *   size the page draws at (ImageSize).
