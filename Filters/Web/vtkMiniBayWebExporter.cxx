@@ -368,9 +368,15 @@ std::vector<WebTile> ListTiles(const minibay::TileErrorModel& model, int maxZoom
       }
     }
   }
+  if (tiles.empty() && !model.Roots.empty() &&
+    std::all_of(model.Roots.begin(), model.Roots.end(), [&](const TileKey& k) { return k.Z > maxZoom; }))
+  {
+    throw std::runtime_error("MaxZoom: " + std::to_string(maxZoom) + " is coarser than the world's root tiles (zoom " +
+      std::to_string(model.Roots.front().Z) + ")");
+  }
   if (tiles.empty())
   {
-    throw std::runtime_error("LonLatBox: no tile of the world down to MaxZoom lies in the box");
+    throw std::runtime_error("LonLatBox: no tile of the world lies in the box");
   }
   return tiles;
 }
