@@ -521,6 +521,19 @@
           Default 0: no label is dropped so.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LabelScreenDeclutter"
+                         label="Screen Declutter"
+                         command="SetScreenDeclutter"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Billboards only: of two labels whose text boxes overlap on the
+          screen, the one of lower priority is not drawn (of equal priorities
+          the later point), recomputed when the camera moves. A transit
+          scene's station labels turn it on. Default off.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LabelFontSize"
                          label="Font Size"
                          command="SetFontSize"

@@ -141,6 +141,11 @@ void vtkMiniBayLabelsRepresentation::SetDeclutterDistance(double distance)
   this->Labels->SetDeclutterDistance(distance); // clamped there, to the labels' table
 }
 
+void vtkMiniBayLabelsRepresentation::SetScreenDeclutter(bool declutter)
+{
+  this->Labels->SetScreenDeclutter(declutter);
+}
+
 void vtkMiniBayLabelsRepresentation::SetFontSize(int size)
 {
   const minibay::Parameter& p = minibay::LabelsParameters::FontSize;

@@ -48,6 +48,8 @@ public:
   void SetPriorityArrayName(const char* name);
   /// Clamped to MiniBayLabelsParameters.h's range.
   void SetDeclutterDistance(double distance);
+  /// Billboards of overlapping boxes on the screen: the lower priority is dropped (vtkMiniBayLabels::ScreenDeclutter).
+  void SetScreenDeclutter(bool declutter);
   void SetFontSize(int size);
   void SetColor(double r, double g, double b);
   void SetOpacity(double opacity);

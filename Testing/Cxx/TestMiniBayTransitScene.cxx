@@ -99,8 +99,14 @@ void DrawnExtent(minibay::TransitSection* transit, double& lo, double& hi)
   hi = -HUGE_VAL;
   for (const auto& actor : transit->GetCarActors())
   {
+    // Only glyph cars have a source; the far level's line segments do not.
+    auto* glyphs = vtkGlyph3DMapper::SafeDownCast(actor->GetMapper());
+    if (!glyphs || !glyphs->GetSource())
+    {
+      continue;
+    }
     double b[6];
-    vtkGlyph3DMapper::SafeDownCast(actor->GetMapper())->GetSource()->GetBounds(b);
+    glyphs->GetSource()->GetBounds(b);
     lo = std::min(lo, b[2]);
     hi = std::max(hi, b[3]);
   }
