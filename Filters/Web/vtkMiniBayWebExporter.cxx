@@ -2,6 +2,7 @@
 #include "vtkMiniBayWebExporter.h"
 
 #include "MiniBayScene.h"
+#include "MiniBayCloudsSection.h"
 #include "MiniBayTileSelection.h"
 #include "MiniBayTransitSection.h"
 #include "MiniBayWebFrame.h"
@@ -12,7 +13,12 @@
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkAbstractVolumeMapper.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
 #include <vtkMapper.h>
+#include <vtkPointData.h>
+#include <vtkVolume.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
@@ -193,6 +199,10 @@ fs::path MakeTemporaryBeside(const fs::path& dir, const char* tag)
     throw std::runtime_error(dir.string() + ": OutputDirectory: cannot create a folder beside it (" +
       std::strerror(errno) + ")");
   }
+  // mkdtemp's 0700 would keep a web server out: the folder is for serving.
+  std::error_code ec;
+  fs::permissions(name.data(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+    fs::perms::others_read | fs::perms::others_exec, ec);
   return fs::path(name.data());
 }
 
@@ -255,7 +265,75 @@ struct ExportJob
   /// The transit lines (scene frame) and the color array each is drawn with.
   std::vector<std::pair<vtkSmartPointer<vtkPolyData>, std::string>> Transit;
   WebTile TransitTile;
+  /// The clouds' baked density (scene frame), null without clouds.
+  vtkSmartPointer<vtkImageData> Clouds;
 };
+
+/// Most voxels written for the clouds (64 MiB as bytes).
+constexpr vtkIdType MaxCloudVoxels = vtkIdType(1) << 26;
+
+/// The scene's clouds baked as the section bakes them for `minibay render`.
+void CollectClouds(minibay::Scene& scene, ExportJob& job)
+{
+  auto* clouds = scene.FindSection<minibay::CloudsSection>();
+  minibay::SceneContext& ctx = scene.GetContext();
+  if (!clouds || !ctx.Renderer)
+  {
+    return;
+  }
+  clouds->Build(ctx);
+  vtkVolume* volume = clouds->GetVolume();
+  if (!volume || !volume->GetMapper())
+  {
+    return;
+  }
+  volume->GetMapper()->Update();
+  auto* image = vtkImageData::SafeDownCast(volume->GetMapper()->GetInputDataObject(0, 0));
+  if (!image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
+  {
+    return;
+  }
+  if (image->GetNumberOfPoints() > MaxCloudVoxels)
+  {
+    job.Warnings.push_back("clouds: " + std::to_string(image->GetNumberOfPoints()) +
+      " voxels, more than the page's 2^26; not exported");
+    return;
+  }
+  job.Clouds = image;
+}
+
+/// clouds.bin (density as bytes, x fastest) and its place for scene.json.
+nlohmann::json WriteClouds(const ExportJob& job, const fs::path& temp)
+{
+  vtkImageData* image = job.Clouds;
+  vtkDataArray* density = image->GetPointData()->GetScalars();
+  std::string bytes(static_cast<std::size_t>(image->GetNumberOfPoints()), '\0');
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    const double d = std::min(1.0, std::max(0.0, density->GetComponent(i, 0)));
+    bytes[i] = static_cast<char>(static_cast<unsigned char>(std::lround(255.0 * d)));
+  }
+  WriteFile(temp / "clouds.bin", bytes);
+  // The lattice's corners in ENU (the Mercator box is within 0.1 degree of
+  // axis-aligned there over a few tens of kilometres).
+  double b[6], corner[2][3];
+  image->GetBounds(b);
+  for (int k = 0; k < 2; ++k)
+  {
+    const double xyz[3] = { b[k], b[2 + k], b[4 + k] };
+    double lla[3];
+    vtkMiniBayFrame::SceneToGeographic(job.Sources.Origin, xyz, lla);
+    job.Frame->ToLocal(lla[0], lla[1], lla[2], corner[k]);
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3];
+  image->GetSpacing(spacing);
+  return { { "uri", "clouds.bin" }, { "dimensions", { dims[0], dims[1], dims[2] } },
+    { "min", { corner[0][0], corner[0][1], corner[0][2] } },
+    { "max", { corner[1][0], corner[1][1], corner[1][2] } },
+    { "voxelSize", spacing[0] } };
+}
 
 /// The scene's `transit` lines (ribbons or tubes on the world's ground) as the section builds them.
 void CollectTransit(minibay::Scene& scene, ExportJob& job)
@@ -307,7 +385,8 @@ vtkMiniBayWorld* OpenWorld(const std::string& file, minibay::Scene& scene, Expor
       throw std::runtime_error(file + ": world: no terrain file found");
     }
     CollectTransit(scene, job);
-    job.Warnings = ctx.Warnings;
+    CollectClouds(scene, job);
+    job.Warnings.insert(job.Warnings.begin(), ctx.Warnings.begin(), ctx.Warnings.end());
   }
   catch (const minibay::SceneError& e)
   {
@@ -584,6 +663,7 @@ namespace
 void WriteSceneJson(const std::string& sceneFile, const ExportJob& job, const int size[2],
   int tiles, const fs::path& temp)
 {
+  const nlohmann::json clouds = job.Clouds ? WriteClouds(job, temp) : nlohmann::json();
   std::ifstream in(sceneFile, std::ios::binary);
   const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
   if (doc.is_discarded() || !doc.is_object())
@@ -629,6 +709,12 @@ void WriteSceneJson(const std::string& sceneFile, const ExportJob& job, const in
   if (world.contains("style"))
   {
     out["worldStyle"] = world["style"];
+  }
+  if (!clouds.is_null())
+  {
+    out["clouds"] = clouds;
+    const nlohmann::json given = doc.value("clouds", nlohmann::json::object());
+    out["clouds"]["opacity"] = given.value("opacity", 0.8); // the scene format's default
   }
   // The renderer's screen-space error rule, for the page's tile selection.
   out["maxScreenError"] = world.value("maxScreenError", 2.0);

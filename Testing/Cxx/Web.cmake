@@ -11,6 +11,7 @@ minibay_add_cxx_tests(MiniBayWebTests
     TestMiniBayWebExportBadInput
     TestMiniBayWebExportCommand
     TestMiniBayWebExportTransit
+    TestMiniBayWebExportClouds
     TestMiniBayWebRenderMasks
   LIBS MiniBay::Web MiniBay::Scene MiniBay::World MiniBay::Core VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::IOImage nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
@@ -21,6 +22,7 @@ target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS}
 target_sources(MiniBayWebTests PRIVATE "${PROJECT_SOURCE_DIR}/Apps/minibay/MiniBayExport.cxx")
 set_tests_properties(MiniBay::TestMiniBayWebExport PROPERTIES FIXTURES_SETUP web_export TIMEOUT 120)
 set_tests_properties(MiniBay::TestMiniBayWebRenderMasks PROPERTIES FIXTURES_SETUP web_render TIMEOUT 120)
+set_tests_properties(MiniBay::TestMiniBayWebExportClouds PROPERTIES FIXTURES_SETUP web_clouds TIMEOUT 120)
 # BART's feed (MINIBAY_GTFS_DIR, Transit.cmake's cache entry).
 set_tests_properties(MiniBay::TestMiniBayWebExportTransit PROPERTIES FIXTURES_SETUP web_transit TIMEOUT 120)
 set_property(TEST MiniBay::TestMiniBayWebExportTransit APPEND PROPERTY ENVIRONMENT
@@ -45,6 +47,13 @@ if (MINIBAY_NODE)
   set_tests_properties(MiniBay::TestMiniBayWebValidateTransit PROPERTIES
     ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
     SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED web_transit TIMEOUT 120)
+  # The clouds ray-marched by the page (Chromium).
+  add_test(NAME MiniBay::TestMiniBayWebClouds
+    COMMAND "${MINIBAY_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/../Web/PageClouds.mjs"
+      "${MINIBAY_TEST_TEMP_DIR}/web/clouds" "${MINIBAY_TEST_TEMP_DIR}/web/clouds.png")
+  set_tests_properties(MiniBay::TestMiniBayWebClouds PROPERTIES
+    ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT};MINIBAY_WEB_DIR=${_web_dir}"
+    SKIP_RETURN_CODE 125 LABELS web FIXTURES_REQUIRED "web_clouds;web_page" TIMEOUT 120)
   # The page's bundle (esbuild), rebuilt from Apps/web/src for the page test.
   add_test(NAME MiniBay::WebPageBuild COMMAND "${MINIBAY_NODE}" build.mjs WORKING_DIRECTORY "${_web_dir}")
   set_tests_properties(MiniBay::WebPageBuild PROPERTIES

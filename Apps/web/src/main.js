@@ -5,13 +5,15 @@
 // default the scene's), style (blinn-phong, cel, outline, pixel, mask;
 // default the scene's), status (off: no status
 // line). Nothing is fetched but
-// the export folder. window.minibay.ready turns true once the tiles the
+// the export folder. The scene's clouds (clouds.bin) are ray-marched
+// (clouds.js). window.minibay.ready turns true once the tiles the
 // view needs are loaded (the tests wait for it).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TilesRenderer } from '3d-tiles-renderer';
 import { makeCamera, addLights, makeBackground } from './scene.js';
 import { restyle, parseStyle } from './materials.js';
+import { makeClouds } from './clouds.js';
 
 const params = new URLSearchParams(location.search);
 const base = new URL(params.get('data') || 'data/', location.href);
@@ -57,6 +59,10 @@ async function start() {
     window.minibay.error = `${url}: ${error}`;
   });
   world.add(tiles.group);
+  const clouds = await makeClouds(scene, base);
+  if (clouds) world.add(clouds);
+  window.minibay.hasClouds = !!clouds;
+  window.minibay.setClouds = (on) => { if (clouds) clouds.visible = on; };
 
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.fromArray(scene.camera.lookAt.enu);
