@@ -23,6 +23,8 @@
  * - `transit.glb` where the scene has `transit`: its lines (the section's
  *   ribbons or tubes on the world's ground, route colors as COLOR_0), a
  *   child of the root with geometric error 0 (the trains are left out);
+ * - `clouds.bin` where the scene has `clouds`: the baked density, one byte
+ *   a voxel (x fastest), its ENU box in scene.json (up to 2^26 voxels);
  * - `scene.json`: the scene's origin, camera, sun, background, time and
  *   styles, with the camera and sun also in the root's ENU frame, and the
  *   size the page draws at (ImageSize).
