@@ -12,8 +12,11 @@ source per object (named by its catalog id), shown as Stylized Surface with
 the object's style and material, or as Cloud Volume with the cloud mapper's
 settings, or as MiniBay Labels (station names, map labels: the class the
 command line draws them with); the sun as the view's one light; the camera,
-the gradient background and the haze; and the animation's time range from
-the file's "time". Only the mapping onto ParaView's proxies lives here: what each value
+the gradient background and the haze, without antialiasing (FXAA off, as
+the command line draws); the text decorations (the map's attribution) as
+the command line's own text actor, box behind the text included, in the
+view's renderer (SceneObjects.Decorations); and the animation's time range
+from the file's "time". Only the mapping onto ParaView's proxies lives here: what each value
 means is decided by the reader and the representations, and every value comes
 from the description (no defaults of this module's own: a value the
 description lacks is an error, not a guess).
@@ -159,6 +162,9 @@ def _labels(rep, obj):
 
 def _view(simple, view, desc, result):
     view.OrientationAxesVisibility = 0
+    # The command line draws without antialiasing (no FXAA, no multisamples):
+    # ParaView's FXAA, on by default, blurs coasts and drops sub-pixel roads.
+    view.UseFXAA = 0
     # The command line blends translucent geometry (the labels' text) in draw
     # order, without depth peeling: so does the view.
     view.DepthPeeling = 0
@@ -191,10 +197,46 @@ def _view(simple, view, desc, result):
     view.CameraParallelScale = cam["parallelScale"]
 
 
+def _text_actor(deco):
+    """The command line's text actor (vtkTextActor) from a text decoration."""
+    from vtkmodules.vtkRenderingCore import vtkTextActor
+    import vtkmodules.vtkRenderingFreeType  # noqa: F401 (the text renderer)
+    actor = vtkTextActor()
+    actor.SetInput(deco["text"])
+    p = actor.GetTextProperty()
+    p.SetFontFamilyAsString(deco["fontFamily"])
+    p.SetFontSize(deco["fontSize"])
+    p.SetBold(1 if deco["bold"] else 0)
+    p.SetItalic(1 if deco["italic"] else 0)
+    p.SetShadow(1 if deco["shadow"] else 0)
+    p.SetColor(deco["color"])
+    p.SetOpacity(deco["opacity"])
+    p.SetBackgroundColor(deco["backgroundColor"])
+    p.SetBackgroundOpacity(deco["backgroundOpacity"])
+    p.SetJustification({"left": 0, "center": 1, "right": 2}[deco["justification"]])
+    p.SetVerticalJustification({"bottom": 0, "center": 1, "top": 2}[deco["verticalJustification"]])
+    actor.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+    actor.GetPositionCoordinate().SetValue(deco["position"][0], deco["position"][1])
+    return actor
+
+
 def _decorations(simple, view, desc, result):
+    from paraview import servermanager
+    remote = servermanager.ActiveConnection is not None and servermanager.ActiveConnection.IsRemote()
     for deco in desc["decorations"]:
         if deco["type"] != "text" or not deco["text"]:
             continue
+        if not remote:
+            # The command line's own text actor in the view's renderer (the
+            # one the view renders and saves): the same font, size, place and
+            # box behind the text, pixel for pixel. A Text source cannot draw
+            # it so (its border widget pads and places the text itself).
+            actor = _text_actor(deco)
+            view.GetRenderer().AddActor2D(actor)
+            result.Decorations.append(actor)
+            continue
+        # Connected to a server, the client's renderer is not the one that
+        # draws: a Text source, without the box and a few pixels off the corner.
         text = simple.Text(registrationName=deco["id"], Text=deco["text"])
         rep = simple.Show(text, view)
         rep.WindowLocation = (

@@ -502,13 +502,22 @@ json Describe(vtkMiniBaySceneReader::Shared& shared)
     }
     else if (auto* text = vtkTextActor::SafeDownCast(object.Prop))
     {
+      // Every setting of the text actor the command line draws, its box
+      // behind the text included, so that each door draws the same pixels.
       vtkTextProperty* tp = text->GetTextProperty();
       double* pos = text->GetPositionCoordinate()->GetValue();
+      const int h = tp->GetJustification();
+      const int v = tp->GetVerticalJustification();
       decorations.push_back({ { "id", object.Id }, { "type", "text" },
         { "text", text->GetInput() ? text->GetInput() : "" }, { "fontSize", tp->GetFontSize() },
+        { "fontFamily", tp->GetFontFamilyAsString() }, { "bold", tp->GetBold() != 0 },
+        { "italic", tp->GetItalic() != 0 }, { "shadow", tp->GetShadow() != 0 },
         { "color", Vec(tp->GetColor(), 3) }, { "opacity", tp->GetOpacity() },
-        { "position", Vec(pos, 2) },
-        { "justification", tp->GetJustification() == VTK_TEXT_RIGHT ? "right" : "left" },
+        { "backgroundColor", Vec(tp->GetBackgroundColor(), 3) },
+        { "backgroundOpacity", tp->GetBackgroundOpacity() }, { "position", Vec(pos, 2) },
+        { "justification", h == VTK_TEXT_RIGHT ? "right" : (h == VTK_TEXT_CENTERED ? "center" : "left") },
+        { "verticalJustification",
+          v == VTK_TEXT_TOP ? "top" : (v == VTK_TEXT_CENTERED ? "center" : "bottom") },
         { "drawn", true } });
     }
     else

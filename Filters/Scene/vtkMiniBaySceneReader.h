@@ -19,7 +19,9 @@
  * the cloud mapper's settings); the sun (direction, color, intensity), the
  * ambient light, the camera, the background, the haze and cloud shadows,
  * the time range, and the decorations the file draws that are not data
- * (attribution text, labels). The Python function `minibay.scene.OpenScene`
+ * (attribution text, labels; a text decoration carries every setting of the
+ * command line's text actor: font, size, colors, its background box and
+ * opacity, justification and normalized viewport position). The Python function `minibay.scene.OpenScene`
  * (pvpython and ParaView's Python shell) turns it into a pipeline, one
  * source per object with the right representation.
  *
