@@ -111,7 +111,7 @@ void TransitSection::ParseLines(const nlohmann::json& l, const JsonReader& reade
 {
   const std::string p = "transit.lines";
   reader.RequireObject(l, p);
-  reader.CheckKeys(l, p, { "style", "width", "height" });
+  reader.CheckKeys(l, p, { "style", "width", "height", "sharedTrackSpacing", "sharedTrackTolerance" });
   this->LineStyle = reader.String(l, "style", p, this->LineStyle);
   if (this->LineStyle != "ribbon" && this->LineStyle != "tube" && this->LineStyle != "none")
   {
@@ -121,6 +121,11 @@ void TransitSection::ParseLines(const nlohmann::json& l, const JsonReader& reade
   // The lines filter's parameters (MiniBayTransitLinesParameters.h): key, default, range.
   this->LineWidth = reader.Number(l, p, TransitLinesParameters::Width, this->LineWidth);
   this->LineHeight = reader.Number(l, p, TransitLinesParameters::Height, this->LineHeight);
+  // Routes on shared track side by side: the ribbons and the trains take the same values.
+  this->SharedTrackSpacing =
+    reader.Number(l, p, TransitLinesParameters::SharedTrackSpacing, this->SharedTrackSpacing);
+  this->SharedTrackTolerance =
+    reader.Number(l, p, TransitLinesParameters::SharedTrackTolerance, this->SharedTrackTolerance);
 }
 
 void TransitSection::ParseStations(const nlohmann::json& s, const JsonReader& reader)
@@ -271,6 +276,8 @@ void TransitSection::BuildReader(SceneContext& ctx, const std::string& feed, con
   this->Reader->SetAcceleration(this->Acceleration);
   this->Reader->SetMaxSpeed(this->MaxSpeed);
   this->Reader->SetTrackOffset(this->TrackOffset * this->Scale);
+  this->Reader->SetSharedTrackSpacing(this->SharedTrackSpacing);
+  this->Reader->SetSharedTrackTolerance(this->SharedTrackTolerance);
   if (this->Terrain)
   {
     if (ctx.Catalog->HasEntry(TerrainSection::TerrainId))
@@ -474,6 +481,8 @@ void TransitSection::BuildLines(SceneContext& ctx, double k)
     this->LineStyle == "tube" ? vtkMiniBayTransitLines::TUBE : vtkMiniBayTransitLines::RIBBON);
   lines->SetWidth(this->LineWidth);
   lines->SetHeight(this->LineHeight * k);
+  lines->SetSharedTrackSpacing(this->SharedTrackSpacing);
+  lines->SetSharedTrackTolerance(this->SharedTrackTolerance);
   UpdateOrThrow(lines, this->File + ": transit.lines");
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(lines->GetOutputPort());

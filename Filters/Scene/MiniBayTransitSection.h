@@ -109,6 +109,8 @@ private:
   std::string LineStyle = "ribbon";
   double LineWidth = TransitLinesParameters::Width.Default;
   double LineHeight = TransitLinesParameters::Height.Default;
+  double SharedTrackSpacing = TransitLinesParameters::SharedTrackSpacing.Default;     ///< lines.sharedTrackSpacing
+  double SharedTrackTolerance = TransitLinesParameters::SharedTrackTolerance.Default; ///< lines.sharedTrackTolerance
   bool Markers = true, LabelsOn = true;
   double MarkerSize = 60.0, LabelHeight = 70.0, LabelSpacing = 0.0;
   int LabelSize = 14;

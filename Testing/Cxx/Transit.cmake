@@ -76,3 +76,7 @@ minibay_add_cli_failure_test(TransitBadInput_cliTime
   COMMAND $<TARGET_FILE:minibay> render "${MINIBAY_TEST_INPUT_DIR}/transit/tiny.json"
     -o "${MINIBAY_TEST_TEMP_DIR}/TransitBadInput_cliTime.png" --size 64x64 --time 8h -q)
 set_property(TEST "MiniBay::TransitBadInput_cliTime" APPEND PROPERTY LABELS transit)
+
+# Routes on shared track side by side from the scene file: the key reaches
+# the lines and the trains, its range is the lines' table.
+minibay_transit_bad_input(sharedtrack "bad_sharedtrack\\.json: transit\\.lines\\.sharedTrackSpacing: 5000 is outside \\[0, 1000\\]")
