@@ -2,11 +2,12 @@ find_package(CLI11 REQUIRED)
 find_package(X11 REQUIRED)
 
 # The command line's own pieces: `minibay view` (the viewer; its interactor
-# style is MiniBay::Interaction's) and `minibay bake`. Everything a scene
+# style is MiniBay::Interaction's), `minibay bake` and `minibay export`. Everything a scene
 # means lives in MiniBay::Scene and the modules below it.
 add_library(MiniBayApp
   MiniBayBake.cxx
   MiniBayDisplay.cxx
+  MiniBayExport.cxx
   MiniBayFrameRate.cxx
   MiniBayViewer.cxx)
 target_include_directories(MiniBayApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -22,6 +23,7 @@ target_link_libraries(MiniBayApp
   PRIVATE
     MiniBay::Clouds
     MiniBay::Terrain
+    MiniBay::Web
     VTK::IOImage
     X11::X11)
 target_compile_options(MiniBayApp PRIVATE ${MINIBAY_WARNING_FLAGS})

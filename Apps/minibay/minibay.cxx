@@ -4,6 +4,7 @@
 #include "MiniBayClock.h"
 #include "MiniBayCloudsSection.h"
 #include "MiniBayDisplay.h"
+#include "MiniBayExport.h"
 #include "MiniBayImageOutput.h"
 #include "MiniBayScene.h"
 #include "MiniBayViewer.h"
@@ -154,6 +155,23 @@ CLI::App* AddBakeCommand(CLI::App& app, minibay::BakeOptions& o, bool& quiet)
     ->check(CLI::Range(threads.IntMin(), threads.IntMax()));
   bake->add_flag("-q,--quiet", quiet, "No summary line");
   return bake;
+}
+
+/// `minibay export`: a scene's tiled world as 3D Tiles 1.1 for the web page (docs/web.md).
+CLI::App* AddExportCommand(CLI::App& app, minibay::ExportOptions& o, bool& quiet)
+{
+  CLI::App* cmd = app.add_subcommand("export",
+    "Export a scene's tiled world as OGC 3D Tiles 1.1 and the web page's scene (docs/web.md)");
+  cmd->add_option("scene", o.Scene, "Scene file with a 'world' section")->required();
+  cmd->add_option("--web", o.Web, "Output folder (tileset.json, tiles/, scene.json)")->required();
+  cmd->add_option("--max-zoom", o.MaxZoom, "Deepest zoom written")->check(CLI::Range(0, 16))
+    ->capture_default_str();
+  cmd->add_option("--box", o.Box, "west south east north, degrees (default: the whole world)")->expected(4);
+  cmd->add_option("--size", o.Size, "The page's size WxH")->capture_default_str();
+  cmd->add_option("--max-tiles", o.MaxTiles, "Most tiles written")->capture_default_str();
+  cmd->add_option("--threads", o.Threads, "Tile threads (0: all cores)")->check(CLI::Range(0, 64));
+  cmd->add_flag("-q,--quiet", quiet, "No summary line");
+  return cmd;
 }
 
 /// `minibay view` options.
@@ -332,6 +350,9 @@ int main(int argc, char* argv[])
   CLI::App* bake = AddBakeCommand(app, bakeOptions, bakeQuiet);
   ViewOptions viewOptions;
   CLI::App* view = AddViewCommand(app, viewOptions);
+  minibay::ExportOptions exportOptions;
+  bool exportQuiet = false;
+  CLI::App* exportCmd = AddExportCommand(app, exportOptions, exportQuiet);
 
   try
   {
@@ -349,6 +370,10 @@ int main(int argc, char* argv[])
   if (view->parsed())
   {
     return RunView(viewOptions);
+  }
+  if (exportCmd->parsed())
+  {
+    return minibay::RunExport(exportOptions, exportQuiet);
   }
 
   vtkNew<vtkStringOutputWindow> quietWindow;

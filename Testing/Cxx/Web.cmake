@@ -13,13 +13,11 @@ minibay_add_cxx_tests(MiniBayWebTests
     TestMiniBayWebExportTransit
     TestMiniBayWebExportClouds
     TestMiniBayWebRenderMasks
-  LIBS MiniBay::Web MiniBay::Scene MiniBay::World MiniBay::Core VTK::RenderingCore VTK::RenderingOpenGL2
+  LIBS MiniBayApp MiniBay::Web MiniBay::Scene MiniBay::World MiniBay::Core VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::IOImage nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
   LABELS web)
 target_include_directories(MiniBayWebTests PRIVATE ${GeographicLib_INCLUDE_DIRS}
   "${PROJECT_SOURCE_DIR}/Apps/minibay")
-# `minibay export`'s work, tested here until the command line links it.
-target_sources(MiniBayWebTests PRIVATE "${PROJECT_SOURCE_DIR}/Apps/minibay/MiniBayExport.cxx")
 set_tests_properties(MiniBay::TestMiniBayWebExport PROPERTIES FIXTURES_SETUP web_export TIMEOUT 120)
 set_tests_properties(MiniBay::TestMiniBayWebRenderMasks PROPERTIES FIXTURES_SETUP web_render TIMEOUT 120)
 set_tests_properties(MiniBay::TestMiniBayWebExportClouds PROPERTIES FIXTURES_SETUP web_clouds TIMEOUT 120)
@@ -75,3 +73,12 @@ if (MINIBAY_PVPYTHON AND MINIBAY_ENABLE_PYTHON)
   set_tests_properties(MiniBay::TestMiniBayWebPython PROPERTIES
     ENVIRONMENT "${MINIBAY_TEST_ENVIRONMENT}" SKIP_RETURN_CODE 125 LABELS web TIMEOUT 120)
 endif ()
+
+# `minibay export` on the command line: a scene without a world is one error
+# line and exit 1, and no folder is left behind.
+minibay_add_cli_failure_test(WebExportNoWorld
+  REGEX "bart\\.json: no world section: only a scene with a tiled world exports"
+  NO_FILE "${MINIBAY_TEST_TEMP_DIR}/web-export-no-world"
+  COMMAND $<TARGET_FILE:minibay> export "${PROJECT_SOURCE_DIR}/Data/scenes/bart.json"
+    --web "${MINIBAY_TEST_TEMP_DIR}/web-export-no-world")
+set_property(TEST "MiniBay::WebExportNoWorld" APPEND PROPERTY LABELS "web;cli")
