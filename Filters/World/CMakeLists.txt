@@ -2,7 +2,7 @@
 # screen-space error, the tile cache and its workers, the world object that
 # keeps a renderer's tile actors).
 set(classes
-  vtkMiniBayWorld)
+  vtkMiniBayWorld vtkMiniBayWorldSource)
 # Plain-C++ cores (installed, not wrapped).
 set(nowrap_headers
   MiniBayTileCache.h
