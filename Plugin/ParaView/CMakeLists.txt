@@ -1,6 +1,7 @@
 # One server-manager XML file per piece of MiniBay (in Plugin/).
 set(minibay_plugin_xmls
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayTerrain.xml"
+  "${MINIBAY_PLUGIN_XML_DIR}/MiniBayWorld.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayGeolocate.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayModels.xml"
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayClouds.xml"
@@ -9,7 +10,7 @@ set(minibay_plugin_xmls
   "${MINIBAY_PLUGIN_XML_DIR}/MiniBayScene.xml")
 
 set(minibay_plugin_modules MiniBay::Core MiniBay::Terrain MiniBay::Models MiniBay::Clouds
-  MiniBay::Map MiniBay::Rendering MiniBay::Scene MiniBay::Representations)
+  MiniBay::Map MiniBay::Rendering MiniBay::Scene MiniBay::Representations MiniBay::World)
 
 # Transit (GTFS feeds).
 if (TARGET MiniBay::Transit)

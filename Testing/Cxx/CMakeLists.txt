@@ -20,7 +20,7 @@ include(SceneCommandTests.cmake)
 include(HostileInput.cmake)
 
 # Areas that add their own drivers and tests.
-foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin Transit TrainsLOD Map Elevation World CityTiles WorldObject WorldScene Weather FuzzRegressions Parameters Web)
+foreach (_area IN ITEMS Models Stylized Clouds CloudMapper Atmosphere Plugin PluginWorld Transit TrainsLOD Map Elevation World CityTiles WorldObject WorldScene Weather FuzzRegressions Parameters Web)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_area}.cmake")
     include("${CMAKE_CURRENT_SOURCE_DIR}/${_area}.cmake")
   endif ()
