@@ -148,6 +148,7 @@ def _labels(rep, obj):
     rep.LabelArray = lab["labelArray"]
     rep.PriorityArray = lab["priorityArray"]
     rep.DeclutterDistance = lab["declutterDistance"]
+    rep.ScreenDeclutter = 1 if lab["screenDeclutter"] else 0
     rep.FontSize = lab["fontSize"]
     rep.Color = lab["color"]
     rep.Opacity = lab["opacity"]

@@ -228,6 +228,7 @@ json DescribeLabels(vtkMiniBayLabels* labels)
     { "labelArray", labels->GetLabelArrayName() },
     { "priorityArray", labels->GetPriorityArrayName() }, { "count", labels->GetNumberOfLabels() },
     { "declutterDistance", labels->GetDeclutterDistance() },
+    { "screenDeclutter", labels->GetScreenDeclutter() },
     { "fontSize", tp->GetFontSize() }, { "color", Vec(tp->GetColor(), 3) },
     { "opacity", tp->GetOpacity() }, { "bold", tp->GetBold() != 0 },
     { "italic", tp->GetItalic() != 0 }, { "shadow", tp->GetShadow() != 0 },

@@ -172,6 +172,7 @@ void SetLabels(vtkMiniBayLabelsRepresentation* rep, const json& l)
   rep->SetLabelArrayName(l.at("labelArray").get<std::string>().c_str());
   rep->SetPriorityArrayName(l.at("priorityArray").get<std::string>().c_str());
   rep->SetDeclutterDistance(l.at("declutterDistance"));
+  rep->SetScreenDeclutter(l.value("screenDeclutter", false));
   rep->SetFontSize(l.at("fontSize"));
   const json& c = l.at("color");
   const json& b = l.at("backgroundColor");
