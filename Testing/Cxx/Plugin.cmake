@@ -82,8 +82,10 @@ endif ()
 # difference in each scene. bart-gtfs is compared twice: without its station
 # labels at the limits of the rest of its picture, and with them
 # (bart-gtfs-labels), whose text over the lines is decided by depth precision.
+# Every other scene (bart, sf-stylized, bay, golden-gate) is held to the
+# default limits, the feature's requirement: VTK metric 0.15, 1 % of pixels,
+# mean 1/255.
 set(MINIBAY_SAMENESS_LIMITS_bart --threshold 0.15 --max-differing 1.0 --max-mean 1.0)
-set(MINIBAY_SAMENESS_LIMITS_sf-stylized --threshold 0.15 --max-differing 3.5 --max-mean 0.5)
 set(MINIBAY_SAMENESS_LIMITS_bart-gtfs --threshold 200 --max-differing 7.0 --max-mean 5.0 --no-labels)
 set(MINIBAY_SAMENESS_LIMITS_bart-gtfs-labels --threshold 200 --max-differing 18.0 --max-mean 8.1)
 set(MINIBAY_SAMENESS_LIMITS_downtown --threshold 36 --max-differing 19.5 --max-mean 6.0)
