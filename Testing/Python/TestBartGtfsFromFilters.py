@@ -175,6 +175,7 @@ view = simple.GetActiveViewOrCreate("RenderView") if gui else simple.CreateRende
 view.ViewSize = [width, height]
 view.OrientationAxesVisibility = 0
 view.DepthPeeling = 0  # the command line blends the labels' text in draw order
+view.UseFXAA = 0  # nor does it antialias (FXAA blurs the coast and drops lines under a pixel)
 
 # Haze: the scene has no "haze" key, so the defaults (enabled; Stylized
 # Surface's Haze defaults are the scene's).
@@ -280,6 +281,10 @@ if names.SMProxy.GetProperty("LabelDeclutterDistance") is not None:
     names.DeclutterDistance = stations_cfg.get("labelSpacing", 0.0)
     MAPPED["transit.stations.labelSpacing"] = "MiniBay Labels LabelDeclutterDistance"
     del NO_PROXY["transit.stations.labelSpacing"]
+# A transit scene's station names also declutter on the screen (the scene
+# section turns the labels' Screen Declutter on).
+if names.SMProxy.GetProperty("LabelScreenDeclutter") is not None:
+    names.ScreenDeclutter = 1
 
 # transit.trains: the car model at every car, lifted onto the lines.
 lifted = simple.Transform(registrationName="cars-lifted", Input=simple.OutputPort(feed, 3))
