@@ -204,7 +204,7 @@ std::vector<std::string> WorldSection::FindTerrain(SceneContext& ctx) const
   for (const auto& m : missing)
   {
     ctx.Warnings.push_back("world.terrain: not found in " + m.first + ": " + m.second +
-      " (set MINIBAY_SRTM_DIR for .hgt, MINIBAY_DEM_DIR or --dem-dir for .dem, or give full "
+      " (set MINIBAY_SRTM_DIR for .hgt, MINIBAY_DEM_DIR for .dem, or give full "
       "paths). Drawing the rest of the world.");
   }
   return found;
