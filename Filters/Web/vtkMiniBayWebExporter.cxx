@@ -597,8 +597,10 @@ nlohmann::json TileJson(std::vector<WebTile>& tiles, int i)
 /// tileset.json: a root in the scene origin's ENU frame over the world's root tiles.
 void WriteTileset(ExportJob& job, const fs::path& temp)
 {
+  // One empty tile's bounds (two temporaries would make a range across two objects).
+  const WebTile empty;
   double bounds[6];
-  std::copy(WebTile().Bounds, WebTile().Bounds + 6, bounds);
+  std::copy(empty.Bounds, empty.Bounds + 6, bounds);
   nlohmann::json children = nlohmann::json::array();
   for (std::size_t i = 0; i < job.Tiles.size(); ++i)
   {
