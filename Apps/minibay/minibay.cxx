@@ -318,33 +318,118 @@ int RunBake(const minibay::BakeOptions& o, bool quiet)
 }
 }
 
+/// `minibay render` options.
+struct RenderOptions
+{
+  std::string Scene, Output = "minibay.png", Size = "1280x720", DemDir, Time;
+  double Fps = 24.0;
+  bool TimeGiven = false, Quiet = false, Verbose = false;
+  int Frames = 0;
+};
+
+/// `minibay render`: a scene file to a PNG (or a PNG sequence).
+CLI::App* AddRenderCommand(CLI::App& app, RenderOptions& o)
+{
+  CLI::App* render = app.add_subcommand("render", "Render a scene file to a PNG (or a PNG sequence)");
+  render->add_option("scene", o.Scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  render->add_option("-o,--output", o.Output, "Output PNG; with --frames, frames are numbered")
+    ->capture_default_str();
+  render->add_option("--size", o.Size, "Image size WxH")->capture_default_str();
+  render->add_option("--dem-dir", o.DemDir,
+    "Folder holding the USGS DEMs (default: $MINIBAY_DEM_DIR, else the build's default)");
+  render->add_option("--time", o.Time, "Scene time: seconds, or a clock time HH:MM:SS")
+    ->each([&o](const std::string&) { o.TimeGiven = true; });
+  render->add_option("--frames", o.Frames, "Render an animation of N frames")->check(CLI::Range(1, 100000));
+  render->add_option("--fps", o.Fps, "Frames per second of scene time")->check(CLI::Range(0.001, 1000.0))
+    ->capture_default_str();
+  render->add_flag("-q,--quiet", o.Quiet, "No progress bar");
+  render->add_flag("-v,--verbose", o.Verbose, "Show VTK's own warnings");
+  return render;
+}
+
+/// The frames of a built scene from scene time t0: one PNG, or a numbered sequence.
+void RenderFrames(minibay::Scene& scene, const RenderOptions& o, double t0)
+{
+  if (o.Frames <= 0)
+  {
+    scene.SetTime(t0);
+    scene.RenderToPNG(o.Output);
+    if (!o.Quiet)
+    {
+      ReportWorld(scene);
+      std::cerr << "minibay: wrote " << o.Output << "\n";
+    }
+    return;
+  }
+  const bool bar = !o.Quiet && isatty(fileno(stderr));
+  for (int i = 0; i < o.Frames; ++i)
+  {
+    scene.SetTime(t0 + i / o.Fps);
+    scene.RenderToPNG(minibay::NumberedFileName(o.Output, i));
+    if (bar)
+    {
+      Progress(i + 1, o.Frames, o.Quiet);
+    }
+  }
+  if (!o.Quiet)
+  {
+    std::cerr << "minibay: wrote " << o.Frames << " frames, " << minibay::NumberedFileName(o.Output, 0)
+              << " to " << minibay::NumberedFileName(o.Output, o.Frames - 1) << "\n";
+  }
+}
+
+/// `minibay render`'s work: 0, or 1 after one "minibay: error: ..." line.
+int RunRender(const RenderOptions& o)
+{
+  vtkNew<vtkStringOutputWindow> quietWindow;
+  if (!o.Verbose)
+  {
+    // Errors reach the user as one line each through SceneError (observers
+    // still see every VTK error); VTK's own multi-line reports are kept out.
+    Quiet(quietWindow);
+  }
+  try
+  {
+    int w = 0, h = 0;
+    if (!ParseSize(o.Size, w, h))
+    {
+      throw minibay::SceneError("--size: expected WxH (for example 1280x720), got '" + o.Size + "'");
+    }
+    CheckSize(w, h);
+    const double time = o.TimeGiven ? ParseTime(o.Time) : 0.0;
+    minibay::Scene scene;
+    scene.Load(o.Scene);
+    // Before the (long) build: the output is no FIFO, device, folder or input.
+    minibay::CheckWritable(
+      o.Frames > 0 ? minibay::NumberedFileName(o.Output, 0) : o.Output, "output image");
+    minibay::CheckDisplay();
+    scene.Build(w, h, o.DemDir);
+    for (const std::string& warning : scene.GetContext().Warnings)
+    {
+      std::cerr << "minibay: warning: " << warning << "\n";
+    }
+    RenderFrames(scene, o, o.TimeGiven ? time : scene.TimeStart);
+    return 0;
+  }
+  catch (const minibay::SceneError& e)
+  {
+    std::cerr << "minibay: error: " << e.what() << "\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    return ReportUnexpected(o.Scene, e);
+  }
+}
+
 int main(int argc, char* argv[])
 {
   CLI::App app{ "minibay: render the San Francisco Bay Area in 3D from MiniBay scene files" };
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("minibay ") + MINIBAY_VERSION_STRING);
 
-  std::string sceneFile, output = "minibay.png", size = "1280x720", demDir;
-  double time = 0.0, fps = 24.0;
-  bool timeGiven = false;
-  int frames = 0;
-  bool quiet = false, verbose = false;
-
-  CLI::App* render = app.add_subcommand("render", "Render a scene file to a PNG (or a PNG sequence)");
-  render->add_option("scene", sceneFile, "Scene file (JSON, see docs/scene-format.md)")->required();
-  render->add_option("-o,--output", output, "Output PNG; with --frames, frames are numbered")
-    ->capture_default_str();
-  render->add_option("--size", size, "Image size WxH")->capture_default_str();
-  render->add_option("--dem-dir", demDir,
-    "Folder holding the USGS DEMs (default: $MINIBAY_DEM_DIR, else the build's default)");
-  std::string timeText;
-  render->add_option("--time", timeText, "Scene time: seconds, or a clock time HH:MM:SS")
-    ->each([&](const std::string&) { timeGiven = true; });
-  render->add_option("--frames", frames, "Render an animation of N frames")->check(CLI::Range(1, 100000));
-  render->add_option("--fps", fps, "Frames per second of scene time")->check(CLI::Range(0.001, 1000.0))
-    ->capture_default_str();
-  render->add_flag("-q,--quiet", quiet, "No progress bar");
-  render->add_flag("-v,--verbose", verbose, "Show VTK's own warnings");
+  RenderOptions renderOptions;
+  AddRenderCommand(app, renderOptions);
   minibay::BakeOptions bakeOptions;
   bool bakeQuiet = false;
   CLI::App* bake = AddBakeCommand(app, bakeOptions, bakeQuiet);
@@ -375,72 +460,5 @@ int main(int argc, char* argv[])
   {
     return minibay::RunExport(exportOptions, exportQuiet);
   }
-
-  vtkNew<vtkStringOutputWindow> quietWindow;
-  if (!verbose)
-  {
-    // Errors reach the user as one line each through SceneError (observers
-    // still see every VTK error); VTK's own multi-line reports are kept out.
-    Quiet(quietWindow);
-  }
-  try
-  {
-    int w = 0, h = 0;
-    if (!ParseSize(size, w, h))
-    {
-      throw minibay::SceneError("--size: expected WxH (for example 1280x720), got '" + size + "'");
-    }
-    CheckSize(w, h);
-    if (timeGiven)
-    {
-      time = ParseTime(timeText);
-    }
-    minibay::Scene scene;
-    scene.Load(sceneFile);
-    // Before the (long) build: the output is no FIFO, device, folder or input.
-    minibay::CheckWritable(frames > 0 ? minibay::NumberedFileName(output, 0) : output, "output image");
-    minibay::CheckDisplay();
-    scene.Build(w, h, demDir);
-    for (const std::string& warning : scene.GetContext().Warnings)
-    {
-      std::cerr << "minibay: warning: " << warning << "\n";
-    }
-    const double t0 = timeGiven ? time : scene.TimeStart;
-    if (frames <= 0)
-    {
-      scene.SetTime(t0);
-      scene.RenderToPNG(output);
-      if (!quiet)
-      {
-        ReportWorld(scene);
-        std::cerr << "minibay: wrote " << output << "\n";
-      }
-      return 0;
-    }
-    const bool bar = !quiet && isatty(fileno(stderr));
-    for (int i = 0; i < frames; ++i)
-    {
-      scene.SetTime(t0 + i / fps);
-      scene.RenderToPNG(minibay::NumberedFileName(output, i));
-      if (bar)
-      {
-        Progress(i + 1, frames, quiet);
-      }
-    }
-    if (!quiet)
-    {
-      std::cerr << "minibay: wrote " << frames << " frames, " << minibay::NumberedFileName(output, 0) << " to "
-                << minibay::NumberedFileName(output, frames - 1) << "\n";
-    }
-    return 0;
-  }
-  catch (const minibay::SceneError& e)
-  {
-    std::cerr << "minibay: error: " << e.what() << "\n";
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    return ReportUnexpected(sceneFile, e);
-  }
+  return RunRender(renderOptions);
 }
