@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMiniBayTerrainSource on bad input: every case fails the request with
 // one error naming the file and the field, and never crashes or hangs.
+#include "MiniBayFailedRequest.h"
 #include "MiniBayTestUtilities.h"
 
 #include "vtkExecutive.h"
@@ -39,27 +40,7 @@ bool ExpectFailure(const std::vector<std::string>& files, const std::vector<std:
   {
     terrain->AddFileName(f.c_str());
   }
-  vtkNew<vtkTest::ErrorObserver> errors;
-  terrain->AddObserver(vtkCommand::ErrorEvent, errors);
-  terrain->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  const int ok = terrain->GetExecutive()->Update();
-  const std::string msg = errors->GetErrorMessage();
-  std::cout << "-> " << msg.substr(msg.find("): ") == std::string::npos ? 0 : msg.find("): ") + 3)
-            << "\n";
-  if (ok != 0 || !errors->GetError() || terrain->GetOutput()->GetNumberOfPoints() != 0)
-  {
-    std::cerr << "expected a failed request\n";
-    return false;
-  }
-  for (const auto& w : words)
-  {
-    if (msg.find(w) == std::string::npos)
-    {
-      std::cerr << "error message lacks '" << w << "'\n";
-      return false;
-    }
-  }
-  return true;
+  return minibay_test::ExpectFailedRequest(terrain, words);
 }
 }
 

@@ -3,6 +3,7 @@
 // no model and no files, a missing file, an invalid origin. Each fails the
 // request with one error naming the parameter or the file, and an empty
 // output; the clamps keep the properties in range.
+#include "MiniBayFailedRequest.h"
 #include "MiniBayTestUtilities.h"
 
 #include "vtkCommand.h"
@@ -23,27 +24,7 @@ bool ExpectFailure(const std::function<void(vtkMiniBayTerrainTileSource*)>& setu
 {
   vtkNew<vtkMiniBayTerrainTileSource> source;
   setup(source);
-  vtkNew<vtkTest::ErrorObserver> errors;
-  source->AddObserver(vtkCommand::ErrorEvent, errors);
-  source->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  const int ok = source->GetExecutive()->Update();
-  const std::string msg = errors->GetErrorMessage();
-  std::cout << "-> " << msg.substr(msg.find("): ") == std::string::npos ? 0 : msg.find("): ") + 3)
-            << "\n";
-  if (ok != 0 || !errors->GetError() || source->GetOutput()->GetNumberOfPoints() != 0)
-  {
-    std::cerr << "expected a failed request\n";
-    return false;
-  }
-  for (const auto& w : words)
-  {
-    if (msg.find(w) == std::string::npos)
-    {
-      std::cerr << "error message lacks '" << w << "'\n";
-      return false;
-    }
-  }
-  return true;
+  return minibay_test::ExpectFailedRequest(source, words);
 }
 }
 
