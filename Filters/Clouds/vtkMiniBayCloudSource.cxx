@@ -273,6 +273,22 @@ bool vtkMiniBayCloudSource::CheckRequest(const int extent[6], std::string& error
 }
 
 //------------------------------------------------------------------------------
+bool vtkMiniBayCloudSource::RequestedTime(vtkInformation* outInfo, double& t)
+{
+  t = this->Time;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro("Time: " << t << " s is not finite.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkMiniBayCloudSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -282,14 +298,9 @@ int vtkMiniBayCloudSource::RequestData(
 
   int extent[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  double t = this->Time;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  double t = 0.0;
+  if (!this->RequestedTime(outInfo, t))
   {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  if (!std::isfinite(t))
-  {
-    vtkErrorMacro("Time: " << t << " s is not finite.");
     return 0;
   }
 

@@ -252,6 +252,11 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /**
+   * The time a request bakes: the pipeline's UPDATE_TIME_STEP, else Time.
+   * False (with an error) when it is not finite.
+   */
+  bool RequestedTime(vtkInformation* outInfo, double& t);
 
 #ifndef __VTK_WRAP__
   /**

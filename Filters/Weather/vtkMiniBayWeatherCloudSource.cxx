@@ -330,14 +330,9 @@ int vtkMiniBayWeatherCloudSource::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  double t = this->Time;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  double t = 0.0;
+  if (!this->RequestedTime(outInfo, t))
   {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  if (!std::isfinite(t))
-  {
-    vtkErrorMacro("Time: " << t << " s is not finite.");
     return 0;
   }
   const long long nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
